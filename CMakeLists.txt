@@ -1,0 +1,51 @@
+cmake_minimum_required(VERSION 3.25)
+project(pitch VERSION 0.1.0 LANGUAGES CXX)
+
+# pitch: a Box2D robot-soccer simulator for tabular reinforcement learning.
+# One library target per module (docs/architecture.md); tools link them.
+
+set(CMAKE_CXX_STANDARD 20)
+set(CMAKE_CXX_STANDARD_REQUIRED ON)
+set(CMAKE_CXX_EXTENSIONS OFF)
+set(CMAKE_EXPORT_COMPILE_COMMANDS ON)
+if(NOT CMAKE_BUILD_TYPE AND NOT CMAKE_CONFIGURATION_TYPES)
+  set(CMAKE_BUILD_TYPE Release CACHE STRING "Build type" FORCE)
+endif()
+
+option(PITCH_BUILD_TESTS "Build the GoogleTest suite" ON)
+option(PITCH_BUILD_BENCH "Build the pitch-bench benchmark program" ON)
+
+add_compile_options(-Wall -Wextra)
+
+find_package(PkgConfig REQUIRED)
+find_package(box2d CONFIG REQUIRED)
+find_package(Eigen3 REQUIRED NO_MODULE)
+find_package(yaml-cpp REQUIRED)
+find_package(PNG REQUIRED)
+find_package(Freetype REQUIRED)
+find_package(CLI11 CONFIG REQUIRED)
+find_package(nlohmann_json 3 REQUIRED)
+find_package(Boost 1.74 REQUIRED)
+pkg_check_modules(OSMESA REQUIRED IMPORTED_TARGET osmesa)
+find_package(MPI COMPONENTS CXX QUIET)
+
+# The git revision, recorded in every run's manifest.json.
+execute_process(COMMAND git rev-parse --short HEAD WORKING_DIRECTORY ${CMAKE_SOURCE_DIR}
+                OUTPUT_VARIABLE PITCH_GIT_REVISION OUTPUT_STRIP_TRAILING_WHITESPACE ERROR_QUIET)
+if(NOT PITCH_GIT_REVISION)
+  set(PITCH_GIT_REVISION "unknown")
+endif()
+
+add_subdirectory(learning)
+add_subdirectory(sim)
+add_subdirectory(render)
+add_subdirectory(agents)
+add_subdirectory(worlds)
+add_subdirectory(tools)
+
+if(PITCH_BUILD_TESTS)
+  enable_testing()
+  find_package(GTest REQUIRED)
+  include(GoogleTest)
+  add_subdirectory(tests)
+endif()

@@ -1,0 +1,1 @@
+# pitch::agents — filled in as the module is built.

@@ -1,0 +1,1 @@
+# pitch::learning — filled in as the module is built.

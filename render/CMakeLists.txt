@@ -1,0 +1,1 @@
+# pitch::render — filled in as the module is built.

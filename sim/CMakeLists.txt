@@ -1,0 +1,1 @@
+# pitch::sim — filled in as the module is built.

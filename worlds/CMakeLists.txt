@@ -1,0 +1,1 @@
+# pitch::worlds — filled in as the module is built.
