@@ -1,6 +1,9 @@
 # pitch-bench: Google Benchmark program. Each bench_<module>.cpp registers its own benchmarks.
 find_package(benchmark REQUIRED)
 file(GLOB PITCH_BENCH_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/bench_*.cpp)
+if(NOT PITCH_BENCH_SOURCES)
+  return()
+endif()
 add_executable(pitch-bench ${PITCH_BENCH_SOURCES})
 target_link_libraries(pitch-bench PRIVATE benchmark::benchmark benchmark::benchmark_main)
 foreach(lib pitch_learning pitch_sim pitch_render pitch_agents pitch_worlds)
