@@ -1,1 +1,14 @@
-# pitch::worlds — filled in as the module is built.
+# pitch::worlds — the world-file format: strict YAML loading into plain config structs.
+add_library(pitch_worlds
+  config_error.cpp
+  yaml_tree.cpp
+  map_reader.cpp
+  sim_reader.cpp
+  gridworld_reader.cpp
+  learning_reader.cpp
+  world_loader.cpp
+  describe.cpp
+  learner_config.cpp)
+add_library(pitch::worlds ALIAS pitch_worlds)
+target_include_directories(pitch_worlds PUBLIC ${CMAKE_SOURCE_DIR})
+target_link_libraries(pitch_worlds PUBLIC pitch_learning PRIVATE yaml-cpp)

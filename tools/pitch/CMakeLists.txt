@@ -1,0 +1,16 @@
+# The `pitch` program: one binary, one subcommand per file.
+add_executable(pitch
+  main.cpp
+  output_files.cpp
+  progress.cpp
+  run_files.cpp
+  gridworld_experiment.cpp
+  cmd_validate.cpp
+  cmd_simulate.cpp
+  cmd_train.cpp)
+target_include_directories(pitch PRIVATE ${CMAKE_SOURCE_DIR})
+target_compile_definitions(pitch PRIVATE PITCH_VERSION="${PROJECT_VERSION}"
+                                         PITCH_GIT_REVISION="${PITCH_GIT_REVISION}")
+target_link_libraries(pitch PRIVATE pitch_worlds pitch_agents pitch_sim pitch_learning
+                                    CLI11::CLI11 nlohmann_json::nlohmann_json)
+set_target_properties(pitch PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${CMAKE_BINARY_DIR})

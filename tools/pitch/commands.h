@@ -1,0 +1,23 @@
+// pitch CLI subcommands: each registers itself on the app and runs when selected.
+#pragma once
+
+#include <CLI/CLI.hpp>
+
+#include <string>
+
+namespace pitch::cli {
+
+/// What every subcommand shares: the exit code it sets and the command line it records.
+struct CliContext {
+  int exit_code = 0;
+  std::string command;  ///< the whole command line, for manifest.json
+};
+
+/// `pitch validate WORLD.yaml`: check a world and print its summary.
+void add_validate(CLI::App& app, CliContext& ctx);
+/// `pitch simulate WORLD.yaml`: physics alone with scripted drivers.
+void add_simulate(CLI::App& app, CliContext& ctx);
+/// `pitch train WORLD.yaml`: train a learner and write a run directory.
+void add_train(CLI::App& app, CliContext& ctx);
+
+}  // namespace pitch::cli

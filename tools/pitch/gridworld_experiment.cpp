@@ -1,0 +1,56 @@
+// The textbook gridworlds under `pitch train`: greedy path of the learned table in summary.json.
+#include "learning/gridworld.h"
+#include "tools/pitch/cli_error.h"
+#include "tools/pitch/experiment.h"
+
+namespace pitch::cli {
+namespace {
+
+/// Seed stream of the greedy evaluation rollout (its ties are broken at random, but fixed).
+constexpr std::uint64_t kGreedyStream = 1'000'001;
+
+class GridworldExperiment : public Experiment {
+ public:
+  explicit GridworldExperiment(const worlds::World& world) : world_(world) {}
+
+  learning::EnvironmentFactory factory() const override {
+    const learning::GridworldSpec spec = world_.gridworld;
+    return [spec] { return std::make_unique<learning::Gridworld>(spec); };
+  }
+
+  void finish(learning::Trainer& trainer, nlohmann::json& summary,
+              const std::filesystem::path&) const override {
+    learning::Gridworld env(world_.gridworld);
+    learning::Rng rng(learning::derive_seed(trainer.seed(), kGreedyStream));
+    const std::size_t limit =
+        static_cast<std::size_t>(world_.gridworld.rows) * world_.gridworld.cols * 4;
+    const learning::Rollout path = learning::greedy_rollout(env, trainer.q(0), limit, rng);
+    nlohmann::json cells = nlohmann::json::array();
+    for (std::uint32_t s : path.states) {
+      const learning::Cell c = env.cell_of(s);
+      cells.push_back({c.row, c.col});
+    }
+    summary["greedy_steps"] = path.steps();
+    summary["greedy_success"] = path.success;
+    summary["greedy_return"] = path.total_reward;
+    summary["greedy_path"] = cells;
+  }
+
+ private:
+  worlds::World world_;
+};
+
+}  // namespace
+
+std::unique_ptr<Experiment> make_experiment(const worlds::World& world) {
+  switch (world.kind) {
+    case worlds::ExperimentKind::kGridworld:
+      return std::make_unique<GridworldExperiment>(world);
+    case worlds::ExperimentKind::kNone:
+      break;
+  }
+  throw UsageError(world.path +
+                   ": the world has no experiment section to train on (try pitch simulate)");
+}
+
+}  // namespace pitch::cli

@@ -1,0 +1,41 @@
+// pitch: the command line. Errors are one line on stderr; exit 0 ok, 1 runtime, 2 usage/config.
+#include <cstdio>
+#include <iostream>
+
+#include "learning/table_errors.h"
+#include "tools/pitch/cli_error.h"
+#include "tools/pitch/commands.h"
+#include "tools/pitch/run_files.h"
+#include "worlds/config_error.h"
+
+int main(int argc, char** argv) {
+  using namespace pitch::cli;
+  CLI::App app{"pitch: a Box2D robot-soccer simulator for tabular reinforcement learning", "pitch"};
+  app.require_subcommand(1);
+  app.set_version_flag("--version", std::string(PITCH_VERSION " (" PITCH_GIT_REVISION ")"));
+  CliContext ctx;
+  ctx.command = command_line(argc, argv);
+  add_validate(app, ctx);
+  add_simulate(app, ctx);
+  add_train(app, ctx);
+  try {
+    app.parse(argc, argv);
+  } catch (const CLI::ParseError& e) {
+    if (e.get_exit_code() == 0) return app.exit(e);  // --help, --version
+    std::cerr << "pitch: " << e.what() << " (see pitch --help)\n";
+    return kExitUsage;
+  } catch (const pitch::worlds::ConfigError& e) {
+    std::cerr << e.what() << "\n";
+    return kExitUsage;
+  } catch (const UsageError& e) {
+    std::cerr << "pitch: " << e.what() << "\n";
+    return kExitUsage;
+  } catch (const pitch::learning::TableFileError& e) {
+    std::cerr << "pitch: " << e.what() << "\n";
+    return kExitUsage;
+  } catch (const std::exception& e) {
+    std::cerr << "pitch: error: " << e.what() << "\n";
+    return kExitRuntime;
+  }
+  return ctx.exit_code;
+}

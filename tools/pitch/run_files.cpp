@@ -1,0 +1,60 @@
+#include "tools/pitch/run_files.h"
+
+#include "tools/pitch/output_files.h"
+
+namespace pitch::cli {
+
+std::string command_line(int argc, const char* const* argv) {
+  std::string out;
+  for (int i = 0; i < argc; ++i) {
+    if (i) out += ' ';
+    out += argv[i];
+  }
+  return out;
+}
+
+nlohmann::json make_manifest(const worlds::World& world, const std::string& command,
+                             const std::string& what) {
+  return {{"pitch_version", PITCH_VERSION},
+          {"git_revision", PITCH_GIT_REVISION},
+          {"kind", what},
+          {"seed", world.seed},
+          {"command_line", command},
+          {"world", world.name},
+          {"world_path", world.path},
+          {"world_content_hash", hex64(world.content_hash)}};
+}
+
+void MetricsTable::add(const learning::EpisodeRecord& r) {
+  if (rows_ == 0) {
+    header_ = "episode,steps,return,success,epsilon";
+    for (const auto& [name, value] : r.extra) header_ += "," + name;
+    if (group_columns_) {
+      header_ += ",mean_steps,mean_return,success_rate";
+      for (const auto& [name, value] : r.extra_mean) header_ += ",mean_" + name;
+    }
+    header_ += "\n";
+  }
+  std::string line = std::to_string(r.episode) + "," + std::to_string(r.steps) + "," +
+                     format_double(r.ret) + "," + (r.success ? "1" : "0") + "," +
+                     format_double(r.epsilon);
+  for (const auto& [name, value] : r.extra) line += "," + format_double(value);
+  if (group_columns_) {
+    line += "," + format_double(r.mean_steps) + "," + format_double(r.mean_return) + "," +
+            format_double(r.success_rate);
+    for (const auto& [name, value] : r.extra_mean) line += "," + format_double(value);
+  }
+  body_ += line + "\n";
+  ++rows_;
+}
+
+const std::string& MetricsTable::csv() {
+  text_ = header_ + body_;
+  return text_;
+}
+
+void write_json(const std::filesystem::path& path, const nlohmann::json& json) {
+  write_file_atomic(path, json.dump(2) + "\n");
+}
+
+}  // namespace pitch::cli

@@ -1,0 +1,54 @@
+// Reads and checks the `learning` and `training` sections.
+#include "worlds/section_readers.h"
+
+namespace pitch::worlds {
+namespace {
+
+/// A number, or {start, end, decay, episodes}; `alpha` also takes `visits` (1/n) as decay.
+void read_schedule(MapReader& parent, std::string_view key, ScheduleDef& def, Range range,
+                   bool allow_visits) {
+  const Value* v = parent.raw(key);
+  if (!v) return;
+  if (!v->is_map()) {
+    if (allow_visits && v->is_scalar() && v->scalar == "visits") {
+      def = {"visits", 1.0, 0.0, 1};
+      return;
+    }
+    def.start = def.end = parent.number(key, def.start, range);
+    def.decay = "constant";
+    return;
+  }
+  MapReader s = parent.child(key);
+  std::vector<std::string> decays = {"constant", "linear", "exponential"};
+  if (allow_visits) decays.push_back("visits");
+  def.decay = s.choice("decay", "exponential", decays);
+  def.start = s.number("start", def.decay == "visits" ? 1.0 : def.start, range);
+  def.end = s.number("end", def.decay == "visits" ? 0.0 : def.start, kUnit);
+  def.episodes = s.integer("episodes", def.episodes, 1, 1'000'000'000);
+  if (def.decay != "constant" && def.decay != "visits" && def.end > def.start)
+    throw ConfigError(s.mark_of("end"), s.path_of("end"), "a decay must not grow: end > start");
+  if (def.decay == "exponential" && def.end <= 0.0)
+    throw ConfigError(s.mark_of("end"), s.path_of("end"), "an exponential decay needs end > 0");
+  s.finish();
+}
+
+}  // namespace
+
+void read_learning(MapReader& r, LearningDef& def) {
+  def.algo = r.choice("algo", def.algo, {"sarsa", "q-learning", "optimized-sarsa", "td0"});
+  read_schedule(r, "alpha", def.alpha, {0.0, 1.0, true, false}, true);
+  def.gamma = r.number("gamma", def.gamma, kUnit);
+  read_schedule(r, "epsilon", def.epsilon, kUnit, false);
+  def.entities = r.integer("entities", def.entities, 1, 64);
+  def.beta = r.number("beta", def.beta, kNonNegative);
+  def.table = r.choice("table", def.table, {"dense", "sparse"});
+  def.initial_q = r.number("initial_q", def.initial_q);
+  def.max_table_mb = r.integer("max_table_mb", def.max_table_mb, 1, 1 << 20);
+}
+
+void read_training(MapReader& r, TrainingDef& def) {
+  def.episodes = r.integer("episodes", def.episodes, 1, 100'000'000);
+  def.checkpoint_every = r.integer("checkpoint_every", def.checkpoint_every, 0, 100'000'000);
+}
+
+}  // namespace pitch::worlds

@@ -1,0 +1,24 @@
+// pitch::worlds section readers (internal to worlds/): each reads one part of a world file
+// from a MapReader into its plain struct and checks it, naming key paths in errors.
+#pragma once
+
+#include "learning/gridworld.h"
+#include "sim/world_def.h"
+#include "worlds/map_reader.h"
+#include "worlds/world.h"
+
+namespace pitch::worlds {
+
+/// physics, field, ball, robot, teams, referee -> a validated sim::WorldDef.
+void read_sim(MapReader& root, sim::WorldDef& def);
+
+/// experiment (kind: gridworld) -> a validated GridworldSpec.
+void read_gridworld(MapReader& experiment, learning::GridworldSpec& spec);
+
+/// learning -> LearningDef.
+void read_learning(MapReader& learning, LearningDef& def);
+
+/// training -> TrainingDef.
+void read_training(MapReader& training, TrainingDef& def);
+
+}  // namespace pitch::worlds

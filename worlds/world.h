@@ -1,0 +1,62 @@
+// pitch::worlds World: everything one world file (with its `extends` bases and `--set`
+// overrides) says, as plain validated structs, plus the resolved YAML and its content hash.
+#pragma once
+
+#include <cstdint>
+#include <optional>
+#include <string>
+#include <vector>
+
+#include "learning/gridworld.h"
+#include "sim/world_def.h"
+
+namespace pitch::worlds {
+
+/// A hyperparameter that may change over training: a number, or a decay from start to end.
+struct ScheduleDef {
+  std::string decay = "constant";  ///< constant | linear | exponential | visits (alpha: 1/n)
+  double start = 0.1;              ///< the value in episode 0 (the value when constant)
+  double end = 0.1;                ///< the value after `episodes` episodes (visits: the floor)
+  std::int64_t episodes = 1;       ///< episodes over which the value goes from start to end
+};
+
+/// The `learning` section: which learner and its hyperparameters.
+struct LearningDef {
+  std::string algo = "sarsa";  ///< sarsa | q-learning | optimized-sarsa | td0
+  ScheduleDef alpha{"constant", 0.5, 0.5, 1};
+  double gamma = 0.99;  ///< discount in [0, 1]
+  ScheduleDef epsilon{"constant", 0.1, 0.1, 1};
+  std::int64_t entities = 4;         ///< optimized-sarsa learners in a single-agent world
+  double beta = 1.0;                 ///< weight of shared experience
+  std::string table = "dense";       ///< dense | sparse
+  double initial_q = 0.0;            ///< initial table values
+  std::int64_t max_table_mb = 4096;  ///< refuse a table larger than this (MiB)
+};
+
+/// The `training` section.
+struct TrainingDef {
+  std::int64_t episodes = 100;
+  std::int64_t checkpoint_every = 0;  ///< 0: no checkpoints
+};
+
+/// Which experiment the world sets up (`experiment.kind`).
+enum class ExperimentKind { kNone, kGridworld };
+
+/// A loaded world.
+struct World {
+  std::string path;  ///< the file it was loaded from
+  std::string name;
+  std::uint64_t seed = 1;
+  sim::WorldDef sim;  ///< the physics (defaults when the world has none)
+  ExperimentKind kind = ExperimentKind::kNone;
+  learning::GridworldSpec gridworld;  ///< when kind == kGridworld
+  LearningDef learning;
+  TrainingDef training;
+  std::string resolved_yaml;       ///< the merged config, canonical YAML
+  std::uint64_t content_hash = 0;  ///< FNV-1a 64 of resolved_yaml
+};
+
+/// The name of an experiment kind as written in YAML.
+const char* kind_name(ExperimentKind kind);
+
+}  // namespace pitch::worlds
