@@ -1,0 +1,36 @@
+// pitch::agents ball-finding experiment definition (the paper's section 4.1): plain data
+// filled from a world file's `experiment:` section (kind: ball_finding) by worlds/.
+#pragma once
+
+#include <cstdint>
+
+#include "sim/types.h"
+
+namespace pitch::agents {
+
+/// The area grid over the field: cols x rows cells plus the two goal pockets.
+struct GridDef {
+  int cols = 40;  ///< cells along x (field length)
+  int rows = 40;  ///< cells along y (field width)
+};
+
+/// When a macro-action's decision epoch ends.
+struct EpochDef {
+  double tolerance = 0.3;  ///< reached when within this share of the cell size of the target centre
+  double timeout = 1.5;    ///< seconds; the epoch ends here even if the target was not reached
+};
+
+/// Ball finding: one robot (home robot 0) learns to reach the ball's area.
+struct BallFindingDef {
+  GridDef grid;
+  bool agent_random = false;            ///< `agent.start: random`: a random cell centre per episode
+  sim::Pose agent_start{-1.0, -0.5, 0.0};
+  bool ball_random = false;             ///< `ball.position: random`
+  sim::Vec2 ball_position{1.0, 0.5};
+  double step_reward = -1.0;            ///< reward of every decision
+  double found_reward = 10.0;           ///< reward of the decision that reaches the ball's area
+  int max_decisions = 5000;             ///< the episode is truncated after this many decisions
+  EpochDef epoch;
+};
+
+}  // namespace pitch::agents
