@@ -5,6 +5,7 @@ add_library(pitch_worlds
   map_reader.cpp
   sim_reader.cpp
   gridworld_reader.cpp
+  ball_finding_reader.cpp
   learning_reader.cpp
   world_loader.cpp
   describe.cpp

@@ -33,6 +33,27 @@ std::string describe(const World& w) {
       << (g.cliff_returns_to_start ? ", cliff returns to start" : ", cliff ends the episode")
       << ", at most " << g.max_steps << " steps\n";
   } else {
+    if (w.kind == ExperimentKind::kBallFinding) {
+      const auto& b = w.ball_finding;
+      o << "areas      " << b.grid.cols << " x " << b.grid.rows
+        << " cells + 2 goals = " << b.grid.cols * b.grid.rows + 2 << " areas, "
+        << static_cast<long long>(b.grid.cols * b.grid.rows + 2) * (b.grid.cols * b.grid.rows + 2)
+        << " states\n";
+      o << "agent      start ";
+      if (b.agent_random)
+        o << "random";
+      else
+        o << "[" << fixed(b.agent_start.x, 2) << ", " << fixed(b.agent_start.y, 2) << "]";
+      o << ", ball ";
+      if (b.ball_random)
+        o << "random";
+      else
+        o << "[" << fixed(b.ball_position.x, 2) << ", " << fixed(b.ball_position.y, 2) << "]";
+      o << ", rewards step " << b.step_reward << " found " << b.found_reward << ", at most "
+        << b.max_decisions << " decisions\n";
+      o << "epoch      tolerance " << b.epoch.tolerance << " of a cell, timeout " << b.epoch.timeout
+        << " s\n";
+    }
     const auto& s = w.sim;
     o << "field      " << fixed(s.field.length, 2) << " x " << fixed(s.field.width, 2)
       << " m, goals " << fixed(s.field.goal.width, 2) << " m wide, " << fixed(s.field.goal.depth, 2)

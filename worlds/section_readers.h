@@ -2,6 +2,7 @@
 // from a MapReader into its plain struct and checks it, naming key paths in errors.
 #pragma once
 
+#include "agents/ball_finding_def.h"
 #include "learning/gridworld.h"
 #include "sim/world_def.h"
 #include "worlds/map_reader.h"
@@ -14,6 +15,10 @@ void read_sim(MapReader& root, sim::WorldDef& def);
 
 /// experiment (kind: gridworld) -> a validated GridworldSpec.
 void read_gridworld(MapReader& experiment, learning::GridworldSpec& spec);
+
+/// experiment (kind: ball_finding) -> a validated BallFindingDef (needs the field of `sim`).
+void read_ball_finding(MapReader& experiment, const sim::WorldDef& sim,
+                       agents::BallFindingDef& def);
 
 /// learning -> LearningDef.
 void read_learning(MapReader& learning, LearningDef& def);

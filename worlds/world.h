@@ -7,6 +7,7 @@
 #include <string>
 #include <vector>
 
+#include "agents/ball_finding_def.h"
 #include "learning/gridworld.h"
 #include "sim/world_def.h"
 
@@ -40,7 +41,7 @@ struct TrainingDef {
 };
 
 /// Which experiment the world sets up (`experiment.kind`).
-enum class ExperimentKind { kNone, kGridworld };
+enum class ExperimentKind { kNone, kGridworld, kBallFinding };
 
 /// A loaded world.
 struct World {
@@ -49,7 +50,8 @@ struct World {
   std::uint64_t seed = 1;
   sim::WorldDef sim;  ///< the physics (defaults when the world has none)
   ExperimentKind kind = ExperimentKind::kNone;
-  learning::GridworldSpec gridworld;  ///< when kind == kGridworld
+  learning::GridworldSpec gridworld;    ///< when kind == kGridworld
+  agents::BallFindingDef ball_finding;  ///< when kind == kBallFinding
   LearningDef learning;
   TrainingDef training;
   std::string resolved_yaml;       ///< the merged config, canonical YAML

@@ -59,10 +59,13 @@ World read_world(Value tree, const std::string& path, const std::vector<std::str
   MapReader experiment = root.child("experiment");
   if (root.has("experiment")) {
     experiment.require("kind");
-    const std::string kind = experiment.choice("kind", "", {"gridworld"});
+    const std::string kind = experiment.choice("kind", "", {"gridworld", "ball_finding"});
     if (kind == "gridworld") {
       w.kind = ExperimentKind::kGridworld;
       read_gridworld(experiment, w.gridworld);
+    } else if (kind == "ball_finding") {
+      w.kind = ExperimentKind::kBallFinding;
+      read_ball_finding(experiment, w.sim, w.ball_finding);
     }
     experiment.finish();
   }
@@ -88,6 +91,8 @@ const char* kind_name(ExperimentKind kind) {
       return "none";
     case ExperimentKind::kGridworld:
       return "gridworld";
+    case ExperimentKind::kBallFinding:
+      return "ball_finding";
   }
   return "?";
 }

@@ -45,6 +45,32 @@ TEST(WorldLoader, TextbookWorldsLoad) {
   EXPECT_EQ(cliff.gridworld.cliff.back().row, 3);
 }
 
+TEST(WorldLoader, BallFindingWorldsLoad) {
+  const World w = load_world(kSource + "/worlds/ball_finding_1602.yaml");
+  ASSERT_EQ(w.kind, ExperimentKind::kBallFinding);
+  EXPECT_EQ(w.name, "ball_finding_1602");
+  EXPECT_EQ(w.ball_finding.grid.cols, 40);
+  EXPECT_DOUBLE_EQ(w.sim.field.length, 4.0);  // from the base world
+  EXPECT_FALSE(w.ball_finding.agent_random);
+  EXPECT_DOUBLE_EQ(w.ball_finding.ball_position.x, 1.0);
+  EXPECT_EQ(w.learning.epsilon.decay, "exponential");
+  const World w402 =
+      load_world(kSource + "/worlds/ball_finding_402.yaml",
+                 {"experiment.agent.start=random", "experiment.ball.position=random"});
+  EXPECT_EQ(w402.ball_finding.grid.rows, 20);
+  EXPECT_TRUE(w402.ball_finding.agent_random);
+  EXPECT_TRUE(w402.ball_finding.ball_random);
+  try {
+    load_world(kSource + "/worlds/ball_finding_402.yaml", {"experiment.ball.position=[3, 0]"});
+    FAIL();
+  } catch (const ConfigError& e) {
+    EXPECT_EQ(
+        std::string(e.what()).rfind("--set:1:26: experiment.ball.position: outside the field", 0),
+        0u)
+        << e.what();
+  }
+}
+
 TEST(WorldLoader, ContentHashIsStableAndSensitive) {
   const auto path = kSource + "/worlds/msrs_field.yaml";
   const World a = load_world(path);

@@ -1,0 +1,20 @@
+# Ball finding on 1602 areas (the paper's section 4.1): 40 x 40 cells of 10 x 7 cm plus the two
+# goals. One robot learns to reach the ball's area; fixed start and ball about 2 m apart.
+extends: msrs_field.yaml
+name: ball_finding_1602
+experiment:
+  kind: ball_finding
+  grid: {cols: 40, rows: 40}
+  agent: {start: [-1.0, -0.5, 0.0]}   # or: random (a random cell centre per episode)
+  ball: {position: [1.0, 0.5]}       # or: random
+  rewards: {step: -1.0, found: 10.0}
+  max_decisions: 5000
+  epoch: {tolerance: 0.3, timeout: 1.5}   # tolerance as a share of the cell size
+learning:
+  algo: sarsa
+  alpha: 0.5
+  gamma: 0.99
+  epsilon: {start: 0.1, end: 0.01, decay: exponential, episodes: 50}
+  entities: 4
+  beta: 1.0
+training: {episodes: 100, checkpoint_every: 0}
