@@ -1,0 +1,169 @@
+// The pitch command line as a user meets it: good runs, bad input (one line, exit code 2,
+// nothing already written lost), determinism of the files it writes.
+#include <gtest/gtest.h>
+
+#include <fstream>
+#include <nlohmann/json.hpp>
+
+#include "cli_runner.h"
+
+namespace pitch::testing {
+namespace {
+
+const std::string kSource = PITCH_SOURCE_DIR;
+const std::string kWindy = kSource + "/worlds/gridworld/windy.yaml";
+const std::string kCliff = kSource + "/worlds/gridworld/cliff.yaml";
+const std::string kField = kSource + "/worlds/msrs_field.yaml";
+
+int lines(const std::string& s) {
+  int n = 0;
+  for (char c : s) n += c == '\n';
+  return n;
+}
+
+/// A bad command: exit 2, exactly one line on stderr containing `needle`, nothing on stdout.
+void expect_usage_error(const std::string& args, const std::string& needle) {
+  SCOPED_TRACE(args);
+  const CommandResult r = run_pitch(args);
+  EXPECT_EQ(r.exit_code, 2);
+  EXPECT_EQ(lines(r.err), 1) << r.err;
+  EXPECT_NE(r.err.find(needle), std::string::npos) << r.err;
+  EXPECT_EQ(r.out, "");
+}
+
+TEST(Cli, BadCommandLinesAreOneLineExitTwo) {
+  expect_usage_error("", "A subcommand is required");
+  expect_usage_error("fly", "fly");
+  expect_usage_error("validate", "world is required");
+  expect_usage_error("validate /no/such/world.yaml", "/no/such/world.yaml: cannot open file");
+  expect_usage_error("train " + kWindy + " --episodes abc", "--episodes");
+  expect_usage_error("train " + kWindy + " --episodes -3", "--episodes");
+  expect_usage_error("train " + kWindy + " --algo sarsaa", "--algo");
+  expect_usage_error("train " + kWindy + " --set learning.alpha=2",
+                     "--set:1:16: learning.alpha: must be in (0, 1], got 2");
+  expect_usage_error("train " + kWindy + " --set experiment.wind=[1,2]",
+                     "--set:1:17: experiment.wind: expected 10 entries (one per column), got 2");
+  expect_usage_error("train " + kField, "no experiment section");
+  expect_usage_error("simulate " + kField + " --drive fast", "--drive");
+  expect_usage_error("simulate " + kField + " --seconds 0", "--seconds");
+}
+
+TEST(Cli, BadWorldFileNamesFileLineColumnAndKey) {
+  TempDir dir("cli_badworld");
+  std::ofstream(dir.path() / "w.yaml") << "name: w\nfield:\n  length: 4\n  widht: 2\n";
+  const CommandResult r = run_pitch("validate " + (dir.path() / "w.yaml").string());
+  EXPECT_EQ(r.exit_code, 2);
+  EXPECT_EQ(r.err, (dir.path() / "w.yaml").string() +
+                       ":4:3: field.widht: unknown key (did you mean 'width'?)\n");
+}
+
+TEST(Cli, ValidatePrintsASummary) {
+  const CommandResult r = run_pitch("validate " + kField);
+  EXPECT_EQ(r.exit_code, 0) << r.err;
+  EXPECT_NE(r.out.find("field      4.00 x 2.80 m"), std::string::npos) << r.out;
+  EXPECT_NE(r.out.find("ok"), std::string::npos);
+}
+
+TEST(Cli, BadInputLeavesAnExistingRunUntouched) {
+  TempDir dir("cli_keep");
+  const auto run = dir.path() / "run";
+  ASSERT_EQ(run_pitch("train " + kWindy + " --episodes 5 --quiet --out " + run.string()).exit_code,
+            0);
+  const std::string before = slurp(run / "metrics.csv");
+  ASSERT_FALSE(before.empty());
+  expect_usage_error(
+      "train " + kWindy + " --episodes 5 --set learning.gamma=7 --out " + run.string(),
+      "learning.gamma");
+  EXPECT_EQ(slurp(run / "metrics.csv"), before);
+  // A non-empty directory that is not a run is never written into.
+  const auto other = dir.path() / "mine";
+  std::filesystem::create_directories(other);
+  std::ofstream(other / "notes.txt") << "keep me";
+  expect_usage_error("train " + kWindy + " --episodes 5 --out " + other.string(),
+                     "not a pitch run directory");
+  EXPECT_EQ(slurp(other / "notes.txt"), "keep me");
+}
+
+TEST(Cli, TrainWritesTheRunDirectory) {
+  TempDir dir("cli_train");
+  const auto run = dir.path() / "run";
+  const CommandResult r =
+      run_pitch("train " + kWindy + " --episodes 170 --seed 3 --quiet --out " + run.string());
+  ASSERT_EQ(r.exit_code, 0) << r.err;
+  for (const char* f : {"config.yaml", "manifest.json", "metrics.csv", "summary.json", "q.qtable"})
+    EXPECT_TRUE(std::filesystem::exists(run / f)) << f;
+  const std::string metrics = slurp(run / "metrics.csv");
+  EXPECT_EQ(metrics.substr(0, metrics.find('\n')),
+            "episode,steps,return,success,epsilon,cliff_falls");
+  EXPECT_EQ(lines(metrics), 171);
+  const auto summary = nlohmann::json::parse(slurp(run / "summary.json"));
+  EXPECT_EQ(summary["episodes"], 170);
+  EXPECT_EQ(summary["algo"], "sarsa");
+  EXPECT_GT(summary["decisions"].get<int>(), 170 * 15);
+  EXPECT_TRUE(summary["greedy_success"].get<bool>());
+  EXPECT_GE(summary["greedy_steps"].get<int>(), 15);  // the optimum of the windy gridworld
+  const auto manifest = nlohmann::json::parse(slurp(run / "manifest.json"));
+  EXPECT_EQ(manifest["seed"], 3);
+  EXPECT_EQ(manifest["world"], "windy");
+  // The resolved config reloads to the same world.
+  const CommandResult again = run_pitch("validate " + (run / "config.yaml").string());
+  EXPECT_EQ(again.exit_code, 0) << again.err;
+  EXPECT_NE(again.out.find("seed       3"), std::string::npos) << again.out;
+}
+
+TEST(Cli, TrainIsDeterministicPerSeed) {
+  TempDir dir("cli_det");
+  auto train = [&](const std::string& name, int seed, const std::string& algo) {
+    const auto run = dir.path() / name;
+    const CommandResult r =
+        run_pitch("train " + kCliff + " --episodes 60 --algo " + algo + " --quiet --seed " +
+                  std::to_string(seed) + " --out " + run.string());
+    EXPECT_EQ(r.exit_code, 0) << r.err;
+    return slurp(run / "metrics.csv") + slurp(run / "q.qtable");
+  };
+  for (const char* algo : {"sarsa", "q-learning", "optimized-sarsa", "td0"}) {
+    SCOPED_TRACE(algo);
+    const std::string a = train(std::string(algo) + "a", 11, algo);
+    EXPECT_EQ(a, train(std::string(algo) + "b", 11, algo));
+    EXPECT_NE(a, train(std::string(algo) + "c", 12, algo));
+  }
+}
+
+TEST(Cli, SimulatePrintsTheFinalHashLast) {
+  TempDir dir("cli_sim");
+  auto simulate = [&](const std::string& name, int seed, const std::string& drive) {
+    const auto out = dir.path() / name;
+    const CommandResult r =
+        run_pitch("simulate " + kField + " --seconds 3 --quiet --drive " + drive + " --seed " +
+                  std::to_string(seed) + " --out " + out.string());
+    EXPECT_EQ(r.exit_code, 0) << r.err;
+    EXPECT_EQ(r.out.size(), 17u) << r.out;  // 16 hex digits and a newline
+    EXPECT_EQ(lines(slurp(out / "snapshots.csv")), 1 + 180);
+    return r.out;
+  };
+  const std::string a = simulate("a", 5, "random");
+  EXPECT_EQ(a, simulate("b", 5, "random"));
+  EXPECT_NE(a, simulate("c", 6, "random"));
+  EXPECT_EQ(simulate("d", 5, "chase"), simulate("e", 5, "chase"));
+}
+
+TEST(Cli, SimulateWritesJsonLines) {
+  TempDir dir("cli_jsonl");
+  const CommandResult r =
+      run_pitch("simulate " + kField + " --seconds 1 --format jsonl --every 10 --quiet --out " +
+                (dir.path() / "s").string());
+  ASSERT_EQ(r.exit_code, 0) << r.err;
+  std::ifstream in(dir.path() / "s" / "snapshots.jsonl");
+  std::string line;
+  int n = 0;
+  while (std::getline(in, line)) {
+    const auto j = nlohmann::json::parse(line);
+    EXPECT_TRUE(j.contains("ball"));
+    EXPECT_EQ(j["robots"].size(), 1u);
+    ++n;
+  }
+  EXPECT_EQ(n, 6);
+}
+
+}  // namespace
+}  // namespace pitch::testing
