@@ -1,1 +1,12 @@
-# pitch::learning — filled in as the module is built.
+# pitch::learning — pure tabular RL: tables, update rules, policies, schedules,
+# the episodic environment interface, the trainer, table files, textbook gridworlds.
+add_library(pitch_learning
+  algorithm.cpp
+  gridworld.cpp
+  schedule.cpp
+  table_errors.cpp
+  table_file.cpp
+  trainer.cpp)
+add_library(pitch::learning ALIAS pitch_learning)
+target_include_directories(pitch_learning PUBLIC ${CMAKE_SOURCE_DIR})
+target_compile_features(pitch_learning PUBLIC cxx_std_20)

@@ -1,0 +1,104 @@
+// pitch::learning: policies, separate objects wrapping a table (they never modify it).
+#pragma once
+
+#include <cstdint>
+
+#include "learning/rng.h"
+#include "learning/schedule.h"
+#include "learning/table_concepts.h"
+
+namespace pitch::learning {
+
+/// argmax over `n` values; ties broken uniformly at random by `rng` (no draw when unique).
+inline std::uint32_t argmax_random_tie(const float* values, std::uint32_t n, Rng& rng) {
+  float best = values[0];
+  std::uint32_t pick = 0, count = 1;
+  for (std::uint32_t a = 1; a < n; ++a) {
+    if (values[a] > best) {
+      best = values[a];
+      pick = a;
+      count = 1;
+    } else if (values[a] == best) {
+      ++count;
+    }
+  }
+  if (count == 1) return pick;
+  std::uint32_t k = rng.below(count);
+  for (std::uint32_t a = pick;; ++a)
+    if (values[a] == best && k-- == 0) return a;
+}
+
+/// Greedy: argmax_a Q(s, a), ties broken at random with the caller's seeded Rng.
+template <ActionValueTable Q>
+class GreedyPolicy {
+ public:
+  /// A greedy policy over `q` (kept by reference; it must outlive the policy).
+  explicit GreedyPolicy(const Q& q) : q_(&q) {}
+  /// The greedy action in state s.
+  std::uint32_t action(std::uint32_t s, Rng& rng) const {
+    return argmax_random_tie(q_->row(s), q_->num_actions(), rng);
+  }
+  /// The table it reads.
+  const Q& table() const { return *q_; }
+
+ private:
+  const Q* q_;
+};
+
+/// Epsilon-greedy: with probability epsilon a uniformly random action (any of them), else greedy.
+template <ActionValueTable Q>
+class EpsilonGreedyPolicy {
+ public:
+  /// Over `q` with exploration `epsilon` in [0, 1] (std::invalid_argument otherwise).
+  EpsilonGreedyPolicy(const Q& q, double epsilon) : q_(&q) { set_epsilon(epsilon); }
+  /// Changes epsilon; refuses values outside [0, 1].
+  void set_epsilon(double epsilon) {
+    check_range("epsilon", epsilon, 0.0, 1.0);
+    epsilon_ = epsilon;
+  }
+  /// Current epsilon.
+  double epsilon() const { return epsilon_; }
+  /// An action in state s.
+  std::uint32_t action(std::uint32_t s, Rng& rng) const {
+    if (epsilon_ > 0.0 && rng.uniform() < epsilon_) return rng.below(q_->num_actions());
+    return argmax_random_tie(q_->row(s), q_->num_actions(), rng);
+  }
+  /// The table it reads.
+  const Q& table() const { return *q_; }
+
+ private:
+  const Q* q_;
+  double epsilon_ = 0.0;
+};
+
+/// "Hybrid greedy" (the paper's wording): epsilon-greedy whose epsilon follows an
+/// EpsilonSchedule per episode (e.g. decaying from eps0 to eps_min over N episodes).
+template <ActionValueTable Q>
+class HybridGreedyPolicy {
+ public:
+  /// Over `q`, following `schedule`, starting at episode `episode`.
+  HybridGreedyPolicy(const Q& q, EpsilonSchedule schedule, std::uint64_t episode = 0)
+      : inner_(q, schedule.at(episode)), schedule_(schedule), episode_(episode) {}
+  /// Moves to 0-based episode `episode` (sets epsilon = schedule.at(episode)).
+  void set_episode(std::uint64_t episode) {
+    episode_ = episode;
+    inner_.set_epsilon(schedule_.at(episode));
+  }
+  /// Moves to the next episode.
+  void next_episode() { set_episode(episode_ + 1); }
+  /// Current episode.
+  std::uint64_t episode() const { return episode_; }
+  /// Current epsilon.
+  double epsilon() const { return inner_.epsilon(); }
+  /// The schedule.
+  const EpsilonSchedule& schedule() const { return schedule_; }
+  /// An action in state s.
+  std::uint32_t action(std::uint32_t s, Rng& rng) const { return inner_.action(s, rng); }
+
+ private:
+  EpsilonGreedyPolicy<Q> inner_;
+  EpsilonSchedule schedule_;
+  std::uint64_t episode_;
+};
+
+}  // namespace pitch::learning

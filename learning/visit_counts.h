@@ -1,0 +1,51 @@
+// pitch::learning: visit counts n(key) for the 1/n step-size schedule.
+#pragma once
+
+#include <cstdint>
+#include <unordered_map>
+#include <vector>
+
+#include "learning/table_errors.h"
+
+namespace pitch::learning {
+
+/// Per-entry visit counters, dense (one uint32 per key) or hashed (only visited keys).
+class VisitCounts {
+ public:
+  /// No counters (the schedule does not need them).
+  VisitCounts() = default;
+  /// Counters for keys 0 .. size-1, dense or hashed; a dense array over `max_bytes` throws
+  /// TableTooLarge.
+  VisitCounts(std::uint64_t size, bool sparse, std::uint64_t max_bytes = kDefaultMaxTableBytes)
+      : sparse_(sparse), size_(size) {
+    if (!sparse) {
+      const std::uint64_t bytes = saturating_mul(size, sizeof(std::uint32_t));
+      if (bytes > max_bytes) throw TableTooLarge("VisitCounts", size, 1, bytes, max_bytes);
+      dense_.assign(size, 0);
+    }
+  }
+  /// Adds one visit to `key` and returns the new count (saturating at 2^32-1).
+  std::uint64_t increment(std::uint64_t key) {
+    std::uint32_t& n = sparse_ ? hashed_[key] : dense_[key];
+    if (n != UINT32_MAX) ++n;
+    return n;
+  }
+  /// Visits of `key` so far.
+  std::uint64_t count(std::uint64_t key) const {
+    if (!sparse_) return dense_[key];
+    auto it = hashed_.find(key);
+    return it == hashed_.end() ? 0 : it->second;
+  }
+  /// Number of keys.
+  std::uint64_t size() const { return size_; }
+  /// Whether counters are hashed.
+  bool sparse() const { return sparse_; }
+
+ private:
+  bool sparse_ = false;
+  std::uint64_t size_ = 0;
+  std::vector<std::uint32_t> dense_;
+  std::unordered_map<std::uint64_t, std::uint32_t> hashed_;
+};
+
+}  // namespace pitch::learning

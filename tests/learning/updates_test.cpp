@@ -1,0 +1,111 @@
+// The update rules on a two-state MDP whose values are computed by hand.
+#include "learning/updates.h"
+
+#include <gtest/gtest.h>
+
+#include <vector>
+
+#include "learning/q_table.h"
+#include "learning/sparse_q_table.h"
+
+namespace pitch::learning {
+namespace {
+
+TEST(Td0Update, MatchesHandComputation) {
+  VTable v(2);
+  v(0) = 1.0f;
+  v(1) = 4.0f;
+  // delta = 2 + 0.9 * 4 - 1 = 4.6; V(0) = 1 + 0.5 * 4.6 = 3.3
+  EXPECT_NEAR(td0_update(v, 0, 2.0, 1, 0.5, 0.9, false), 4.6, 1e-6);
+  EXPECT_NEAR(v(0), 3.3, 1e-6);
+  EXPECT_FLOAT_EQ(v(1), 4.0f);
+  // Terminal: bootstrap 0. delta = 3 - 4 = -1; V(1) = 4 - 0.25 = 3.75
+  EXPECT_NEAR(td0_update(v, 1, 3.0, 0, 0.25, 0.9, true), -1.0, 1e-6);
+  EXPECT_NEAR(v(1), 3.75, 1e-6);
+}
+
+TEST(QLearningUpdate, BootstrapsOnTheMaxOfTheNextState) {
+  QTable q(2, 2);
+  q(1, 0) = 2.0f;
+  q(1, 1) = 6.0f;
+  // delta = 1 + 0.5 * 6 - 0 = 4; Q(0,1) = 0.1 * 4 = 0.4
+  EXPECT_NEAR(q_learning_update(q, 0, 1, 1.0, 1, 0.1, 0.5, false), 4.0, 1e-6);
+  EXPECT_NEAR(q(0, 1), 0.4, 1e-6);
+  EXPECT_FLOAT_EQ(q(0, 0), 0.0f);
+  // Terminal: delta = 1 - 0.4 = 0.6; Q(0,1) = 0.4 + 0.06 = 0.46
+  EXPECT_NEAR(q_learning_update(q, 0, 1, 1.0, 1, 0.1, 0.5, true), 0.6, 1e-6);
+  EXPECT_NEAR(q(0, 1), 0.46, 1e-6);
+}
+
+TEST(SarsaUpdate, BootstrapsOnTheNextActionTaken) {
+  QTable q(2, 2);
+  q(1, 0) = 2.0f;
+  q(1, 1) = 6.0f;
+  // a' = 0: delta = 1 + 0.5 * 2 - 0 = 2; Q(0,1) = 0.1 * 2 = 0.2 (Q-learning would give 0.4)
+  EXPECT_NEAR(sarsa_update(q, 0, 1, 1.0, 1, 0, 0.1, 0.5, false), 2.0, 1e-6);
+  EXPECT_NEAR(q(0, 1), 0.2, 1e-6);
+  // Terminal: Q(1,1) += 1 * (2 - 6) -> 2
+  EXPECT_NEAR(sarsa_update(q, 1, 1, 2.0, 0, 1, 1.0, 0.5, true), -4.0, 1e-6);
+  EXPECT_FLOAT_EQ(q(1, 1), 2.0f);
+}
+
+TEST(SarsaUpdate, TwoEpisodesOfTheChainByHand) {
+  // alpha 0.5, gamma 1, always action 0: rewards 1 then 2.
+  QTable q(2, 1);
+  for (int episode = 0; episode < 2; ++episode) {
+    sarsa_update(q, 0, 0, 1.0, 1, 0, 0.5, 1.0, false);
+    sarsa_update(q, 1, 0, 2.0, 0, 0, 0.5, 1.0, true);
+  }
+  // Ep 1: Q0 = 0.5 * (1 + 0) = 0.5; Q1 = 0.5 * 2 = 1.
+  // Ep 2: Q0 = 0.5 + 0.5 * (1 + 1 - 0.5) = 1.25; Q1 = 1 + 0.5 * (2 - 1) = 1.5.
+  EXPECT_NEAR(q(0, 0), 1.25, 1e-6);
+  EXPECT_NEAR(q(1, 0), 1.5, 1e-6);
+}
+
+TEST(OptimizedSarsaUpdate, SharesWithPeersWithWeightBeta) {
+  QTable own(2, 2), peer_a(2, 2), peer_b(2, 2);
+  own(1, 0) = 2.0f;
+  peer_a(1, 0) = 4.0f;  // each peer bootstraps on its own values
+  peer_b(0, 1) = 1.0f;
+  std::vector<QTable*> peers = {&peer_a, &peer_b};
+  // own: delta = 1 + 0.5*2 - 0 = 2, Q = 0.1*2 = 0.2 (plain SARSA, alpha 0.1)
+  // peer_a: step 0.1*0.5 = 0.05, delta = 1 + 0.5*4 - 0 = 3, Q = 0.15
+  // peer_b: delta = 1 + 0 - 1 = 0, Q stays 1
+  const float delta = optimized_sarsa_update(own, std::span<QTable* const>(peers), 0, 1, 1.0, 1, 0,
+                                             0.1, 0.5, 0.5, false);
+  EXPECT_NEAR(delta, 2.0, 1e-6);
+  EXPECT_NEAR(own(0, 1), 0.2, 1e-6);
+  EXPECT_NEAR(peer_a(0, 1), 0.15, 1e-6);
+  EXPECT_NEAR(peer_b(0, 1), 1.0, 1e-6);
+  // Terminal transition: bootstrap 0 for everyone. peer_a(1,1): 0.05 * (3 - 0) = 0.15.
+  optimized_sarsa_update(own, std::span<QTable* const>(peers), 1, 1, 3.0, 0, 0, 0.1, 0.5, 0.5,
+                         true);
+  EXPECT_NEAR(own(1, 1), 0.3, 1e-6);
+  EXPECT_NEAR(peer_a(1, 1), 0.15, 1e-6);
+  EXPECT_NEAR(peer_b(1, 1), 0.15, 1e-6);
+}
+
+TEST(OptimizedSarsaUpdate, BetaZeroLeavesPeersAlone) {
+  QTable own(2, 2), peer(2, 2);
+  std::vector<QTable*> peers = {&peer};
+  optimized_sarsa_update(own, std::span<QTable* const>(peers), 0, 0, 5.0, 1, 0, 0.5, 0.0, 1.0,
+                         false);
+  EXPECT_NEAR(own(0, 0), 2.5, 1e-6);
+  EXPECT_FLOAT_EQ(peer(0, 0), 0.0f);
+}
+
+TEST(Updates, SparseTableGivesTheSameValuesAsDense) {
+  QTable dense(2, 2);
+  SparseQTable sparse(2, 2);
+  for (int i = 0; i < 5; ++i) {
+    sarsa_update(dense, 0, 1, 1.0, 1, 0, 0.3, 0.9, false);
+    sarsa_update(sparse, 0, 1, 1.0, 1, 0, 0.3, 0.9, false);
+    q_learning_update(dense, 1, i % 2, 2.0, 0, 0.3, 0.9, i == 4);
+    q_learning_update(sparse, 1, i % 2, 2.0, 0, 0.3, 0.9, i == 4);
+  }
+  for (std::uint32_t s = 0; s < 2; ++s)
+    for (std::uint32_t a = 0; a < 2; ++a) EXPECT_FLOAT_EQ(dense(s, a), sparse.value(s, a));
+}
+
+}  // namespace
+}  // namespace pitch::learning
