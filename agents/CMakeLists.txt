@@ -1,1 +1,12 @@
-# pitch::agents — filled in as the module is built.
+# pitch::agents — the decision layer between sim and learning: controllers, scripted drivers,
+# (later) discretizers, macro-actions and experiments.
+add_library(pitch_agents
+  drive_controller.cpp
+  scripted_drivers.cpp)
+add_library(pitch::agents ALIAS pitch_agents)
+target_include_directories(pitch_agents PUBLIC ${CMAKE_SOURCE_DIR})
+target_link_libraries(pitch_agents PUBLIC pitch::sim)
+if(TARGET pitch_learning)
+  target_link_libraries(pitch_agents PUBLIC pitch::learning)
+endif()
+target_compile_features(pitch_agents PUBLIC cxx_std_20)

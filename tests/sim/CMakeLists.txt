@@ -1,0 +1,11 @@
+add_executable(pitch_sim_tests
+  ball_test.cpp
+  determinism_test.cpp
+  drive_test.cpp
+  fault_test.cpp
+  field_test.cpp
+  match_state_test.cpp
+  referee_test.cpp)
+target_link_libraries(pitch_sim_tests PRIVATE pitch::sim GTest::gtest_main)
+target_include_directories(pitch_sim_tests PRIVATE ${CMAKE_SOURCE_DIR})
+gtest_discover_tests(pitch_sim_tests)
