@@ -1,0 +1,21 @@
+// pitch::render rasterization: Scene -> pixels with legacy OpenGL on an OSMesa context.
+#pragma once
+
+#include "render/gl_context.h"
+#include "render/image.h"
+#include "render/scene.h"
+#include "render/text.h"
+
+namespace pitch::render {
+
+/// Rendering settings.
+struct RenderOptions {
+  int samples = 4;  ///< MSAA samples for anti-aliasing (0 or 1: none; clamped to the driver's)
+};
+
+/// Draws a scene with the context into a new top-down RGBA image of the view's size. `font` may
+/// be null when the scene holds no Text (std::invalid_argument otherwise).
+Image rasterize(GlContext& context, Font* font, const Scene& scene,
+                const RenderOptions& options = {});
+
+}  // namespace pitch::render

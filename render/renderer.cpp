@@ -1,0 +1,21 @@
+// pitch::render renderer.
+#include "render/renderer.h"
+
+#include "render/png_io.h"
+
+namespace pitch::render {
+
+Renderer::Renderer(RenderOptions options) : options_(options) {}
+
+Image Renderer::render(const Scene& scene) {
+  if (!font_ && (count_of<Text>(scene.world) > 0 || count_of<Text>(scene.overlay) > 0)) {
+    font_ = std::make_unique<Font>();
+  }
+  return rasterize(context_, font_.get(), scene, options_);
+}
+
+void Renderer::render_png(const Scene& scene, const std::filesystem::path& path) {
+  write_png(path, render(scene));
+}
+
+}  // namespace pitch::render
