@@ -42,6 +42,15 @@ double wrap_angle(double a) {
   return std::remainder(a, 2.0 * std::numbers::pi);
 }
 
+// Headings of bodies are kept within (-2 pi, 2 pi) by apply_commands: one turn of wrapping
+// does, without the cost of std::remainder on every robot every step.
+double wrap_small_angle(double a) {
+  constexpr double kPi = std::numbers::pi;
+  if (a > kPi) return a - 2.0 * kPi;
+  if (a < -kPi) return a + 2.0 * kPi;
+  return a;
+}
+
 bool finite(b2Vec2 v) {
   return std::isfinite(v.x) && std::isfinite(v.y);
 }
@@ -65,6 +74,7 @@ void Match::reset() {
   physics_ = detail::build_physics(def_);
   wheels_.assign(robot_defs_.size(), {});
   referee_.reset();
+  placed_ = false;
   state_ = {};
   state_.robot_count = static_cast<int>(robot_defs_.size());
   for (int i = 0; i < state_.robot_count; ++i)
@@ -95,10 +105,14 @@ bool Match::apply_commands(std::span<const WheelCommand> commands) {
       return false;
     }
   }
-  // Bodies may have been placed by set_ball/set_robot_pose since the last step.
-  if (const Fault f = check_bodies(); f != Fault::kNone) {
-    fail(f);
-    return false;
+  // Bodies placed by set_ball/set_robot_pose since the last step are checked before Box2D
+  // sees them (it caps speeds at b2_maxTranslation per step, hiding an absurd velocity).
+  if (placed_) {
+    placed_ = false;
+    if (const Fault f = check_bodies(); f != Fault::kNone) {
+      fail(f);
+      return false;
+    }
   }
   const double dt = def_.physics.dt;
   b2Body& ball = *physics_->ball;
@@ -160,7 +174,7 @@ void Match::read_bodies() {
     const b2Body& body = *physics_->robots[i];
     RobotState& r = state_.robots[i];
     const b2Vec2 p = body.GetPosition();
-    r.pose = {to_metres(p.x), to_metres(p.y), wrap_angle(body.GetAngle())};
+    r.pose = {to_metres(p.x), to_metres(p.y), wrap_small_angle(body.GetAngle())};
     r.velocity = to_metres(body.GetLinearVelocity());
     r.angular_velocity = body.GetAngularVelocity();
   }
@@ -169,11 +183,13 @@ void Match::read_bodies() {
 Fault Match::check_bodies() const {
   const b2Body& ball = *physics_->ball;
   const double max_speed = to_units(def_.referee.max_speed);
+  const double max_speed_sq = max_speed * max_speed;
   const auto check = [&](const b2Body& body) {
     const b2Vec2 p = body.GetPosition(), v = body.GetLinearVelocity();
     if (!finite(p) || !finite(v) || !std::isfinite(body.GetAngularVelocity()))
       return Fault::kNonFinite;
-    if (v.Length() > max_speed) return Fault::kOverSpeed;
+    if (static_cast<double>(v.x) * v.x + static_cast<double>(v.y) * v.y > max_speed_sq)
+      return Fault::kOverSpeed;
     return Fault::kNone;
   };
   if (const Fault f = check(ball); f != Fault::kNone) return f;
@@ -200,10 +216,11 @@ void Match::set_robot_pose(int robot, Pose pose) {
     fail(Fault::kNonFinite);
     return;
   }
-  body.SetTransform(to_units(pose.position()), static_cast<float>(pose.heading));
+  body.SetTransform(to_units(pose.position()), static_cast<float>(wrap_angle(pose.heading)));
   body.SetLinearVelocity(b2Vec2(0.0f, 0.0f));
   body.SetAngularVelocity(0.0f);
   wheels_[robot] = {};
+  placed_ = true;
   read_bodies();
 }
 
@@ -216,6 +233,7 @@ void Match::set_ball(Vec2 position, Vec2 velocity) {
   }
   ball.SetTransform(to_units(position), 0.0f);
   ball.SetLinearVelocity(to_units(velocity));
+  placed_ = true;
   read_bodies();
 }
 

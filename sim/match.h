@@ -71,6 +71,7 @@ class Match {
   std::vector<detail::WheelState> wheels_;
   Referee referee_;
   MatchState state_;
+  bool placed_ = false;  ///< set_ball/set_robot_pose since the last step: check before stepping
 };
 
 }  // namespace pitch::sim

@@ -1,5 +1,6 @@
 #include "sim/physics.h"
 
+#include <cmath>
 #include <numbers>
 
 #include "sim/field.h"
@@ -53,7 +54,7 @@ b2Body* make_robot(b2World& world, const RobotDef& robot) {
   b2BodyDef body_def;
   body_def.type = b2_dynamicBody;
   body_def.position = to_units(robot.start.position());
-  body_def.angle = static_cast<float>(robot.start.heading);
+  body_def.angle = static_cast<float>(std::remainder(robot.start.heading, 2 * std::numbers::pi));
   b2Body* body = world.CreateBody(&body_def);
   b2PolygonShape box;
   const float half = to_units(robot.size / 2);

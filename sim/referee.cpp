@@ -70,11 +70,15 @@ void Referee::update(MatchState& state, double dt) {
   ball_in_goal_ = scorer >= 0;
   state.score = record_.goals;
 
-  // Control range per robot.
+  // Control range per robot. Robots whose centre is clearly too far skip the exact gap.
   int eligible_teams = 0;
   for (int i = 0; i < state.robot_count; ++i) {
     const RobotState& r = state.robots[i];
-    gaps_[i] = ball_gap(r.pose, robot_sizes_[i], state.ball.position, ball_radius_);
+    const Vec2 d = state.ball.position - r.pose.position();
+    const double reach = robot_sizes_[i] * 0.7072 + ball_radius_ + rules_.possession_gap;
+    gaps_[i] = d.dot(d) > reach * reach
+                   ? rules_.possession_gap + 1.0
+                   : ball_gap(r.pose, robot_sizes_[i], state.ball.position, ball_radius_);
     in_range_ticks_[i] = gaps_[i] <= rules_.possession_gap ? in_range_ticks_[i] + 1 : 0;
     if (in_range_ticks_[i] >= min_ticks_) eligible_teams |= 1 << r.team;
   }
