@@ -1,7 +1,11 @@
 # pitch::agents — the decision layer between sim and learning: controllers, scripted drivers,
 # (later) discretizers, macro-actions and experiments.
 add_library(pitch_agents
+  area_grid.cpp
+  ball_finding.cpp
+  ball_finding_eval.cpp
   drive_controller.cpp
+  macro_action.cpp
   scripted_drivers.cpp)
 add_library(pitch::agents ALIAS pitch_agents)
 target_include_directories(pitch_agents PUBLIC ${CMAKE_SOURCE_DIR})

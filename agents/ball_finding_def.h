@@ -18,6 +18,7 @@ struct GridDef {
 struct EpochDef {
   double tolerance = 0.3;  ///< reached when within this share of the cell size of the target centre
   double timeout = 1.5;    ///< seconds; the epoch ends here even if the target was not reached
+  double stay = 0.1;       ///< seconds a stay (or a move into a wall) brakes in place
 };
 
 /// Ball finding: one robot (home robot 0) learns to reach the ball's area.
@@ -28,7 +29,8 @@ struct BallFindingDef {
   bool ball_random = false;             ///< `ball.position: random`
   sim::Vec2 ball_position{1.0, 0.5};
   double step_reward = -1.0;            ///< reward of every decision
-  double found_reward = 10.0;           ///< reward of the decision that reaches the ball's area
+  double found_reward = 10.0;           ///< reward (instead of step_reward) of the decision that
+                                        ///< reaches the ball's area
   int max_decisions = 5000;             ///< the episode is truncated after this many decisions
   EpochDef epoch;
 };
