@@ -1,6 +1,7 @@
 // pitch::learning: policies, separate objects wrapping a table (they never modify it).
 #pragma once
 
+#include <bit>
 #include <cstdint>
 
 #include "learning/rng.h"
@@ -9,8 +10,32 @@
 
 namespace pitch::learning {
 
+/// argmax over a fixed number N <= 32 of values, ties broken by `rng`; fully unrolled, branch-free
+/// except for the (rare in a trained table) tie.
+template <std::uint32_t N>
+inline std::uint32_t argmax_random_tie_fixed(const float* values, Rng& rng) {
+  static_assert(N >= 1 && N <= 32);
+  float best = values[0];
+  for (std::uint32_t a = 1; a < N; ++a) best = values[a] > best ? values[a] : best;
+  std::uint32_t mask = 0;
+  for (std::uint32_t a = 0; a < N; ++a) mask |= static_cast<std::uint32_t>(values[a] == best) << a;
+  if ((mask & (mask - 1)) != 0) {
+    for (std::uint32_t k = rng.below(static_cast<std::uint32_t>(std::popcount(mask))); k > 0; --k)
+      mask &= mask - 1;
+  }
+  return mask == 0 ? 0 : static_cast<std::uint32_t>(std::countr_zero(mask));  // 0 only for NaN
+}
+
 /// argmax over `n` values; ties broken uniformly at random by `rng` (no draw when unique).
 inline std::uint32_t argmax_random_tie(const float* values, std::uint32_t n, Rng& rng) {
+  switch (n) {
+    case 4:
+      return argmax_random_tie_fixed<4>(values, rng);
+    case 5:
+      return argmax_random_tie_fixed<5>(values, rng);
+    default:
+      break;
+  }
   float best = values[0];
   std::uint32_t pick = 0, count = 1;
   for (std::uint32_t a = 1; a < n; ++a) {
@@ -58,10 +83,16 @@ class EpsilonGreedyPolicy {
   }
   /// Current epsilon.
   double epsilon() const { return epsilon_; }
-  /// An action in state s.
+  /// An action in state s. One 64-bit draw decides both whether to explore (its top 53 bits)
+  /// and the random action (its low 32 bits); the greedy action is computed either way and the
+  /// choice is a select, not a branch, so a 10% exploration rate costs no mispredictions.
   std::uint32_t action(std::uint32_t s, Rng& rng) const {
-    if (epsilon_ > 0.0 && rng.uniform() < epsilon_) return rng.below(q_->num_actions());
-    return argmax_random_tie(q_->row(s), q_->num_actions(), rng);
+    const std::uint64_t x = rng.next();
+    const std::uint32_t n = q_->num_actions();
+    const bool explore = static_cast<double>(x >> 11) * 0x1.0p-53 < epsilon_;
+    const auto random = static_cast<std::uint32_t>(((x & 0xFFFFFFFFULL) * n) >> 32);
+    const std::uint32_t greedy = argmax_random_tie(q_->row(s), n, rng);
+    return explore ? random : greedy;
   }
   /// The table it reads.
   const Q& table() const { return *q_; }
