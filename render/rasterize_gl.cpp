@@ -117,8 +117,14 @@ Image rasterize(GlContext& context, Font* font, const Scene& scene, const Render
   }
   for (const DrawBatch& batch : list.batches) {
     if (batch.text != nullptr) {
+      glEnable(GL_BLEND);
       draw_text(*font, *batch.text, batch.text_anchor_px, texture);
     } else if (batch.vertex_count > 0) {
+      if (batch.blend) {
+        glEnable(GL_BLEND);
+      } else {
+        glDisable(GL_BLEND);  // opaque cores: llvmpipe skips reading the destination
+      }
       glDrawArrays(GL_TRIANGLES, batch.first_vertex, batch.vertex_count);
     }
   }

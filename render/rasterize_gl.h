@@ -10,7 +10,10 @@ namespace pitch::render {
 
 /// Rendering settings.
 struct RenderOptions {
-  int samples = 4;  ///< MSAA samples for anti-aliasing (0 or 1: none; clamped to the driver's)
+  /// MSAA samples (0 or 1: none; clamped to the driver's maximum). Shapes are anti-aliased by
+  /// their geometry already; 4 samples also smooth rectangle and band edges, at about 4x the
+  /// fill cost on llvmpipe.
+  int samples = 0;
 };
 
 /// Draws a scene with the context into a new top-down RGBA image of the view's size. `font` may

@@ -85,7 +85,11 @@ Scene field_scene(const sim::WorldDef& world, const FieldStyle& style) {
   Layer& w = scene.world;
 
   // Walls as a frame around the grass, goal pockets with their own walls behind each goal line.
-  w.add(FilledRect{{-hl - t, -hw - t}, {hl + t, hw + t}, style.walls});
+  // The frame as four strips: a full rectangle under the grass would cost a second fill.
+  w.add(FilledRect{{-hl - t, hw}, {hl + t, hw + t}, style.walls});
+  w.add(FilledRect{{-hl - t, -hw - t}, {hl + t, -hw}, style.walls});
+  w.add(FilledRect{{-hl - t, -hw}, {-hl, hw}, style.walls});
+  w.add(FilledRect{{hl, -hw}, {hl + t, hw}, style.walls});
   w.add(FilledRect{{-hl - gd - t, -gw - t}, {-hl, gw + t}, style.walls});
   w.add(FilledRect{{hl, -gw - t}, {hl + gd + t, gw + t}, style.walls});
   w.add(FilledRect{{-hl - gd, -gw}, {-hl, gw}, style.home_goal});

@@ -1,5 +1,7 @@
-// pitch::render tessellation into pixel-space triangles. Lines are quads with round joins and
-// caps (discs), so any width looks the same; anti-aliasing is left to the rasterizer (MSAA).
+// pitch::render tessellation into pixel-space triangles. Lines are strips with mitred joins and
+// round caps (discs). Anti-aliasing is geometric: each shape's opaque core is shrunk by half a
+// pixel and ringed by a fringe whose alpha falls from the shape's to zero over one pixel, so opaque
+// cores can be drawn without blending (much cheaper on llvmpipe) and only fringes blend.
 #include "render/tessellate.h"
 
 #include <algorithm>
@@ -8,6 +10,8 @@
 
 namespace pitch::render {
 namespace {
+
+constexpr double kFringe = 0.5;  // half the fringe width, pixels
 
 std::uint8_t to_byte(float v) {
   return static_cast<std::uint8_t>(std::lround(std::clamp(v, 0.0f, 1.0f) * 255.0f));
@@ -34,33 +38,50 @@ class Tessellator {
   }
 
   void draw(const Layer& layer) {
-    for (const Primitive& p : layer.items) std::visit([this](const auto& item) { add(item); }, p);
+    for (const Primitive& p : layer.items) {
+      std::visit([this](const auto& item) { add(item); }, p);
+      end_primitive();
+    }
   }
 
  private:
   Vec2 map(Vec2 p) const { return view_ != nullptr ? world_to_pixel(*view_, p) : p; }
 
-  void begin_triangles() {
-    if (out_.batches.empty() || out_.batches.back().text != nullptr) {
-      DrawBatch batch;
-      batch.first_vertex = static_cast<int>(out_.vertices.size());
-      out_.batches.push_back(batch);
+  // --- output: a primitive's cores first, then its fringes, batched by blending need ---
+
+  void append(const std::vector<Vertex>& vertices) {
+    for (std::size_t i = 0; i + 2 < vertices.size(); i += 3) {
+      const bool blend = vertices[i].a < 255 || vertices[i + 1].a < 255 || vertices[i + 2].a < 255;
+      if (out_.batches.empty() || out_.batches.back().text != nullptr ||
+          out_.batches.back().blend != blend) {
+        DrawBatch batch;
+        batch.first_vertex = static_cast<int>(out_.vertices.size());
+        batch.blend = blend;
+        out_.batches.push_back(batch);
+      }
+      out_.vertices.insert(out_.vertices.end(), vertices.begin() + i, vertices.begin() + i + 3);
+      out_.batches.back().vertex_count += 3;
     }
   }
 
-  void vertex(Vec2 p) {
-    out_.vertices.push_back({static_cast<float>(p.x), static_cast<float>(p.y), r_, g_, b_, a_});
+  void end_primitive() {
+    append(core_);
+    append(fringe_);
+    core_.clear();
+    fringe_.clear();
   }
 
   void set_color(Color c) {
     r_ = to_byte(c.r), g_ = to_byte(c.g), b_ = to_byte(c.b), a_ = to_byte(c.a);
   }
 
+  Vertex vertex(Vec2 p, std::uint8_t alpha) const {
+    return {static_cast<float>(p.x), static_cast<float>(p.y), r_, g_, b_, alpha};
+  }
+
   void tri(Vec2 a, Vec2 b, Vec2 c) {
     if (a_ == 0) return;
-    begin_triangles();
-    vertex(a), vertex(b), vertex(c);
-    out_.batches.back().vertex_count += 3;
+    core_.insert(core_.end(), {vertex(a, a_), vertex(b, a_), vertex(c, a_)});
   }
 
   void quad(Vec2 a, Vec2 b, Vec2 c, Vec2 d) {
@@ -68,50 +89,152 @@ class Tessellator {
     tri(a, c, d);
   }
 
+  // A fringe strip from the edge (i0, i1) at full alpha to (o1, o0) at zero alpha.
+  void fringe(Vec2 i0, Vec2 i1, Vec2 o1, Vec2 o0, std::uint8_t alpha) {
+    if (alpha == 0) return;
+    fringe_.insert(fringe_.end(), {vertex(i0, alpha), vertex(i1, alpha), vertex(o1, 0),
+                                   vertex(i0, alpha), vertex(o1, 0), vertex(o0, 0)});
+  }
+
+  // --- shapes in pixels ---
+
   void ellipse(Vec2 c, double rx, double ry) {
-    if (rx <= 0.0 || ry <= 0.0) return;
+    if (rx <= 0.0 || ry <= 0.0 || a_ == 0) return;
     const int n = circle_segments(std::max(rx, ry));
-    Vec2 prev{c.x + rx, c.y};
-    for (int i = 1; i <= n; ++i) {
+    // Very small discs get fainter instead of smaller than a pixel.
+    const std::uint8_t alpha =
+        static_cast<std::uint8_t>(a_ * std::min(1.0, 2.0 * std::min(rx, ry)));
+    const double ix = std::max(0.0, rx - kFringe), iy = std::max(0.0, ry - kFringe);
+    auto at = [&](int i, double ex, double ey) {
       const double t = 2.0 * std::numbers::pi * i / n;
-      const Vec2 next{c.x + rx * std::cos(t), c.y + ry * std::sin(t)};
-      tri(c, prev, next);
-      prev = next;
+      return Vec2{c.x + ex * std::cos(t), c.y + ey * std::sin(t)};
+    };
+    for (int i = 0; i < n; ++i) {
+      if (ix > 0.0 && iy > 0.0 && alpha == a_) tri(c, at(i, ix, iy), at(i + 1, ix, iy));
+      fringe(at(i, ix, iy), at(i + 1, ix, iy), at(i + 1, rx + kFringe, ry + kFringe),
+             at(i, rx + kFringe, ry + kFringe), alpha);
     }
   }
 
   // An annulus whose centre line has radii (rx, ry), `w` pixels wide.
   void ring(Vec2 c, double rx, double ry, double w) {
-    if (w <= 0.0) return;
-    const double h = 0.5 * w;
-    const int n = circle_segments(std::max(rx, ry) + h);
+    if (w <= 0.0 || a_ == 0) return;
+    const double h = std::max(0.0, 0.5 * w - kFringe);
+    const std::uint8_t alpha = static_cast<std::uint8_t>(a_ * std::min(1.0, w));
+    const int n = circle_segments(std::max(rx, ry) + 0.5 * w);
+    auto at = [&](int i, double d) {
+      const double t = 2.0 * std::numbers::pi * i / n;
+      return Vec2{c.x + std::max(0.0, rx + d) * std::cos(t),
+                  c.y + std::max(0.0, ry + d) * std::sin(t)};
+    };
+    const double outer = h + 2.0 * kFringe;
     for (int i = 0; i < n; ++i) {
-      const double t0 = 2.0 * std::numbers::pi * i / n;
-      const double t1 = 2.0 * std::numbers::pi * (i + 1) / n;
-      auto at = [&](double t, double d) {
-        return Vec2{c.x + std::max(0.0, rx + d) * std::cos(t),
-                    c.y + std::max(0.0, ry + d) * std::sin(t)};
-      };
-      quad(at(t0, -h), at(t0, h), at(t1, h), at(t1, -h));
+      if (h > 0.0) quad(at(i, -h), at(i, h), at(i + 1, h), at(i + 1, -h));
+      fringe(at(i, h), at(i + 1, h), at(i + 1, outer), at(i, outer), alpha);
+      fringe(at(i, -h), at(i + 1, -h), at(i + 1, -outer), at(i, -outer), alpha);
     }
   }
 
   void segment(Vec2 p, Vec2 q, double w) {
     const Vec2 d = unit(q - p);
-    if (d.x == 0.0 && d.y == 0.0) return;
-    const Vec2 n = (0.5 * w) * perp(d);
-    quad(p + n, q + n, q - n, p - n);
+    if ((d.x == 0.0 && d.y == 0.0) || a_ == 0) return;
+    const Vec2 n = perp(d);
+    if (d.x == 0.0 || d.y == 0.0) {
+      // Axis-aligned: a hard-edged quad of the full width covers whole pixel columns (rows)
+      // and stays crisp; a fringe would only blur it and costs llvmpipe long thin triangles.
+      const Vec2 h = (0.5 * std::max(w, 1.0)) * n;
+      const std::uint8_t keep = a_;
+      a_ = static_cast<std::uint8_t>(a_ * std::min(1.0, w));
+      quad(p + h, q + h, q - h, p - h);
+      a_ = keep;
+      return;
+    }
+    // Lines thinner than a pixel stay one pixel wide and get fainter.
+    const std::uint8_t alpha = static_cast<std::uint8_t>(a_ * std::min(1.0, w));
+    const double core = std::max(0.0, 0.5 * w - kFringe);
+    const double outer = core + 2.0 * kFringe;
+    const Vec2 c = core * n, o = outer * n;
+    if (core > 0.0) quad(p + c, q + c, q - c, p - c);
+    fringe(p + c, q + c, q + o, p + o, alpha);
+    fringe(p - c, q - c, q - o, p - o, alpha);
   }
 
-  // Pixel-space polyline with round joins for lines wide enough for them to show.
-  void stroke(const std::vector<Vec2>& pts, double w, bool closed) {
-    if (pts.size() < 2 || w <= 0.0) return;
-    for (std::size_t i = 0; i + 1 < pts.size(); ++i) segment(pts[i], pts[i + 1], w);
-    if (closed) segment(pts.back(), pts.front(), w);
-    if (w > 2.0) {
-      for (const Vec2& p : pts) ellipse(p, 0.5 * w, 0.5 * w);
+  // Pixel-space polyline: one strip with mitred joins (miters limited to twice the width, so
+  // hairpins narrow rather than spike) and round caps on lines wide enough for them to show.
+  void stroke(const std::vector<Vec2>& raw, double w, bool closed) {
+    if (w <= 0.0 || a_ == 0) return;
+    std::vector<Vec2> pts;
+    pts.reserve(raw.size());
+    for (const Vec2& p : raw) {
+      if (pts.empty() || (p - pts.back()).norm() > 1e-6) pts.push_back(p);
+    }
+    if (closed && pts.size() > 2 && (pts.front() - pts.back()).norm() <= 1e-6) pts.pop_back();
+    if (pts.size() < 2) return;
+    if (pts.size() == 2 && !closed) {
+      segment(pts[0], pts[1], w);
+    } else {
+      const std::size_t n = pts.size();
+      const std::size_t segments = closed ? n : n - 1;
+      std::vector<Vec2> normal(segments);
+      for (std::size_t i = 0; i < segments; ++i) normal[i] = perp(unit(pts[(i + 1) % n] - pts[i]));
+      std::vector<Vec2> miter(n);
+      for (std::size_t i = 0; i < n; ++i) {
+        const bool has_prev = closed || i > 0, has_next = closed || i + 1 < n;
+        const Vec2 n0 = has_prev ? normal[(i + segments - 1) % segments] : normal[i];
+        const Vec2 n1 = has_next ? normal[i % segments] : n0;
+        const Vec2 sum = n0 + n1;
+        miter[i] = sum.norm() < 1e-6 ? n1 : (1.0 / std::max(1.0 + n0.dot(n1), 0.5)) * sum;
+      }
+      const std::uint8_t alpha = static_cast<std::uint8_t>(a_ * std::min(1.0, w));
+      const double core = std::max(0.0, 0.5 * w - kFringe);
+      const double outer = core + 2.0 * kFringe;
+      for (std::size_t i = 0; i < segments; ++i) {
+        const std::size_t j = (i + 1) % n;
+        const Vec2 p = pts[i], q = pts[j];
+        const Vec2 cp = core * miter[i], cq = core * miter[j];
+        const Vec2 op = outer * miter[i], oq = outer * miter[j];
+        if (core > 0.0) quad(p + cp, q + cq, q - cq, p - cp);
+        fringe(p + cp, q + cq, q + oq, p + op, alpha);
+        fringe(p - cp, q - cq, q - oq, p - op, alpha);
+      }
+    }
+    if (w > 2.0 && !closed) {
+      ellipse(pts.front(), 0.5 * w, 0.5 * w);
+      ellipse(pts.back(), 0.5 * w, 0.5 * w);
     }
   }
+
+  // A filled polygon that is star-shaped around `centre` (convex shapes, stars), anti-aliased.
+  void polygon(const std::vector<Vec2>& pts, Vec2 centre) {
+    const std::size_t n = pts.size();
+    if (n < 3 || a_ == 0) return;
+    double area = 0.0;
+    for (std::size_t i = 0; i < n; ++i) {
+      const Vec2 a = pts[i], b = pts[(i + 1) % n];
+      area += a.x * b.y - b.x * a.y;
+    }
+    const double side = area > 0.0 ? 1.0 : -1.0;
+    auto edge_normal = [&](Vec2 a, Vec2 b) {
+      const Vec2 e = unit(b - a);
+      return Vec2{side * e.y, -side * e.x};  // outward
+    };
+    std::vector<Vec2> inner(n), outer(n);
+    for (std::size_t i = 0; i < n; ++i) {
+      const Vec2 prev = pts[(i + n - 1) % n], p = pts[i], next = pts[(i + 1) % n];
+      const Vec2 n0 = edge_normal(prev, p), n1 = edge_normal(p, next);
+      const double denom = std::max(1.0 + n0.dot(n1), 0.25);  // limits long miters
+      const Vec2 m = (1.0 / denom) * (n0 + n1);
+      inner[i] = p - kFringe * m;
+      outer[i] = p + kFringe * m;
+    }
+    for (std::size_t i = 0; i < n; ++i) {
+      const std::size_t j = (i + 1) % n;
+      tri(centre, inner[i], inner[j]);
+      fringe(inner[i], inner[j], outer[j], outer[i], a_);
+    }
+  }
+
+  // --- primitives ---
 
   void add(const FilledRect& r) {
     const Vec2 a = map(r.min), b = map(r.max);
@@ -144,7 +267,7 @@ class Tessellator {
     const std::vector<Vec2> corners = {map(centre + along + across), map(centre - along + across),
                                        map(centre - along - across), map(centre + along - across)};
     set_color(box.fill);
-    quad(corners[0], corners[1], corners[2], corners[3]);
+    polygon(corners, map(centre));
     if (box.outline_px > 0.0) {
       set_color(box.outline);
       stroke(corners, box.outline_px, true);
@@ -173,7 +296,8 @@ class Tessellator {
     const Vec2 base = q - head * d;
     set_color(arrow.color);
     if (head < len) segment(p, base + (0.1 * head) * d, arrow.width_px);
-    tri(q, base + half * perp(d), base - half * perp(d));
+    const Vec2 left = base + half * perp(d), right = base - half * perp(d);
+    polygon({q, left, right}, (1.0 / 3.0) * (q + left + right));
   }
 
   void add(const Triangles& t) {
@@ -189,19 +313,20 @@ class Tessellator {
         ellipse(c, r, r);
         break;
       case MarkerShape::kSquare:
-        quad({c.x - r, c.y - r}, {c.x + r, c.y - r}, {c.x + r, c.y + r}, {c.x - r, c.y + r});
+        polygon({{c.x - r, c.y - r}, {c.x + r, c.y - r}, {c.x + r, c.y + r}, {c.x - r, c.y + r}},
+                c);
         break;
       case MarkerShape::kDiamond:
-        quad({c.x, c.y - r}, {c.x + r, c.y}, {c.x, c.y + r}, {c.x - r, c.y});
+        polygon({{c.x, c.y - r}, {c.x + r, c.y}, {c.x, c.y + r}, {c.x - r, c.y}}, c);
         break;
       case MarkerShape::kStar: {
-        Vec2 pts[10];
+        std::vector<Vec2> pts(10);
         for (int i = 0; i < 10; ++i) {
           const double t = -0.5 * std::numbers::pi + i * std::numbers::pi / 5.0;
           const double rr = (i % 2 == 0) ? r : 0.42 * r;
           pts[i] = {c.x + rr * std::cos(t), c.y + rr * std::sin(t)};
         }
-        for (int i = 0; i < 10; ++i) tri(c, pts[i], pts[(i + 1) % 10]);
+        polygon(pts, c);
         break;
       }
       default:
@@ -212,30 +337,37 @@ class Tessellator {
   void add(const Marker& m) {
     const Vec2 c = map(m.at);
     const double r = 0.5 * m.size_px;
+    const bool outlined = m.outline.a > 0.0f;
     if (m.shape == MarkerShape::kRing) {
-      if (m.outline.a > 0.0f) {
+      const double mid = r - 0.5 * m.line_px;
+      if (outlined) {
         set_color(m.outline);
-        ring(c, r - 0.5 * m.line_px, r - 0.5 * m.line_px, m.line_px + 2.0);
+        ring(c, mid, mid, m.line_px + 2.0);
+        end_primitive();  // the outline stays under the ring
       }
       set_color(m.color);
-      ring(c, r - 0.5 * m.line_px, r - 0.5 * m.line_px, m.line_px);
+      ring(c, mid, mid, m.line_px);
       return;
     }
     if (m.shape == MarkerShape::kCross) {
       const double a = 0.7071 * r;
-      if (m.outline.a > 0.0f) {
+      const std::vector<Vec2> d1 = {{c.x - a, c.y - a}, {c.x + a, c.y + a}};
+      const std::vector<Vec2> d2 = {{c.x - a, c.y + a}, {c.x + a, c.y - a}};
+      if (outlined) {
         set_color(m.outline);
-        stroke({{c.x - a, c.y - a}, {c.x + a, c.y + a}}, m.line_px + 2.0, false);
-        stroke({{c.x - a, c.y + a}, {c.x + a, c.y - a}}, m.line_px + 2.0, false);
+        stroke(d1, m.line_px + 2.0, false);
+        stroke(d2, m.line_px + 2.0, false);
+        end_primitive();
       }
       set_color(m.color);
-      stroke({{c.x - a, c.y - a}, {c.x + a, c.y + a}}, m.line_px, false);
-      stroke({{c.x - a, c.y + a}, {c.x + a, c.y - a}}, m.line_px, false);
+      stroke(d1, m.line_px, false);
+      stroke(d2, m.line_px, false);
       return;
     }
-    if (m.outline.a > 0.0f) {
+    if (outlined) {
       set_color(m.outline);
       marker_shape(m.shape, c, r + m.line_px);
+      end_primitive();
     }
     set_color(m.color);
     marker_shape(m.shape, c, r);
@@ -253,6 +385,8 @@ class Tessellator {
   const View* view_;
   Vec2 scale_{1.0, 1.0};
   std::uint8_t r_ = 0, g_ = 0, b_ = 0, a_ = 255;
+  std::vector<Vertex> core_;
+  std::vector<Vertex> fringe_;
 };
 
 }  // namespace

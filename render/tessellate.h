@@ -1,5 +1,8 @@
 // pitch::render tessellation: a Scene becomes coloured triangles in pixel coordinates plus text
 // draws, in drawing order. Pure (no GL), so geometry can be tested without a context.
+// Edges of lines, discs, rings, boxes and markers get a 1-pixel alpha fringe (anti-aliasing
+// without multisampling); axis-aligned rectangles and free triangles keep hard edges so that
+// adjacent cells and bands show no seams.
 #pragma once
 
 #include <cstdint>
@@ -20,6 +23,7 @@ struct Vertex {
 struct DrawBatch {
   int first_vertex = 0;
   int vertex_count = 0;        ///< triangles: vertex_count / 3 of them
+  bool blend = false;          ///< some vertex is translucent: draw with blending
   const Text* text = nullptr;  ///< set for a text draw (points into the scene)
   Vec2 text_anchor_px;         ///< the text's anchor point in pixels
 };

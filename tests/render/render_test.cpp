@@ -195,23 +195,36 @@ TEST(RenderTest, TextIsDrawnAtItsAnchor) {
   EXPECT_EQ(dark_pixels(image, 0, 60, 19, 120), 0);
 }
 
-TEST(RenderTest, MultisamplingSmoothsEdges) {
+int partial_pixels(const Image& image) {
+  int n = 0;
+  for (std::size_t i = 0; i < image.rgba.size(); i += 4) {
+    n += image.rgba[i] > 20 && image.rgba[i] < 235 ? 1 : 0;
+  }
+  return n;
+}
+
+TEST(RenderTest, LinesAndDiscsAreAntiAliasedWithoutMultisampling) {
+  Scene scene;
+  scene.view = {{0, 0}, {100, 100}, 100, 100};
+  scene.background = rgb(0x000000);
+  scene.overlay.add(Polyline{{{5, 5}, {95, 60}}, rgb(0xffffff), 3.0, false});
+  scene.overlay.add(Disc{{50, 80}, 12.0, rgb(0xffffff)});
+  const Image image = shared_renderer().render(scene);
+  EXPECT_GT(partial_pixels(image), 150);  // grey fringe pixels along both edges and the rim
+  EXPECT_TRUE(near_color(image.at(50, 80), rgb(0xffffff), 0));  // solid inside
+  EXPECT_TRUE(near_color(image.at(95, 5), rgb(0x000000), 0));
+}
+
+TEST(RenderTest, MultisamplingSmoothsHardEdges) {
   Scene scene;
   scene.view = {{0, 0}, {100, 100}, 100, 100};
   scene.background = rgb(0x000000);
   scene.overlay.add(Triangles{{{0, 0}, {100, 37}, {0, 100}}, rgb(0xffffff)});
-  auto partial = [](const Image& image) {
-    int n = 0;
-    for (std::size_t i = 0; i < image.rgba.size(); i += 4) {
-      n += image.rgba[i] > 20 && image.rgba[i] < 235 ? 1 : 0;
-    }
-    return n;
-  };
-  const Image smooth = shared_renderer().render(scene);
-  Renderer aliased(RenderOptions{.samples = 0});
-  const Image hard = aliased.render(scene);
-  EXPECT_GT(partial(smooth), 80);  // one grey pixel per row along both slanted edges
-  EXPECT_EQ(partial(hard), 0);
+  Renderer multisampled(RenderOptions{.samples = 4});
+  const Image smooth = multisampled.render(scene);
+  const Image hard = shared_renderer().render(scene);  // free triangles: no fringe
+  EXPECT_GT(partial_pixels(smooth), 80);  // one grey pixel per row along both slanted edges
+  EXPECT_EQ(partial_pixels(hard), 0);
 }
 
 TEST(RenderTest, RenderPngWritesAReadableFile) {

@@ -32,17 +32,17 @@ std::vector<T> all_of(const Layer& layer) {
 TEST(FieldSceneTest, DrawsWallsGoalsGrassAndMarkings) {
   const sim::WorldDef world = default_world();
   const Scene scene = field_scene(world);
-  // Wall frame, two pocket walls, two pockets, grass.
-  EXPECT_EQ(count_of<FilledRect>(scene.world), 6);
+  // Four wall strips, two pocket walls, two pockets, grass.
+  EXPECT_EQ(count_of<FilledRect>(scene.world), 9);
   // Boundary, centre line, centre circle.
   EXPECT_EQ(count_of<Polyline>(scene.world), 3);
   EXPECT_EQ(count_of<Disc>(scene.world), 1);  // centre spot
 
   const std::vector<FilledRect> rects = all_of<FilledRect>(scene.world);
   const FieldStyle style;
-  const FilledRect& home = rects[3];
-  const FilledRect& away = rects[4];
-  const FilledRect& grass = rects[5];
+  const FilledRect& home = rects[6];
+  const FilledRect& away = rects[7];
+  const FilledRect& grass = rects[8];
   EXPECT_EQ(home.fill, style.home_goal);
   EXPECT_EQ(away.fill, style.away_goal);
   EXPECT_DOUBLE_EQ(home.min.x, -2.0 - 0.15);
@@ -74,9 +74,9 @@ TEST(FieldSceneTest, FollowsTheWorldsDimensions) {
   world.field.width = 3.0;
   world.field.goal.width = 0.8;
   const std::vector<FilledRect> rects = all_of<FilledRect>(field_scene(world).world);
-  EXPECT_DOUBLE_EQ(rects[5].max.x, 3.0);
-  EXPECT_DOUBLE_EQ(rects[5].max.y, 1.5);
-  EXPECT_DOUBLE_EQ(rects[4].max.y, 0.4);
+  EXPECT_DOUBLE_EQ(rects[8].max.x, 3.0);
+  EXPECT_DOUBLE_EQ(rects[8].max.y, 1.5);
+  EXPECT_DOUBLE_EQ(rects[7].max.y, 0.4);
 }
 
 TEST(FieldSceneTest, GridAddsColsPlusOneAndRowsPlusOneLines) {

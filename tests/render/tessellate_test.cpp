@@ -3,6 +3,8 @@
 
 #include <gtest/gtest.h>
 
+#include <cmath>
+
 namespace pitch::render {
 namespace {
 
@@ -56,14 +58,33 @@ TEST(TessellateTest, TextSplitsTriangleBatches) {
   scene.world.add(Text{{0.0, 0.0}, "hi", 12.0, rgb(0x000000)});
   scene.world.add(Disc{{0.0, 0.0}, 0.5, rgb(0xffffff)});
   const DrawList list = tessellate(scene);
-  ASSERT_EQ(list.batches.size(), 3u);
+  // Rect, text, the disc's opaque core, the disc's blended fringe.
+  ASSERT_EQ(list.batches.size(), 4u);
   EXPECT_EQ(list.batches[0].text, nullptr);
+  EXPECT_FALSE(list.batches[0].blend);
   ASSERT_NE(list.batches[1].text, nullptr);
   EXPECT_EQ(list.batches[1].text->text, "hi");
   EXPECT_FLOAT_EQ(list.batches[1].text_anchor_px.x, 200.0f);
   EXPECT_FLOAT_EQ(list.batches[1].text_anchor_px.y, 100.0f);
   EXPECT_EQ(list.batches[2].first_vertex, 6);
   EXPECT_GT(list.batches[2].vertex_count, 0);
+  EXPECT_FALSE(list.batches[2].blend);
+  EXPECT_TRUE(list.batches[3].blend);
+}
+
+TEST(TessellateTest, FringeFadesToTransparentOutsideTheShape) {
+  Scene scene = empty_scene();
+  scene.overlay.add(Disc{{100, 100}, 10.0, rgb(0xffffff)});
+  const DrawList list = tessellate(scene);
+  for (const Vertex& v : list.vertices) {
+    const double r = std::hypot(v.x - 100.0, v.y - 100.0);
+    if (v.a == 0) {
+      EXPECT_NEAR(r, 10.5, 1e-3);
+    } else {
+      EXPECT_EQ(v.a, 255);
+      EXPECT_LE(r, 9.5 + 1e-3);
+    }
+  }
 }
 
 TEST(TessellateTest, TransparentPrimitivesMakeNoTriangles) {
