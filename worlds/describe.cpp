@@ -80,8 +80,8 @@ std::string describe(const World& w) {
   }
   const auto& l = w.learning;
   o << "learning   " << l.algo << ", alpha "
-    << (l.alpha.decay == "visits" ? std::string("1/n") : std::to_string(l.alpha.start))
-    << ", gamma " << l.gamma << ", epsilon " << l.epsilon.start;
+    << (l.alpha.decay == "visits" ? std::string("1/n") : fixed(l.alpha.start, 3)) << ", gamma "
+    << l.gamma << ", epsilon " << l.epsilon.start;
   if (l.epsilon.decay != "constant")
     o << " -> " << l.epsilon.end << " (" << l.epsilon.decay << " over " << l.epsilon.episodes
       << " episodes)";

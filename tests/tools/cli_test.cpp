@@ -33,7 +33,7 @@ void expect_usage_error(const std::string& args, const std::string& needle) {
 
 TEST(Cli, BadCommandLinesAreOneLineExitTwo) {
   expect_usage_error("", "A subcommand is required");
-  expect_usage_error("fly", "fly");
+  expect_usage_error("fly", "unknown command 'fly'");
   expect_usage_error("validate", "world is required");
   expect_usage_error("validate /no/such/world.yaml", "/no/such/world.yaml: cannot open file");
   expect_usage_error("train " + kWindy + " --episodes abc", "--episodes");
@@ -88,20 +88,26 @@ TEST(Cli, TrainWritesTheRunDirectory) {
   TempDir dir("cli_train");
   const auto run = dir.path() / "run";
   const CommandResult r =
-      run_pitch("train " + kWindy + " --episodes 170 --seed 3 --quiet --out " + run.string());
+      run_pitch("train " + kWindy +
+                " --episodes 1500 --seed 3 --quiet --set 'learning.alpha={start: 0.5, end: 0.05, "
+                "decay: linear, episodes: 1000}' --out " +
+                run.string());  // "long training": alpha decays, the greedy path is optimal
   ASSERT_EQ(r.exit_code, 0) << r.err;
   for (const char* f : {"config.yaml", "manifest.json", "metrics.csv", "summary.json", "q.qtable"})
     EXPECT_TRUE(std::filesystem::exists(run / f)) << f;
   const std::string metrics = slurp(run / "metrics.csv");
   EXPECT_EQ(metrics.substr(0, metrics.find('\n')),
             "episode,steps,return,success,epsilon,cliff_falls");
-  EXPECT_EQ(lines(metrics), 171);
+  EXPECT_EQ(lines(metrics), 1501);
+  EXPECT_EQ(metrics.substr(metrics.find('\n') + 1, 2), "1,");  // episodes count from 1
   const auto summary = nlohmann::json::parse(slurp(run / "summary.json"));
-  EXPECT_EQ(summary["episodes"], 170);
+  EXPECT_EQ(summary["episodes"], 1500);
   EXPECT_EQ(summary["algo"], "sarsa");
-  EXPECT_GT(summary["decisions"].get<int>(), 170 * 15);
+  EXPECT_GT(summary["decisions"].get<int>(), 1500 * 15);
   EXPECT_TRUE(summary["greedy_success"].get<bool>());
-  EXPECT_GE(summary["greedy_steps"].get<int>(), 15);  // the optimum of the windy gridworld
+  EXPECT_EQ(summary["greedy_steps"].get<int>(), 15);  // the optimum of the windy gridworld
+  EXPECT_EQ(summary["greedy_path"].size(), 16u);
+  EXPECT_EQ(summary["greedy_path"].back(), nlohmann::json::parse("[3, 7]"));
   const auto manifest = nlohmann::json::parse(slurp(run / "manifest.json"));
   EXPECT_EQ(manifest["seed"], 3);
   EXPECT_EQ(manifest["world"], "windy");

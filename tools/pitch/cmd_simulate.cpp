@@ -81,8 +81,9 @@ void run_simulate(const SimulateOptions& opt, CliContext& ctx) {
   auto driver = agents::make_driver(opt.drive, world.sim, world.seed);
   sim::Match match(world.sim);
 
-  const std::filesystem::path dir =
-      opt.out.empty() ? default_run_dir(world.name, "simulate", world.seed) : opt.out;
+  const std::filesystem::path dir = opt.out.empty()
+                                        ? default_run_dir(world.name, "simulate", world.seed)
+                                        : std::filesystem::path(opt.out);
   prepare_run_dir(dir);
   write_file_atomic(dir / "config.yaml", world.resolved_yaml);
   write_json(dir / "manifest.json", make_manifest(world, ctx.command, "simulate"));

@@ -68,7 +68,8 @@ void run_train(const TrainOptions& opt, CliContext& ctx) {
   }
 
   const std::filesystem::path dir =
-      opt.out.empty() ? default_run_dir(world.name, world.learning.algo, world.seed) : opt.out;
+      opt.out.empty() ? default_run_dir(world.name, world.learning.algo, world.seed)
+                      : std::filesystem::path(opt.out);
   prepare_run_dir(dir);
   write_file_atomic(dir / "config.yaml", world.resolved_yaml);
   write_json(dir / "manifest.json", make_manifest(world, ctx.command, "train"));

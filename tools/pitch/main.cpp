@@ -18,6 +18,18 @@ int main(int argc, char** argv) {
   add_validate(app, ctx);
   add_simulate(app, ctx);
   add_train(app, ctx);
+  if (argc > 1 && argv[1][0] != '-') {
+    bool known = false;
+    std::string names;
+    for (const CLI::App* sub : app.get_subcommands({})) {
+      known = known || sub->get_name() == argv[1];
+      names += (names.empty() ? "" : ", ") + sub->get_name();
+    }
+    if (!known) {
+      std::cerr << "pitch: unknown command '" << argv[1] << "' (commands: " << names << ")\n";
+      return kExitUsage;
+    }
+  }
   try {
     app.parse(argc, argv);
   } catch (const CLI::ParseError& e) {

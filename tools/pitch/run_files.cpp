@@ -35,7 +35,7 @@ void MetricsTable::add(const learning::EpisodeRecord& r) {
     }
     header_ += "\n";
   }
-  std::string line = std::to_string(r.episode) + "," + std::to_string(r.steps) + "," +
+  std::string line = std::to_string(r.episode + 1) + "," + std::to_string(r.steps) + "," +
                      format_double(r.ret) + "," + (r.success ? "1" : "0") + "," +
                      format_double(r.epsilon);
   for (const auto& [name, value] : r.extra) line += "," + format_double(value);
@@ -53,8 +53,50 @@ const std::string& MetricsTable::csv() {
   return text_;
 }
 
+namespace {
+
+bool is_flat(const nlohmann::json& j) {
+  for (const auto& item : j)
+    if (item.is_structured() && !(item.is_array() && is_flat(item) && item.size() <= 4))
+      return false;
+  return true;
+}
+
+void dump(const nlohmann::json& j, int indent, std::string& out) {
+  const std::string pad(static_cast<std::size_t>(indent), ' ');
+  if (j.is_object() && !j.empty()) {
+    out += "{\n";
+    bool first = true;
+    for (auto it = j.begin(); it != j.end(); ++it) {
+      if (!first) out += ",\n";
+      first = false;
+      out += pad + "  " + nlohmann::json(it.key()).dump() + ": ";
+      dump(it.value(), indent + 2, out);
+    }
+    out += "\n" + pad + "}";
+  } else if (j.is_array() && !j.empty() && !is_flat(j)) {
+    out += "[\n";
+    for (std::size_t i = 0; i < j.size(); ++i) {
+      out += pad + "  ";
+      dump(j[i], indent + 2, out);
+      out += i + 1 < j.size() ? ",\n" : "\n";
+    }
+    out += pad + "]";
+  } else {
+    out += j.dump();  // scalars and flat lists of numbers stay on one line
+  }
+}
+
+}  // namespace
+
+std::string pretty_json(const nlohmann::json& json) {
+  std::string out;
+  dump(json, 0, out);
+  return out + "\n";
+}
+
 void write_json(const std::filesystem::path& path, const nlohmann::json& json) {
-  write_file_atomic(path, json.dump(2) + "\n");
+  write_file_atomic(path, pretty_json(json));
 }
 
 }  // namespace pitch::cli

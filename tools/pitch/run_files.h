@@ -41,6 +41,9 @@ class MetricsTable {
   std::size_t rows_ = 0;
 };
 
+/// JSON indented by 2, with flat lists (of numbers, or of short number lists) on one line.
+std::string pretty_json(const nlohmann::json& json);
+
 /// Writes JSON to a file atomically, pretty-printed.
 void write_json(const std::filesystem::path& path, const nlohmann::json& json);
 
