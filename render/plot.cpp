@@ -173,7 +173,11 @@ Scene plot_scene(const LinePlot& plot, int width_px, int height_px) {
   ov.add(FilledRect{{0.0, hi.y}, {double(width_px), double(height_px)}, paper});
   ov.add(FilledRect{{0.0, lo.y}, {lo.x, hi.y}, paper});
   ov.add(FilledRect{{hi.x, lo.y}, {double(width_px), hi.y}, paper});
-  ov.add(Polyline{{lo, {hi.x, lo.y}, hi, {lo.x, hi.y}}, kFrame, 1.0, true});
+  // Four straight sides rather than one closed line: axis-aligned segments are drawn crisp.
+  ov.add(Polyline{{lo, {hi.x, lo.y}}, kFrame, 1.0, false});
+  ov.add(Polyline{{{hi.x, lo.y}, hi}, kFrame, 1.0, false});
+  ov.add(Polyline{{hi, {lo.x, hi.y}}, kFrame, 1.0, false});
+  ov.add(Polyline{{{lo.x, hi.y}, lo}, kFrame, 1.0, false});
 
   const std::vector<std::string> xlabels = tick_labels(xticks, mx);
   for (std::size_t i = 0; i < xticks.size(); ++i) {

@@ -13,6 +13,7 @@
 #include <iterator>
 #include <stdexcept>
 #include <string>
+#include <thread>
 
 namespace pitch::render {
 namespace {
@@ -102,7 +103,9 @@ std::vector<std::uint8_t> encode_png(const Image& image) {
 
 void write_file_atomically(const std::filesystem::path& path, std::span<const std::uint8_t> bytes) {
   std::filesystem::path temp = path;
-  temp += ".tmp." + std::to_string(::getpid());
+  // Unique per process and thread, in the target's directory so that rename() stays atomic.
+  temp += ".tmp." + std::to_string(::getpid()) + "." +
+          std::to_string(std::hash<std::thread::id>{}(std::this_thread::get_id()));
   std::FILE* file = std::fopen(temp.c_str(), "wb");
   if (file == nullptr) {
     throw std::runtime_error("cannot write '" + path.string() + "': " + std::strerror(errno));

@@ -218,7 +218,7 @@ void add_policy_arrows(Scene& scene, const GridLayout& grid, std::span<const int
       if (action < 0) continue;
       const Vec2 c = grid.cell_centre(col, row);
       if (action == 0) {
-        scene.world.add(Disc{c, dot, style.stay});
+        scene.world.add(Disc{c, dot, style.stay, kOutline, 1.0});
         continue;
       }
       // Directions on screen: up is +y in the world for both grid conventions.
@@ -306,7 +306,9 @@ void add_legend(Layer& overlay, std::span<const LegendEntry> entries, Vec2 lo, V
     const double x0 = o.x + pad, x1 = x0 + swatch_w;
     switch (e.swatch) {
       case Swatch::kLine:
-        overlay.add(Polyline{{{x0, cy}, {x1, cy}}, e.color, 3.0, false});
+        // A dark edge keeps light colours (white, yellow) visible on the light box.
+        overlay.add(Polyline{{{x0, cy}, {x1, cy}}, rgb(0x333333), 5.0, false});
+        overlay.add(Polyline{{{x0 + 1.0, cy}, {x1 - 1.0, cy}}, e.color, 3.0, false});
         break;
       case Swatch::kBox:
         overlay.add(FilledRect{{x0 + 4.0, cy - 5.0}, {x1 - 4.0, cy + 5.0}, e.color, kOutline, 1.0});

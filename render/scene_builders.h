@@ -114,7 +114,7 @@ void add_title(Scene& scene, std::string text, double size_px = 16.0);
 /// How a policy map is drawn.
 struct PolicyStyle {
   Color arrow = rgb(0xffffff);
-  Color stay = rgb(0xF0E442);  ///< the dot for action 0
+  Color stay = rgb(0xffffff);  ///< the dot (outlined in black) for action 0
   double width_px = 1.5;
   double length = 0.7;  ///< arrow length as a share of the cell size
 };

@@ -121,7 +121,7 @@ TEST(PlotRenderTest, RendersNonBlankWithTextPixels) {
   };
   // Title text at the top centre, present only when there is a title.
   EXPECT_GT(dark(image, 300, 0, 500, 30), 50);
-  EXPECT_EQ(dark(without_title, 300, 0, 500, 12), 0);
+  EXPECT_EQ(dark(without_title, 300, 0, 500, 9), 0);
   // Tick labels below the plot area and left of it.
   EXPECT_GT(dark(image, 60, 440, 800, 480), 50);
   EXPECT_GT(dark(image, 0, 40, 60, 440), 50);

@@ -10,6 +10,7 @@
 #include <cstdlib>
 #include <filesystem>
 #include <memory>
+#include <numbers>
 
 #include "render/png_io.h"
 #include "render/renderer.h"
@@ -29,7 +30,7 @@ std::vector<Pose> golden_path() {
   std::vector<Pose> path;
   for (int i = 0; i < 120; ++i) {
     const double t = i / 119.0;
-    path.push_back({-1.0 + 2.0 * t, -0.5 + t + 0.45 * std::sin(2.0 * M_PI * t), 0.0});
+    path.push_back({-1.0 + 2.0 * t, -0.5 + t + 0.45 * std::sin(2.0 * std::numbers::pi * t), 0.0});
   }
   return path;
 }

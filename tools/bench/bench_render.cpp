@@ -5,6 +5,7 @@
 #include <benchmark/benchmark.h>
 
 #include <cmath>
+#include <numbers>
 #include <vector>
 
 #include "render/png_io.h"
@@ -25,7 +26,7 @@ Scene trajectory_scene() {
   std::vector<Pose> path;
   for (int i = 0; i < 200; ++i) {
     const double t = i / 199.0;
-    path.push_back({-1.0 + 2.0 * t, -0.5 + t + 0.45 * std::sin(2.0 * M_PI * t), 0.0});
+    path.push_back({-1.0 + 2.0 * t, -0.5 + t + 0.45 * std::sin(2.0 * std::numbers::pi * t), 0.0});
   }
   add_trajectory(scene, std::span<const Pose>(path));
   add_robot(scene, path.back(), 0.075, rgb(0x56B4E9));
