@@ -1,6 +1,7 @@
 add_executable(pitch_agents_tests
   area_grid_test.cpp
   ball_finding_test.cpp
+  ball_finding_training_test.cpp
   drivers_test.cpp
   macro_action_test.cpp)
 target_link_libraries(pitch_agents_tests PRIVATE pitch::agents GTest::gtest_main)
