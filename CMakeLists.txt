@@ -16,6 +16,11 @@ option(PITCH_BUILD_TESTS "Build the GoogleTest suite" ON)
 option(PITCH_BUILD_BENCH "Build the pitch-bench benchmark program" ON)
 
 add_compile_options(-Wall -Wextra)
+# GCC 12's -Wrestrict misfires inside libstdc++ on `"literal" + std::string` at -O2
+# (GCC bug 105329, fixed in 13); it flags no code of ours.
+if(CMAKE_CXX_COMPILER_ID STREQUAL "GNU" AND CMAKE_CXX_COMPILER_VERSION VERSION_LESS 13)
+  add_compile_options(-Wno-restrict)
+endif()
 
 find_package(PkgConfig REQUIRED)
 find_package(box2d CONFIG REQUIRED)
