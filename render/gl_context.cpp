@@ -102,7 +102,7 @@ void GlContext::begin_frame(int width, int height, int samples) {
   glViewport(0, 0, width, height);
 }
 
-Image GlContext::end_frame() {
+void GlContext::end_frame(Image& image) {
   if (samples_ > 0) {
     glBindFramebuffer(GL_READ_FRAMEBUFFER, msaa_fbo_);
     glBindFramebuffer(GL_DRAW_FRAMEBUFFER, resolve_fbo_);
@@ -110,7 +110,6 @@ Image GlContext::end_frame() {
                       GL_NEAREST);
   }
   glBindFramebuffer(GL_READ_FRAMEBUFFER, resolve_fbo_);
-  Image image;
   image.width = width_;
   image.height = height_;
   image.rgba.resize(static_cast<std::size_t>(width_) * height_ * 4);
@@ -119,7 +118,6 @@ Image GlContext::end_frame() {
   if (const GLenum error = glGetError(); error != GL_NO_ERROR) {
     throw std::runtime_error("OpenGL error " + std::to_string(error) + " while rendering");
   }
-  return image;
 }
 
 }  // namespace pitch::render

@@ -26,10 +26,11 @@ class GlContext {
   /// (clamped to what the driver offers; 0 or 1 for none). Sets the viewport to the target.
   void begin_frame(int width, int height, int samples);
 
-  /// Resolves multisampling and reads the frame back. Rows come back in framebuffer order
-  /// (bottom-up); the renderer's projection puts pixel row 0 at the framebuffer's bottom so the
-  /// result is top-down as an Image expects. Throws std::runtime_error on a GL error.
-  Image end_frame();
+  /// Resolves multisampling and reads the frame back into `out` (resized; its storage is reused
+  /// when the size is unchanged). Rows come back in framebuffer order (bottom-up); the
+  /// renderer's projection puts pixel row 0 at the framebuffer's bottom so the result is
+  /// top-down as an Image expects. Throws std::runtime_error on a GL error.
+  void end_frame(Image& out);
 
   /// The most MSAA samples the driver supports (4 on llvmpipe).
   int max_samples() const { return max_samples_; }

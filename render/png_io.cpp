@@ -45,9 +45,9 @@ bool fully_opaque(const Image& image) {
   return true;
 }
 
+// Streams rows (RGB packed on the fly through one row buffer, which stays in cache) into libpng.
 // Kept free of objects with destructors between setjmp and any longjmp.
-bool encode_rows(const std::vector<png_bytep>& rows, int width, int height, bool rgb,
-                 WriteState* state) {
+bool encode_rows(const Image& image, bool rgb, std::uint8_t* row_buffer, WriteState* state) {
   png_structp png =
       png_create_write_struct(PNG_LIBPNG_VER_STRING, state, on_png_error, on_png_warning);
   if (png == nullptr) return false;
@@ -59,10 +59,23 @@ bool encode_rows(const std::vector<png_bytep>& rows, int width, int height, bool
   png_set_write_fn(png, state, on_png_write, on_png_flush);
   png_set_compression_level(png, 1);
   png_set_filter(png, PNG_FILTER_TYPE_BASE, PNG_FILTER_NONE);
-  png_set_IHDR(png, info, width, height, 8, rgb ? PNG_COLOR_TYPE_RGB : PNG_COLOR_TYPE_RGBA,
-               PNG_INTERLACE_NONE, PNG_COMPRESSION_TYPE_DEFAULT, PNG_FILTER_TYPE_DEFAULT);
+  png_set_IHDR(png, info, image.width, image.height, 8,
+               rgb ? PNG_COLOR_TYPE_RGB : PNG_COLOR_TYPE_RGBA, PNG_INTERLACE_NONE,
+               PNG_COMPRESSION_TYPE_DEFAULT, PNG_FILTER_TYPE_DEFAULT);
   png_write_info(png, info);
-  png_write_image(png, const_cast<png_bytepp>(rows.data()));
+  for (int y = 0; y < image.height; ++y) {
+    const std::uint8_t* src = image.at(0, y);
+    if (rgb) {
+      for (int x = 0; x < image.width; ++x) {
+        row_buffer[3 * x] = src[4 * x];
+        row_buffer[3 * x + 1] = src[4 * x + 1];
+        row_buffer[3 * x + 2] = src[4 * x + 2];
+      }
+      png_write_row(png, row_buffer);
+    } else {
+      png_write_row(png, const_cast<png_bytep>(src));
+    }
+  }
   png_write_end(png, nullptr);
   png_destroy_write_struct(&png, &info);
   return true;
@@ -76,26 +89,12 @@ std::vector<std::uint8_t> encode_png(const Image& image) {
     throw std::invalid_argument("encode_png: image size does not match its pixel buffer");
   }
   const bool rgb = fully_opaque(image);
-  std::vector<std::uint8_t> packed;  // RGB copy when alpha is dropped
-  const std::uint8_t* source = image.rgba.data();
-  std::size_t stride = static_cast<std::size_t>(image.width) * 4;
-  if (rgb) {
-    packed.resize(static_cast<std::size_t>(image.width) * image.height * 3);
-    for (std::size_t i = 0, j = 0; i < image.rgba.size(); i += 4, j += 3) {
-      packed[j] = image.rgba[i];
-      packed[j + 1] = image.rgba[i + 1];
-      packed[j + 2] = image.rgba[i + 2];
-    }
-    source = packed.data();
-    stride = static_cast<std::size_t>(image.width) * 3;
-  }
-  std::vector<png_bytep> rows(image.height);
-  for (int y = 0; y < image.height; ++y) rows[y] = const_cast<png_bytep>(source + y * stride);
+  std::vector<std::uint8_t> row(static_cast<std::size_t>(image.width) * 3);
   std::vector<std::uint8_t> out;
-  out.reserve(image.rgba.size() / 8);
+  out.reserve(image.rgba.size() / 16);
   WriteState state;
   state.out = &out;
-  if (!encode_rows(rows, image.width, image.height, rgb, &state)) {
+  if (!encode_rows(image, rgb, row.data(), &state)) {
     throw std::runtime_error(std::string("PNG encoding failed: ") + state.message);
   }
   return out;

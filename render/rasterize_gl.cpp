@@ -83,7 +83,8 @@ bool has_text(const Scene& scene) {
 
 }  // namespace
 
-Image rasterize(GlContext& context, Font* font, const Scene& scene, const RenderOptions& options) {
+void rasterize(GlContext& context, Font* font, const Scene& scene, const RenderOptions& options,
+               Image& out) {
   if (font == nullptr && has_text(scene)) {
     throw std::invalid_argument("rasterize: the scene has text but no font was given");
   }
@@ -125,13 +126,14 @@ Image rasterize(GlContext& context, Font* font, const Scene& scene, const Render
       } else {
         glDisable(GL_BLEND);  // opaque cores: llvmpipe skips reading the destination
       }
+      glShadeModel(batch.smooth ? GL_SMOOTH : GL_FLAT);  // flat: one colour per triangle
       glDrawArrays(GL_TRIANGLES, batch.first_vertex, batch.vertex_count);
     }
   }
   glDisableClientState(GL_VERTEX_ARRAY);
   glDisableClientState(GL_COLOR_ARRAY);
   if (texture != 0) glDeleteTextures(1, &texture);
-  return context.end_frame();
+  context.end_frame(out);
 }
 
 }  // namespace pitch::render

@@ -16,9 +16,10 @@ struct RenderOptions {
   int samples = 0;
 };
 
-/// Draws a scene with the context into a new top-down RGBA image of the view's size. `font` may
-/// be null when the scene holds no Text (std::invalid_argument otherwise).
-Image rasterize(GlContext& context, Font* font, const Scene& scene,
-                const RenderOptions& options = {});
+/// Draws a scene with the context into `out`, a top-down RGBA image of the view's size (its
+/// storage is reused). `font` may be null when the scene holds no Text (std::invalid_argument
+/// otherwise).
+void rasterize(GlContext& context, Font* font, const Scene& scene, const RenderOptions& options,
+               Image& out);
 
 }  // namespace pitch::render

@@ -23,6 +23,9 @@ class Renderer {
   /// Renders a scene to a top-down RGBA image of the view's size.
   Image render(const Scene& scene);
 
+  /// Renders a scene into `out`, reusing its storage (saves an allocation per frame in loops).
+  void render(const Scene& scene, Image& out);
+
   /// Renders a scene and writes it as a PNG file (atomically); throws naming the path.
   void render_png(const Scene& scene, const std::filesystem::path& path);
 

@@ -97,7 +97,9 @@ Scene field_scene(const sim::WorldDef& world, const FieldStyle& style) {
   w.add(FilledRect{{-hl, -hw}, {hl, hw}, style.grass});
 
   if (style.grid_cols > 0 && style.grid_rows > 0) {
-    add_grid(scene, field_grid(f, style.grid_cols, style.grid_rows), style.grid, style.grid_px);
+    // Straight on the grass, so the blend can be done here: opaque lines draw faster.
+    const Color grid = with_alpha(mix(style.grass, style.grid, style.grid.a), style.grass.a);
+    add_grid(scene, field_grid(f, style.grid_cols, style.grid_rows), grid, style.grid_px);
   }
 
   w.add(Polyline{{{-hl, -hw}, {hl, -hw}, {hl, hw}, {-hl, hw}}, style.lines, style.line_px, true});

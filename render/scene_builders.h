@@ -28,7 +28,7 @@ struct FieldStyle {
   double centre_circle_radius = 0.25;
   int grid_cols = 0;  ///< area grid columns; 0 draws no grid
   int grid_rows = 0;
-  Color grid = rgb(0xffffff, 0.22);
+  Color grid = rgb(0xffffff, 0.22);  ///< blended onto the grass
   double grid_px = 1.0;
 };
 

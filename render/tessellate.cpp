@@ -26,6 +26,10 @@ Vec2 perp(Vec2 v) {
   return {-v.y, v.x};
 }
 
+bool same_color(const Vertex& a, const Vertex& b) {
+  return a.r == b.r && a.g == b.g && a.b == b.b && a.a == b.a;
+}
+
 int circle_segments(double radius_px) {
   const int n = static_cast<int>(std::ceil(2.0 * std::numbers::pi * radius_px / 2.5));
   return std::clamp(n, 8, 128);
@@ -51,12 +55,15 @@ class Tessellator {
 
   void append(const std::vector<Vertex>& vertices) {
     for (std::size_t i = 0; i + 2 < vertices.size(); i += 3) {
-      const bool blend = vertices[i].a < 255 || vertices[i + 1].a < 255 || vertices[i + 2].a < 255;
+      const Vertex &a = vertices[i], &b = vertices[i + 1], &c = vertices[i + 2];
+      const bool blend = a.a < 255 || b.a < 255 || c.a < 255;
+      const bool smooth = !(same_color(a, b) && same_color(a, c));
       if (out_.batches.empty() || out_.batches.back().text != nullptr ||
-          out_.batches.back().blend != blend) {
+          out_.batches.back().blend != blend || out_.batches.back().smooth != smooth) {
         DrawBatch batch;
         batch.first_vertex = static_cast<int>(out_.vertices.size());
         batch.blend = blend;
+        batch.smooth = smooth;
         out_.batches.push_back(batch);
       }
       out_.vertices.insert(out_.vertices.end(), vertices.begin() + i, vertices.begin() + i + 3);

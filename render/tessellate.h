@@ -24,6 +24,7 @@ struct DrawBatch {
   int first_vertex = 0;
   int vertex_count = 0;        ///< triangles: vertex_count / 3 of them
   bool blend = false;          ///< some vertex is translucent: draw with blending
+  bool smooth = false;         ///< colours vary across triangles (fringes): smooth shading
   const Text* text = nullptr;  ///< set for a text draw (points into the scene)
   Vec2 text_anchor_px;         ///< the text's anchor point in pixels
 };

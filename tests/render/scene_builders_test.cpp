@@ -91,7 +91,8 @@ TEST(FieldSceneTest, GridAddsColsPlusOneAndRowsPlusOneLines) {
     // Grid lines in the grid colour: verticals at -L/2 + i L / cols spanning the width.
     std::vector<Polyline> grid;
     for (const Polyline& p : all_of<Polyline>(scene.world)) {
-      if (p.color == style.grid) grid.push_back(p);
+      if (p.color == with_alpha(mix(style.grass, style.grid, style.grid.a), 1.0f))
+        grid.push_back(p);
     }
     ASSERT_EQ(static_cast<int>(grid.size()), cols + rows + 2);
     for (int i = 0; i <= cols; ++i) {

@@ -37,8 +37,9 @@ Scene trajectory_scene() {
 void BM_RenderTrajectory(benchmark::State& state) {
   Renderer renderer;
   const Scene scene = trajectory_scene();
+  Image image;
   for (auto _ : state) {
-    Image image = renderer.render(scene);
+    renderer.render(scene, image);
     benchmark::DoNotOptimize(image.rgba.data());
   }
   state.SetItemsProcessed(state.iterations());
@@ -49,8 +50,10 @@ void BM_RenderTrajectoryPng(benchmark::State& state) {
   Renderer renderer;
   const Scene scene = trajectory_scene();
   std::size_t bytes = 0;
+  Image image;
   for (auto _ : state) {
-    const std::vector<std::uint8_t> png = encode_png(renderer.render(scene));
+    renderer.render(scene, image);
+    const std::vector<std::uint8_t> png = encode_png(image);
     bytes = png.size();
     benchmark::DoNotOptimize(png.data());
   }
