@@ -10,4 +10,6 @@ add_executable(pitch_render_tests
   text_test.cpp
   ticks_test.cpp)
 target_link_libraries(pitch_render_tests PRIVATE pitch::render GTest::gtest_main)
-gtest_discover_tests(pitch_render_tests)
+# LeakSanitizer (asan preset): ignore Mesa's process-lifetime framebuffer records.
+gtest_discover_tests(pitch_render_tests PROPERTIES
+  ENVIRONMENT "LSAN_OPTIONS=suppressions=${CMAKE_CURRENT_SOURCE_DIR}/lsan.supp")
