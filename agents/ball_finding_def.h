@@ -24,14 +24,16 @@ struct EpochDef {
 /// Ball finding: one robot (home robot 0) learns to reach the ball's area.
 struct BallFindingDef {
   GridDef grid;
-  bool agent_random = false;            ///< `agent.start: random`: a random cell centre per episode
+  bool agent_random = false;  ///< `agent.start: random`: a random cell centre per episode
   sim::Pose agent_start{-1.0, -0.5, 0.0};
-  bool ball_random = false;             ///< `ball.position: random`
+  bool ball_random = false;  ///< `ball.position: random`
   sim::Vec2 ball_position{1.0, 0.5};
-  double step_reward = -1.0;            ///< reward of every decision
-  double found_reward = 10.0;           ///< reward (instead of step_reward) of the decision that
-                                        ///< reaches the ball's area
-  int max_decisions = 5000;             ///< the episode is truncated after this many decisions
+  double step_reward = -1.0;     ///< reward of every decision
+  double found_reward = 10.0;    ///< reward (instead of step_reward) of the decision that
+                                 ///< reaches the ball's area
+  double progress_reward = 0.0;  ///< shaping: + this per cell closer to the ball, - per cell
+                                 ///< farther (0: off, the paper's rewards)
+  int max_decisions = 5000;      ///< the episode is truncated after this many decisions
   EpochDef epoch;
 };
 

@@ -7,14 +7,18 @@ experiment:
   grid: {cols: 40, rows: 40}
   agent: {start: [-1.0, -0.5, 0.0]}   # or: random (a random cell centre per episode)
   ball: {position: [1.0, 0.5]}       # or: random
-  rewards: {step: -1.0, found: 10.0}
+  # step and found are the paper's; progress (+1 per cell closer, -1 per cell farther) is
+  # potential-based shaping that leaves the optimal policy unchanged. Set it to 0 for the
+  # unshaped task (docs/experiments.md: on 1602 areas it then needs hundreds of episodes).
+  rewards: {step: -1.0, found: 10.0, progress: 1.0}
   max_decisions: 5000
-  epoch: {tolerance: 0.3, timeout: 1.5}   # tolerance as a share of the cell size
+  epoch: {tolerance: 0.3, timeout: 1.5, stay: 0.1}   # tolerance as a share of the cell size
 learning:
   algo: sarsa
-  alpha: 0.5
+  alpha: {start: 0.5, end: 0.1, decay: linear, episodes: 50}
   gamma: 0.99
   epsilon: {start: 0.1, end: 0.01, decay: exponential, episodes: 50}
   entities: 4
   beta: 1.0
+  initial_q: -5.0    # pessimistic: a never-tried action does not look best to the greedy policy
 training: {episodes: 100, checkpoint_every: 0}

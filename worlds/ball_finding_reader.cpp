@@ -58,12 +58,14 @@ void read_ball_finding(MapReader& e, const sim::WorldDef& sim, agents::BallFindi
   MapReader rewards = e.child("rewards");
   d.step_reward = rewards.number("step", d.step_reward);
   d.found_reward = rewards.number("found", d.found_reward);
+  d.progress_reward = rewards.number("progress", d.progress_reward);
   rewards.finish();
   d.max_decisions = static_cast<int>(e.integer("max_decisions", d.max_decisions, 1, 10'000'000));
 
   MapReader epoch = e.child("epoch");
-  d.epoch.tolerance = epoch.number("tolerance", d.epoch.tolerance, {0.0, 1.0, true, false});
+  d.epoch.tolerance = epoch.number("tolerance", d.epoch.tolerance, {0.0, 0.5, true, false});
   d.epoch.timeout = epoch.number("timeout", d.epoch.timeout, {0.0, 60.0, true, false});
+  d.epoch.stay = epoch.number("stay", d.epoch.stay, {0.0, 60.0, true, false});
   epoch.finish();
 
   if (sim.teams[0].robots.empty())

@@ -4,7 +4,10 @@ add_executable(pitch
   output_files.cpp
   progress.cpp
   run_files.cpp
+  experiment.cpp
   gridworld_experiment.cpp
+  ball_finding_experiment.cpp
+  trajectory_file.cpp
   cmd_validate.cpp
   cmd_simulate.cpp
   cmd_train.cpp)

@@ -24,6 +24,7 @@ struct TrainOptions {
   std::vector<std::string> overrides;
   std::string out;
   bool quiet = false;
+  ExperimentOptions experiment;
 };
 
 /// Command-line flags become overrides, so config.yaml and error messages see them too.
@@ -52,7 +53,9 @@ learning::TableInfo table_info(const learning::LearnerConfig& c, const worlds::W
 
 void run_train(const TrainOptions& opt, CliContext& ctx) {
   const worlds::World world = worlds::load_world(opt.world, overrides_of(opt));
-  const auto experiment = make_experiment(world);
+  const auto experiment = make_experiment(world, opt.experiment);
+  parse_episode_list(opt.experiment.record_episodes,
+                     static_cast<std::uint64_t>(world.training.episodes));
   learning::LearnerConfig config;
   try {
     config = worlds::to_learner_config(world.learning);
@@ -80,7 +83,9 @@ void run_train(const TrainOptions& opt, CliContext& ctx) {
                     opt.quiet);
   std::uint64_t successes = 0;
   const auto start = std::chrono::steady_clock::now();
-  trainer->train(episodes, [&](const learning::EpisodeRecord& r) {
+  trainer->train(episodes, [&](const learning::EpisodeRecord& record) {
+    learning::EpisodeRecord r = record;
+    experiment->on_episode(*trainer, r, dir);
     metrics.add(r);
     successes += r.success;
     progress.update(static_cast<std::int64_t>(r.episode + 1),
@@ -131,6 +136,12 @@ void add_train(CLI::App& app, CliContext& ctx) {
       ->check(CLI::Range(std::int64_t{0}, INT64_MAX));
   sub->add_option("--set", opt->overrides, "Override a key: key.path=value (value as YAML)");
   sub->add_option("--out", opt->out, "Run directory (default runs/<world>-<algo>-<seed>)");
+  sub->add_option("--record-episodes", opt->experiment.record_episodes,
+                  "Episodes whose trajectories are written: e.g. 1,10,20,last, all or none")
+      ->capture_default_str();
+  sub->add_option("--placements", opt->experiment.placements,
+                  "Also evaluate the greedy policy from K random placements")
+      ->check(CLI::Range(0, 100000));
   sub->add_flag("--quiet", opt->quiet, "No progress output");
   sub->callback([opt, &ctx] { run_train(*opt, ctx); });
 }

@@ -18,13 +18,34 @@ class Experiment {
   virtual ~Experiment() = default;
   /// Builds one environment copy (one per learning entity).
   virtual learning::EnvironmentFactory factory() const = 0;
+  /// Called after every training episode (before the record is stored): may add columns to
+  /// `record.extra` and write files (recorded trajectories) into `run_dir`.
+  virtual void on_episode(learning::Trainer&, learning::EpisodeRecord&,
+                          const std::filesystem::path&) {}
   /// Adds the experiment's own final figures to summary.json after training
   /// (e.g. the greedy path); may write files into `run_dir`.
   virtual void finish(learning::Trainer& trainer, nlohmann::json& summary,
                       const std::filesystem::path& run_dir) const = 0;
 };
 
+/// What the command line asks of an experiment besides the world.
+struct ExperimentOptions {
+  std::string record_episodes = "1,10,20,last";  ///< episodes whose trajectories are written
+  int placements = 0;  ///< greedy evaluation from this many random placements (0: the start)
+};
+
 /// The experiment of `world`; UsageError when the world has none the CLI can train.
-std::unique_ptr<Experiment> make_experiment(const worlds::World& world);
+std::unique_ptr<Experiment> make_experiment(const worlds::World& world,
+                                            const ExperimentOptions& options = {});
+
+/// The textbook gridworld experiment.
+std::unique_ptr<Experiment> make_gridworld_experiment(const worlds::World& world);
+/// The ball-finding experiment on the physics.
+std::unique_ptr<Experiment> make_ball_finding_experiment(const worlds::World& world,
+                                                         const ExperimentOptions& options);
+
+/// The 1-based episodes named by a list like "1,10,20,last" or "all" (with `total`
+/// episodes); UsageError for anything else.
+std::vector<std::uint64_t> parse_episode_list(const std::string& list, std::uint64_t total);
 
 }  // namespace pitch::cli

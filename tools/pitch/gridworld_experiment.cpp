@@ -42,15 +42,8 @@ class GridworldExperiment : public Experiment {
 
 }  // namespace
 
-std::unique_ptr<Experiment> make_experiment(const worlds::World& world) {
-  switch (world.kind) {
-    case worlds::ExperimentKind::kGridworld:
-      return std::make_unique<GridworldExperiment>(world);
-    case worlds::ExperimentKind::kNone:
-      break;
-  }
-  throw UsageError(world.path +
-                   ": the world has no experiment section to train on (try pitch simulate)");
+std::unique_ptr<Experiment> make_gridworld_experiment(const worlds::World& world) {
+  return std::make_unique<GridworldExperiment>(world);
 }
 
 }  // namespace pitch::cli
