@@ -173,3 +173,71 @@ TEST(Cli, SimulateWritesJsonLines) {
 
 }  // namespace
 }  // namespace pitch::testing
+
+namespace pitch::testing {
+namespace {
+
+const std::string kBallFinding402 = std::string(PITCH_SOURCE_DIR) + "/worlds/ball_finding_402.yaml";
+
+TEST(CliBallFinding, TrainIsByteIdenticalPerSeedAndDiffersAcrossSeeds) {
+  TempDir dir("cli_bf_det");
+  auto train = [&](const std::string& name, int seed) {
+    const auto run = dir.path() / name;
+    const CommandResult r =
+        run_pitch("train " + kBallFinding402 + " --episodes 12 --quiet --seed " +
+                  std::to_string(seed) + " --out " + run.string());
+    EXPECT_EQ(r.exit_code, 0) << r.err;
+    return slurp(run / "metrics.csv");
+  };
+  const std::string a = train("a", 4);
+  ASSERT_FALSE(a.empty());
+  EXPECT_EQ(a.substr(0, a.find('\n')),
+            "episode,steps,return,success,epsilon,optimal_steps,physics_steps,physics_time,"
+            "epoch_success_share,ball_area_changes,faults,greedy_steps");
+  EXPECT_EQ(a, train("b", 4));
+  EXPECT_NE(a, train("c", 5));
+}
+
+TEST(CliBallFinding, TrainRenderEvalEndToEnd) {
+  TempDir dir("cli_bf_e2e");
+  const auto run = dir.path() / "run";
+  const CommandResult r = run_pitch(
+      "train " + kBallFinding402 +
+      " --episodes 30 --quiet --render --record-episodes 1,10,last --out " + run.string());
+  ASSERT_EQ(r.exit_code, 0) << r.err;
+  const auto summary = nlohmann::json::parse(slurp(run / "summary.json"));
+  EXPECT_EQ(summary["optimal_steps"], 17);  // [-1.0, -0.5] to [1.0, 0.5] on 20 x 14 cm cells
+  EXPECT_TRUE(summary["greedy_success"].get<bool>());
+  EXPECT_LE(summary["greedy_steps"].get<int>(), 21);
+  EXPECT_GT(summary["physics_steps"].get<long>(), summary["decisions"].get<long>());
+  EXPECT_GT(summary["epoch_success_share"].get<double>(), 0.95);
+  for (const char* f :
+       {"episode_1.png", "episode_10.png", "episode_30.png", "episodes_overlay.png", "greedy.png"})
+    EXPECT_GT(std::filesystem::file_size(run / "images" / f), 5000u) << f;
+  EXPECT_FALSE(std::filesystem::exists(run / "images" / "episode_20.png"));
+
+  // Rendering an episode that was not recorded is a usage error naming the recorded ones.
+  const CommandResult missing = run_pitch("render " + run.string() + " --episodes 5");
+  EXPECT_EQ(missing.exit_code, 2);
+  EXPECT_NE(missing.err.find("recorded: 1, 10, 30"), std::string::npos) << missing.err;
+
+  const CommandResult eval = run_pitch("eval " + run.string() + " --quiet");
+  ASSERT_EQ(eval.exit_code, 0) << eval.err;
+  const auto e = nlohmann::json::parse(slurp(run / "eval.json"));
+  EXPECT_EQ(e["start"]["steps"], summary["greedy_steps"]);
+  EXPECT_EQ(e["start"]["optimal_steps"], 17);
+
+  // A table from another world is refused.
+  std::filesystem::copy_file(run / "config.yaml", dir.path() / "config.bak");
+  {
+    std::string cfg = slurp(run / "config.yaml");
+    cfg.replace(cfg.find("found: 10"), 9, "found: 11");
+    std::ofstream(run / "config.yaml") << cfg;
+  }
+  const CommandResult other = run_pitch("eval " + run.string());
+  EXPECT_EQ(other.exit_code, 2);
+  EXPECT_NE(other.err.find("trained on another world"), std::string::npos) << other.err;
+}
+
+}  // namespace
+}  // namespace pitch::testing

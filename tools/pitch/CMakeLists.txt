@@ -8,12 +8,16 @@ add_executable(pitch
   gridworld_experiment.cpp
   ball_finding_experiment.cpp
   trajectory_file.cpp
+  run_reader.cpp
+  run_render.cpp
   cmd_validate.cpp
   cmd_simulate.cpp
-  cmd_train.cpp)
+  cmd_train.cpp
+  cmd_eval.cpp
+  cmd_render.cpp)
 target_include_directories(pitch PRIVATE ${CMAKE_SOURCE_DIR})
 target_compile_definitions(pitch PRIVATE PITCH_VERSION="${PROJECT_VERSION}"
                                          PITCH_GIT_REVISION="${PITCH_GIT_REVISION}")
-target_link_libraries(pitch PRIVATE pitch_worlds pitch_agents pitch_sim pitch_learning
+target_link_libraries(pitch PRIVATE pitch_worlds pitch_agents pitch_sim pitch_learning pitch_render
                                     CLI11::CLI11 nlohmann_json::nlohmann_json)
 set_target_properties(pitch PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${CMAKE_BINARY_DIR})

@@ -28,7 +28,11 @@ Trajectory trajectory_of(const agents::BallFindingEnv& env) {
 class BallFindingExperiment : public Experiment {
  public:
   BallFindingExperiment(const worlds::World& world, const ExperimentOptions& options)
-      : world_(world), options_(options) {}
+      : world_(world),
+        options_(options),
+        recorded_(parse_episode_list(options.record_episodes,
+                                     static_cast<std::uint64_t>(world.training.episodes),
+                                     !options.record_strict)) {}
 
   learning::EnvironmentFactory factory() const override {
     const sim::WorldDef sim = world_.sim;
@@ -39,14 +43,11 @@ class BallFindingExperiment : public Experiment {
   void on_episode(learning::Trainer& trainer, learning::EpisodeRecord& record,
                   const std::filesystem::path& run_dir) override {
     const std::uint64_t episode = record.episode + 1;
-    if (recorded_.empty() && !options_.record_episodes.empty()) {
-      recorded_ = parse_episode_list(options_.record_episodes,
-                                     static_cast<std::uint64_t>(world_.training.episodes));
-      std::filesystem::create_directories(run_dir / "trajectories");
-    }
     auto& env = static_cast<agents::BallFindingEnv&>(trainer.environment(0));
-    if (std::binary_search(recorded_.begin(), recorded_.end(), episode))
+    if (std::binary_search(recorded_.begin(), recorded_.end(), episode)) {
+      std::filesystem::create_directories(run_dir / "trajectories");
       write_trajectory(run_dir / "trajectories" / episode_file_name(episode), trajectory_of(env));
+    }
 
     // The greedy path from the fixed start after this episode: steps (or -1 when it does not
     // reach the ball within 3x the optimum). Only meaningful with fixed placements.

@@ -10,6 +10,7 @@
 #include "tools/pitch/output_files.h"
 #include "tools/pitch/progress.h"
 #include "tools/pitch/run_files.h"
+#include "tools/pitch/run_render.h"
 #include "worlds/learner_config.h"
 #include "worlds/world_loader.h"
 
@@ -24,6 +25,7 @@ struct TrainOptions {
   std::vector<std::string> overrides;
   std::string out;
   bool quiet = false;
+  bool render = false;
   ExperimentOptions experiment;
 };
 
@@ -55,7 +57,8 @@ void run_train(const TrainOptions& opt, CliContext& ctx) {
   const worlds::World world = worlds::load_world(opt.world, overrides_of(opt));
   const auto experiment = make_experiment(world, opt.experiment);
   parse_episode_list(opt.experiment.record_episodes,
-                     static_cast<std::uint64_t>(world.training.episodes));
+                     static_cast<std::uint64_t>(world.training.episodes),
+                     !opt.experiment.record_strict);  // fail before writing anything
   learning::LearnerConfig config;
   try {
     config = worlds::to_learner_config(world.learning);
@@ -118,6 +121,13 @@ void run_train(const TrainOptions& opt, CliContext& ctx) {
   experiment->finish(*trainer, summary, dir);
   write_json(dir / "summary.json", summary);
   if (!opt.quiet) std::cout << "run written to " << dir.string() << "\n";
+  if (opt.render) {
+    const auto images = render_run(dir, {});
+    if (!opt.quiet) {
+      std::cout << "images:\n";
+      for (const auto& f : images) std::cout << "  " << f.string() << "\n";
+    }
+  }
   ctx.exit_code = kExitOk;
 }
 
@@ -142,8 +152,12 @@ void add_train(CLI::App& app, CliContext& ctx) {
   sub->add_option("--placements", opt->experiment.placements,
                   "Also evaluate the greedy policy from K random placements")
       ->check(CLI::Range(0, 100000));
+  sub->add_flag("--render", opt->render, "Draw the trajectories to RUN/images when done");
   sub->add_flag("--quiet", opt->quiet, "No progress output");
-  sub->callback([opt, &ctx] { run_train(*opt, ctx); });
+  sub->callback([opt, sub, &ctx] {
+    opt->experiment.record_strict = sub->count("--record-episodes") > 0;
+    run_train(*opt, ctx);
+  });
 }
 
 }  // namespace pitch::cli

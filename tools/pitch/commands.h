@@ -19,5 +19,9 @@ void add_validate(CLI::App& app, CliContext& ctx);
 void add_simulate(CLI::App& app, CliContext& ctx);
 /// `pitch train WORLD.yaml`: train a learner and write a run directory.
 void add_train(CLI::App& app, CliContext& ctx);
+/// `pitch eval RUN`: the greedy policy of a trained run against the optimum.
+void add_eval(CLI::App& app, CliContext& ctx);
+/// `pitch render RUN`: trajectories and greedy path to PNG.
+void add_render(CLI::App& app, CliContext& ctx);
 
 }  // namespace pitch::cli

@@ -21,7 +21,8 @@ std::unique_ptr<Experiment> make_experiment(const worlds::World& world,
                    ": the world has no experiment section to train on (try pitch simulate)");
 }
 
-std::vector<std::uint64_t> parse_episode_list(const std::string& list, std::uint64_t total) {
+std::vector<std::uint64_t> parse_episode_list(const std::string& list, std::uint64_t total,
+                                              bool drop_past_end) {
   std::vector<std::uint64_t> out;
   if (list == "all") {
     for (std::uint64_t e = 1; e <= total; ++e) out.push_back(e);
@@ -40,6 +41,10 @@ std::vector<std::uint64_t> parse_episode_list(const std::string& list, std::uint
       if (ec != std::errc() || ptr != part.data() + part.size() || e == 0)
         throw UsageError("episode list '" + list + "': '" + part +
                          "' is not an episode number (1-based), 'last', 'all' or 'none'");
+    }
+    if (e > total && drop_past_end) {
+      start = comma + 1;
+      continue;
     }
     if (e > total)
       throw UsageError("episode list '" + list + "': episode " + std::to_string(e) +

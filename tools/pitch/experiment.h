@@ -31,6 +31,7 @@ class Experiment {
 /// What the command line asks of an experiment besides the world.
 struct ExperimentOptions {
   std::string record_episodes = "1,10,20,last";  ///< episodes whose trajectories are written
+  bool record_strict = false;  ///< refuse (not drop) listed episodes past the last one
   int placements = 0;  ///< greedy evaluation from this many random placements (0: the start)
 };
 
@@ -45,7 +46,9 @@ std::unique_ptr<Experiment> make_ball_finding_experiment(const worlds::World& wo
                                                          const ExperimentOptions& options);
 
 /// The 1-based episodes named by a list like "1,10,20,last" or "all" (with `total`
-/// episodes); UsageError for anything else.
-std::vector<std::uint64_t> parse_episode_list(const std::string& list, std::uint64_t total);
+/// episodes); UsageError for anything else, and for episodes past `total` unless
+/// `drop_past_end` (then they are left out).
+std::vector<std::uint64_t> parse_episode_list(const std::string& list, std::uint64_t total,
+                                              bool drop_past_end = false);
 
 }  // namespace pitch::cli

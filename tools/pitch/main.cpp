@@ -18,6 +18,8 @@ int main(int argc, char** argv) {
   add_validate(app, ctx);
   add_simulate(app, ctx);
   add_train(app, ctx);
+  add_eval(app, ctx);
+  add_render(app, ctx);
   if (argc > 1 && argv[1][0] != '-') {
     bool known = false;
     std::string names;

@@ -1,0 +1,115 @@
+// `pitch eval RUN [--placements K] [--seed S] [--out DIR] [--quiet]`
+// Loads a run's learned table and follows its greedy policy from the run's start (and from K
+// seeded random placements); reports steps against the optimum and writes eval.json.
+#include <cstdio>
+#include <iostream>
+
+#include "agents/ball_finding_eval.h"
+#include "learning/gridworld.h"
+#include "learning/table_file.h"
+#include "tools/pitch/cli_error.h"
+#include "tools/pitch/commands.h"
+#include "tools/pitch/output_files.h"
+#include "tools/pitch/run_files.h"
+#include "tools/pitch/run_reader.h"
+
+namespace pitch::cli {
+namespace {
+
+struct EvalOptions {
+  std::string run;
+  int placements = 0;
+  std::int64_t seed = 1;
+  std::string out;
+  bool quiet = false;
+};
+
+learning::AnyQTable load_table(const RunFiles& run, std::uint32_t states, std::uint32_t actions) {
+  learning::TableInfo info;
+  learning::AnyQTable q = learning::load_any_q_table(run.dir / "q.qtable", states, actions, &info);
+  if (info.world_hash != run.world.content_hash)
+    throw UsageError((run.dir / "q.qtable").string() +
+                     ": the table was trained on another world (hash " + hex64(info.world_hash) +
+                     ", config.yaml has " + hex64(run.world.content_hash) + ")");
+  return q;
+}
+
+nlohmann::json eval_json(const agents::GreedyEvaluation& e) {
+  return {{"steps", e.steps},     {"optimal_steps", e.optimal_steps}, {"success", e.success},
+          {"optimal", e.optimal}, {"physics_steps", e.physics_steps}, {"area_path", e.area_path}};
+}
+
+void run_eval(const EvalOptions& opt, CliContext& ctx) {
+  const RunFiles run = read_run(opt.run);
+  nlohmann::json result = {{"run", run.dir.string()}, {"world", run.world.name}};
+  std::string report;
+  char line[256];
+  if (run.world.kind == worlds::ExperimentKind::kBallFinding) {
+    agents::BallFindingEnv env(run.world.sim, run.world.ball_finding, 0);
+    const learning::AnyQTable q = load_table(run, env.num_states(), env.num_actions());
+    learning::Rng rng(static_cast<std::uint64_t>(opt.seed));
+    const agents::GreedyEvaluation start = agents::evaluate_greedy(env, q, rng);
+    result["start"] = eval_json(start);
+    std::snprintf(line, sizeof line, "from the start: %d decisions, optimum %d, %s\n", start.steps,
+                  start.optimal_steps,
+                  start.success ? (start.optimal ? "optimal" : "found") : "ball not reached");
+    report += line;
+    if (opt.placements > 0) {
+      const auto runs =
+          agents::evaluate_greedy_placements(run.world.sim, run.world.ball_finding, q,
+                                             opt.placements, static_cast<std::uint64_t>(opt.seed));
+      const agents::GreedySummary s = agents::summarize(runs);
+      nlohmann::json each = nlohmann::json::array();
+      for (const auto& r : runs) each.push_back(eval_json(r));
+      result["placements"] = {{"runs", s.runs},
+                              {"success_rate", s.success_rate},
+                              {"optimal_rate", s.optimal_rate},
+                              {"mean_steps", s.mean_steps},
+                              {"mean_optimal_steps", s.mean_optimal},
+                              {"mean_excess_steps", s.mean_excess},
+                              {"each", each}};
+      std::snprintf(line, sizeof line,
+                    "%d random placements: found %.0f%%, optimal %.0f%%, mean %.1f decisions vs "
+                    "optimum %.1f\n",
+                    s.runs, 100 * s.success_rate, 100 * s.optimal_rate, s.mean_steps,
+                    s.mean_optimal);
+      report += line;
+    }
+  } else if (run.world.kind == worlds::ExperimentKind::kGridworld) {
+    learning::Gridworld env(run.world.gridworld);
+    const learning::AnyQTable q = load_table(run, env.num_states(), env.num_actions());
+    learning::Rng rng(static_cast<std::uint64_t>(opt.seed));
+    const auto rollout = learning::greedy_rollout(env, q, env.num_states(), rng);
+    result["start"] = {
+        {"steps", rollout.steps()}, {"success", rollout.success}, {"return", rollout.total_reward}};
+    std::snprintf(line, sizeof line, "greedy path: %zu steps, return %g, %s\n", rollout.steps(),
+                  rollout.total_reward,
+                  rollout.success ? "goal reached" : "goal not reached (loops)");
+    report += line;
+  } else {
+    throw UsageError(run.dir.string() + ": nothing to evaluate for a run without an experiment");
+  }
+  const std::filesystem::path out = opt.out.empty() ? run.dir : std::filesystem::path(opt.out);
+  std::filesystem::create_directories(out);
+  write_json(out / "eval.json", result);
+  if (!opt.quiet) std::cout << report << "written to " << (out / "eval.json").string() << "\n";
+  ctx.exit_code = kExitOk;
+}
+
+}  // namespace
+
+void add_eval(CLI::App& app, CliContext& ctx) {
+  auto opt = std::make_shared<EvalOptions>();
+  CLI::App* sub =
+      app.add_subcommand("eval", "Follow a run's greedy policy; steps against the optimum");
+  sub->add_option("run", opt->run, "Run directory (from pitch train)")->required();
+  sub->add_option("--placements", opt->placements, "Also from K seeded random placements")
+      ->check(CLI::Range(0, 100000));
+  sub->add_option("--seed", opt->seed, "Seed of the placements and tie-breaking (default 1)")
+      ->check(CLI::Range(std::int64_t{0}, INT64_MAX));
+  sub->add_option("--out", opt->out, "Directory for eval.json (default RUN)");
+  sub->add_flag("--quiet", opt->quiet, "Print nothing");
+  sub->callback([opt, &ctx] { run_eval(*opt, ctx); });
+}
+
+}  // namespace pitch::cli

@@ -1,0 +1,41 @@
+// `pitch render RUN [--episodes 1,10,20,last] [--out DIR] [--no-grid] [--size WxH] [--quiet]`
+// Draws a run's recorded training trajectories (one image each and overlaid) and its greedy path.
+#include <iostream>
+
+#include "tools/pitch/commands.h"
+#include "tools/pitch/run_render.h"
+
+namespace pitch::cli {
+
+void add_render(CLI::App& app, CliContext& ctx) {
+  struct Options {
+    std::string run;
+    RenderRunOptions render;
+    std::string out;
+    bool no_grid = false;
+    bool quiet = false;
+  };
+  auto opt = std::make_shared<Options>();
+  CLI::App* sub = app.add_subcommand("render", "Draw a run's trajectories and greedy path to PNG");
+  sub->add_option("run", opt->run, "Run directory (from pitch train)")->required();
+  sub->add_option("--episodes", opt->render.episodes,
+                  "Episodes to draw, e.g. 1,10,20,last (default: all recorded)");
+  sub->add_option("--out", opt->out, "Image directory (default RUN/images)");
+  sub->add_option("--width", opt->render.width, "Image width in pixels (default 800)")
+      ->check(CLI::Range(64, 8192));
+  sub->add_option("--height", opt->render.height, "Image height in pixels (default 560)")
+      ->check(CLI::Range(64, 8192));
+  sub->add_flag("--no-grid", opt->no_grid, "Do not draw the area grid");
+  sub->add_flag("--quiet", opt->quiet, "Print nothing");
+  sub->callback([opt, &ctx] {
+    RenderRunOptions o = opt->render;
+    o.out = opt->out;
+    o.grid = !opt->no_grid;
+    const auto files = render_run(opt->run, o);
+    if (!opt->quiet)
+      for (const auto& f : files) std::cout << f.string() << "\n";
+    ctx.exit_code = 0;
+  });
+}
+
+}  // namespace pitch::cli
