@@ -12,6 +12,7 @@ add_executable(pitch
   run_render.cpp
   cmd_validate.cpp
   cmd_simulate.cpp
+  train_job.cpp
   cmd_train.cpp
   cmd_eval.cpp
   cmd_render.cpp)
