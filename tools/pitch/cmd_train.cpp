@@ -2,6 +2,7 @@
 // Trains the world's learner episode by episode and writes the run directory.
 #include <iostream>
 
+#include "tools/pitch/cli_error.h"
 #include "tools/pitch/commands.h"
 #include "tools/pitch/experiment.h"
 #include "tools/pitch/output_files.h"
