@@ -5,6 +5,11 @@ add_library(pitch_agents
   ball_finding.cpp
   ball_finding_eval.cpp
   drive_controller.cpp
+  goalkeeper.cpp
+  possession_state.cpp
+  shoot.cpp
+  shoot_actions.cpp
+  shoot_eval.cpp
   macro_action.cpp
   scripted_drivers.cpp)
 add_library(pitch::agents ALIAS pitch_agents)

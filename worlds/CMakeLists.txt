@@ -6,6 +6,7 @@ add_library(pitch_worlds
   sim_reader.cpp
   gridworld_reader.cpp
   ball_finding_reader.cpp
+  shoot_reader.cpp
   learning_reader.cpp
   world_loader.cpp
   describe.cpp

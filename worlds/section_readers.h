@@ -3,6 +3,7 @@
 #pragma once
 
 #include "agents/ball_finding_def.h"
+#include "agents/shoot_def.h"
 #include "learning/gridworld.h"
 #include "sim/world_def.h"
 #include "worlds/map_reader.h"
@@ -19,6 +20,16 @@ void read_gridworld(MapReader& experiment, learning::GridworldSpec& spec);
 /// experiment (kind: ball_finding) -> a validated BallFindingDef (needs the field of `sim`).
 void read_ball_finding(MapReader& experiment, const sim::WorldDef& sim,
                        agents::BallFindingDef& def);
+
+/// experiment (kind: shoot) -> a validated ShootDef (needs the field of `sim`).
+void read_shoot(MapReader& experiment, const sim::WorldDef& sim, agents::ShootDef& def);
+/// epoch -> EpochDef (tolerance, timeout, stay); finishes the reader.
+void read_epoch(MapReader& epoch, agents::EpochDef& def);
+/// buckets and actions of an experiment -> possession buckets and ball actions.
+void read_possession(MapReader& experiment, agents::PossessionBuckets& buckets,
+                     agents::BallActionDef& actions);
+/// keeper -> GoalkeeperDef; finishes the reader.
+void read_keeper(MapReader& keeper, agents::GoalkeeperDef& def);
 
 /// learning -> LearningDef.
 void read_learning(MapReader& learning, LearningDef& def);

@@ -8,6 +8,7 @@
 #include <vector>
 
 #include "agents/ball_finding_def.h"
+#include "agents/shoot_def.h"
 #include "learning/gridworld.h"
 #include "sim/world_def.h"
 
@@ -41,7 +42,7 @@ struct TrainingDef {
 };
 
 /// Which experiment the world sets up (`experiment.kind`).
-enum class ExperimentKind { kNone, kGridworld, kBallFinding };
+enum class ExperimentKind { kNone, kGridworld, kBallFinding, kShoot };
 
 /// A loaded world.
 struct World {
@@ -52,6 +53,7 @@ struct World {
   ExperimentKind kind = ExperimentKind::kNone;
   learning::GridworldSpec gridworld;    ///< when kind == kGridworld
   agents::BallFindingDef ball_finding;  ///< when kind == kBallFinding
+  agents::ShootDef shoot;               ///< when kind == kShoot
   LearningDef learning;
   TrainingDef training;
   std::string resolved_yaml;       ///< the merged config, canonical YAML

@@ -59,13 +59,16 @@ World read_world(Value tree, const std::string& path, const std::vector<std::str
   MapReader experiment = root.child("experiment");
   if (root.has("experiment")) {
     experiment.require("kind");
-    const std::string kind = experiment.choice("kind", "", {"gridworld", "ball_finding"});
+    const std::string kind = experiment.choice("kind", "", {"gridworld", "ball_finding", "shoot"});
     if (kind == "gridworld") {
       w.kind = ExperimentKind::kGridworld;
       read_gridworld(experiment, w.gridworld);
     } else if (kind == "ball_finding") {
       w.kind = ExperimentKind::kBallFinding;
       read_ball_finding(experiment, w.sim, w.ball_finding);
+    } else if (kind == "shoot") {
+      w.kind = ExperimentKind::kShoot;
+      read_shoot(experiment, w.sim, w.shoot);
     }
     experiment.finish();
   }
@@ -93,6 +96,8 @@ const char* kind_name(ExperimentKind kind) {
       return "gridworld";
     case ExperimentKind::kBallFinding:
       return "ball_finding";
+    case ExperimentKind::kShoot:
+      return "shoot";
   }
   return "?";
 }

@@ -7,6 +7,7 @@ add_executable(pitch
   experiment.cpp
   gridworld_experiment.cpp
   ball_finding_experiment.cpp
+  shoot_experiment.cpp
   trajectory_file.cpp
   run_reader.cpp
   run_render.cpp

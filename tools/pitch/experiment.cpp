@@ -14,6 +14,8 @@ std::unique_ptr<Experiment> make_experiment(const worlds::World& world,
       return make_gridworld_experiment(world);
     case worlds::ExperimentKind::kBallFinding:
       return make_ball_finding_experiment(world, options);
+    case worlds::ExperimentKind::kShoot:
+      return make_shoot_experiment(world, options);
     case worlds::ExperimentKind::kNone:
       break;
   }

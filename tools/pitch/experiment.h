@@ -45,6 +45,10 @@ std::unique_ptr<Experiment> make_gridworld_experiment(const worlds::World& world
 std::unique_ptr<Experiment> make_ball_finding_experiment(const worlds::World& world,
                                                          const ExperimentOptions& options);
 
+/// Shooting against a scripted goalkeeper on the physics.
+std::unique_ptr<Experiment> make_shoot_experiment(const worlds::World& world,
+                                                  const ExperimentOptions& options);
+
 /// The 1-based episodes named by a list like "1,10,20,last" or "all" (with `total`
 /// episodes); UsageError for anything else, and for episodes past `total` unless
 /// `drop_past_end` (then they are left out).

@@ -175,6 +175,7 @@ std::vector<fs::path> render_run(const fs::path& dir, const RenderRunOptions& op
       return render_ball_finding(run, options);
     case worlds::ExperimentKind::kGridworld:
       return render_gridworld(run, options);
+    case worlds::ExperimentKind::kShoot:
     case worlds::ExperimentKind::kNone:
       break;
   }
