@@ -4,6 +4,7 @@ add_executable(pitch_agents_tests
   ball_finding_training_test.cpp
   drivers_test.cpp
   macro_action_test.cpp
-  shoot_test.cpp)
+  shoot_test.cpp
+  confrontation_test.cpp)
 target_link_libraries(pitch_agents_tests PRIVATE pitch::agents GTest::gtest_main)
 gtest_discover_tests(pitch_agents_tests)

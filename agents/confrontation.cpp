@@ -1,0 +1,294 @@
+#include "agents/confrontation.h"
+
+#include <algorithm>
+#include <cmath>
+#include <stdexcept>
+
+#include "agents/grid_action.h"
+#include "sim/field.h"
+
+namespace pitch::agents {
+namespace {
+
+sim::WorldDef prepared(sim::WorldDef w, const ConfrontationDef& d) {
+  for (int t = 0; t < 2; ++t) {
+    auto& robots = w.teams[t].robots;
+    if (robots.empty()) robots.emplace_back();
+    const sim::RobotDef base = robots[0];
+    robots.resize(static_cast<std::size_t>(d.team_size), base);
+    const double sign = t == 0 ? -1.0 : 1.0;
+    for (int i = 0; i < d.team_size; ++i) {
+      const double y = (i - (d.team_size - 1) / 2.0) * 0.5;
+      robots[static_cast<std::size_t>(i)].start = {sign * (0.4 + 0.4 * i), y,
+                                                   t == 0 ? 0.0 : 3.14159265};
+    }
+  }
+  w.referee.reset_on_goal = true;
+  return w;
+}
+
+}  // namespace
+
+void validate(const ConfrontationDef& d) {
+  if (d.team_size < 1 || d.team_size > sim::kMaxRobotsPerTeam)
+    throw std::invalid_argument("confrontation: team_size must be 1..5");
+  if (!(d.epoch_time > 0) || !(d.role_hysteresis >= 0) || d.max_decisions < 1 ||
+      !(d.opponent_skill > 0 && d.opponent_skill <= 1))
+    throw std::invalid_argument(
+        "confrontation: epoch_time > 0, role_hysteresis >= 0, max_decisions >= 1, "
+        "opponent_skill in (0, 1]");
+  validate(d.keeper);
+  validate(d.actions);
+}
+
+std::uint32_t confrontation_states(const AreaGrid& grid) {
+  const auto a = static_cast<std::uint32_t>(grid.num_areas());
+  return a * a * 4u * 3u;
+}
+
+std::uint32_t confrontation_state(const AreaGrid& grid, int own_area, int ball_area,
+                                  PossessionFlag flag, Role role) {
+  const auto a = static_cast<std::uint32_t>(grid.num_areas());
+  return ((static_cast<std::uint32_t>(own_area) * a + static_cast<std::uint32_t>(ball_area)) * 4u +
+          static_cast<std::uint32_t>(flag)) *
+             3u +
+         static_cast<std::uint32_t>(role);
+}
+
+std::vector<Role> assign_roles(const sim::MatchState& s, const std::vector<int>& robots,
+                               const std::vector<Role>& previous, double hysteresis) {
+  const std::size_t n = robots.size();
+  std::vector<double> d(n);
+  for (std::size_t i = 0; i < n; ++i)
+    d[i] = (s.robots[static_cast<std::size_t>(robots[i])].pose.position() - s.ball.position).norm();
+  std::size_t attacker = static_cast<std::size_t>(std::min_element(d.begin(), d.end()) - d.begin());
+  for (std::size_t i = 0; i < n && i < previous.size(); ++i)
+    if (previous[i] == Role::kAttacker && d[i] <= d[attacker] + hysteresis) attacker = i;
+  std::vector<Role> roles(n, Role::kSupporter);
+  roles[attacker] = Role::kAttacker;
+  if (n > 1) {
+    std::size_t defender = attacker == 0 ? 1 : 0;
+    for (std::size_t i = 0; i < n; ++i)
+      if (i != attacker && d[i] > d[defender]) defender = i;
+    roles[defender] = Role::kDefender;
+  }
+  return roles;
+}
+
+ConfrontationEnv::ConfrontationEnv(const sim::WorldDef& world, const ConfrontationDef& def,
+                                   int record_every)
+    : def_((validate(def), def)),
+      match_(prepared(world, def)),
+      grid_(make_area_grid(world.field, def.grid)),
+      states_(confrontation_states(grid_)),
+      n_(def.team_size),
+      record_every_(record_every) {
+  epoch_steps_ = std::max(1, static_cast<int>(std::lround(def.epoch_time / world.physics.dt)));
+  for (int i = 0; i < n_; ++i) learners_.push_back(i);
+  if (def.opponent_learns)
+    for (int i = 0; i < n_; ++i) learners_.push_back(n_ + i);
+  roles_.assign(static_cast<std::size_t>(2 * n_), Role::kSupporter);
+  chase_ = make_driver("chase", match_.def(), world.seed);
+  if (!def.opponent_learns && n_ > 1) keeper_.emplace(match_.def(), 2 * n_ - 1, 1, def.keeper);
+}
+
+sim::Vec2 ConfrontationEnv::target_goal(int team) const {
+  return sim::attacked_goal(match_.def().field, team);
+}
+
+void ConfrontationEnv::update_roles() {
+  for (int t = 0; t < 2; ++t) {
+    std::vector<int> robots;
+    std::vector<Role> prev;
+    for (int i = 0; i < n_; ++i) {
+      robots.push_back(t * n_ + i);
+      prev.push_back(roles_[static_cast<std::size_t>(t * n_ + i)]);
+    }
+    const auto roles = assign_roles(match_.state(), robots, prev, def_.role_hysteresis);
+    for (int i = 0; i < n_; ++i) {
+      auto& r = roles_[static_cast<std::size_t>(t * n_ + i)];
+      if (episode_.decisions > 0 && r != roles[static_cast<std::size_t>(i)])
+        ++episode_.role_switches[t];
+      r = roles[static_cast<std::size_t>(i)];
+    }
+  }
+}
+
+void ConfrontationEnv::reset(learning::Rng& rng) {
+  match_.reset();
+  if (chase_) chase_->reset();
+  if (keeper_) keeper_->reset();
+  episode_ = {};
+  recorded_.clear();
+  for (int r = 0; r < 2 * n_; ++r) {
+    sim::Pose p = match_.state().robots[static_cast<std::size_t>(r)].pose;
+    p.x += rng.uniform(-0.1, 0.1);
+    p.y += rng.uniform(-0.1, 0.1);
+    match_.set_robot_pose(r, p);
+  }
+  match_.set_ball({rng.uniform(-0.1, 0.1), rng.uniform(-0.1, 0.1)});
+  roles_.assign(static_cast<std::size_t>(2 * n_), Role::kSupporter);
+  update_roles();
+  if (record_every_ > 0) recorded_.push_back(match_.state());
+}
+
+std::uint32_t ConfrontationEnv::state(int robot) const {
+  const sim::MatchState& s = match_.state();
+  const int team = robot < n_ ? 0 : 1;
+  PossessionFlag flag = PossessionFlag::kFree;
+  if (s.possession.robot == robot)
+    flag = PossessionFlag::kMe;
+  else if (s.possession.team == team)
+    flag = PossessionFlag::kTeammate;
+  else if (s.possession.team >= 0)
+    flag = PossessionFlag::kOpponent;
+  // Away learners see a mirrored field so both teams learn "toward +x".
+  sim::Vec2 me = s.robots[static_cast<std::size_t>(robot)].pose.position(), ball = s.ball.position;
+  if (team == 1) {
+    me = {-me.x, -me.y};
+    ball = {-ball.x, -ball.y};
+  }
+  return confrontation_state(grid_, area_of(grid_, me), area_of(grid_, ball), flag,
+                             roles_[static_cast<std::size_t>(robot)]);
+}
+
+bool ConfrontationEnv::step(const std::vector<std::uint32_t>& actions,
+                            std::vector<double>& rewards) {
+  if (actions.size() != learners_.size())
+    throw std::invalid_argument("ConfrontationEnv::step: one action per learner");
+  const sim::MatchState s0 = match_.state();
+  const int robots = 2 * n_;
+  // One controller per learner: a possession action when it holds the ball, else a grid move.
+  std::vector<std::optional<BallAction>> shots(static_cast<std::size_t>(robots));
+  std::vector<std::optional<GridMove>> moves(static_cast<std::size_t>(robots));
+  for (std::size_t k = 0; k < learners_.size(); ++k) {
+    const int r = learners_[k];
+    const int team = r < n_ ? 0 : 1;
+    const auto a = actions[k];
+    if (s0.possession.robot == r) {
+      const sim::Vec2 goal = target_goal(team);
+      const sim::Vec2 b = s0.ball.position;
+      const double side = (a == 1 ? -1.0 : 1.0) * (b.y >= 0 ? -1.0 : 1.0);
+      const double w = match_.def().field.goal.width / 2 - 0.06;
+      const double fwd = team == 0 ? 1.0 : -1.0;
+      switch (a) {
+        case 0:
+        case 1:
+          shots[static_cast<std::size_t>(r)].emplace(match_.def(), r, BallActionKind::kShot,
+                                                     sim::Vec2{goal.x + fwd * 0.05, side * w},
+                                                     def_.actions, s0);
+          break;
+        case 2:
+          shots[static_cast<std::size_t>(r)].emplace(match_.def(), r, BallActionKind::kDribble,
+                                                     goal, def_.actions, s0);
+          break;
+        default:
+          shots[static_cast<std::size_t>(r)].emplace(
+              match_.def(), r, BallActionKind::kDribble,
+              b + sim::Vec2{0.0, (a == 3 ? 1.0 : -1.0) * fwd}, def_.actions, s0);
+      }
+    } else {
+      // Away learners act on the mirrored grid: up/down and left/right swap.
+      GridAction g = static_cast<GridAction>(a);
+      if (team == 1) {
+        if (g == GridAction::kUp)
+          g = GridAction::kDown;
+        else if (g == GridAction::kDown)
+          g = GridAction::kUp;
+        else if (g == GridAction::kLeft)
+          g = GridAction::kRight;
+        else if (g == GridAction::kRight)
+          g = GridAction::kLeft;
+      }
+      moves[static_cast<std::size_t>(r)].emplace(match_.def(), grid_, def_.epoch, r, g, s0);
+    }
+  }
+
+  std::vector<sim::WheelCommand> cmd(static_cast<std::size_t>(robots));
+  std::array<int, 2> steals{}, goals{};
+  for (int k = 0; k < epoch_steps_; ++k) {
+    const sim::MatchState& s = match_.state();
+    if (!def_.opponent_learns) {
+      chase_->commands(s, cmd);
+      for (int r = n_; r < robots; ++r) {
+        auto& c = cmd[static_cast<std::size_t>(r)];
+        c.left *= def_.opponent_skill;
+        c.right *= def_.opponent_skill;
+      }
+      if (keeper_) cmd[static_cast<std::size_t>(keeper_->robot())] = keeper_->command(s);
+    }
+    for (int r : learners_) {
+      auto& c = cmd[static_cast<std::size_t>(r)];
+      auto& shot = shots[static_cast<std::size_t>(r)];
+      auto& move = moves[static_cast<std::size_t>(r)];
+      if (shot && !shot->done())
+        c = shot->command(s);
+      else if (move && !move->done())
+        c = move->command(s);
+      else
+        c = {};
+    }
+    const sim::MatchState& n = match_.step(cmd);
+    ++episode_.physics_steps;
+    if (record_every_ > 0 && n.tick % record_every_ == 0) recorded_.push_back(n);
+    if (n.events.steal_team >= 0) ++steals[static_cast<std::size_t>(n.events.steal_team)];
+    if (n.events.goal_team >= 0) ++goals[static_cast<std::size_t>(n.events.goal_team)];
+    if (n.fault != sim::Fault::kNone) break;
+  }
+  ++episode_.decisions;
+  const sim::MatchState& s = match_.state();
+  update_roles();
+
+  const ConfrontationRewards& w = def_.rewards;
+  if (episode_.reward_terms.empty())
+    episode_.reward_terms = {
+        {"reward_goal", 0}, {"reward_conceded", 0},          {"reward_steal", 0},
+        {"reward_lost", 0}, {"reward_attacker_progress", 0}, {"reward_defender_goal_side", 0},
+        {"reward_step", 0}};
+  rewards.assign(learners_.size(), 0.0);
+  for (std::size_t k = 0; k < learners_.size(); ++k) {
+    const int r = learners_[k];
+    const int team = r < n_ ? 0 : 1, other = 1 - team;
+    const sim::Vec2 goal = target_goal(team), own = target_goal(other);
+    const double progress = (s0.ball.position - goal).norm() - (s.ball.position - goal).norm();
+    const Role role = roles_[static_cast<std::size_t>(r)];
+    const sim::Vec2 me = s.robots[static_cast<std::size_t>(r)].pose.position();
+    const bool goal_side = (me - own).norm() < (s.ball.position - own).norm();
+    const double terms[] = {
+        w.goal * goals[team],
+        w.conceded * goals[other],
+        w.steal * steals[team],
+        w.lost * steals[other],
+        role == Role::kAttacker && s.events.goal_team < 0 && goals[0] + goals[1] == 0
+            ? w.attacker_progress * progress
+            : 0.0,
+        role == Role::kDefender && goal_side ? w.defender_goal_side : 0.0,
+        w.step};
+    double sum = 0;
+    for (std::size_t t = 0; t < 7; ++t) {
+      sum += terms[t];
+      if (team == 0) episode_.reward_terms[t].second += terms[t];
+    }
+    rewards[k] = sum;
+    episode_.reward[static_cast<std::size_t>(team)] += sum;
+  }
+  episode_.goals[0] += goals[0];
+  episode_.goals[1] += goals[1];
+  episode_.done = s.fault != sim::Fault::kNone ||
+                  episode_.decisions >= static_cast<std::uint64_t>(def_.max_decisions);
+  return episode_.done;
+}
+
+double ConfrontationEnv::possession_ratio(int team) const {
+  const auto& t = match_.record().possession_time;
+  const double both = t[0] + t[1];
+  return both > 0 ? t[static_cast<std::size_t>(team)] / both : 0.0;
+}
+
+double ConfrontationEnv::steal_ratio(int team) const {
+  const auto& r = match_.record();
+  const int opp = r.possessions[static_cast<std::size_t>(1 - team)];
+  return opp > 0 ? static_cast<double>(r.steals[static_cast<std::size_t>(team)]) / opp : 0.0;
+}
+
+}  // namespace pitch::agents

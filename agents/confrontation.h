@@ -1,0 +1,139 @@
+// pitch::agents multi-agent confrontation (DESIGN.md sections 3 and 5): two teams on the physics.
+// The home team learns; the away team is scripted (chasers that push the ball toward the home
+// goal, its last robot a keeper-like defender; wheel speeds scaled by `opponent_skill`) or
+// learns too (head to head). Every decision epoch lasts `epoch_time` for all robots at once.
+//
+// Learner state (per robot): own area x ball area on a coarse grid (cols x rows + 2 goals),
+// possession flag {me, teammate, opponent, free}, role {attacker, supporter, defender}:
+// areas^2 * 4 * 3 states (4 x 3 grid: 14^2 * 12 = 2,352). Actions: the five grid moves; when the
+// robot itself holds the ball, the five possession actions of shoot.h instead.
+// Roles: each epoch the team's robot nearest the ball is attacker, the farthest defender, the
+// rest supporters; the current attacker keeps its role unless another is nearer by more than
+// `role_hysteresis` metres.
+#pragma once
+
+#include <array>
+#include <cstdint>
+#include <memory>
+#include <optional>
+#include <string>
+#include <vector>
+
+#include "agents/area_grid.h"
+#include "agents/goalkeeper.h"
+#include "agents/scripted_drivers.h"
+#include "agents/shoot_actions.h"
+#include "learning/rng.h"
+#include "sim/match.h"
+
+namespace pitch::agents {
+
+/// Roles of a team's robots.
+enum class Role : std::uint8_t { kAttacker = 0, kSupporter = 1, kDefender = 2 };
+
+/// Reward terms (each logged per episode, summed over the home learners).
+struct ConfrontationRewards {
+  double goal = 10.0;                ///< every learner of the scoring team
+  double conceded = -10.0;           ///< every learner of the team scored against
+  double steal = 2.0;                ///< every learner of the team that stole the ball
+  double lost = -2.0;                ///< every learner of the team the ball was stolen from
+  double attacker_progress = 1.0;    ///< the attacker, per metre the ball moved toward its target
+  double defender_goal_side = 0.05;  ///< the defender, per epoch it is between ball and own goal
+  double step = -0.01;               ///< every learner, every epoch
+};
+
+/// The confrontation experiment.
+struct ConfrontationDef {
+  int team_size = 2;              ///< robots per team (2 or 3)
+  GridDef grid{4, 3};             ///< the learners' coarse area grid
+  EpochDef epoch{0.3, 1.0, 0.1};  ///< grid-move tolerance (timeout capped by epoch_time)
+  double epoch_time = 0.4;        ///< length of every decision epoch, s
+  double role_hysteresis = 0.1;   ///< m
+  int max_decisions = 150;        ///< epochs per episode
+  bool opponent_learns = false;   ///< head to head: the away team learns too
+  double opponent_skill = 0.6;    ///< scripted opponents' wheel-speed scale, (0, 1]
+  GoalkeeperDef keeper{0.4, 0.3, 0.05, 8.0};  ///< the scripted team's defender
+  BallActionDef actions;
+  ConfrontationRewards rewards;
+};
+
+/// Throws std::invalid_argument for a bad definition.
+void validate(const ConfrontationDef& def);
+
+/// The possession flag of a robot's state.
+enum class PossessionFlag : std::uint8_t { kMe = 0, kTeammate = 1, kOpponent = 2, kFree = 3 };
+
+/// The state index of (own area, ball area, flag, role) on `grid`.
+std::uint32_t confrontation_state(const AreaGrid& grid, int own_area, int ball_area,
+                                  PossessionFlag flag, Role role);
+/// Number of learner states on `grid`.
+std::uint32_t confrontation_states(const AreaGrid& grid);
+/// Roles of one team's robots (indices `robots` into state.robots) by distance to the ball,
+/// keeping `previous` attacker unless another is nearer by more than `hysteresis`.
+std::vector<Role> assign_roles(const sim::MatchState& state, const std::vector<int>& robots,
+                               const std::vector<Role>& previous, double hysteresis);
+
+/// Counters of one episode.
+struct ConfrontationEpisode {
+  std::uint64_t decisions = 0;
+  std::uint64_t physics_steps = 0;
+  std::array<int, 2> goals{};
+  std::array<int, 2> role_switches{};
+  std::array<double, 2> reward{};                            ///< summed over each team's learners
+  std::vector<std::pair<std::string, double>> reward_terms;  ///< home team, per term
+  bool done = false;
+};
+
+/// The two-team environment. Robots 0..n-1 are home, n..2n-1 away.
+class ConfrontationEnv {
+ public:
+  /// Builds the match (teams resized to def.team_size, kick-off resets after goals).
+  ConfrontationEnv(const sim::WorldDef& world, const ConfrontationDef& def, int record_every = 0);
+  /// Number of learner states.
+  std::uint32_t num_states() const { return states_; }
+  /// 5.
+  std::uint32_t num_actions() const { return 5; }
+  /// Robots that learn: home robots, and away robots in head-to-head.
+  const std::vector<int>& learners() const { return learners_; }
+  /// Starts an episode: kick-off positions jittered by up to 10 cm from `rng`.
+  void reset(learning::Rng& rng);
+  /// The state of learner robot `robot`.
+  std::uint32_t state(int robot) const;
+  /// Runs one epoch with one action per learner (in learners() order); fills rewards per
+  /// learner. Returns true when the episode ended (max_decisions or a fault).
+  bool step(const std::vector<std::uint32_t>& actions, std::vector<double>& rewards);
+  /// The match.
+  const sim::Match& match() const { return match_; }
+  /// This episode's counters.
+  const ConfrontationEpisode& episode() const { return episode_; }
+  /// Possession ratio of `team`: its possession time / both teams' (0 if none).
+  double possession_ratio(int team) const;
+  /// Steal ratio of `team`: steals by it / possessions of the other team (0 if none).
+  double steal_ratio(int team) const;
+  /// Current role of robot `robot`.
+  Role role(int robot) const { return roles_[static_cast<std::size_t>(robot)]; }
+  /// Physics steps per epoch.
+  int epoch_steps() const { return epoch_steps_; }
+  /// Recorded robot poses (flattened, robot-major per instant) every record_every steps.
+  const std::vector<sim::MatchState>& recorded() const { return recorded_; }
+
+ private:
+  void update_roles();
+  sim::Vec2 target_goal(int team) const;
+
+  ConfrontationDef def_;
+  sim::Match match_;
+  AreaGrid grid_;
+  std::uint32_t states_ = 0;
+  int n_ = 2;
+  int epoch_steps_ = 1;
+  int record_every_ = 0;
+  std::vector<int> learners_;
+  std::vector<Role> roles_;
+  std::unique_ptr<Driver> chase_;
+  std::optional<Goalkeeper> keeper_;
+  ConfrontationEpisode episode_;
+  std::vector<sim::MatchState> recorded_;
+};
+
+}  // namespace pitch::agents

@@ -1,0 +1,57 @@
+// Team play: role assignment with hysteresis and determinism of multi-agent training.
+#include <gtest/gtest.h>
+
+#include "agents/team_trainer.h"
+
+namespace pitch::agents {
+namespace {
+
+sim::WorldDef team_world() {
+  sim::WorldDef w;
+  w.ball.restitution = 0.1;
+  w.referee.possession_gap = 0.03;
+  w.teams[0].robots.emplace_back();
+  w.teams[1].robots.emplace_back();
+  return w;
+}
+
+std::vector<double> run(std::uint64_t seed, bool share) {
+  ConfrontationDef d;
+  d.max_decisions = 20;
+  ConfrontationEnv env(team_world(), d);
+  TeamLearnerConfig c;
+  c.share = {share, false};
+  TeamTrainer t(env, c, seed);
+  std::vector<double> out;
+  for (int e = 0; e < 3; ++e) {
+    const auto r = t.run_episode();
+    out.insert(out.end(), {r.possession_ratio_home, r.steal_ratio_home, r.return_home,
+                           static_cast<double>(r.physics_steps)});
+  }
+  out.push_back(t.q(0).value(0, 0));
+  return out;
+}
+
+TEST(TeamTrainer, SameSeedRepeatsDifferentSeedsDiffer) {
+  EXPECT_EQ(run(3, true), run(3, true));
+  EXPECT_NE(run(3, true), run(4, true));
+}
+
+TEST(Roles, NearestIsAttackerWithHysteresis) {
+  sim::MatchState s;
+  s.robot_count = 2;
+  s.ball.position = {0, 0};
+  s.robots[0].pose = {0.30, 0, 0};
+  s.robots[1].pose = {0.25, 0, 0};
+  // Robot 0 was attacker and is only 5 cm farther: it keeps the role.
+  auto r = assign_roles(s, {0, 1}, {Role::kAttacker, Role::kDefender}, 0.1);
+  EXPECT_EQ(r[0], Role::kAttacker);
+  EXPECT_EQ(r[1], Role::kDefender);
+  // Without hysteresis the nearer robot takes it.
+  r = assign_roles(s, {0, 1}, {Role::kAttacker, Role::kDefender}, 0.0);
+  EXPECT_EQ(r[1], Role::kAttacker);
+  EXPECT_EQ(r[0], Role::kDefender);
+}
+
+}  // namespace
+}  // namespace pitch::agents
