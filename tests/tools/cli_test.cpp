@@ -153,6 +153,28 @@ TEST(Cli, SimulatePrintsTheFinalHashLast) {
   EXPECT_EQ(simulate("d", 5, "chase"), simulate("e", 5, "chase"));
 }
 
+TEST(Cli, SimulateAnyFieldAndFiveRobotsPerTeam) {
+  TempDir dir("cli_5v5");
+  std::string robots[2];
+  for (int t = 0; t < 2; ++t)
+    for (int i = 0; i < 5; ++i)
+      robots[t] += std::string(i ? ", " : "") + "{start: [" + (t ? "0.8" : "-0.8") + ", " +
+                   std::to_string(-0.8 + 0.4 * i) + ", " + (t ? "3.14" : "0") + "]}";
+  std::ofstream(dir.path() / "big.yaml")
+      << "extends: " << kField
+      << "\nname: big\nfield: {length: 6.0, width: 2.2, goal: {width: 0.6}}\n"
+      << "teams:\n  home: {robots: [" << robots[0] << "]}\n  away: {robots: [" << robots[1]
+      << "]}\n";
+  const CommandResult r =
+      run_pitch("simulate " + (dir.path() / "big.yaml").string() +
+                " --seconds 5 --drive chase --quiet --out " + (dir.path() / "s").string());
+  ASSERT_EQ(r.exit_code, 0) << r.err;
+  const auto summary = nlohmann::json::parse(slurp(dir.path() / "s" / "summary.json"));
+  EXPECT_EQ(summary["faults"], 0);
+  const std::string csv = slurp(dir.path() / "s" / "snapshots.csv");
+  EXPECT_NE(csv.find("r9_omega"), std::string::npos);  // ten robots in the snapshots
+}
+
 TEST(Cli, SimulateWritesJsonLines) {
   TempDir dir("cli_jsonl");
   const CommandResult r =

@@ -45,6 +45,21 @@ TEST(WorldLoader, TextbookWorldsLoad) {
   EXPECT_EQ(cliff.gridworld.cliff.back().row, 3);
 }
 
+TEST(WorldLoader, TextbookWorldFilesAreTheBooksWorlds) {
+  const auto same = [](const learning::GridworldSpec& a, const learning::GridworldSpec& b) {
+    return a.rows == b.rows && a.cols == b.cols && a.start == b.start && a.goal == b.goal &&
+           a.wind == b.wind && a.cliff == b.cliff && a.step_reward == b.step_reward &&
+           a.cliff_reward == b.cliff_reward && a.cliff_returns_to_start == b.cliff_returns_to_start;
+  };
+  EXPECT_TRUE(same(load_world(kSource + "/worlds/gridworld/windy.yaml").gridworld,
+                   learning::windy_gridworld_spec()));
+  learning::GridworldSpec cliff = learning::cliff_walking_spec();
+  learning::GridworldSpec loaded = load_world(kSource + "/worlds/gridworld/cliff.yaml").gridworld;
+  if (loaded.wind.empty()) loaded.wind.assign(static_cast<std::size_t>(loaded.cols), 0);
+  if (cliff.wind.empty()) cliff.wind.assign(static_cast<std::size_t>(cliff.cols), 0);
+  EXPECT_TRUE(same(loaded, cliff));
+}
+
 TEST(WorldLoader, BallFindingWorldsLoad) {
   const World w = load_world(kSource + "/worlds/ball_finding_1602.yaml");
   ASSERT_EQ(w.kind, ExperimentKind::kBallFinding);
