@@ -14,9 +14,9 @@ namespace pitch::sim {
 
 /// Fixed-step integration settings.
 struct PhysicsDef {
-  double dt = 1.0 / 60.0;        ///< step length in seconds
-  int velocity_iterations = 8;   ///< Box2D velocity solver iterations
-  int position_iterations = 3;   ///< Box2D position solver iterations
+  double dt = 1.0 / 60.0;       ///< step length in seconds
+  int velocity_iterations = 8;  ///< Box2D velocity solver iterations
+  int position_iterations = 3;  ///< Box2D position solver iterations
 };
 
 /// A goal pocket, centred on a short wall.
@@ -27,21 +27,21 @@ struct GoalDef {
 
 /// The playing field: a rectangle with walls and a goal in each short wall.
 struct FieldDef {
-  double length = 4.00;            ///< x extent, metres
-  double width = 2.80;             ///< y extent, metres
-  double wall_restitution = 0.5;   ///< ball-wall bounce speed ratio
-  double wall_friction = 0.2;      ///< wall friction coefficient
+  double length = 4.00;           ///< x extent, metres
+  double width = 2.80;            ///< y extent, metres
+  double wall_restitution = 0.5;  ///< ball-wall bounce speed ratio
+  double wall_friction = 0.2;     ///< wall friction coefficient
   GoalDef goal;
 };
 
 /// The ball (a golf ball by default).
 struct BallDef {
-  double radius = 0.0213;               ///< metres
-  double mass = 0.046;                  ///< kilograms
-  double rolling_deceleration = 0.3;    ///< constant deceleration while rolling, m/s^2
-  double linear_damping = 0.05;         ///< extra velocity-proportional damping, 1/s
-  double restitution = 0.5;             ///< ball-robot bounce
-  Vec2 position{0.0, 0.0};              ///< kick-off position
+  double radius = 0.0213;             ///< metres
+  double mass = 0.046;                ///< kilograms
+  double rolling_deceleration = 0.3;  ///< constant deceleration while rolling, m/s^2
+  double linear_damping = 0.05;       ///< extra velocity-proportional damping, 1/s
+  double restitution = 0.5;           ///< ball-robot bounce
+  Vec2 position{0.0, 0.0};            ///< kick-off position
 };
 
 /// The optional kicker on a robot's front face.
@@ -52,14 +52,14 @@ struct KickerDef {
 
 /// A differential-drive robot (a cube with two wheels).
 struct RobotDef {
-  double size = 0.075;             ///< side of the square body, metres
-  double mass = 0.5;               ///< kilograms
-  double wheel_base = 0.065;       ///< distance between the wheels, metres
-  double max_wheel_speed = 1.5;    ///< m/s
-  double max_wheel_accel = 6.0;    ///< m/s^2, commanded wheel speed slew limit
-  double traction = 0.8;           ///< wheel-ground friction coefficient (limits drive force)
+  double size = 0.075;           ///< side of the square body, metres
+  double mass = 0.5;             ///< kilograms
+  double wheel_base = 0.065;     ///< distance between the wheels, metres
+  double max_wheel_speed = 1.5;  ///< m/s
+  double max_wheel_accel = 6.0;  ///< m/s^2, commanded wheel speed slew limit
+  double traction = 0.8;         ///< wheel-ground friction coefficient (limits drive force)
   KickerDef kicker;
-  Pose start;                      ///< kick-off pose
+  Pose start;  ///< kick-off pose
 };
 
 /// One team: its robots in order. Team 0 is "home" (attacks +x), team 1 "away".
@@ -69,11 +69,11 @@ struct TeamDef {
 
 /// Referee rules.
 struct RefereeDef {
-  double possession_gap = 0.02;        ///< ball-body gap under which a robot may control it, m
-  double possession_min_time = 0.1;    ///< time within the gap before control counts, s
-  double steal_max_free_time = 1.0;    ///< longest free-ball gap for a change to count as steal, s
-  bool reset_on_goal = true;           ///< kick-off reset after a goal
-  double max_speed = 20.0;             ///< any body faster than this (m/s) is a fault
+  double possession_gap = 0.02;      ///< ball-body gap under which a robot may control it, m
+  double possession_min_time = 0.1;  ///< time within the gap before control counts, s
+  double steal_max_free_time = 1.0;  ///< longest free-ball gap for a change to count as steal, s
+  bool reset_on_goal = true;         ///< kick-off reset after a goal
+  double max_speed = 20.0;           ///< any body faster than this (m/s) is a fault
 };
 
 /// A whole world: what Match needs to build and run the physics.
