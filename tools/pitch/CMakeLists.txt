@@ -13,6 +13,8 @@ add_executable(pitch
   run_render.cpp
   cmd_validate.cpp
   cmd_simulate.cpp
+  checkpoint.cpp
+  signals.cpp
   train_job.cpp
   cmd_train.cpp
   cmd_eval.cpp

@@ -71,9 +71,36 @@ class BallFindingExperiment : public Experiment {
     }
   }
 
+  nlohmann::json save_state(learning::Trainer& trainer) const override {
+    std::uint64_t physics_steps = base_physics_steps_, faults = base_faults_;
+    for (int i = 0; i < trainer.num_entities(); ++i) {
+      const auto& env = static_cast<agents::BallFindingEnv&>(trainer.environment(i));
+      physics_steps += env.total_physics_steps();
+      faults += env.total_faults();
+    }
+    return {{"converged_episode", converged_episode_},
+            {"moves", moves_},
+            {"moves_reached", moves_reached_},
+            {"physics_steps", physics_steps},
+            {"faults", faults}};
+  }
+
+  void restore_state(const nlohmann::json& state) override {
+    try {
+      converged_episode_ = state.at("converged_episode").get<std::uint64_t>();
+      moves_ = state.at("moves").get<std::uint64_t>();
+      moves_reached_ = state.at("moves_reached").get<std::uint64_t>();
+      // The environments restart their totals at 0: these are added in finish().
+      base_physics_steps_ = state.at("physics_steps").get<std::uint64_t>();
+      base_faults_ = state.at("faults").get<std::uint64_t>();
+    } catch (const nlohmann::json::exception& e) {
+      throw UsageError(std::string("ball-finding checkpoint state: ") + e.what());
+    }
+  }
+
   void finish(learning::Trainer& trainer, nlohmann::json& summary,
               const std::filesystem::path& run_dir) const override {
-    std::uint64_t physics_steps = 0, faults = 0;
+    std::uint64_t physics_steps = base_physics_steps_, faults = base_faults_;
     for (int i = 0; i < trainer.num_entities(); ++i) {
       const auto& env = static_cast<agents::BallFindingEnv&>(trainer.environment(i));
       physics_steps += env.total_physics_steps();
@@ -133,6 +160,8 @@ class BallFindingExperiment : public Experiment {
   std::uint64_t converged_episode_ = 0;
   std::uint64_t moves_ = 0;
   std::uint64_t moves_reached_ = 0;
+  std::uint64_t base_physics_steps_ = 0;  ///< before the checkpoint this run resumed from
+  std::uint64_t base_faults_ = 0;
 };
 
 }  // namespace

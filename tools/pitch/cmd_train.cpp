@@ -1,4 +1,5 @@
 // `pitch train WORLD.yaml [--algo A] [--episodes N] [--seed S] [--set k=v].. [--out DIR] [--quiet]`
+// `pitch train --resume RUN [--checkpoint-every K] [--quiet]`
 // Trains the world's learner episode by episode and writes the run directory.
 #include <iostream>
 
@@ -7,6 +8,7 @@
 #include "tools/pitch/experiment.h"
 #include "tools/pitch/output_files.h"
 #include "tools/pitch/run_render.h"
+#include "tools/pitch/signals.h"
 #include "tools/pitch/train_job.h"
 #include "worlds/world_loader.h"
 
@@ -22,6 +24,8 @@ struct TrainOptions {
   std::string out;
   bool quiet = false;
   bool render = false;
+  std::int64_t checkpoint_every = -1;
+  std::string resume;
   ExperimentOptions experiment;
 };
 
@@ -35,14 +39,33 @@ std::vector<std::string> overrides_of(const TrainOptions& o) {
 }
 
 void run_train(const TrainOptions& opt, CliContext& ctx) {
-  const worlds::World world = worlds::load_world(opt.world, overrides_of(opt));
   TrainJob job;
-  job.out = opt.out.empty() ? default_run_dir(world.name, world.learning.algo, world.seed)
-                            : std::filesystem::path(opt.out);
+  worlds::World world;
+  if (!opt.resume.empty()) {
+    job.out = opt.resume;
+    job.resume = true;
+    world = worlds::load_world((job.out / "config.yaml").string(), {});
+  } else {
+    world = worlds::load_world(opt.world, overrides_of(opt));
+    job.out = opt.out.empty() ? default_run_dir(world.name, world.learning.algo, world.seed)
+                              : std::filesystem::path(opt.out);
+  }
   job.experiment = opt.experiment;
   job.command = ctx.command;
   job.quiet = opt.quiet;
-  train_world(world, job);
+  job.checkpoint_every = opt.checkpoint_every;
+  // SIGINT / SIGTERM: finish the episode, checkpoint, exit 130 / 143 (docs/reliability.md).
+  install_stop_handlers();
+  job.stop = &stop_signal();
+  try {
+    train_world(world, job);
+  } catch (const Interrupted& e) {
+    remove_stop_handlers();
+    std::cerr << "pitch: " << e.what() << "\n";
+    ctx.exit_code = exit_code_for_signal(e.signal());
+    return;
+  }
+  remove_stop_handlers();
   if (!opt.quiet) std::cout << "run written to " << job.out.string() << "\n";
   if (opt.render) {
     const auto images = render_run(job.out, {});
@@ -60,7 +83,7 @@ void add_train(CLI::App& app, CliContext& ctx) {
   auto opt = std::make_shared<TrainOptions>();
   CLI::App* sub =
       app.add_subcommand("train", "Train a learner on a world and write a run directory");
-  sub->add_option("world", opt->world, "World file (YAML)")->required();
+  sub->add_option("world", opt->world, "World file (YAML); not with --resume");
   sub->add_option("--algo", opt->algo, "Learning algorithm (overrides learning.algo)")
       ->check(CLI::IsMember({"sarsa", "q-learning", "optimized-sarsa", "td0"}));
   sub->add_option("--episodes", opt->episodes, "Training episodes (overrides training.episodes)")
@@ -75,10 +98,26 @@ void add_train(CLI::App& app, CliContext& ctx) {
   sub->add_option("--placements", opt->experiment.placements,
                   "Also evaluate the greedy policy from K random placements")
       ->check(CLI::Range(0, 100000));
+  sub->add_option("--checkpoint-every", opt->checkpoint_every,
+                  "Checkpoint every K episodes (overrides training.checkpoint_every; 0: none)")
+      ->check(CLI::Range(std::int64_t{0}, std::int64_t{100'000'000}));
+  sub->add_option("--resume", opt->resume,
+                  "Continue the run directory RUN from its last checkpoint (no world, no options "
+                  "but --checkpoint-every, --quiet, --render)");
   sub->add_flag("--render", opt->render, "Draw the trajectories to RUN/images when done");
   sub->add_flag("--quiet", opt->quiet, "No progress output");
   sub->callback([opt, sub, &ctx] {
     opt->experiment.record_strict = sub->count("--record-episodes") > 0;
+    if (opt->resume.empty() && opt->world.empty())
+      throw UsageError("train: a world file is required (or --resume RUN)");
+    if (!opt->resume.empty()) {
+      for (const char* o : {"world", "--algo", "--episodes", "--seed", "--set", "--out",
+                            "--record-episodes", "--placements"})
+        if (sub->count(o) > 0)
+          throw UsageError(std::string("train --resume: ") + o +
+                           " cannot be changed on resume (the run's config.yaml and checkpoint "
+                           "decide)");
+    }
     run_train(*opt, ctx);
   });
 }

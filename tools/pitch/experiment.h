@@ -8,6 +8,7 @@
 #include <nlohmann/json.hpp>
 
 #include "learning/trainer.h"
+#include "tools/pitch/cli_error.h"
 #include "worlds/world.h"
 
 namespace pitch::cli {
@@ -26,6 +27,16 @@ class Experiment {
   /// (e.g. the greedy path); may write files into `run_dir`.
   virtual void finish(learning::Trainer& trainer, nlohmann::json& summary,
                       const std::filesystem::path& run_dir) const = 0;
+  /// The experiment's own state at an episode boundary, for a checkpoint (restore_state of it
+  /// into a fresh experiment of the same world continues identically). The default throws
+  /// UsageError "checkpointing not supported for this experiment".
+  virtual nlohmann::json save_state(learning::Trainer&) const {
+    throw UsageError("checkpointing not supported for this experiment");
+  }
+  /// Restores a save_state() into a fresh experiment; UsageError when it does not fit.
+  virtual void restore_state(const nlohmann::json&) {
+    throw UsageError("checkpointing not supported for this experiment");
+  }
 };
 
 /// What the command line asks of an experiment besides the world.

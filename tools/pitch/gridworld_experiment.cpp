@@ -36,6 +36,10 @@ class GridworldExperiment : public Experiment {
     summary["greedy_path"] = cells;
   }
 
+  // Nothing carries over between episodes besides the trainer's own state.
+  nlohmann::json save_state(learning::Trainer&) const override { return nlohmann::json::object(); }
+  void restore_state(const nlohmann::json&) override {}
+
  private:
   worlds::World world_;
 };

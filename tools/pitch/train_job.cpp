@@ -3,12 +3,16 @@
 #include "tools/pitch/train_job.h"
 
 #include <chrono>
+#include <csignal>
 
 #include "learning/table_file.h"
+#include "tools/pitch/confrontation_job.h"
+#include "tools/pitch/checkpoint.h"
 #include "tools/pitch/cli_error.h"
 #include "tools/pitch/output_files.h"
 #include "tools/pitch/progress.h"
 #include "tools/pitch/run_files.h"
+#include "tools/pitch/signals.h"
 #include "worlds/learner_config.h"
 
 namespace pitch::cli {
@@ -29,9 +33,56 @@ learning::TableInfo table_info(const learning::LearnerConfig& c, const worlds::W
   return info;
 }
 
+/// The metrics text of a resumed run: the checkpoint's rows, then the rows trained since.
+std::string joined_metrics(const std::string& before, MetricsTable& since) {
+  if (since.rows() == 0) return before;
+  const std::string& now = since.csv();
+  if (before.empty()) return now;
+  const std::size_t header_end = now.find('\n');
+  return before + now.substr(header_end == std::string::npos ? now.size() : header_end + 1);
+}
+
+nlohmann::json options_json(const ExperimentOptions& o) {
+  return {{"record_episodes", o.record_episodes},
+          {"record_strict", o.record_strict},
+          {"placements", o.placements}};
+}
+
+ExperimentOptions options_of(const nlohmann::json& j) {
+  ExperimentOptions o;
+  o.record_episodes = j.at("record_episodes").get<std::string>();
+  o.record_strict = j.at("record_strict").get<bool>();
+  o.placements = j.at("placements").get<int>();
+  return o;
+}
+
 }  // namespace
 
-nlohmann::json train_world(const worlds::World& world, const TrainJob& opt) {
+nlohmann::json train_world(const worlds::World& world, const TrainJob& job) {
+  if (world.kind == worlds::ExperimentKind::kConfrontation) return train_confrontation(world, job);
+  const std::filesystem::path& dir = job.out;
+  TrainJob opt = job;
+  Checkpoint resumed;
+  if (opt.resume) {
+    if (!has_checkpoint(dir))
+      throw UsageError(dir.string() + ": no checkpoint to resume from (" +
+                       (std::filesystem::exists(dir / "summary.json") ? "the run is finished"
+                                                                      : "checkpoint.json missing") +
+                       ")");
+    resumed = read_checkpoint(dir);
+    if (resumed.meta.world_hash != world.content_hash)
+      throw UsageError((dir / "config.yaml").string() +
+                       ": does not match the checkpoint (world hash differs)");
+    try {
+      opt.experiment = options_of(resumed.meta.options);
+    } catch (const nlohmann::json::exception& e) {
+      throw UsageError((dir / kCheckpointFile).string() + ": bad options: " + e.what());
+    }
+    if (opt.checkpoint_every < 0)
+      opt.checkpoint_every = static_cast<std::int64_t>(resumed.meta.checkpoint_every);
+  }
+  if (opt.checkpoint_every < 0) opt.checkpoint_every = world.training.checkpoint_every;
+
   const auto experiment = make_experiment(world, opt.experiment);
   parse_episode_list(opt.experiment.record_episodes,
                      static_cast<std::uint64_t>(world.training.episodes),
@@ -50,31 +101,66 @@ nlohmann::json train_world(const worlds::World& world, const TrainJob& opt) {
     throw UsageError(world.path + ": learning.max_table_mb: " + e.what());
   }
 
-  const std::filesystem::path& dir = opt.out;
-  prepare_run_dir(dir);
-  write_file_atomic(dir / "config.yaml", world.resolved_yaml);
-  write_json(dir / "manifest.json", make_manifest(world, opt.command, "train"));
-
   const auto episodes = static_cast<std::uint64_t>(world.training.episodes);
+  const learning::TableInfo info = table_info(config, world);
+  std::uint64_t successes = 0;
+  if (opt.resume) {
+    if (resumed.meta.episodes != episodes || resumed.trainer.episode > episodes)
+      throw UsageError((dir / kCheckpointFile).string() + ": checkpoint of a run of " +
+                       std::to_string(resumed.meta.episodes) + " episodes, config.yaml says " +
+                       std::to_string(episodes));
+    restore_checkpoint(dir, resumed, *trainer);
+    experiment->restore_state(resumed.meta.experiment);
+    successes = resumed.meta.successes;
+    remove_checkpoint_files(dir, true);  // half-written files of the interrupted run
+  } else {
+    prepare_run_dir(dir);
+    write_file_atomic(dir / "config.yaml", world.resolved_yaml);
+    write_json(dir / "manifest.json", make_manifest(world, opt.command, "train"));
+  }
+
   MetricsTable metrics(trainer->num_entities() > 1);
+  auto checkpoint = [&] {
+    CheckpointMeta meta;
+    meta.episodes = episodes;
+    meta.world_hash = world.content_hash;
+    meta.successes = successes;
+    meta.checkpoint_every = static_cast<std::uint64_t>(opt.checkpoint_every);
+    meta.options = options_json(opt.experiment);
+    meta.experiment = experiment->save_state(*trainer);
+    write_checkpoint(dir, *trainer, info, meta, joined_metrics(resumed.metrics_csv, metrics));
+  };
+  // A first checkpoint at once, so that a run killed before its first interval resumes too.
+  if (opt.checkpoint_every > 0 && !opt.resume) checkpoint();
+
   Progress progress("train " + world.name, static_cast<std::int64_t>(episodes), "episodes",
                     opt.quiet);
-  std::uint64_t successes = 0;
   const auto start = std::chrono::steady_clock::now();
-  trainer->train(episodes, [&](const learning::EpisodeRecord& record) {
-    learning::EpisodeRecord r = record;
+  const auto every = static_cast<std::uint64_t>(opt.checkpoint_every);
+  while (trainer->episode() < episodes) {
+    learning::EpisodeRecord r = trainer->run_episode();
     experiment->on_episode(*trainer, r, dir);
     metrics.add(r);
     successes += r.success;
     progress.update(static_cast<std::int64_t>(r.episode + 1),
                     "steps " + std::to_string(r.steps) + " return " + format_double(r.ret));
-  });
+    const std::uint64_t done = trainer->episode();
+    const int sig = opt.stop ? opt.stop->load() : 0;
+    if (sig != 0 && done < episodes) {
+      checkpoint();
+      progress.finish();
+      throw Interrupted(
+          sig, "stopped by " + std::string(sig == SIGINT ? "SIGINT" : "SIGTERM") +
+                   " after episode " + std::to_string(done) + " of " + std::to_string(episodes) +
+                   "; checkpoint written, continue with: pitch train --resume " + dir.string());
+    }
+    if (every > 0 && done % every == 0 && done < episodes) checkpoint();
+  }
   progress.finish();
   const double wall =
       std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
 
-  write_file_atomic(dir / "metrics.csv", metrics.csv());
-  const learning::TableInfo info = table_info(config, world);
+  write_file_atomic(dir / "metrics.csv", joined_metrics(resumed.metrics_csv, metrics));
   for (int i = 0; i < trainer->num_entities(); ++i)
     learning::save_table(dir / table_name(i), trainer->q(i), info);
   if (trainer->has_v()) learning::save_table(dir / "v.vtable", trainer->v(0), info);
@@ -89,12 +175,13 @@ nlohmann::json train_world(const worlds::World& world, const TrainJob& opt) {
       {"physics_steps", 0},
       {"successes", successes},
       {"wall_seconds", wall},
-      {"decisions_per_second", wall > 0 ? trainer->total_steps() / wall : 0.0},
+      {"decisions_per_second", wall > 0 ? static_cast<double>(trainer->total_steps()) / wall : 0.0},
       {"states", trainer->num_states()},
       {"actions", trainer->num_actions()},
       {"table_bytes", std::visit([](const auto& q) { return q.memory_bytes(); }, trainer->q(0))}};
   experiment->finish(*trainer, summary, dir);
   write_json(dir / "summary.json", summary);
+  remove_checkpoint_files(dir, false);  // the run is complete: summary.json is its mark
   return summary;
 }
 

@@ -3,6 +3,8 @@
 // at once on different threads (nothing global, one world and run directory each).
 #pragma once
 
+#include <atomic>
+#include <cstdint>
 #include <filesystem>
 #include <string>
 
@@ -19,11 +21,23 @@ struct TrainJob {
   ExperimentOptions experiment;  ///< recorded episodes, evaluation placements
   std::string command;           ///< recorded in manifest.json
   bool quiet = true;             ///< no progress output
+  /// Checkpoint every this many episodes (docs/reliability.md); -1: the world's
+  /// training.checkpoint_every; 0: none (a stop signal still writes one).
+  std::int64_t checkpoint_every = -1;
+  /// Continue the run in `out` from its checkpoint instead of starting afresh: `world` must be
+  /// loaded from out/config.yaml; `experiment` and `command` are taken from the checkpoint and
+  /// manifest. UsageError when there is no valid checkpoint.
+  bool resume = false;
+  /// When set and non-zero after an episode (a signal number): write a checkpoint and throw
+  /// Interrupted (tools/pitch/signals.h). Usually &stop_signal().
+  const std::atomic<int>* stop = nullptr;
 };
 
 /// Trains `world` as its `learning` and `training` sections say and writes the run directory
 /// (docs/file_formats.md); returns summary.json. UsageError for a bad configuration (before
-/// anything is written), std::runtime_error for I/O failures.
+/// anything is written), std::runtime_error for I/O failures, Interrupted after a stop signal.
+/// With checkpoints the finished run is byte-identical to an uninterrupted one (metrics.csv,
+/// tables, summary.json but wall_seconds and decisions_per_second).
 nlohmann::json train_world(const worlds::World& world, const TrainJob& job);
 
 }  // namespace pitch::cli

@@ -1,0 +1,282 @@
+// Crash-safe training: a run killed (SIGKILL) at random moments and resumed each time, or
+// stopped by SIGINT / SIGTERM, finishes byte-identical to the same run never interrupted; a
+// full or read-only disk fails with a clear error and keeps the last good checkpoint.
+#include <fcntl.h>
+#include <sys/statvfs.h>
+#include <sys/wait.h>
+#include <unistd.h>
+
+#include <gtest/gtest.h>
+
+#include <chrono>
+#include <csignal>
+#include <fstream>
+#include <nlohmann/json.hpp>
+#include <random>
+#include <set>
+#include <sstream>
+#include <thread>
+#include <vector>
+
+#include "cli_runner.h"
+
+namespace pitch::testing {
+namespace {
+
+namespace fs = std::filesystem;
+const std::string kSource = PITCH_SOURCE_DIR;
+const std::string kBall = kSource + "/worlds/ball_finding_402.yaml";
+
+/// A pitch process started in the background (stdout and stderr to files).
+class Child {
+ public:
+  Child(const std::vector<std::string>& args, const fs::path& log) {
+    pid_ = ::fork();
+    if (pid_ == 0) {
+      const int fd = ::open(log.c_str(), O_WRONLY | O_CREAT | O_TRUNC, 0644);
+      ::dup2(fd, 1);
+      ::dup2(fd, 2);
+      std::vector<char*> argv;
+      static std::string binary = PITCH_BINARY;
+      argv.push_back(binary.data());
+      std::vector<std::string> copy = args;
+      for (auto& a : copy) argv.push_back(a.data());
+      argv.push_back(nullptr);
+      ::execv(PITCH_BINARY, argv.data());
+      ::_exit(127);
+    }
+  }
+  /// Sends `sig` (ignored when the process is gone already).
+  void signal(int sig) const { ::kill(pid_, sig); }
+  /// Whether the process has not exited yet (it is reaped only by wait()).
+  bool running() const {
+    siginfo_t info{};
+    return ::waitid(P_PID, static_cast<id_t>(pid_), &info, WEXITED | WNOHANG | WNOWAIT) == 0 &&
+           info.si_pid == 0;
+  }
+  /// Polls until the process catches `sig` (/proc/PID/status SigCgt) or exits.
+  void wait_for_handler(int sig) const {
+    while (running()) {
+      std::ifstream in("/proc/" + std::to_string(pid_) + "/status");
+      for (std::string line; std::getline(in, line);)
+        if (line.rfind("SigCgt:", 0) == 0 &&
+            (std::stoull(line.substr(7), nullptr, 16) >> (sig - 1) & 1))
+          return;
+      std::this_thread::sleep_for(std::chrono::milliseconds(1));
+    }
+  }
+  /// Waits; the exit code, or 128 + signal when killed.
+  int wait() const {
+    int status = 0;
+    ::waitpid(pid_, &status, 0);
+    return WIFEXITED(status) ? WEXITSTATUS(status) : 128 + WTERMSIG(status);
+  }
+
+ private:
+  pid_t pid_ = -1;
+};
+
+std::vector<std::string> words(const std::string& s) {
+  std::vector<std::string> out;
+  std::istringstream in(s);
+  for (std::string w; in >> w;) out.push_back(w);
+  return out;
+}
+
+/// Polls (no time limit: ctest's timeout is the limit) until `path` exists or `child` exits.
+void wait_for_file(const Child& child, const fs::path& path) {
+  while (!fs::exists(path) && child.running())
+    std::this_thread::sleep_for(std::chrono::milliseconds(2));
+}
+
+/// summary.json without its wall-clock figures.
+nlohmann::json summary_without_wall(const fs::path& run) {
+  nlohmann::json j = nlohmann::json::parse(slurp(run / "summary.json"));
+  j.erase("wall_seconds");
+  j.erase("decisions_per_second");
+  return j;
+}
+
+std::set<std::string> files_of(const fs::path& dir) {
+  std::set<std::string> names;
+  for (const auto& e : fs::recursive_directory_iterator(dir))
+    names.insert(fs::relative(e.path(), dir).string());
+  return names;
+}
+
+/// `run` is finished and byte-identical to `reference` (every file but manifest.json, whose
+/// command line differs, and summary.json's wall-clock figures); no checkpoint is left.
+void expect_same_run(const fs::path& reference, const fs::path& run) {
+  ASSERT_TRUE(fs::exists(run / "summary.json"));
+  EXPECT_EQ(files_of(reference), files_of(run));
+  for (const std::string& name : files_of(reference)) {
+    if (name == "manifest.json" || name == "summary.json" || fs::is_directory(reference / name))
+      continue;
+    EXPECT_TRUE(slurp(reference / name) == slurp(run / name)) << name << " differs";
+  }
+  EXPECT_EQ(summary_without_wall(reference), summary_without_wall(run));
+  EXPECT_FALSE(fs::exists(run / "checkpoint.json"));
+}
+
+TEST(Resume, RandomSigkillsThenResumeFinishIdentically) {
+  TempDir tmp("resume_kill");
+  // Four entities sharing experience with 1/n step sizes: every table and visit count matters.
+  const std::string train = "train " + kBall +
+                            " --algo optimized-sarsa --set learning.alpha=visits --episodes 120"
+                            " --seed 5 --record-episodes 1,30,77,last --quiet --out ";
+  const auto start = std::chrono::steady_clock::now();
+  ASSERT_EQ(run_pitch(train + (tmp.path() / "ref").string()).exit_code, 0);
+  const auto ref_us = std::chrono::duration_cast<std::chrono::microseconds>(
+                          std::chrono::steady_clock::now() - start)
+                          .count();
+
+  const unsigned seed = std::random_device{}();
+  SCOPED_TRACE("kill-time seed " + std::to_string(seed));
+  std::mt19937 rng(seed);
+  // Kill moments spread over about one uninterrupted run's time (+ a little): some land
+  // during episodes, some during checkpoint writes, some in start-up.
+  std::uniform_int_distribution<long> delay(0, ref_us + ref_us / 4);
+  const fs::path run = tmp.path() / "run";
+  const std::string first = train + run.string() + " --checkpoint-every 7";
+  int kills = 0, resumes = 0;
+  bool started = false;
+  for (int round = 0; round < 6; ++round) {
+    const bool resume = started && fs::exists(run / "checkpoint.json");
+    const std::string args = resume ? "train --resume " + run.string() + " --quiet" : first;
+    resumes += resume;
+    started = true;
+    Child child(words(args), tmp.path() / "log.txt");
+    std::this_thread::sleep_for(std::chrono::microseconds(delay(rng)));
+    child.signal(SIGKILL);
+    const int code = child.wait();
+    if (code == 0) break;  // finished before the kill
+    ASSERT_EQ(code, 128 + SIGKILL) << slurp(tmp.path() / "log.txt");
+    ++kills;
+    // Never a corrupt file: a checkpoint that exists is complete (resume verifies hashes).
+  }
+  if (!fs::exists(run / "summary.json") || fs::exists(run / "checkpoint.json")) {
+    const std::string args = fs::exists(run / "checkpoint.json")
+                                 ? "train --resume " + run.string() + " --quiet"
+                                 : first;  // killed before even the first checkpoint
+    const CommandResult r = run_pitch(args);
+    ASSERT_EQ(r.exit_code, 0) << r.err;
+  }
+  std::cout << "resume test: " << kills << " kills, " << resumes << " resumes\n";
+  expect_same_run(tmp.path() / "ref", run);
+}
+
+TEST(Resume, SigintAndSigtermCheckpointThenExit130And143) {
+  TempDir tmp("resume_signal");
+  const std::string train =
+      "train " + kBall + " --episodes 2500 --seed 9 --record-episodes none --quiet --out ";
+  ASSERT_EQ(run_pitch(train + (tmp.path() / "ref").string()).exit_code, 0);
+
+  const fs::path run = tmp.path() / "run";
+  const fs::path log = tmp.path() / "log.txt";
+  // No periodic checkpoints: the signal alone writes one.
+  Child first(words(train + run.string()), log);
+  first.wait_for_handler(SIGINT);
+  first.signal(SIGINT);
+  const int code = first.wait();
+  if (code == 0) GTEST_SKIP() << "training finished before SIGINT arrived";
+  ASSERT_EQ(code, 130) << slurp(log);
+  EXPECT_NE(slurp(log).find("stopped by SIGINT after episode"), std::string::npos) << slurp(log);
+  EXPECT_NE(slurp(log).find("pitch train --resume"), std::string::npos);
+  ASSERT_TRUE(fs::exists(run / "checkpoint.json"));
+  const auto at_sigint =
+      nlohmann::json::parse(slurp(run / "checkpoint.json")).at("episode").get<int>();
+  EXPECT_GT(at_sigint, 0);
+
+  Child second(words("train --resume " + run.string() + " --quiet"), log);
+  second.wait_for_handler(SIGTERM);
+  second.signal(SIGTERM);
+  const int code2 = second.wait();
+  if (code2 != 0) {
+    ASSERT_EQ(code2, 143) << slurp(log);
+    EXPECT_NE(slurp(log).find("stopped by SIGTERM"), std::string::npos) << slurp(log);
+    const CommandResult r = run_pitch("train --resume " + run.string() + " --quiet");
+    ASSERT_EQ(r.exit_code, 0) << r.err;
+  }
+  expect_same_run(tmp.path() / "ref", run);
+  // A finished run has nothing to resume.
+  const CommandResult again = run_pitch("train --resume " + run.string());
+  EXPECT_EQ(again.exit_code, 2);
+  EXPECT_NE(again.err.find("the run is finished"), std::string::npos) << again.err;
+}
+
+/// A small tmpfs, unmounted by the destructor; mounted() is false where mount is not allowed.
+class Tmpfs {
+ public:
+  Tmpfs(const fs::path& at, const std::string& size) : at_(at) {
+    fs::create_directories(at);
+    mounted_ =
+        std::system(("mount -t tmpfs -o size=" + size + " tmpfs '" + at.string() + "' 2>/dev/null")
+                        .c_str()) == 0;
+  }
+  ~Tmpfs() {
+    if (mounted_) (void)std::system(("umount -l '" + at_.string() + "'").c_str());
+  }
+  bool mounted() const { return mounted_; }
+  bool remount(const std::string& mode) const {
+    return std::system(("mount -o remount," + mode + " '" + at_.string() + "'").c_str()) == 0;
+  }
+
+ private:
+  fs::path at_;
+  bool mounted_ = false;
+};
+
+TEST(Resume, FullOrReadOnlyDiskKeepsTheLastGoodCheckpoint) {
+  TempDir tmp("resume_disk");
+  const std::string train =
+      "train " + kBall + " --episodes 60 --seed 4 --record-episodes none --quiet --out ";
+  ASSERT_EQ(run_pitch(train + (tmp.path() / "ref").string()).exit_code, 0);
+
+  // A run with a checkpoint: killed once its first checkpoint (episode 0) is in place.
+  const fs::path made = tmp.path() / "made";
+  Child child(words(train + made.string() + " --checkpoint-every 20"), tmp.path() / "log.txt");
+  wait_for_file(child, made / "checkpoint.json");
+  child.signal(SIGKILL);
+  child.wait();
+  ASSERT_TRUE(fs::exists(made / "checkpoint.json"));
+
+  Tmpfs disk(tmp.path() / "disk", "24m");
+  if (!disk.mounted()) GTEST_SKIP() << "cannot mount a tmpfs here (needs root)";
+  const fs::path run = tmp.path() / "disk" / "run";
+  fs::copy(made, run, fs::copy_options::recursive);
+  const std::string before = slurp(run / "checkpoint.json");
+  const std::string resume = "train --resume " + run.string() + " --quiet";
+
+  // Full disk: leave less room than one table.
+  struct statvfs st {};
+  ASSERT_EQ(::statvfs(run.c_str(), &st), 0);
+  const auto free_bytes = static_cast<std::uint64_t>(st.f_bavail) * st.f_frsize;
+  {
+    std::ofstream filler(tmp.path() / "disk" / "filler", std::ios::binary);
+    const std::string block(1 << 16, 'x');
+    for (std::uint64_t n = 0; n + (1 << 16) + (1 << 20) < free_bytes; n += block.size())
+      filler << block;
+  }
+  CommandResult r = run_pitch(resume);
+  EXPECT_EQ(r.exit_code, 1) << r.err;
+  EXPECT_NE(r.err.find("No space left on device"), std::string::npos) << r.err;
+  EXPECT_NE(r.err.find("the previous checkpoint is kept"), std::string::npos) << r.err;
+  EXPECT_EQ(slurp(run / "checkpoint.json"), before);
+  fs::remove(tmp.path() / "disk" / "filler");
+
+  // Read-only file system.
+  ASSERT_TRUE(disk.remount("ro"));
+  r = run_pitch(resume);
+  EXPECT_EQ(r.exit_code, 1) << r.err;
+  EXPECT_NE(r.err.find("Read-only file system"), std::string::npos) << r.err;
+  EXPECT_EQ(slurp(run / "checkpoint.json"), before);
+  ASSERT_TRUE(disk.remount("rw"));
+
+  // The kept checkpoint still resumes to the uninterrupted result.
+  r = run_pitch(resume);
+  ASSERT_EQ(r.exit_code, 0) << r.err;
+  expect_same_run(tmp.path() / "ref", run);
+}
+
+}  // namespace
+}  // namespace pitch::testing
