@@ -161,6 +161,7 @@ bool ConfrontationEnv::step(const std::vector<std::uint32_t>& actions,
   // One controller per learner: a possession action when it holds the ball, else a grid move.
   std::vector<std::optional<BallAction>> shots(static_cast<std::size_t>(robots));
   std::vector<std::optional<GridMove>> moves(static_cast<std::size_t>(robots));
+  std::vector<bool> chasing(static_cast<std::size_t>(robots), false);
   for (std::size_t k = 0; k < learners_.size(); ++k) {
     const int r = learners_[k];
     const int team = r < n_ ? 0 : 1;
@@ -200,7 +201,13 @@ bool ConfrontationEnv::step(const std::vector<std::uint32_t>& actions,
         else if (g == GridAction::kRight)
           g = GridAction::kLeft;
       }
-      moves[static_cast<std::size_t>(r)].emplace(match_.def(), grid_, def_.epoch, r, g, s0);
+      // A move into the ball's area goes for the ball itself (gets behind it and pushes it
+      // toward the attacked goal); other moves drive to the neighbouring area's centre.
+      const int from = area_of(grid_, s0.robots[static_cast<std::size_t>(r)].pose.position());
+      if (neighbour_area(grid_, from, g) == area_of(grid_, s0.ball.position))
+        chasing[static_cast<std::size_t>(r)] = true;
+      else
+        moves[static_cast<std::size_t>(r)].emplace(match_.def(), grid_, def_.epoch, r, g, s0);
     }
   }
 
@@ -208,8 +215,8 @@ bool ConfrontationEnv::step(const std::vector<std::uint32_t>& actions,
   std::array<int, 2> steals{}, goals{};
   for (int k = 0; k < epoch_steps_; ++k) {
     const sim::MatchState& s = match_.state();
+    chase_->commands(s, cmd);
     if (!def_.opponent_learns) {
-      chase_->commands(s, cmd);
       for (int r = n_; r < robots; ++r) {
         auto& c = cmd[static_cast<std::size_t>(r)];
         c.left *= def_.opponent_skill;
@@ -223,6 +230,8 @@ bool ConfrontationEnv::step(const std::vector<std::uint32_t>& actions,
       auto& move = moves[static_cast<std::size_t>(r)];
       if (shot && !shot->done())
         c = shot->command(s);
+      else if (chasing[static_cast<std::size_t>(r)])
+        continue;  // the chase command computed above
       else if (move && !move->done())
         c = move->command(s);
       else

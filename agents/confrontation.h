@@ -44,17 +44,20 @@ struct ConfrontationRewards {
 
 /// The confrontation experiment.
 struct ConfrontationDef {
-  int team_size = 2;              ///< robots per team (2 or 3)
-  GridDef grid{4, 3};             ///< the learners' coarse area grid
-  EpochDef epoch{0.3, 1.0, 0.1};  ///< grid-move tolerance (timeout capped by epoch_time)
-  double epoch_time = 0.4;        ///< length of every decision epoch, s
-  double role_hysteresis = 0.1;   ///< m
-  int max_decisions = 150;        ///< epochs per episode
-  bool opponent_learns = false;   ///< head to head: the away team learns too
-  double opponent_skill = 0.6;    ///< scripted opponents' wheel-speed scale, (0, 1]
+  int team_size = 2;                    ///< robots per team (2 or 3)
+  GridDef grid{6, 4};                   ///< the learners' coarse area grid
+  EpochDef epoch{0.3, 1.0, 0.1};        ///< grid-move tolerance (timeout capped by epoch_time)
+  double epoch_time = 0.4;              ///< length of every decision epoch, s
+  double role_hysteresis = 0.1;         ///< m
+  int max_decisions = 150;              ///< epochs per episode
+  bool opponent_learns = false;         ///< head to head: the away team learns too
+  std::string opponent_algo = "sarsa";  ///< head to head: the away team's algorithm
+  double opponent_skill = 0.5;          ///< scripted opponents' wheel-speed scale, (0, 1]
   GoalkeeperDef keeper{0.4, 0.3, 0.05, 8.0};  ///< the scripted team's defender
   BallActionDef actions;
   ConfrontationRewards rewards;
+  int eval_episodes = 20;  ///< K greedy evaluation episodes after training (and at checkpoints)
+  int checkpoints = 5;     ///< evaluation points spread evenly over training
 };
 
 /// Throws std::invalid_argument for a bad definition.
@@ -114,6 +117,8 @@ class ConfrontationEnv {
   Role role(int robot) const { return roles_[static_cast<std::size_t>(robot)]; }
   /// Physics steps per epoch.
   int epoch_steps() const { return epoch_steps_; }
+  /// Records a snapshot every `every` physics steps from the next reset (0: none).
+  void set_record_every(int every) { record_every_ = every; }
   /// Recorded robot poses (flattened, robot-major per instant) every record_every steps.
   const std::vector<sim::MatchState>& recorded() const { return recorded_; }
 

@@ -35,46 +35,58 @@ TeamEpisodeRecord TeamTrainer::record() const {
   return out;
 }
 
-TeamEpisodeRecord TeamTrainer::run_episode() {
+void TeamTrainer::begin_episode() {
   const std::size_t n = q_.size();
-  const double eps = config_.epsilon.at(episode_);
-  std::vector<learning::EpsilonGreedyPolicy<learning::QTable>> policies;
-  for (std::size_t k = 0; k < n; ++k) policies.emplace_back(q_[k], eps);
+  epsilon_ = config_.epsilon.at(episode_);
   env_.reset(env_rng_);
-  std::vector<std::uint32_t> s(n), a(n), s2(n), a2(n);
+  s_.assign(n, 0);
+  a_.assign(n, 0);
   for (std::size_t k = 0; k < n; ++k) {
-    s[k] = env_.state(env_.learners()[k]);
-    a[k] = policies[k].action(s[k], rngs_[k]);
+    s_[k] = env_.state(env_.learners()[k]);
+    a_[k] = act(k, s_[k]);
   }
-  std::vector<double> rewards;
-  std::vector<learning::QTable*> peers;
-  bool done = false;
-  while (!done) {
-    done = env_.step(a, rewards);
-    for (std::size_t k = 0; k < n; ++k) {
-      s2[k] = env_.state(env_.learners()[k]);
-      a2[k] = policies[k].action(s2[k], rngs_[k]);
-    }
-    // Epochs never end in a terminal state: the time limit bootstraps from the next state.
-    const int home = static_cast<int>(env_.match().def().teams[0].robots.size());
-    for (std::size_t k = 0; k < n; ++k) {
-      const int rk = env_.learners()[k];
-      const int team_k = rk < home ? 0 : 1;
-      peers.clear();
-      if (config_.share[static_cast<std::size_t>(team_k)])
-        for (std::size_t j = 0; j < n; ++j) {
-          const int rj = env_.learners()[j];
-          const int team_j = rj < home ? 0 : 1;
-          if (j != k && team_j == team_k) peers.push_back(&q_[j]);
-        }
-      learning::optimized_sarsa_update<learning::QTable>(
-          q_[k], std::span<learning::QTable* const>(peers.data(), peers.size()), s[k], a[k],
-          rewards[k], s2[k], a2[k], config_.alpha, config_.beta, config_.gamma, false);
-    }
-    s = s2;
-    a = a2;
+  in_episode_ = true;
+}
+
+std::uint32_t TeamTrainer::act(std::size_t k, std::uint32_t s) {
+  return learning::EpsilonGreedyPolicy<learning::QTable>(q_[k], epsilon_).action(s, rngs_[k]);
+}
+
+bool TeamTrainer::step_epoch() {
+  if (!in_episode_) begin_episode();
+  const std::size_t n = q_.size();
+  const bool done = env_.step(a_, rewards_);
+  s2_.resize(n);
+  a2_.resize(n);
+  for (std::size_t k = 0; k < n; ++k) {
+    s2_[k] = env_.state(env_.learners()[k]);
+    a2_[k] = act(k, s2_[k]);
   }
-  ++episode_;
+  // Epochs never end in a terminal state: the time limit bootstraps from the next state.
+  const int home = static_cast<int>(env_.match().def().teams[0].robots.size());
+  for (std::size_t k = 0; k < n; ++k) {
+    const int team_k = env_.learners()[k] < home ? 0 : 1;
+    peers_.clear();
+    if (config_.share[static_cast<std::size_t>(team_k)])
+      for (std::size_t j = 0; j < n; ++j)
+        if (j != k && (env_.learners()[j] < home ? 0 : 1) == team_k) peers_.push_back(&q_[j]);
+    learning::optimized_sarsa_update<learning::QTable>(
+        q_[k], std::span<learning::QTable* const>(peers_.data(), peers_.size()), s_[k], a_[k],
+        rewards_[k], s2_[k], a2_[k], config_.alpha, config_.beta, config_.gamma, false);
+  }
+  std::swap(s_, s2_);
+  std::swap(a_, a2_);
+  if (done) {
+    in_episode_ = false;
+    ++episode_;
+  }
+  return done;
+}
+
+TeamEpisodeRecord TeamTrainer::run_episode() {
+  begin_episode();
+  while (!step_epoch()) {
+  }
   TeamEpisodeRecord r = record();
   r.episode = episode_ - 1;
   return r;

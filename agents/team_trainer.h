@@ -42,6 +42,11 @@ class TeamTrainer {
   TeamTrainer(ConfrontationEnv& env, TeamLearnerConfig config, std::uint64_t seed);
   /// Runs one training episode.
   TeamEpisodeRecord run_episode();
+  /// Starts an episode: resets the environment, observes and chooses the first actions.
+  void begin_episode();
+  /// Runs one decision epoch for every learner (physics, observations, SARSA updates, sharing),
+  /// starting an episode first if none is running; returns true when the episode ended.
+  bool step_epoch();
   /// Runs one episode with greedy actions and no updates (evaluation), from `rng`.
   TeamEpisodeRecord evaluate_episode(learning::Rng& rng);
   /// Learner k's table (learners() order of the environment).
@@ -55,6 +60,7 @@ class TeamTrainer {
 
  private:
   TeamEpisodeRecord record() const;
+  std::uint32_t act(std::size_t k, std::uint32_t s);
 
   ConfrontationEnv& env_;
   TeamLearnerConfig config_;
@@ -62,6 +68,11 @@ class TeamTrainer {
   std::vector<learning::Rng> rngs_;
   learning::Rng env_rng_;
   std::uint64_t episode_ = 0;
+  bool in_episode_ = false;
+  double epsilon_ = 0.0;
+  std::vector<std::uint32_t> s_, a_, s2_, a2_;
+  std::vector<double> rewards_;
+  std::vector<learning::QTable*> peers_;
 };
 
 }  // namespace pitch::agents

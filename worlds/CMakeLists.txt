@@ -7,6 +7,7 @@ add_library(pitch_worlds
   gridworld_reader.cpp
   ball_finding_reader.cpp
   shoot_reader.cpp
+  confrontation_reader.cpp
   learning_reader.cpp
   world_loader.cpp
   describe.cpp

@@ -3,6 +3,7 @@
 #pragma once
 
 #include "agents/ball_finding_def.h"
+#include "agents/confrontation.h"
 #include "agents/shoot_def.h"
 #include "learning/gridworld.h"
 #include "sim/world_def.h"
@@ -23,6 +24,8 @@ void read_ball_finding(MapReader& experiment, const sim::WorldDef& sim,
 
 /// experiment (kind: shoot) -> a validated ShootDef (needs the field of `sim`).
 void read_shoot(MapReader& experiment, const sim::WorldDef& sim, agents::ShootDef& def);
+/// experiment (kind: confrontation) -> a ConfrontationDef.
+void read_confrontation(MapReader& experiment, agents::ConfrontationDef& def);
 /// epoch -> EpochDef (tolerance, timeout, stay); finishes the reader.
 void read_epoch(MapReader& epoch, agents::EpochDef& def);
 /// buckets and actions of an experiment -> possession buckets and ball actions.

@@ -8,6 +8,7 @@
 #include <vector>
 
 #include "agents/ball_finding_def.h"
+#include "agents/confrontation.h"
 #include "agents/shoot_def.h"
 #include "learning/gridworld.h"
 #include "sim/world_def.h"
@@ -42,7 +43,7 @@ struct TrainingDef {
 };
 
 /// Which experiment the world sets up (`experiment.kind`).
-enum class ExperimentKind { kNone, kGridworld, kBallFinding, kShoot };
+enum class ExperimentKind { kNone, kGridworld, kBallFinding, kShoot, kConfrontation };
 
 /// A loaded world.
 struct World {
@@ -54,6 +55,7 @@ struct World {
   learning::GridworldSpec gridworld;    ///< when kind == kGridworld
   agents::BallFindingDef ball_finding;  ///< when kind == kBallFinding
   agents::ShootDef shoot;               ///< when kind == kShoot
+  agents::ConfrontationDef confrontation;  ///< when kind == kConfrontation
   LearningDef learning;
   TrainingDef training;
   std::string resolved_yaml;       ///< the merged config, canonical YAML

@@ -59,7 +59,7 @@ World read_world(Value tree, const std::string& path, const std::vector<std::str
   MapReader experiment = root.child("experiment");
   if (root.has("experiment")) {
     experiment.require("kind");
-    const std::string kind = experiment.choice("kind", "", {"gridworld", "ball_finding", "shoot"});
+    const std::string kind = experiment.choice("kind", "", {"gridworld", "ball_finding", "shoot", "confrontation"});
     if (kind == "gridworld") {
       w.kind = ExperimentKind::kGridworld;
       read_gridworld(experiment, w.gridworld);
@@ -69,6 +69,9 @@ World read_world(Value tree, const std::string& path, const std::vector<std::str
     } else if (kind == "shoot") {
       w.kind = ExperimentKind::kShoot;
       read_shoot(experiment, w.sim, w.shoot);
+    } else if (kind == "confrontation") {
+      w.kind = ExperimentKind::kConfrontation;
+      read_confrontation(experiment, w.confrontation);
     }
     experiment.finish();
   }
@@ -98,6 +101,8 @@ const char* kind_name(ExperimentKind kind) {
       return "ball_finding";
     case ExperimentKind::kShoot:
       return "shoot";
+    case ExperimentKind::kConfrontation:
+      return "confrontation";
   }
   return "?";
 }

@@ -8,6 +8,8 @@ add_executable(pitch
   gridworld_experiment.cpp
   ball_finding_experiment.cpp
   shoot_experiment.cpp
+  confrontation_job.cpp
+  confrontation_render.cpp
   trajectory_file.cpp
   run_reader.cpp
   run_render.cpp

@@ -4,6 +4,7 @@
 
 #include "render/render.h"
 #include "tools/pitch/cli_error.h"
+#include "tools/pitch/confrontation_render.h"
 #include "tools/pitch/experiment.h"
 #include "tools/pitch/run_reader.h"
 #include "tools/pitch/trajectory_file.h"
@@ -176,6 +177,8 @@ std::vector<fs::path> render_run(const fs::path& dir, const RenderRunOptions& op
     case worlds::ExperimentKind::kGridworld:
       return render_gridworld(run, options);
     case worlds::ExperimentKind::kShoot:
+    case worlds::ExperimentKind::kConfrontation:
+      return render_confrontation(run, options);
     case worlds::ExperimentKind::kNone:
       break;
   }

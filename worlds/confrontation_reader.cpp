@@ -1,0 +1,52 @@
+// Reads and checks `experiment` of kind confrontation (two teams; the home team learns).
+#include <string>
+
+#include "worlds/section_readers.h"
+
+namespace pitch::worlds {
+
+void read_confrontation(MapReader& e, agents::ConfrontationDef& d) {
+  d.team_size = static_cast<int>(e.integer("team_size", d.team_size, 1, 5));
+  MapReader grid = e.child("grid");
+  d.grid.cols = static_cast<int>(grid.integer("cols", d.grid.cols, 1, 40));
+  d.grid.rows = static_cast<int>(grid.integer("rows", d.grid.rows, 1, 40));
+  grid.finish();
+  MapReader epoch = e.child("epoch");
+  read_epoch(epoch, d.epoch);
+  d.epoch_time = e.number("epoch_time", d.epoch_time, {0.0, 10.0, true, false});
+  d.role_hysteresis = e.number("role_hysteresis", d.role_hysteresis, kNonNegative);
+  d.max_decisions = static_cast<int>(e.integer("max_decisions", d.max_decisions, 1, 1'000'000));
+
+  MapReader opponent = e.child("opponent");
+  d.opponent_learns = opponent.choice("kind", d.opponent_learns ? "learning" : "scripted",
+                                      {"scripted", "learning"}) == "learning";
+  d.opponent_algo = opponent.choice("algo", d.opponent_algo, {"sarsa", "optimized-sarsa"});
+  d.opponent_skill = opponent.number("skill", d.opponent_skill, {0.0, 1.0, true, false});
+  MapReader keeper = opponent.child("keeper");
+  read_keeper(keeper, d.keeper);
+  opponent.finish();
+
+  MapReader actions = e.child("actions");
+  d.actions.approach_speed = actions.number("approach_speed", d.actions.approach_speed, kPositive);
+  d.actions.shot_speed = actions.number("shot_speed", d.actions.shot_speed, kPositive);
+  d.actions.dribble_speed = actions.number("dribble_speed", d.actions.dribble_speed, kPositive);
+  d.actions.dribble_distance =
+      actions.number("dribble_distance", d.actions.dribble_distance, kPositive);
+  d.actions.timeout = actions.number("timeout", d.actions.timeout, {0.0, 60.0, true, false});
+  actions.finish();
+
+  MapReader r = e.child("rewards");
+  auto& w = d.rewards;
+  w.goal = r.number("goal", w.goal);
+  w.conceded = r.number("conceded", w.conceded);
+  w.steal = r.number("steal", w.steal);
+  w.lost = r.number("lost", w.lost);
+  w.attacker_progress = r.number("attacker_progress", w.attacker_progress);
+  w.defender_goal_side = r.number("defender_goal_side", w.defender_goal_side);
+  w.step = r.number("step", w.step);
+  r.finish();
+  d.eval_episodes = static_cast<int>(e.integer("eval_episodes", d.eval_episodes, 1, 100'000));
+  d.checkpoints = static_cast<int>(e.integer("checkpoints", d.checkpoints, 1, 1000));
+}
+
+}  // namespace pitch::worlds
