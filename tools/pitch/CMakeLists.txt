@@ -10,6 +10,7 @@ add_executable(pitch
   shoot_experiment.cpp
   confrontation_job.cpp
   confrontation_render.cpp
+  confrontation_eval.cpp
   trajectory_file.cpp
   run_reader.cpp
   run_render.cpp

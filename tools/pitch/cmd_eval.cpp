@@ -9,6 +9,7 @@
 #include "learning/table_file.h"
 #include "tools/pitch/cli_error.h"
 #include "tools/pitch/commands.h"
+#include "tools/pitch/confrontation_eval.h"
 #include "tools/pitch/output_files.h"
 #include "tools/pitch/run_files.h"
 #include "tools/pitch/run_reader.h"
@@ -86,6 +87,10 @@ void run_eval(const EvalOptions& opt, CliContext& ctx) {
                   rollout.total_reward,
                   rollout.success ? "goal reached" : "goal not reached (loops)");
     report += line;
+  } else if (run.world.kind == worlds::ExperimentKind::kShoot ||
+             run.world.kind == worlds::ExperimentKind::kConfrontation) {
+    result["eval"] = evaluate_confrontation_run(run, opt.placements,
+                                                static_cast<std::uint64_t>(opt.seed), report);
   } else {
     throw UsageError(run.dir.string() + ": nothing to evaluate for a run without an experiment");
   }

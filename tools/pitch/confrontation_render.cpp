@@ -104,11 +104,12 @@ std::vector<fs::path> render_confrontation(const RunFiles& run, const RenderRunO
     int steals = 0, possessions = 0;
     for (std::size_t i = 0; i < t.ball.size(); ++i) {
       if (t.steal[i] >= 0) {
-        render::add_marker(scene, t.ball[i], render::MarkerShape::kStar, team_color[t.steal[i]], 16);
+        render::add_marker(scene, t.ball[i], render::MarkerShape::kStar, team_color[t.steal[i]],
+                           16);
         ++steals;
       } else if (t.possession[i] >= 0 && (i == 0 || t.possession[i - 1] != t.possession[i])) {
-        render::add_marker(scene, t.ball[i], render::MarkerShape::kDisc, team_color[t.possession[i]],
-                           9);
+        render::add_marker(scene, t.ball[i], render::MarkerShape::kDisc,
+                           team_color[t.possession[i]], 9);
         ++possessions;
       }
     }

@@ -2,10 +2,12 @@
 // of chosen episodes, and at the end evaluates the learned greedy policy, a random policy and a
 // scripted shooter on the same K placements (goal_rate_greedy / _random / _scripted).
 #include <algorithm>
+#include <sstream>
 
 #include "agents/shoot.h"
 #include "agents/shoot_eval.h"
 #include "tools/pitch/experiment.h"
+#include "tools/pitch/output_files.h"
 #include "tools/pitch/trajectory_file.h"
 
 namespace pitch::cli {
@@ -15,6 +17,27 @@ namespace {
 constexpr std::uint64_t kEvalStream = 2'000'001;
 /// Physics steps between recorded trajectory points.
 constexpr int kRecordEvery = 2;
+
+/// `episode_NNNN_team.csv`: the team-trajectory format of confrontation runs (attacker robot 0,
+/// keeper robot 1; possession and events not recorded: -1), drawn by pitch render.
+std::string team_file_name(std::uint64_t episode) {
+  const std::string f = episode_file_name(episode);
+  return f.substr(0, f.size() - 4) + "_team.csv";
+}
+
+std::string team_csv(const agents::ShootEnv& env) {
+  std::ostringstream o;
+  o << "tick,ball_x,ball_y,possession_team,steal_team,goal_team,r0_x,r0_y,r0_heading,r1_x,r1_y,"
+       "r1_heading\n";
+  for (std::size_t i = 0; i < env.path_ticks().size(); ++i) {
+    const sim::Pose a = env.agent_path()[i], k = env.keeper_path()[i];
+    o << env.path_ticks()[i] << ',' << format_double(env.ball_path()[i].x) << ','
+      << format_double(env.ball_path()[i].y) << ",-1,-1,-1," << format_double(a.x) << ','
+      << format_double(a.y) << ',' << format_double(a.heading) << ',' << format_double(k.x) << ','
+      << format_double(k.y) << ',' << format_double(k.heading) << "\n";
+  }
+  return o.str();
+}
 
 class ShootExperiment : public Experiment {
  public:
@@ -44,6 +67,7 @@ class ShootExperiment : public Experiment {
       t.ball = env.ball_path();
       std::filesystem::create_directories(run_dir / "trajectories");
       write_trajectory(run_dir / "trajectories" / episode_file_name(episode), t);
+      write_file_atomic(run_dir / "trajectories" / team_file_name(episode), team_csv(env));
     }
   }
 
