@@ -10,6 +10,7 @@ add_library(pitch_worlds
   confrontation_reader.cpp
   learning_reader.cpp
   world_loader.cpp
+  sweep_loader.cpp
   describe.cpp
   learner_config.cpp)
 add_library(pitch::worlds ALIAS pitch_worlds)

@@ -10,3 +10,15 @@ target_link_libraries(resume_test PRIVATE GTest::gtest_main nlohmann_json::nlohm
 target_compile_definitions(resume_test PRIVATE PITCH_BINARY="$<TARGET_FILE:pitch>")
 add_dependencies(resume_test pitch)
 gtest_discover_tests(resume_test PROPERTIES TIMEOUT 600)
+# Sweep, report and statistics tests (docs/sweep_and_report.md).
+add_executable(report_tests stats_test.cpp)
+target_link_libraries(report_tests PRIVATE pitch_report GTest::gtest_main)
+gtest_discover_tests(report_tests PROPERTIES TIMEOUT 120)
+add_executable(sweep_report_tests sweep_cli_test.cpp report_cli_test.cpp cli_runner.cpp)
+target_link_libraries(sweep_report_tests PRIVATE pitch_render GTest::gtest_main
+                                                 nlohmann_json::nlohmann_json)
+target_include_directories(sweep_report_tests PRIVATE ${CMAKE_SOURCE_DIR})
+target_compile_definitions(sweep_report_tests PRIVATE PITCH_BINARY="$<TARGET_FILE:pitch>"
+                                                      $<$<BOOL:${MPI_FOUND}>:PITCH_TEST_MPI=1>)
+add_dependencies(sweep_report_tests pitch)
+gtest_discover_tests(sweep_report_tests PROPERTIES TIMEOUT 120)

@@ -23,5 +23,11 @@ void add_train(CLI::App& app, CliContext& ctx);
 void add_eval(CLI::App& app, CliContext& ctx);
 /// `pitch render RUN`: trajectories and greedy path to PNG.
 void add_render(CLI::App& app, CliContext& ctx);
+/// `pitch sweep SWEEP.yaml`: every (configuration, seed) job into one sweep directory.
+void add_sweep(CLI::App& app, CliContext& ctx);
+/// `pitch report RUN_OR_SWEEP.. --out DIR`: the decision report.
+void add_report(CLI::App& app, CliContext& ctx);
+/// `pitch reproduce [--quick]`: the paper's experiments and their report.
+void add_reproduce(CLI::App& app, CliContext& ctx);
 
 }  // namespace pitch::cli

@@ -20,6 +20,9 @@ int main(int argc, char** argv) {
   add_train(app, ctx);
   add_eval(app, ctx);
   add_render(app, ctx);
+  add_sweep(app, ctx);
+  add_report(app, ctx);
+  add_reproduce(app, ctx);
   if (argc > 1 && argv[1][0] != '-') {
     bool known = false;
     std::string names;

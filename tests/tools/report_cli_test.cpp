@@ -1,0 +1,125 @@
+// `pitch report`: every section, valid non-blank images, numbers equal to the runs' own.
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <fstream>
+#include <set>
+
+#include <nlohmann/json.hpp>
+
+#include "render/png_io.h"
+#include "tests/tools/cli_runner.h"
+
+namespace pitch::testing {
+namespace {
+
+namespace fs = std::filesystem;
+
+class ReportCli : public ::testing::Test {
+ protected:
+  static void SetUpTestSuite() {
+    tmp_ = new TempDir("report_cli");
+    std::ofstream(tmp_->path() / "s.yaml")
+        << "name: r\nworld: " PITCH_SOURCE_DIR
+           "/worlds/ball_finding_402.yaml\n"
+           "set: {training.episodes: 12, learning.table: sparse}\n"
+           "vary:\n  algo:\n    key: learning.algo\n    values: [sarsa, optimized-sarsa]\n"
+           "  areas:\n    values:\n      \"402\": {experiment.grid.cols: 20}\n"
+           "      \"100\": {experiment.grid.cols: 10, experiment.grid.rows: 10}\n"
+           "seeds: [1, 2, 3]\n";
+    sweep_ = run_pitch("sweep " + (tmp_->path() / "s.yaml").string() + " --quiet --out " +
+                       (tmp_->path() / "sweep").string());
+    report_ = run_pitch("report " + (tmp_->path() / "sweep").string() + " --quiet --out " +
+                        (tmp_->path() / "report").string());
+  }
+  static void TearDownTestSuite() { delete tmp_; }
+  static fs::path dir() { return tmp_->path() / "report"; }
+  static inline TempDir* tmp_ = nullptr;
+  static inline CommandResult sweep_, report_;
+};
+
+TEST_F(ReportCli, HasEverySection) {
+  ASSERT_EQ(sweep_.exit_code, 0) << sweep_.err;
+  ASSERT_EQ(report_.exit_code, 0) << report_.err;
+  const std::string md = slurp(dir() / "report.md");
+  const std::string html = slurp(dir() / "report.html");
+  for (const char* s :
+       {"# pitch decision report", "## Experiment: ball_finding", "### Learning curves",
+        "### Comparison", "### Pairwise tests", "### Trajectories, policy maps",
+        "### Recommendation", "## Runs", "Welch p", "Cohen's d", "Mann-Whitney p", "rank-biserial",
+        "fastest convergence", "best final figure", "best per wall-second", "Evidence:"})
+    EXPECT_NE(md.find(s), std::string::npos) << s;
+  for (const char* s : {"<h3>Recommendation</h3>", "data:image/png;base64,", "<table>"})
+    EXPECT_NE(html.find(s), std::string::npos) << s;
+  EXPECT_EQ(html.find("src=\"images/"), std::string::npos) << "images are embedded";
+  for (const char* s : {"curve_steps.png", "policy_map.png", "_visits.png", "episodes_overlay.png"})
+    EXPECT_NE(md.find(s), std::string::npos) << s;
+}
+
+TEST_F(ReportCli, EveryImageIsAValidNonBlankPng) {
+  ASSERT_EQ(report_.exit_code, 0) << report_.err;
+  int images = 0;
+  for (const auto& entry : fs::recursive_directory_iterator(dir() / "images")) {
+    if (entry.path().extension() != ".png") continue;
+    const render::Image img = render::read_png(entry.path());
+    ASSERT_GT(img.width, 100);
+    std::set<std::uint32_t> colours;
+    for (std::size_t i = 0; i + 3 < img.rgba.size() && colours.size() < 10; i += 4 * 97)
+      colours.insert(std::uint32_t(img.rgba[i]) << 16 | img.rgba[i + 1] << 8 | img.rgba[i + 2]);
+    EXPECT_GE(colours.size(), 3u) << entry.path();
+    ++images;
+  }
+  EXPECT_GE(images, 4 + 4 * 3);  // curves; per configuration trajectories, policy map, visits
+}
+
+TEST_F(ReportCli, NumbersEqualTheRunsSummaries) {
+  ASSERT_EQ(report_.exit_code, 0) << report_.err;
+  const auto report = nlohmann::json::parse(slurp(dir() / "report.json"));
+  const auto index = nlohmann::json::parse(slurp(tmp_->path() / "sweep" / "index.json"));
+  ASSERT_EQ(report["runs"].size(), 12u);
+  const std::string md = slurp(dir() / "report.md");
+  for (const auto& job : index["jobs"]) {
+    const auto summary = nlohmann::json::parse(
+        slurp(tmp_->path() / "sweep" / job["dir"].get<std::string>() / "summary.json"));
+    bool found = false;
+    for (const auto& run : report["runs"])
+      if (run["id"] == job["id"]) {
+        found = true;
+        EXPECT_EQ(run["greedy_steps"], summary["greedy_steps"]);
+        EXPECT_EQ(run["converged_episode"], summary["converged_episode"]);
+        EXPECT_EQ(run["wall_seconds"], summary["wall_seconds"]);
+      }
+    EXPECT_TRUE(found) << job["id"];
+    EXPECT_NE(md.find("| " + job["id"].get<std::string>() + " |"), std::string::npos);
+  }
+  // Each configuration's mean greedy_steps is the mean of its runs' summary values.
+  for (const auto& c : report["experiments"][0]["configs"]) {
+    double sum = 0;
+    int n = 0;
+    for (const auto& job : index["jobs"])
+      if (job["config"] == c["label"]) {
+        sum += job["summary"]["greedy_steps"].get<double>();
+        ++n;
+      }
+    ASSERT_EQ(n, 3);
+    EXPECT_DOUBLE_EQ(c["figures"]["greedy_steps"]["mean"].get<double>(), sum / n);
+  }
+}
+
+TEST(ReportCliErrors, BadInputsAreOneLineExitTwo) {
+  TempDir tmp("report_bad");
+  fs::create_directories(tmp.path() / "empty");
+  CommandResult r = run_pitch("report " + (tmp.path() / "empty").string() + " --out " +
+                              (tmp.path() / "o").string());
+  EXPECT_EQ(r.exit_code, 2);
+  EXPECT_NE(r.err.find("not a run directory"), std::string::npos) << r.err;
+  std::ofstream(tmp.path() / "empty" / "index.json") << "{not json";
+  r = run_pitch("report " + (tmp.path() / "empty").string() + " --out " +
+                (tmp.path() / "o").string());
+  EXPECT_EQ(r.exit_code, 2) << r.err;
+  EXPECT_NE(r.err.find("index.json"), std::string::npos) << r.err;
+  EXPECT_EQ(std::count(r.err.begin(), r.err.end(), '\n'), 1) << r.err;
+}
+
+}  // namespace
+}  // namespace pitch::testing

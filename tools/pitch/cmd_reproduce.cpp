@@ -1,0 +1,97 @@
+// `pitch reproduce [--quick] [--out DIR] [--quiet] [--jobs N]`: the paper's experiments, one
+// sweep file each under worlds/sweeps/, then the decision report over all of them.
+#include <chrono>
+#include <filesystem>
+#include <iostream>
+
+#include "tools/pitch/cli_error.h"
+#include "tools/pitch/commands.h"
+#include "tools/pitch/output_files.h"
+#include "tools/pitch/report_document.h"
+#include "tools/pitch/sweep_run.h"
+#include "worlds/sweep_loader.h"
+
+namespace pitch::cli {
+namespace {
+
+namespace fs = std::filesystem;
+
+/// The paper's experiments: one sweep file each (worlds/sweeps/), in report order. A sweep
+/// whose file is missing (an experiment not yet written) is skipped with a note.
+const char* const kReproduceSweeps[] = {
+    "ball_finding.yaml",       // section 4.1: 402 vs 1602 areas, SARSA vs optimized SARSA
+    "shoot_vs_keeper.yaml",    // section 4.2: single-agent confrontation
+    "confrontation_2v2.yaml",  // section 4.3: SARSA vs optimized SARSA in team play
+};
+
+struct ReproduceOptions {
+  bool quick = false;
+  std::string out = "runs/reproduce";
+  std::string sweeps;  ///< the folder of sweep files
+  bool quiet = false;
+  int jobs = 0;
+};
+
+fs::path sweeps_dir(const ReproduceOptions& o) {
+  if (!o.sweeps.empty()) return o.sweeps;
+  if (fs::is_directory("worlds/sweeps")) return "worlds/sweeps";
+  return fs::path(PITCH_SOURCE_DIR) / "worlds" / "sweeps";
+}
+
+void run_reproduce(const ReproduceOptions& o, CliContext& ctx) {
+  const auto start = std::chrono::steady_clock::now();
+  const fs::path dir = sweeps_dir(o);
+  if (!fs::is_directory(dir)) throw UsageError(dir.string() + ": no sweep folder (use --sweeps)");
+  const fs::path out(o.out);
+  ReportOptions report;
+  report.out = out / "report";
+  report.quiet = o.quiet;
+  int failed = 0;
+  for (const char* name : kReproduceSweeps) {
+    const fs::path file = dir / name;
+    if (!fs::is_regular_file(file)) {
+      if (!o.quiet) std::cout << "reproduce: " << file.string() << " not found, skipped\n";
+      continue;
+    }
+    worlds::Sweep sweep = worlds::load_sweep(file.string());
+    if (o.quick) sweep = worlds::quick_variant(sweep);
+    SweepOptions so;
+    so.out = out / (sweep.name + (o.quick ? "-quick" : ""));
+    so.jobs = o.jobs;
+    so.quiet = o.quiet;
+    so.resume = true;  // a rerun continues where an interrupted one stopped
+    so.command = ctx.command;
+    const SweepOutcome r = run_sweep(sweep, so);
+    if (!r.writer) {
+      ctx.exit_code = kExitOk;
+      return;  // an MPI rank other than 0: rank 0 writes the report
+    }
+    failed += r.failed;
+    report.inputs.push_back(so.out);
+  }
+  if (report.inputs.empty()) throw UsageError(dir.string() + ": none of the paper's sweep files");
+  write_report(report);
+  const double secs =
+      std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+  if (!o.quiet)
+    std::cout << "reproduce: report written to " << (report.out / "report.md").string() << " in "
+              << format_double(secs) << " s\n";
+  ctx.exit_code = failed > 0 ? kExitRuntime : kExitOk;
+}
+
+}  // namespace
+
+void add_reproduce(CLI::App& app, CliContext& ctx) {
+  auto opt = std::make_shared<ReproduceOptions>();
+  CLI::App* sub = app.add_subcommand(
+      "reproduce", "Run the paper's experiments (one sweep each) and write the decision report");
+  sub->add_flag("--quick", opt->quick, "Fewer seeds and episodes (each sweep's quick: section)");
+  sub->add_option("--out", opt->out, "Output folder (sweeps and report/)")->capture_default_str();
+  sub->add_option("--sweeps", opt->sweeps, "Folder of the sweep files (default worlds/sweeps)");
+  sub->add_option("--jobs", opt->jobs, "Worker threads (default: the number of cores)")
+      ->check(CLI::Range(1, 1024));
+  sub->add_flag("--quiet", opt->quiet, "No progress output");
+  sub->callback([opt, &ctx] { run_reproduce(*opt, ctx); });
+}
+
+}  // namespace pitch::cli

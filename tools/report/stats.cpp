@@ -1,0 +1,138 @@
+#include "tools/report/stats.h"
+
+#include <algorithm>
+#include <cmath>
+#include <limits>
+#include <numeric>
+
+#include <boost/math/distributions/normal.hpp>
+#include <boost/math/distributions/students_t.hpp>
+
+namespace pitch::report {
+namespace {
+
+constexpr double kNaN = std::numeric_limits<double>::quiet_NaN();
+
+double variance(std::span<const double> x) {
+  const double m = mean(x);
+  double s = 0.0;
+  for (double v : x) s += (v - m) * (v - m);
+  return s / static_cast<double>(x.size() - 1);
+}
+
+}  // namespace
+
+double mean(std::span<const double> x) {
+  if (x.empty()) return kNaN;
+  return std::accumulate(x.begin(), x.end(), 0.0) / static_cast<double>(x.size());
+}
+
+double sd(std::span<const double> x) {
+  return x.size() < 2 ? kNaN : std::sqrt(variance(x));
+}
+
+double median(std::span<const double> x) {
+  if (x.empty()) return kNaN;
+  std::vector<double> v(x.begin(), x.end());
+  std::sort(v.begin(), v.end());
+  const std::size_t n = v.size();
+  return n % 2 ? v[n / 2] : 0.5 * (v[n / 2 - 1] + v[n / 2]);
+}
+
+double t_critical(double df, double level) {
+  boost::math::students_t dist(df);
+  return boost::math::quantile(dist, 0.5 + level / 2.0);
+}
+
+Interval mean_ci(std::span<const double> x, double level) {
+  const double m = mean(x);
+  if (x.size() < 2) return {m, m};
+  const double half =
+      t_critical(static_cast<double>(x.size() - 1), level) * sd(x) / std::sqrt(double(x.size()));
+  return {m - half, m + half};
+}
+
+TestResult welch_t_test(std::span<const double> a, std::span<const double> b) {
+  TestResult r;
+  if (a.size() < 2 || b.size() < 2) return r;
+  const double va = variance(a) / static_cast<double>(a.size());
+  const double vb = variance(b) / static_cast<double>(b.size());
+  const double diff = mean(a) - mean(b);
+  if (va + vb == 0.0) {
+    r.statistic = diff == 0.0 ? 0.0 : std::copysign(std::numeric_limits<double>::infinity(), diff);
+    r.p_value = diff == 0.0 ? 1.0 : 0.0;
+    return r;
+  }
+  r.statistic = diff / std::sqrt(va + vb);
+  r.df =
+      (va + vb) * (va + vb) /
+      (va * va / static_cast<double>(a.size() - 1) + vb * vb / static_cast<double>(b.size() - 1));
+  boost::math::students_t dist(r.df);
+  r.p_value = 2.0 * boost::math::cdf(boost::math::complement(dist, std::fabs(r.statistic)));
+  return r;
+}
+
+TestResult mann_whitney_u(std::span<const double> a, std::span<const double> b) {
+  TestResult r;
+  const double na = static_cast<double>(a.size());
+  const double nb = static_cast<double>(b.size());
+  if (a.empty() || b.empty()) return r;
+  // Midranks of the pooled sample and the tie term sum(t^3 - t).
+  std::vector<std::pair<double, int>> pooled;
+  for (double v : a) pooled.push_back({v, 0});
+  for (double v : b) pooled.push_back({v, 1});
+  std::sort(pooled.begin(), pooled.end(),
+            [](const auto& x, const auto& y) { return x.first < y.first; });
+  double rank_sum_a = 0.0;
+  double ties = 0.0;
+  for (std::size_t i = 0; i < pooled.size();) {
+    std::size_t j = i;
+    while (j < pooled.size() && pooled[j].first == pooled[i].first) ++j;
+    const double t = static_cast<double>(j - i);
+    const double midrank = (static_cast<double>(i + 1) + static_cast<double>(j)) / 2.0;
+    for (std::size_t k = i; k < j; ++k)
+      if (pooled[k].second == 0) rank_sum_a += midrank;
+    ties += t * t * t - t;
+    i = j;
+  }
+  r.statistic = rank_sum_a - na * (na + 1.0) / 2.0;
+  const double n = na + nb;
+  const double mu = na * nb / 2.0;
+  const double var = na * nb / 12.0 * ((n + 1.0) - ties / (n * (n - 1.0)));
+  if (var <= 0.0) return r;  // every value tied: no evidence either way
+  const double d = r.statistic - mu;
+  const double corrected = std::fabs(d) > 0.5 ? std::fabs(d) - 0.5 : 0.0;
+  r.z = std::copysign(corrected / std::sqrt(var), d);
+  boost::math::normal normal;
+  r.p_value =
+      std::min(1.0, 2.0 * boost::math::cdf(boost::math::complement(normal, std::fabs(r.z))));
+  return r;
+}
+
+double cohens_d(std::span<const double> a, std::span<const double> b) {
+  if (a.size() < 2 || b.size() < 2) return kNaN;
+  const double na = static_cast<double>(a.size());
+  const double nb = static_cast<double>(b.size());
+  const double pooled =
+      std::sqrt(((na - 1.0) * variance(a) + (nb - 1.0) * variance(b)) / (na + nb - 2.0));
+  const double diff = mean(a) - mean(b);
+  if (pooled == 0.0)
+    return diff == 0.0 ? 0.0 : std::copysign(std::numeric_limits<double>::infinity(), diff);
+  return diff / pooled;
+}
+
+double rank_biserial(std::span<const double> a, std::span<const double> b) {
+  if (a.empty() || b.empty()) return kNaN;
+  const double u = mann_whitney_u(a, b).statistic;
+  return 2.0 * u / (static_cast<double>(a.size()) * static_cast<double>(b.size())) - 1.0;
+}
+
+const char* effect_size_word(double d) {
+  const double m = std::fabs(d);
+  if (!(m >= 0.2)) return "negligible";
+  if (m < 0.5) return "small";
+  if (m < 0.8) return "medium";
+  return "large";
+}
+
+}  // namespace pitch::report

@@ -1,0 +1,64 @@
+// pitch::worlds sweep files: a world, the values to vary and the seeds of a `pitch sweep`,
+// read strictly (every error a ConfigError naming file, line, column and key path).
+#pragma once
+
+#include <cstdint>
+#include <string>
+#include <vector>
+
+#include "worlds/config_error.h"
+#include "worlds/yaml_tree.h"
+
+namespace pitch::worlds {
+
+/// One "key.path=value" override of the world, with where it was written in the sweep file.
+struct SweepOverride {
+  std::string assignment;  ///< as for `--set`: value in YAML flow form
+  Mark mark;               ///< the value's position in the sweep file
+};
+
+/// One value of a factor: its label (in job ids and the report) and the overrides it sets.
+struct SweepValue {
+  std::string label;
+  std::vector<SweepOverride> overrides;
+};
+
+/// One thing varied: a name and its values, in file order.
+struct SweepFactor {
+  std::string name;
+  std::vector<SweepValue> values;
+};
+
+/// The `quick:` variant of a sweep (for `pitch reproduce --quick`).
+struct SweepQuick {
+  bool present = false;
+  std::vector<std::uint64_t> seeds;  ///< empty: the sweep's seeds
+  std::vector<SweepOverride> set;    ///< applied after the sweep's `set`
+};
+
+/// A sweep file.
+struct Sweep {
+  std::string path;                  ///< the sweep file
+  std::string name;                  ///< `name`, default the file stem
+  std::string world;                 ///< the world file, resolved against the sweep's folder
+  std::vector<SweepOverride> set;    ///< overrides for every job
+  std::vector<SweepFactor> factors;  ///< `vary`, in file order
+  std::vector<std::uint64_t> seeds;  ///< distinct, in file order
+  SweepQuick quick;
+};
+
+/// Reads and validates a sweep file: every configuration is loaded as a world once, so a bad
+/// value is reported at its line in the sweep file. Throws ConfigError.
+Sweep load_sweep(const std::string& path);
+
+/// Reads a sweep from YAML text; `name` labels errors and `base_dir` resolves `world`.
+Sweep load_sweep_text(const std::string& text, const std::string& name,
+                      const std::string& base_dir);
+
+/// Replaces seeds and appends the quick overrides when the sweep has a `quick:` section.
+Sweep quick_variant(const Sweep& sweep);
+
+/// The YAML flow text of a parsed value ({a: 1, b: [2, 3]}), for override assignments.
+std::string flow_yaml(const Value& value);
+
+}  // namespace pitch::worlds
