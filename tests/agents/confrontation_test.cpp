@@ -37,6 +37,37 @@ TEST(TeamTrainer, SameSeedRepeatsDifferentSeedsDiffer) {
   EXPECT_NE(run(3, true), run(4, true));
 }
 
+TEST(ConfrontationEnv, RatiosAndStealRewardsFollowTheReferee) {
+  ConfrontationDef d;
+  d.max_decisions = 150;
+  ConfrontationEnv env(team_world(), d);
+  TeamLearnerConfig c;
+  c.epsilon = learning::EpsilonSchedule::constant(1.0);  // random play: plenty of duels
+  TeamTrainer t(env, c, 7);
+  int steals_seen = 0;
+  for (int e = 0; e < 4; ++e) {
+    t.run_episode();
+    const sim::RefereeRecord& r = env.match().record();
+    const double both = r.possession_time[0] + r.possession_time[1];
+    ASSERT_GT(both, 0.0);
+    EXPECT_DOUBLE_EQ(env.possession_ratio(0), r.possession_time[0] / both);
+    EXPECT_NEAR(env.possession_ratio(0) + env.possession_ratio(1), 1.0, 1e-12);
+    if (r.possessions[1] > 0) {
+      EXPECT_DOUBLE_EQ(env.steal_ratio(0), static_cast<double>(r.steals[0]) / r.possessions[1]);
+    }
+    // Every steal the referee counted was rewarded once to each home learner, no more.
+    double steal_reward = 0, lost_reward = 0;
+    for (const auto& [name, v] : env.episode().reward_terms) {
+      if (name == "reward_steal") steal_reward = v;
+      if (name == "reward_lost") lost_reward = v;
+    }
+    EXPECT_DOUBLE_EQ(steal_reward, d.rewards.steal * 2 * r.steals[0]);
+    EXPECT_DOUBLE_EQ(lost_reward, d.rewards.lost * 2 * r.steals[1]);
+    steals_seen += r.steals[0] + r.steals[1];
+  }
+  EXPECT_GT(steals_seen, 0);
+}
+
 TEST(Roles, NearestIsAttackerWithHysteresis) {
   sim::MatchState s;
   s.robot_count = 2;
