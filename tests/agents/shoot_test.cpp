@@ -115,18 +115,19 @@ TEST(Goalkeeper, StopsASlowStraightShotAtTheCentre) {
 }
 
 TEST(Goalkeeper, ConcedesTheFarPostWhenItReactsTooLate) {
-  GoalkeeperDef late;
+  // Two equally quick keepers; only the reaction delay differs.
+  GoalkeeperDef alert;
+  alert.reaction_delay = 0.0;
+  alert.speed = 1.5;
+  alert.gain = 30.0;
+  GoalkeeperDef late = alert;
   late.reaction_delay = 1.0;
   // From the lower side at the upper post: the keeper stands at the lower post's side.
   const sim::Vec2 from{1.2, -0.5}, post{2.0, 0.14};
   const sim::Vec2 d = post - from;
   const sim::Vec2 v = (1.6 / d.norm()) * d;
   EXPECT_TRUE(shot_scores(late, from, v, from.y));
-  // The same shot against an alert, quick keeper is stopped: the delay is what let it in.
-  GoalkeeperDef alert;
-  alert.reaction_delay = 0.0;
-  alert.speed = 1.5;
-  alert.gain = 30.0;
+  // The alert keeper stops the same shot: the delay is what let it in.
   EXPECT_FALSE(shot_scores(alert, from, v, from.y));
 }
 
