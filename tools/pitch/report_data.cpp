@@ -28,9 +28,13 @@ bool contains_any(const std::string& s, std::initializer_list<const char*> words
 
 /// Lower is better for counts of steps, episodes, seconds and faults; higher otherwise.
 bool lower_better(const std::string& name) {
-  if (contains_any(name, {"per_second", "success", "rate", "ratio", "goal", "return"}))
-    return false;
-  return contains_any(name, {"steps", "episode", "seconds", "fault", "time"});
+  if (contains_any(name, {"per_second"})) return false;
+  // From the learner's (home) side: the opponent's figures, own goals, conceded and lost balls,
+  // faults and anything measured in steps or time are better small.
+  if (contains_any(name, {"away", "own_goal", "conceded", "lost", "fault", "steps", "episode",
+                          "seconds", "time"}))
+    return true;
+  return !contains_any(name, {"success", "rate", "ratio", "goal", "return", "share"});
 }
 
 }  // namespace
@@ -139,6 +143,7 @@ std::vector<ReportExperiment> group_runs(const std::vector<ReportRun>& runs) {
         first = false;
       }
     const std::vector<std::string> preferred = {"goal_rate",
+                                                "goal",
                                                 "goals",
                                                 "possession_ratio_home",
                                                 "possession_ratio_away",
@@ -162,14 +167,20 @@ std::vector<ReportExperiment> group_runs(const std::vector<ReportRun>& runs) {
     e.has_convergence = any.files.summary.contains("converged_episode");
     std::vector<Figure> summary_figures;
     if (e.has_convergence) summary_figures.push_back({"converged_episode", true, true});
-    for (const char* k : {"greedy_steps", "goal_rate", "epoch_success_share", "wall_seconds",
-                          "decisions_per_second"})
+    for (const char* k :
+         {"greedy_steps", "goal_rate_greedy", "goal_rate_random", "goal_rate_scripted",
+          "epoch_success_share", "wall_seconds", "decisions_per_second"})
       if (any.files.summary.contains(k) && any.files.summary[k].is_number())
         summary_figures.push_back({k, lower_better(k), true});
     if (e.has_convergence && any.files.summary.contains("wall_seconds"))
       summary_figures.push_back({"seconds_to_convergence", true, false});
     e.figures.insert(e.figures.begin() + (e.figures.empty() ? 0 : 1), summary_figures.begin(),
                      summary_figures.end());
+    // The goal rate of the learned greedy policy over evaluation episodes is the figure that
+    // matters for the shooter (training episodes explore): make it the primary one.
+    const auto greedy = std::find_if(e.figures.begin(), e.figures.end(),
+                                     [](const Figure& f) { return f.name == "goal_rate_greedy"; });
+    if (greedy != e.figures.end()) std::rotate(e.figures.begin(), greedy, greedy + 1);
   }
   return out;
 }
