@@ -14,6 +14,7 @@ endif()
 
 option(PITCH_BUILD_TESTS "Build the GoogleTest suite" ON)
 option(PITCH_BUILD_BENCH "Build the pitch-bench benchmark program" ON)
+option(PITCH_FUZZ "Build the libFuzzer targets (clang only; tools/fuzz/run.sh)" OFF)
 
 add_compile_options(-Wall -Wextra)
 # GCC 12's -Wrestrict misfires inside libstdc++ on `"literal" + std::string` at -O2
@@ -47,6 +48,12 @@ add_subdirectory(render)
 add_subdirectory(agents)
 add_subdirectory(worlds)
 add_subdirectory(tools)
+if(PITCH_FUZZ)
+  if(NOT CMAKE_CXX_COMPILER_ID STREQUAL "Clang")
+    message(FATAL_ERROR "PITCH_FUZZ=ON needs clang (libFuzzer): use tools/fuzz/run.sh")
+  endif()
+  add_subdirectory(tools/fuzz)
+endif()
 
 if(PITCH_BUILD_TESTS)
   enable_testing()

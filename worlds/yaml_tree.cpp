@@ -7,6 +7,13 @@
 #include <sstream>
 
 namespace pitch::worlds {
+
+Value::Value() = default;
+Value::~Value() = default;
+Value::Value(const Value&) = default;
+Value::Value(Value&&) noexcept = default;
+Value& Value::operator=(const Value&) = default;
+Value& Value::operator=(Value&&) noexcept = default;
 namespace {
 
 Mark mark_of(const YAML::Mark& m, const std::string& file, int line_offset, int column_offset) {

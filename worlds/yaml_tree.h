@@ -25,6 +25,15 @@ struct Value {
   std::vector<Value> seq;
   Mark mark;  ///< where the value stands
 
+  // Out of line (yaml_tree.cpp): clang + libstdc++ 12 cannot instantiate them in-class while
+  // Value is incomplete (std::pair<std::string, Value> in `map`).
+  Value();
+  ~Value();
+  Value(const Value&);
+  Value(Value&&) noexcept;
+  Value& operator=(const Value&);
+  Value& operator=(Value&&) noexcept;
+
   /// The entry for `key` of a map, or nullptr.
   const Value* find(std::string_view key) const;
   /// Mutable lookup.

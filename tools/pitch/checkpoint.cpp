@@ -280,7 +280,8 @@ void restore_checkpoint(const fs::path& dir, const Checkpoint& checkpoint,
   if (visits_name.empty()) throw UsageError((dir / kCheckpointFile).string() + ": no visit counts");
   const std::string in = slurp(visits_name);
   std::size_t at = 0;
-  if (in.size() < sizeof kVisitsMagic || std::memcmp(in.data(), kVisitsMagic, sizeof kVisitsMagic))
+  if (in.size() < sizeof kVisitsMagic ||
+      std::memcmp(in.data(), kVisitsMagic, sizeof kVisitsMagic) != 0)
     throw UsageError(visits_name + ": not a visit counts file");
   at = sizeof kVisitsMagic;
   if (take<std::uint32_t>(in, at, visits_name) != 1 ||
