@@ -12,4 +12,4 @@ add_executable(pitch_render_tests
 target_link_libraries(pitch_render_tests PRIVATE pitch::render GTest::gtest_main)
 # LeakSanitizer (asan preset): ignore Mesa's process-lifetime framebuffer records.
 gtest_discover_tests(pitch_render_tests PROPERTIES
-  ENVIRONMENT "LSAN_OPTIONS=suppressions=${CMAKE_CURRENT_SOURCE_DIR}/lsan.supp")
+  ENVIRONMENT "LSAN_OPTIONS=suppressions=${CMAKE_SOURCE_DIR}/tests/lsan.supp")

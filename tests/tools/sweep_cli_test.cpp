@@ -127,8 +127,11 @@ TEST(SweepCli, MpiRunMatchesLocalRun) {
             0);
   const std::string cmd =
       "cd " + tmp.path().string() +
-      " && mpirun --allow-run-as-root --oversubscribe -n 2 " PITCH_BINARY " sweep " + f.string() +
-      " --out " + (tmp.path() / "mpi").string() + " > mpi.log 2>&1";
+      // OpenMPI keeps allocations of its unloaded plugins to process exit; their stacks cannot
+      // be attributed, so leak checking is off for the ranks (in sanitizer builds only).
+      " && ASAN_OPTIONS=detect_leaks=0 mpirun --allow-run-as-root --oversubscribe -x ASAN_OPTIONS"
+      " -n 2 " PITCH_BINARY " sweep " +
+      f.string() + " --out " + (tmp.path() / "mpi").string() + " > mpi.log 2>&1";
   ASSERT_EQ(std::system(cmd.c_str()), 0) << slurp(tmp.path() / "mpi.log");
   EXPECT_EQ(results(tmp.path() / "local"), results(tmp.path() / "mpi"));
 #ifdef PITCH_TEST_MPI

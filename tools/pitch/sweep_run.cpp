@@ -291,9 +291,12 @@ SweepOutcome run_sweep(const worlds::Sweep& sweep, const SweepOptions& o) {
     return outcome;
   }
   std::map<std::string, std::string> all_errors;
-  for (const auto& g : gathered)
-    for (const auto& [k, v] : nlohmann::json::parse(g).items())
-      all_errors[k] = v.get<std::string>();
+  for (const auto& g : gathered) {
+    // Bind the parsed object: a range-for over parse(g).items() would iterate a destroyed
+    // temporary (found by AddressSanitizer).
+    const nlohmann::json errors = nlohmann::json::parse(g);
+    for (const auto& [k, v] : errors.items()) all_errors[k] = v.get<std::string>();
+  }
   outcome.ran = 0;
   outcome.skipped = 0;
   for (const auto& c : counts) {
