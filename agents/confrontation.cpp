@@ -87,7 +87,7 @@ ConfrontationEnv::ConfrontationEnv(const sim::WorldDef& world, const Confrontati
   for (int i = 0; i < n_; ++i) learners_.push_back(i);
   if (def.opponent_learns)
     for (int i = 0; i < n_; ++i) learners_.push_back(n_ + i);
-  roles_.assign(static_cast<std::size_t>(2 * n_), Role::kSupporter);
+  roles_.assign(2 * static_cast<std::size_t>(n_), Role::kSupporter);
   chase_ = make_driver("chase", match_.def(), world.seed);
   if (!def.opponent_learns && n_ > 1) keeper_.emplace(match_.def(), 2 * n_ - 1, 1, def.keeper);
 }
@@ -102,11 +102,11 @@ void ConfrontationEnv::update_roles() {
     std::vector<Role> prev;
     for (int i = 0; i < n_; ++i) {
       robots.push_back(t * n_ + i);
-      prev.push_back(roles_[static_cast<std::size_t>(t * n_ + i)]);
+      prev.push_back(roles_[static_cast<std::size_t>(t) * n_ + i]);
     }
     const auto roles = assign_roles(match_.state(), robots, prev, def_.role_hysteresis);
     for (int i = 0; i < n_; ++i) {
-      auto& r = roles_[static_cast<std::size_t>(t * n_ + i)];
+      auto& r = roles_[static_cast<std::size_t>(t) * n_ + i];
       if (episode_.decisions > 0 && r != roles[static_cast<std::size_t>(i)])
         ++episode_.role_switches[t];
       r = roles[static_cast<std::size_t>(i)];
@@ -127,7 +127,7 @@ void ConfrontationEnv::reset(learning::Rng& rng) {
     match_.set_robot_pose(r, p);
   }
   match_.set_ball({rng.uniform(-0.1, 0.1), rng.uniform(-0.1, 0.1)});
-  roles_.assign(static_cast<std::size_t>(2 * n_), Role::kSupporter);
+  roles_.assign(2 * static_cast<std::size_t>(n_), Role::kSupporter);
   update_roles();
   if (record_every_ > 0) recorded_.push_back(match_.state());
 }

@@ -16,7 +16,8 @@ ShootEvaluation evaluate_shooter(ShootEnv& env, ShooterPolicy policy, const lear
   double shots = 0, time = 0;
   for (int i = 0; i < episodes; ++i) {
     learning::Rng place(learning::derive_seed(seed, static_cast<std::uint64_t>(i)));
-    learning::Rng draws(learning::derive_seed(seed, static_cast<std::uint64_t>(episodes + i)));
+    learning::Rng draws(learning::derive_seed(
+        seed, static_cast<std::uint64_t>(episodes) + static_cast<std::uint64_t>(i)));
     std::uint32_t s = env.reset(place);
     for (;;) {
       std::uint32_t a = 0;

@@ -48,8 +48,8 @@ int entity_count(const LearnerConfig& config) {
   return config.algo == Algorithm::OptimizedSarsa ? config.entities : 1;
 }
 
-Trainer::Trainer(LearnerConfig config, EnvironmentFactory factory, std::uint64_t seed)
-    : config_(std::move(config)), seed_(seed) {
+Trainer::Trainer(const LearnerConfig& config, const EnvironmentFactory& factory, std::uint64_t seed)
+    : config_(config), seed_(seed) {
   validate(config_);
   if (!factory) throw std::invalid_argument("Trainer: the environment factory is empty");
   const int k = entity_count(config_);

@@ -91,7 +91,7 @@ class Trainer {
   /// Validates `config`, builds entity_count(config) environments with `factory` (all must
   /// agree on num_states/num_actions) and their tables; throws TableTooLarge when a table does
   /// not fit max_table_bytes.
-  Trainer(LearnerConfig config, EnvironmentFactory factory, std::uint64_t seed);
+  Trainer(const LearnerConfig& config, const EnvironmentFactory& factory, std::uint64_t seed);
   ~Trainer();
   Trainer(const Trainer&) = delete;
   Trainer& operator=(const Trainer&) = delete;

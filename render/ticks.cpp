@@ -23,8 +23,10 @@ std::vector<double> nice_ticks(double lo, double hi, int target) {
   const double step = nice_step(hi - lo, target);
   const double eps = 1e-9;
   std::vector<double> ticks;
-  for (double k = std::ceil(lo / step - eps); k <= std::floor(hi / step + eps); k += 1.0) {
-    const double t = k * step;
+  const auto first = static_cast<long long>(std::ceil(lo / step - eps));
+  const auto last = static_cast<long long>(std::floor(hi / step + eps));
+  for (long long k = first; k <= last; ++k) {
+    const double t = static_cast<double>(k) * step;
     ticks.push_back(t == 0.0 ? 0.0 : t);  // no "-0"
   }
   return ticks;

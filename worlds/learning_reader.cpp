@@ -20,7 +20,7 @@ void read_schedule(MapReader& parent, std::string_view key, ScheduleDef& def, Ra
   }
   MapReader s = parent.child(key);
   std::vector<std::string> decays = {"constant", "linear", "exponential"};
-  if (allow_visits) decays.push_back("visits");
+  if (allow_visits) decays.emplace_back("visits");
   def.decay = s.choice("decay", "exponential", decays);
   def.start = s.number("start", def.decay == "visits" ? 1.0 : def.start, range);
   def.end = s.number("end", def.decay == "visits" ? 0.0 : def.start, kUnit);

@@ -178,7 +178,7 @@ std::string MapReader::choice(std::string_view key, const std::string& current,
                               const std::vector<std::string>& choices) {
   const Value* v = raw(key);
   if (!v) return current;
-  const std::string s = text(key, current);
+  std::string s = text(key, current);
   if (std::find(choices.begin(), choices.end(), s) != choices.end()) return s;
   std::string list;
   for (const auto& c : choices) list += (list.empty() ? "" : ", ") + c;

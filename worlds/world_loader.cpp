@@ -59,7 +59,8 @@ World read_world(Value tree, const std::string& path, const std::vector<std::str
   MapReader experiment = root.child("experiment");
   if (root.has("experiment")) {
     experiment.require("kind");
-    const std::string kind = experiment.choice("kind", "", {"gridworld", "ball_finding", "shoot", "confrontation"});
+    const std::string kind =
+        experiment.choice("kind", "", {"gridworld", "ball_finding", "shoot", "confrontation"});
     if (kind == "gridworld") {
       w.kind = ExperimentKind::kGridworld;
       read_gridworld(experiment, w.gridworld);

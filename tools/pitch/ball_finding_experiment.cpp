@@ -57,7 +57,7 @@ class BallFindingExperiment : public Experiment {
       agents::BallFindingEnv probe(world_.sim, world_.ball_finding, 0);
       learning::Rng rng(learning::derive_seed(trainer.seed(), kGreedyStream));
       const auto eval = agents::evaluate_greedy(probe, trainer.q(0), rng,
-                                                static_cast<std::size_t>(3 * optimal + 3));
+                                                3 * static_cast<std::size_t>(optimal) + 3);
       greedy = eval.success ? eval.steps : -1;
       if (eval.optimal && converged_episode_ == 0) converged_episode_ = episode;
     }

@@ -1,5 +1,6 @@
 // `pitch simulate WORLD.yaml [--seconds T] [--seed S] [--drive idle|random|chase] [--out DIR]`
 // Steps the physics alone with scripted drivers, writes every snapshot, prints the final hash.
+#include <cmath>
 #include <cstdio>
 #include <iostream>
 
@@ -88,7 +89,7 @@ void run_simulate(const SimulateOptions& opt, CliContext& ctx) {
   write_file_atomic(dir / "config.yaml", world.resolved_yaml);
   write_json(dir / "manifest.json", make_manifest(world, ctx.command, "simulate"));
 
-  const auto steps = static_cast<std::int64_t>(opt.seconds / world.sim.physics.dt + 0.5);
+  const auto steps = static_cast<std::int64_t>(std::llround(opt.seconds / world.sim.physics.dt));
   const bool csv = opt.format == "csv";
   std::string out = csv ? csv_header(match.robot_count()) : std::string();
   std::vector<sim::WheelCommand> commands(match.robot_count());

@@ -1,6 +1,8 @@
 #include "tools/pitch/run_render.h"
 
 #include <algorithm>
+#include <charconv>
+#include <string_view>
 
 #include "render/render.h"
 #include "tools/pitch/cli_error.h"
@@ -20,10 +22,16 @@ std::vector<std::uint64_t> recorded_episodes(const fs::path& dir) {
   if (!fs::is_directory(dir / "trajectories")) return out;
   for (const auto& entry : fs::directory_iterator(dir / "trajectories")) {
     const std::string name = entry.path().filename().string();
-    unsigned long long e = 0;
-    char tail[8] = {};
-    if (std::sscanf(name.c_str(), "episode_%llu.%4s", &e, tail) == 2 && std::string(tail) == "csv")
-      out.push_back(e);
+    // episode_NNNN.csv (not episode_NNNN_areas.csv)
+    const std::string_view prefix = "episode_", suffix = ".csv";
+    if (name.size() <= prefix.size() + suffix.size() || name.rfind(prefix, 0) != 0 ||
+        name.compare(name.size() - suffix.size(), suffix.size(), suffix) != 0)
+      continue;
+    const char* b = name.data() + prefix.size();
+    const char* end = name.data() + name.size() - suffix.size();
+    std::uint64_t e = 0;
+    const auto [ptr, ec] = std::from_chars(b, end, e);
+    if (ec == std::errc() && ptr == end) out.push_back(e);
   }
   std::sort(out.begin(), out.end());
   return out;

@@ -6,9 +6,9 @@
 #include <csignal>
 
 #include "learning/table_file.h"
-#include "tools/pitch/confrontation_job.h"
 #include "tools/pitch/checkpoint.h"
 #include "tools/pitch/cli_error.h"
+#include "tools/pitch/confrontation_job.h"
 #include "tools/pitch/output_files.h"
 #include "tools/pitch/progress.h"
 #include "tools/pitch/run_files.h"
