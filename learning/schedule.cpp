@@ -1,4 +1,5 @@
 #include "learning/schedule.h"
+#include "learning/format_value.h"
 
 #include <algorithm>
 #include <cmath>
@@ -8,13 +9,6 @@
 namespace pitch::learning {
 
 namespace {
-
-std::string format(double v) {
-  std::ostringstream os;
-  os.precision(17);
-  os << v;
-  return os.str();
-}
 
 double decay_value(double start, double floor, std::uint64_t episodes, Decay decay,
                    std::uint64_t episode) {
@@ -28,17 +22,18 @@ void check_decay(std::string_view what, double start, double floor, std::uint64_
                  Decay decay) {
   if (floor > start)
     throw std::invalid_argument(std::string(what) + "_min must not exceed " + std::string(what) +
-                                "0 (got " + format(floor) + " > " + format(start) + ")");
+                                "0 (got " + format_value(floor) + " > " + format_value(start) +
+                                ")");
   if (episodes == 0)
     throw std::invalid_argument(std::string(what) + " decay episodes must be positive (got 0)");
   if (decay == Decay::Exponential && !(floor > 0.0))
     throw std::invalid_argument(std::string(what) + "_min must be > 0 for exponential decay (got " +
-                                format(floor) + ")");
+                                format_value(floor) + ")");
 }
 
 std::string describe_decay(double start, double floor, std::uint64_t episodes, Decay decay) {
-  return format(start) + "->" + format(floor) + " " + std::string(to_string(decay)) + " over " +
-         std::to_string(episodes) + " episodes";
+  return format_value(start) + "->" + format_value(floor) + " " + std::string(to_string(decay)) +
+         " over " + std::to_string(episodes) + " episodes";
 }
 
 }  // namespace
@@ -47,7 +42,8 @@ void check_range(std::string_view name, double value, double lo, double hi, bool
   const bool ok = lo_open ? (value > lo && value <= hi) : (value >= lo && value <= hi);
   if (!ok)
     throw std::invalid_argument(std::string(name) + " must be in " + (lo_open ? "(" : "[") +
-                                format(lo) + ", " + format(hi) + "] (got " + format(value) + ")");
+                                format_value(lo) + ", " + format_value(hi) + "] (got " +
+                                format_value(value) + ")");
 }
 
 std::string_view to_string(Decay decay) {
@@ -88,7 +84,7 @@ double EpsilonSchedule::at(std::uint64_t episode) const {
 }
 
 std::string EpsilonSchedule::describe() const {
-  if (kind_ == Kind::Constant) return format(start_);
+  if (kind_ == Kind::Constant) return format_value(start_);
   return describe_decay(start_, floor_, episodes_, decay_);
 }
 
@@ -137,9 +133,9 @@ double AlphaSchedule::at(std::uint64_t episode, std::uint64_t visits) const {
 std::string AlphaSchedule::describe() const {
   switch (kind_) {
     case Kind::Constant:
-      return format(start_);
+      return format_value(start_);
     case Kind::VisitCount:
-      return floor_ > 0.0 ? "1/n (min " + format(floor_) + ")" : std::string("1/n");
+      return floor_ > 0.0 ? "1/n (min " + format_value(floor_) + ")" : std::string("1/n");
     case Kind::Decaying:
       return describe_decay(start_, floor_, episodes_, decay_);
   }

@@ -1,4 +1,5 @@
 #include "learning/trainer.h"
+#include "learning/format_value.h"
 
 #include <cmath>
 #include <sstream>
@@ -9,26 +10,19 @@
 
 namespace pitch::learning {
 
-namespace {
-
-std::string format(double v) {
-  std::ostringstream os;
-  os.precision(17);
-  os << v;
-  return os.str();
-}
-
-}  // namespace
+namespace {}  // namespace
 
 void validate(const LearnerConfig& config) {
   check_range("gamma", config.gamma, 0.0, 1.0);
   if (!(config.beta >= 0.0) || !std::isfinite(config.beta))
-    throw std::invalid_argument("beta must be >= 0 and finite (got " + format(config.beta) + ")");
+    throw std::invalid_argument("beta must be >= 0 and finite (got " + format_value(config.beta) +
+                                ")");
   if (config.entities < 1)
     throw std::invalid_argument("entities must be >= 1 (got " + std::to_string(config.entities) +
                                 ")");
   if (!std::isfinite(config.initial_q))
-    throw std::invalid_argument("initial_q must be finite (got " + format(config.initial_q) + ")");
+    throw std::invalid_argument("initial_q must be finite (got " + format_value(config.initial_q) +
+                                ")");
   if (config.max_table_bytes == 0)
     throw std::invalid_argument("max_table_bytes must be positive (got 0)");
 }

@@ -52,9 +52,9 @@ struct World {
   std::uint64_t seed = 1;
   sim::WorldDef sim;  ///< the physics (defaults when the world has none)
   ExperimentKind kind = ExperimentKind::kNone;
-  learning::GridworldSpec gridworld;    ///< when kind == kGridworld
-  agents::BallFindingDef ball_finding;  ///< when kind == kBallFinding
-  agents::ShootDef shoot;               ///< when kind == kShoot
+  learning::GridworldSpec gridworld;       ///< when kind == kGridworld
+  agents::BallFindingDef ball_finding;     ///< when kind == kBallFinding
+  agents::ShootDef shoot;                  ///< when kind == kShoot
   agents::ConfrontationDef confrontation;  ///< when kind == kConfrontation
   LearningDef learning;
   TrainingDef training;
