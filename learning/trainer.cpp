@@ -10,8 +10,6 @@
 
 namespace pitch::learning {
 
-namespace {}  // namespace
-
 void validate(const LearnerConfig& config) {
   check_range("gamma", config.gamma, 0.0, 1.0);
   if (!(config.beta >= 0.0) || !std::isfinite(config.beta))
