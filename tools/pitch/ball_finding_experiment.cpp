@@ -62,22 +62,12 @@ class BallFindingExperiment : public Experiment {
       if (eval.optimal && converged_episode_ == 0) converged_episode_ = episode;
     }
     record.extra.emplace_back("greedy_steps", greedy);
-    for (int i = 0; i < trainer.num_entities(); ++i) {
-      const auto& e = static_cast<agents::BallFindingEnv&>(trainer.environment(i)).episode();
-      if (i == 0) {
-        moves_ += e.moves;
-        moves_reached_ += e.moves_reached;
-      }
-    }
+    moves_ += env.episode().moves;  // entity 0, like every per-episode figure
+    moves_reached_ += env.episode().moves_reached;
   }
 
   nlohmann::json save_state(learning::Trainer& trainer) const override {
-    std::uint64_t physics_steps = base_physics_steps_, faults = base_faults_;
-    for (int i = 0; i < trainer.num_entities(); ++i) {
-      const auto& env = static_cast<agents::BallFindingEnv&>(trainer.environment(i));
-      physics_steps += env.total_physics_steps();
-      faults += env.total_faults();
-    }
+    const auto [physics_steps, faults] = totals(trainer);
     return {{"converged_episode", converged_episode_},
             {"moves", moves_},
             {"moves_reached", moves_reached_},
@@ -100,12 +90,7 @@ class BallFindingExperiment : public Experiment {
 
   void finish(learning::Trainer& trainer, nlohmann::json& summary,
               const std::filesystem::path& run_dir) const override {
-    std::uint64_t physics_steps = base_physics_steps_, faults = base_faults_;
-    for (int i = 0; i < trainer.num_entities(); ++i) {
-      const auto& env = static_cast<agents::BallFindingEnv&>(trainer.environment(i));
-      physics_steps += env.total_physics_steps();
-      faults += env.total_faults();
-    }
+    const auto [physics_steps, faults] = totals(trainer);
     summary["physics_steps"] = physics_steps;
     summary["faults"] = faults;
     summary["epoch_success_share"] =
@@ -150,6 +135,17 @@ class BallFindingExperiment : public Experiment {
   }
 
  private:
+  /// Physics steps and faults of all entities since the run began (resumes included).
+  std::pair<std::uint64_t, std::uint64_t> totals(learning::Trainer& trainer) const {
+    std::uint64_t physics_steps = base_physics_steps_, faults = base_faults_;
+    for (int i = 0; i < trainer.num_entities(); ++i) {
+      const auto& env = static_cast<agents::BallFindingEnv&>(trainer.environment(i));
+      physics_steps += env.total_physics_steps();
+      faults += env.total_faults();
+    }
+    return {physics_steps, faults};
+  }
+
   bool fixed_placement() const {
     return !world_.ball_finding.agent_random && !world_.ball_finding.ball_random;
   }
