@@ -6,6 +6,7 @@
 #include <nlohmann/json.hpp>
 
 #include "cli_runner.h"
+#include "render/png_io.h"
 
 namespace pitch::testing {
 namespace {
@@ -237,6 +238,19 @@ TEST(CliBallFinding, TrainRenderEvalEndToEnd) {
        {"episode_1.png", "episode_10.png", "episode_30.png", "episodes_overlay.png", "greedy.png"})
     EXPECT_GT(std::filesystem::file_size(run / "images" / f), 5000u) << f;
   EXPECT_FALSE(std::filesystem::exists(run / "images" / "episode_20.png"));
+  // The training path is drawn in orange (0xE69F00), the greedy path in blue: episode 1's image
+  // has many more orange pixels than the greedy image, where only the away goal pocket is orange.
+  auto orange = [](const render::Image& img) {
+    int n = 0;
+    for (std::size_t i = 0; i + 3 < img.rgba.size(); i += 4)
+      n += std::abs(img.rgba[i] - 0xE6) < 24 && std::abs(img.rgba[i + 1] - 0x9F) < 24 &&
+           std::abs(img.rgba[i + 2] - 0x00) < 24;
+    return n;
+  };
+  const render::Image first = render::read_png(run / "images" / "episode_1.png");
+  const render::Image greedy = render::read_png(run / "images" / "greedy.png");
+  EXPECT_EQ(first.width, 800);
+  EXPECT_GT(orange(first), orange(greedy) + 300);
 
   // Rendering an episode that was not recorded is a usage error naming the recorded ones.
   const CommandResult missing = run_pitch("render " + run.string() + " --episodes 5");
