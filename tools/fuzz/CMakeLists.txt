@@ -1,12 +1,6 @@
 # libFuzzer targets (docs/reliability.md): only with clang and -DPITCH_FUZZ=ON. The whole build
 # is expected to carry -fsanitize=fuzzer-no-link,address,undefined (tools/fuzz/run.sh sets it);
 # the targets themselves link -fsanitize=fuzzer.
-add_library(pitch_fuzz_run_files STATIC
-  ${CMAKE_SOURCE_DIR}/tools/pitch/run_reader.cpp
-  ${CMAKE_SOURCE_DIR}/tools/pitch/trajectory_file.cpp
-  ${CMAKE_SOURCE_DIR}/tools/pitch/output_files.cpp)
-target_include_directories(pitch_fuzz_run_files PUBLIC ${CMAKE_SOURCE_DIR})
-target_link_libraries(pitch_fuzz_run_files PUBLIC pitch_worlds nlohmann_json::nlohmann_json)
 
 foreach(target fuzz_world_loader fuzz_table_file fuzz_run_files)
   add_executable(${target} ${target}.cpp)
@@ -15,7 +9,7 @@ foreach(target fuzz_world_loader fuzz_table_file fuzz_run_files)
 endforeach()
 target_link_libraries(fuzz_world_loader PRIVATE pitch_worlds)
 target_link_libraries(fuzz_table_file PRIVATE pitch_learning)
-target_link_libraries(fuzz_run_files PRIVATE pitch_fuzz_run_files)
+target_link_libraries(fuzz_run_files PRIVATE pitch_runs)
 
 add_executable(make_table_seeds make_table_seeds.cpp)
 target_link_libraries(make_table_seeds PRIVATE pitch_learning)

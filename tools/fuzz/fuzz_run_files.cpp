@@ -7,9 +7,9 @@
 #include <string>
 
 #include "tools/fuzz/fuzz_common.h"
-#include "tools/pitch/cli_error.h"
-#include "tools/pitch/run_reader.h"
-#include "tools/pitch/trajectory_file.h"
+#include "tools/runs/errors.h"
+#include "tools/runs/run_reader.h"
+#include "tools/runs/trajectory_file.h"
 #include "worlds/config_error.h"
 
 extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size) {
@@ -22,19 +22,19 @@ extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size
     switch (which) {
       case 0:
         pitch::fuzz::put_file(dir / "metrics.csv", input);
-        (void)pitch::cli::read_metrics(dir / "metrics.csv");
+        (void)pitch::runs::read_metrics(dir / "metrics.csv");
         break;
       case 1: {
         const auto parts = pitch::fuzz::split_at(input, "\n#areas\n");
         pitch::fuzz::put_file(dir / "episode_0001.csv", parts[0]);
         fs::remove(dir / "episode_0001_areas.csv");
         if (parts.size() > 1) pitch::fuzz::put_file(dir / "episode_0001_areas.csv", parts[1]);
-        (void)pitch::cli::read_trajectory(dir / "episode_0001.csv");
+        (void)pitch::runs::read_trajectory(dir / "episode_0001.csv");
         break;
       }
       case 2:
         pitch::fuzz::put_file(dir / "summary.json", input);
-        (void)pitch::cli::read_json(dir / "summary.json");
+        (void)pitch::runs::read_json(dir / "summary.json");
         break;
       default: {
         const auto parts = pitch::fuzz::split_at(input, "\n#file\n");
@@ -47,11 +47,11 @@ extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size
           else
             fs::remove(run / names[i]);
         }
-        (void)pitch::cli::read_run(run);
+        (void)pitch::runs::read_run(run);
         break;
       }
     }
-  } catch (const pitch::cli::UsageError&) {
+  } catch (const pitch::runs::InputError&) {
   } catch (const pitch::worlds::ConfigError&) {
   }
   return 0;

@@ -9,10 +9,10 @@
 #include "learning/table_file.h"
 #include "tools/pitch/cli_error.h"
 #include "tools/pitch/commands.h"
-#include "tools/pitch/confrontation_eval.h"
-#include "tools/pitch/output_files.h"
-#include "tools/pitch/run_files.h"
-#include "tools/pitch/run_reader.h"
+#include "tools/runs/confrontation_eval.h"
+#include "tools/runs/output_files.h"
+#include "tools/runs/run_files.h"
+#include "tools/runs/run_reader.h"
 
 namespace pitch::cli {
 namespace {

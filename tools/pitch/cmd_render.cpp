@@ -3,7 +3,7 @@
 #include <iostream>
 
 #include "tools/pitch/commands.h"
-#include "tools/pitch/run_render.h"
+#include "tools/report/run_render.h"
 
 namespace pitch::cli {
 

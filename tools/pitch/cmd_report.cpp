@@ -3,7 +3,7 @@
 
 #include "tools/pitch/cli_error.h"
 #include "tools/pitch/commands.h"
-#include "tools/pitch/report_document.h"
+#include "tools/report/report_document.h"
 
 namespace pitch::cli {
 

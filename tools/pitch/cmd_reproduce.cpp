@@ -6,9 +6,9 @@
 
 #include "tools/pitch/cli_error.h"
 #include "tools/pitch/commands.h"
-#include "tools/pitch/output_files.h"
-#include "tools/pitch/report_document.h"
-#include "tools/pitch/sweep_run.h"
+#include "tools/report/report_document.h"
+#include "tools/runs/output_files.h"
+#include "tools/runs/sweep_run.h"
 #include "worlds/sweep_loader.h"
 
 namespace pitch::cli {
@@ -58,7 +58,7 @@ void run_reproduce(const ReproduceOptions& o, CliContext& ctx) {
     SweepOptions so;
     so.out = out / (sweep.name + (o.quick ? "-quick" : ""));
     so.jobs = o.jobs;
-    so.quiet = o.quiet;
+    if (!o.quiet) so.log = [](const std::string& line) { std::cout << line << "\n" << std::flush; };
     so.resume = true;  // a rerun continues where an interrupted one stopped
     so.command = ctx.command;
     const SweepOutcome r = run_sweep(sweep, so);

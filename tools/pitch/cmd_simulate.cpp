@@ -8,9 +8,9 @@
 #include "sim/match.h"
 #include "tools/pitch/cli_error.h"
 #include "tools/pitch/commands.h"
-#include "tools/pitch/output_files.h"
 #include "tools/pitch/progress.h"
-#include "tools/pitch/run_files.h"
+#include "tools/runs/output_files.h"
+#include "tools/runs/run_files.h"
 #include "worlds/world_loader.h"
 
 namespace pitch::cli {

@@ -4,8 +4,8 @@
 
 #include "tools/pitch/cli_error.h"
 #include "tools/pitch/commands.h"
-#include "tools/pitch/output_files.h"
-#include "tools/pitch/sweep_run.h"
+#include "tools/runs/output_files.h"
+#include "tools/runs/sweep_run.h"
 #include "worlds/sweep_loader.h"
 
 namespace pitch::cli {
@@ -15,6 +15,7 @@ struct SweepCliOptions {
   std::string file;
   SweepOptions run;
   std::string out;
+  bool quiet = false;
 };
 
 void run_sweep_command(SweepCliOptions& opt, CliContext& ctx) {
@@ -22,12 +23,14 @@ void run_sweep_command(SweepCliOptions& opt, CliContext& ctx) {
   opt.run.out = opt.out.empty() ? std::filesystem::path("runs") / ("sweep-" + sweep.name)
                                 : std::filesystem::path(opt.out);
   opt.run.command = ctx.command;
+  if (!opt.quiet)
+    opt.run.log = [](const std::string& line) { std::cout << line << "\n" << std::flush; };
   const SweepOutcome r = run_sweep(sweep, opt.run);
   if (!r.writer) {
     ctx.exit_code = kExitOk;
     return;
   }
-  if (!opt.run.quiet)
+  if (!opt.quiet)
     std::cout << "sweep written to " << opt.run.out.string() << ": " << r.ran << " ran, "
               << r.skipped << " already finished, " << r.failed << " failed, in "
               << format_double(r.wall_seconds) << " s\n";
@@ -46,7 +49,7 @@ void add_sweep(CLI::App& app, CliContext& ctx) {
   sub->add_option("--out", opt->out, "Sweep directory (default runs/sweep-<name>)");
   sub->add_flag("--resume", opt->run.resume,
                 "Continue an interrupted sweep, skipping finished jobs");
-  sub->add_flag("--quiet", opt->run.quiet, "No progress output");
+  sub->add_flag("--quiet", opt->quiet, "No progress output");
   sub->callback([opt, &ctx] { run_sweep_command(*opt, ctx); });
 }
 

@@ -5,11 +5,12 @@
 
 #include "tools/pitch/cli_error.h"
 #include "tools/pitch/commands.h"
-#include "tools/pitch/experiment.h"
-#include "tools/pitch/output_files.h"
-#include "tools/pitch/run_render.h"
+#include "tools/pitch/progress.h"
 #include "tools/pitch/signals.h"
-#include "tools/pitch/train_job.h"
+#include "tools/report/run_render.h"
+#include "tools/runs/experiment.h"
+#include "tools/runs/output_files.h"
+#include "tools/runs/train_job.h"
 #include "worlds/world_loader.h"
 
 namespace pitch::cli {
@@ -52,19 +53,24 @@ void run_train(const TrainOptions& opt, CliContext& ctx) {
   }
   job.experiment = opt.experiment;
   job.command = ctx.command;
-  job.quiet = opt.quiet;
+  Progress progress("train " + world.name, world.training.episodes, "episodes", opt.quiet);
+  job.progress = [&progress](std::int64_t done, std::int64_t, const std::string& note) {
+    progress.update(done, note);
+  };
   job.checkpoint_every = opt.checkpoint_every;
   // SIGINT / SIGTERM: finish the episode, checkpoint, exit 130 / 143 (docs/reliability.md).
   install_stop_handlers();
-  job.stop = &stop_signal();
+  job.stop = [] { return stop_signal().load(); };
   try {
     train_world(world, job);
-  } catch (const Interrupted& e) {
+  } catch (const runs::Interrupted& e) {
+    progress.finish();
     remove_stop_handlers();
     std::cerr << "pitch: " << e.what() << "\n";
     ctx.exit_code = exit_code_for_signal(e.signal());
     return;
   }
+  progress.finish();
   remove_stop_handlers();
   if (!opt.quiet) std::cout << "run written to " << job.out.string() << "\n";
   if (opt.render) {

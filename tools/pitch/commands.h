@@ -5,7 +5,14 @@
 
 #include <string>
 
+namespace pitch::runs {}
+namespace pitch::report {}
+
 namespace pitch::cli {
+
+// The subcommands are thin front ends over the run engine and the report.
+using namespace pitch::runs;    // NOLINT(google-build-using-namespace)
+using namespace pitch::report;  // NOLINT(google-build-using-namespace)
 
 /// What every subcommand shares: the exit code it sets and the command line it records.
 struct CliContext {

@@ -5,7 +5,8 @@
 #include "learning/table_errors.h"
 #include "tools/pitch/cli_error.h"
 #include "tools/pitch/commands.h"
-#include "tools/pitch/run_files.h"
+#include "tools/runs/errors.h"
+#include "tools/runs/run_files.h"
 #include "worlds/config_error.h"
 
 int main(int argc, char** argv) {
@@ -43,6 +44,9 @@ int main(int argc, char** argv) {
     return kExitUsage;
   } catch (const pitch::worlds::ConfigError& e) {
     std::cerr << e.what() << "\n";
+    return kExitUsage;
+  } catch (const pitch::runs::InputError& e) {
+    std::cerr << "pitch: " << e.what() << "\n";
     return kExitUsage;
   } catch (const UsageError& e) {
     std::cerr << "pitch: " << e.what() << "\n";

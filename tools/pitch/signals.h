@@ -3,8 +3,6 @@
 #pragma once
 
 #include <atomic>
-#include <stdexcept>
-#include <string>
 
 namespace pitch::cli {
 
@@ -21,17 +19,5 @@ void remove_stop_handlers();
 
 /// The flag the handlers set: 0 until SIGINT or SIGTERM arrives, then the signal number.
 std::atomic<int>& stop_signal();
-
-/// Thrown by a training that stopped on a signal after writing its checkpoint.
-class Interrupted : public std::runtime_error {
- public:
-  /// `sig` is the signal number, `message` what the user is told.
-  Interrupted(int sig, const std::string& message) : std::runtime_error(message), signal_(sig) {}
-  /// The signal that stopped the training.
-  int signal() const { return signal_; }
-
- private:
-  int signal_;
-};
 
 }  // namespace pitch::cli

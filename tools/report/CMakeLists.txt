@@ -1,4 +1,12 @@
-# pitch_report: the statistics of the decision report (Boost.Math distributions).
-add_library(pitch_report STATIC stats.cpp)
+# pitch::report: statistics (Boost.Math distributions), report data and documents, and the
+# images of runs (trajectories, team renders, plots) drawn with pitch::render.
+add_library(pitch_report STATIC
+  stats.cpp
+  report_data.cpp
+  report_images.cpp
+  report_document.cpp
+  run_render.cpp
+  confrontation_render.cpp)
+add_library(pitch::report ALIAS pitch_report)
 target_include_directories(pitch_report PUBLIC ${CMAKE_SOURCE_DIR})
-target_link_libraries(pitch_report PUBLIC Boost::headers)
+target_link_libraries(pitch_report PUBLIC pitch_runs pitch_render Boost::headers)

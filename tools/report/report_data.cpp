@@ -1,0 +1,191 @@
+#include "tools/report/report_data.h"
+
+#include <algorithm>
+#include <cmath>
+#include <limits>
+#include <set>
+
+#include "tools/runs/errors.h"
+
+namespace pitch::report {
+
+using namespace pitch::runs;  // NOLINT(google-build-using-namespace): the run files read here
+namespace {
+
+namespace fs = std::filesystem;
+
+ReportRun read_one(const fs::path& dir, const std::string& id) {
+  ReportRun r;
+  r.id = id;
+  r.files = read_run(dir);
+  r.metrics = read_metrics(dir / "metrics.csv");
+  return r;
+}
+
+bool contains_any(const std::string& s, std::initializer_list<const char*> words) {
+  for (const char* w : words)
+    if (s.find(w) != std::string::npos) return true;
+  return false;
+}
+
+/// Lower is better for counts of steps, episodes, seconds and faults; higher otherwise.
+bool lower_better(const std::string& name) {
+  if (contains_any(name, {"per_second"})) return false;
+  // From the learner's (home) side: the opponent's figures, own goals, conceded and lost balls,
+  // faults and anything measured in steps or time are better small.
+  if (contains_any(name, {"away", "own_goal", "conceded", "lost", "fault", "steps", "episode",
+                          "seconds", "time"}))
+    return true;
+  return !contains_any(name, {"success", "rate", "ratio", "goal", "return", "share"});
+}
+
+}  // namespace
+
+bool converged(const ReportRun& run) {
+  return run.files.summary.contains("converged_episode") &&
+         run.files.summary["converged_episode"].is_number();
+}
+
+double final_mean(const std::vector<double>& column) {
+  if (column.empty()) return std::numeric_limits<double>::quiet_NaN();
+  const std::size_t n = std::max<std::size_t>(1, column.size() / 10);
+  double s = 0.0;
+  for (std::size_t i = column.size() - n; i < column.size(); ++i) s += column[i];
+  return s / static_cast<double>(n);
+}
+
+double figure_value(const ReportRun& run, const Figure& f) {
+  const auto& s = run.files.summary;
+  if (f.name == "seconds_to_convergence") {
+    const double episodes = s.value("episodes", 0.0);
+    if (episodes <= 0.0 || !s.contains("wall_seconds"))
+      return std::numeric_limits<double>::quiet_NaN();
+    const double until = converged(run) ? s["converged_episode"].get<double>() : episodes;
+    return s["wall_seconds"].get<double>() * std::min(until, episodes) / episodes;
+  }
+  if (!f.from_summary) {
+    const std::string col = f.name.substr(std::string("final ").size());
+    if (!run.metrics.columns.count(col)) return std::numeric_limits<double>::quiet_NaN();
+    return final_mean(run.metrics.columns.at(col));
+  }
+  if (f.name == "converged_episode" && s.contains("converged_episode") &&
+      s["converged_episode"].is_null())
+    return s.value("episodes", 0.0) + 1.0;
+  if (!s.contains(f.name) || !s[f.name].is_number())
+    return std::numeric_limits<double>::quiet_NaN();
+  return s[f.name].get<double>();
+}
+
+std::vector<ReportRun> load_report_runs(const std::vector<fs::path>& inputs,
+                                        std::vector<std::string>& warnings) {
+  std::vector<ReportRun> runs;
+  for (const fs::path& in : inputs) {
+    if (fs::is_regular_file(in / "index.json")) {
+      const nlohmann::json index = read_json(in / "index.json");
+      if (!index.contains("jobs") || !index["jobs"].is_array())
+        throw runs::InputError((in / "index.json").string() + ": not a sweep index (no jobs list)");
+      for (const auto& job : index["jobs"]) {
+        try {
+          if (job.at("status").get<std::string>() != "done") {
+            warnings.push_back(in.string() + ": job " + job.at("id").get<std::string>() + " is " +
+                               job.at("status").get<std::string>() + ", left out");
+            continue;
+          }
+          ReportRun r =
+              read_one(in / job.at("dir").get<std::string>(), job.at("id").get<std::string>());
+          r.config = job.at("config").get<std::string>();
+          for (const auto& [k, v] : job.at("values").items()) r.values[k] = v.get<std::string>();
+          runs.push_back(std::move(r));
+        } catch (const nlohmann::json::exception& e) {
+          throw runs::InputError((in / "index.json").string() +
+                                 ": malformed job entry: " + e.what());
+        }
+      }
+    } else if (fs::is_regular_file(in / "summary.json")) {
+      ReportRun r = read_one(in, in.filename().string());
+      const std::string algo = r.files.summary.value("algo", std::string("?"));
+      r.values = {{"algo", algo}, {"world", r.files.world.name}};
+      r.config = algo + "_" + r.files.world.name;
+      runs.push_back(std::move(r));
+    } else {
+      throw runs::InputError(in.string() +
+                             ": not a run directory (no summary.json) or a sweep "
+                             "directory (no index.json)");
+    }
+  }
+  if (runs.empty()) throw runs::InputError("no finished runs in the inputs");
+  return runs;
+}
+
+std::vector<ReportExperiment> group_runs(const std::vector<ReportRun>& runs) {
+  std::vector<ReportExperiment> out;
+  for (const ReportRun& r : runs) {
+    const std::string kind = worlds::kind_name(r.files.world.kind);
+    auto e = std::find_if(out.begin(), out.end(), [&](const auto& x) { return x.kind == kind; });
+    if (e == out.end()) e = out.insert(out.end(), ReportExperiment{kind, {}, {}, {}, {}, false});
+    auto c = std::find_if(e->configs.begin(), e->configs.end(),
+                          [&](const auto& x) { return x.label == r.config; });
+    if (c == e->configs.end()) c = e->configs.insert(e->configs.end(), {r.config, r.values, {}});
+    c->runs.push_back(&r);
+    for (const auto& [k, v] : r.values)
+      if (std::find(e->factors.begin(), e->factors.end(), k) == e->factors.end())
+        e->factors.push_back(k);
+  }
+  for (ReportExperiment& e : out) {
+    // Curves: the metrics columns every run has, in a preferred order, then any rate/ratio.
+    std::set<std::string> common;
+    bool first = true;
+    for (const auto& c : e.configs)
+      for (const ReportRun* r : c.runs) {
+        std::set<std::string> names(r->metrics.names.begin(), r->metrics.names.end());
+        if (first) common = names;
+        std::set<std::string> keep;
+        for (const auto& n : common)
+          if (names.count(n)) keep.insert(n);
+        common = keep;
+        first = false;
+      }
+    const std::vector<std::string> preferred = {"goal_rate",
+                                                "goal",
+                                                "goals",
+                                                "possession_ratio_home",
+                                                "possession_ratio_away",
+                                                "steal_ratio_home",
+                                                "steal_ratio_away",
+                                                "steps",
+                                                "greedy_steps",
+                                                "return",
+                                                "success"};
+    for (const auto& p : preferred)
+      if (common.count(p)) e.curves.push_back(p);
+    for (const auto& n : common)
+      if (contains_any(n, {"rate", "ratio", "goal"}) &&
+          std::find(e.curves.begin(), e.curves.end(), n) == e.curves.end())
+        e.curves.push_back(n);
+    // Figures: the primary curve's final value first, then convergence, then the others.
+    for (std::size_t i = 0; i < e.curves.size(); ++i)
+      if (i == 0 || contains_any(e.curves[i], {"rate", "ratio", "goal", "return"}))
+        e.figures.push_back({"final " + e.curves[i], lower_better(e.curves[i]), false});
+    const ReportRun& any = *e.configs.front().runs.front();
+    e.has_convergence = any.files.summary.contains("converged_episode");
+    std::vector<Figure> summary_figures;
+    if (e.has_convergence) summary_figures.push_back({"converged_episode", true, true});
+    for (const char* k :
+         {"greedy_steps", "goal_rate_greedy", "goal_rate_random", "goal_rate_scripted",
+          "epoch_success_share", "wall_seconds", "decisions_per_second"})
+      if (any.files.summary.contains(k) && any.files.summary[k].is_number())
+        summary_figures.push_back({k, lower_better(k), true});
+    if (e.has_convergence && any.files.summary.contains("wall_seconds"))
+      summary_figures.push_back({"seconds_to_convergence", true, false});
+    e.figures.insert(e.figures.begin() + (e.figures.empty() ? 0 : 1), summary_figures.begin(),
+                     summary_figures.end());
+    // The goal rate of the learned greedy policy over evaluation episodes is the figure that
+    // matters for the shooter (training episodes explore): make it the primary one.
+    const auto greedy = std::find_if(e.figures.begin(), e.figures.end(),
+                                     [](const Figure& f) { return f.name == "goal_rate_greedy"; });
+    if (greedy != e.figures.end()) std::rotate(e.figures.begin(), greedy, greedy + 1);
+  }
+  return out;
+}
+
+}  // namespace pitch::report

@@ -1,0 +1,67 @@
+// pitch report data: run and sweep directories read back and grouped into experiments and
+// configurations, with the figures the decision report compares.
+#pragma once
+
+#include <filesystem>
+#include <map>
+#include <string>
+#include <vector>
+
+#include "tools/runs/run_reader.h"
+
+namespace pitch::report {
+
+/// One training run as the report sees it.
+struct ReportRun {
+  std::string id;                             ///< job id (sweep) or the run directory's name
+  std::string config;                         ///< configuration label
+  std::map<std::string, std::string> values;  ///< factor -> label
+  runs::RunFiles files;
+  runs::MetricsColumns metrics;
+};
+
+/// A figure to compare: one number per run.
+struct Figure {
+  std::string name;  ///< e.g. "converged_episode", "final steps"
+  bool lower_is_better = true;
+  bool from_summary = true;  ///< a summary.json key (else computed from metrics.csv)
+};
+
+/// One configuration: its runs (one per seed).
+struct ReportConfig {
+  std::string label;
+  std::map<std::string, std::string> values;
+  std::vector<const ReportRun*> runs;
+};
+
+/// One experiment kind present in the inputs.
+struct ReportExperiment {
+  std::string kind;                  ///< the world's experiment.kind
+  std::vector<std::string> factors;  ///< what the configurations differ in
+  std::vector<ReportConfig> configs;
+  std::vector<std::string> curves;  ///< metrics.csv columns drawn as learning curves
+  std::vector<Figure> figures;      ///< compared figures; figures[0] is the primary one
+  bool has_convergence = false;     ///< summary.json has converged_episode
+};
+
+/// Reads every input: a sweep directory (index.json; its finished jobs) or a run directory
+/// (summary.json). runs::InputError naming the input when it is neither or a file is malformed.
+/// `warnings` receives one line per skipped (unfinished) job.
+std::vector<ReportRun> load_report_runs(const std::vector<std::filesystem::path>& inputs,
+                                        std::vector<std::string>& warnings);
+
+/// Groups runs by experiment kind, then configuration (in first-seen order), and picks the
+/// curves and figures each experiment has.
+std::vector<ReportExperiment> group_runs(const std::vector<ReportRun>& runs);
+
+/// The value of a figure for a run; NaN when the run lacks it. A run that never converged
+/// counts as converging after its last episode (episodes + 1): censored, see `converged`.
+double figure_value(const ReportRun& run, const Figure& figure);
+
+/// True when the run's summary has a non-null converged_episode.
+bool converged(const ReportRun& run);
+
+/// The last 10% of a metrics column (at least one episode), averaged.
+double final_mean(const std::vector<double>& column);
+
+}  // namespace pitch::report

@@ -1,0 +1,203 @@
+#include "tools/report/report_images.h"
+
+#include <algorithm>
+#include <cmath>
+#include <limits>
+
+#include "agents/area_grid.h"
+#include "learning/table_file.h"
+#include "render/render.h"
+#include "tools/report/run_render.h"
+#include "tools/report/stats.h"
+#include "tools/runs/errors.h"
+#include "tools/runs/trajectory_file.h"
+
+namespace pitch::report {
+
+using namespace pitch::runs;  // NOLINT(google-build-using-namespace): the run files read here
+namespace {
+
+namespace fs = std::filesystem;
+
+std::string axis_title(const std::string& column) {
+  if (column == "steps") return "decisions to reach the ball (per episode)";
+  if (column == "greedy_steps") return "greedy path length (decisions)";
+  if (column == "success") return "success (share of seeds)";
+  std::string s = column;
+  std::replace(s.begin(), s.end(), '_', ' ');
+  return s;
+}
+
+agents::AreaGrid grid_of(const worlds::World& w) {
+  return agents::make_area_grid(w.sim.field, w.ball_finding.grid);
+}
+
+}  // namespace
+
+std::vector<CurveBand> curve_bands(const ReportExperiment& e, const std::string& column) {
+  std::vector<CurveBand> out;
+  for (const ReportConfig& c : e.configs) {
+    CurveBand b;
+    b.config = c.label;
+    std::size_t n = std::numeric_limits<std::size_t>::max();
+    for (const ReportRun* r : c.runs) n = std::min(n, r->metrics.at(column).size());
+    for (std::size_t i = 0; i < n; ++i) {
+      std::vector<double> xs;
+      for (const ReportRun* r : c.runs) xs.push_back(r->metrics.at(column)[i]);
+      const report::Interval ci = report::mean_ci(xs);
+      b.episode.push_back(static_cast<double>(i + 1));
+      b.mean.push_back(report::mean(xs));
+      b.lower.push_back(ci.lo);
+      b.upper.push_back(ci.hi);
+    }
+    out.push_back(std::move(b));
+  }
+  return out;
+}
+
+void draw_curve(render::Renderer& r, const ReportExperiment& e, const std::string& column,
+                const fs::path& path) {
+  render::LinePlot plot;
+  plot.title = e.kind + ": " + axis_title(column) + " (mean and 95% CI over seeds)";
+  plot.x.title = "episode";
+  plot.y.title = axis_title(column);
+  double lo = std::numeric_limits<double>::infinity(), hi = 0.0;
+  for (const CurveBand& b : curve_bands(e, column)) {
+    render::Series s;
+    s.label = b.config + " (n=" +
+              std::to_string(std::find_if(e.configs.begin(), e.configs.end(),
+                                          [&](const auto& c) { return c.label == b.config; })
+                                 ->runs.size()) +
+              ")";
+    s.x = b.episode;
+    s.y = b.mean;
+    s.lower = b.lower;
+    s.upper = b.upper;
+    for (double y : b.mean) {
+      lo = std::min(lo, y);
+      hi = std::max(hi, y);
+    }
+    plot.series.push_back(std::move(s));
+  }
+  // Step counts fall by orders of magnitude early in training: a log axis shows the tail.
+  if (column.find("steps") != std::string::npos && lo > 0.0 && hi / lo > 10.0) {
+    plot.y.scale = render::AxisScale::kLog;
+    plot.y.title += " (log scale)";
+    for (auto& s : plot.series)
+      for (double& v : s.lower) v = std::max(v, lo * 0.5);  // a band may reach below 0
+  }
+  r.render_png(render::plot_scene(plot, 900, 540), path);
+}
+
+bool draw_policy_map(render::Renderer& r, const ReportRun& run, const fs::path& path) {
+  const worlds::World& w = run.files.world;
+  if (w.kind != worlds::ExperimentKind::kBallFinding) return false;
+  const agents::AreaGrid grid = grid_of(w);
+  const auto areas = static_cast<std::uint32_t>(grid.num_areas());
+  const learning::AnyQTable q =
+      learning::load_any_q_table(run.files.dir / "q.qtable", areas * areas, 5);
+  const int ball = agents::area_of(grid, w.ball_finding.ball_position);
+  std::vector<int> actions(static_cast<std::size_t>(grid.num_cells()), -1);
+  for (int a = 0; a < grid.num_cells(); ++a) {
+    const std::uint32_t s =
+        static_cast<std::uint32_t>(a) * areas + static_cast<std::uint32_t>(ball);
+    std::visit(
+        [&](const auto& t) {
+          const float* row = t.row(s);
+          int best = 0;
+          bool all_equal = true;
+          for (int k = 1; k < 5; ++k) {
+            if (row[k] != row[0]) all_equal = false;
+            if (row[k] > row[best]) best = k;
+          }
+          actions[static_cast<std::size_t>(a)] = all_equal ? -1 : best;
+        },
+        q);
+  }
+  render::FieldStyle style;
+  style.grid_cols = grid.cols;
+  style.grid_rows = grid.rows;
+  render::Scene scene = render::field_scene(w.sim, style);
+  const render::GridLayout layout = render::field_grid(w.sim.field, grid.cols, grid.rows);
+  render::add_policy_arrows(scene, layout, actions);
+  render::add_ball(scene, w.ball_finding.ball_position, w.sim.ball.radius * 1.5);
+  render::add_title(scene, "greedy action per cell, " + run.id + ", ball area " +
+                               std::to_string(ball) + " (none: not learnt)");
+  r.render_png(scene, path);
+  return true;
+}
+
+bool draw_visit_heat_map(render::Renderer& r, const ReportConfig& config, const fs::path& path) {
+  const worlds::World& w = config.runs.front()->files.world;
+  if (w.kind != worlds::ExperimentKind::kBallFinding) return false;
+  const agents::AreaGrid grid = grid_of(w);
+  std::vector<double> visits(static_cast<std::size_t>(grid.num_cells()), 0.0);
+  int episodes = 0;
+  for (const ReportRun* run : config.runs) {
+    const fs::path dir = run->files.dir / "trajectories";
+    if (!fs::is_directory(dir)) continue;
+    std::vector<fs::path> files;
+    for (const auto& entry : fs::directory_iterator(dir)) {
+      const std::string name = entry.path().filename().string();
+      if (name.rfind("episode_", 0) == 0 && name.find("_areas") == std::string::npos &&
+          entry.path().extension() == ".csv")
+        files.push_back(entry.path());
+    }
+    std::sort(files.begin(), files.end());
+    for (const fs::path& f : files) {
+      const Trajectory t = read_trajectory(f);
+      ++episodes;
+      for (int a : t.areas)
+        if (a >= 0 && a < grid.num_cells()) visits[static_cast<std::size_t>(a)] += 1.0;
+    }
+  }
+  if (episodes == 0) return false;
+  for (double& v : visits) v = v > 0.0 ? std::log10(v) : std::numeric_limits<double>::quiet_NaN();
+  render::FieldStyle style;
+  render::Scene scene = render::field_scene(w.sim, style);
+  const render::GridLayout layout = render::field_grid(w.sim.field, grid.cols, grid.rows);
+  render::HeatMapStyle hs;
+  hs.label = "log10 visits";
+  render::add_heat_map(scene, layout, visits, hs);
+  render::add_grid(scene, layout, render::rgb(0xffffff, 0.22));
+  render::add_ball(scene, w.ball_finding.ball_position, w.sim.ball.radius * 1.5);
+  render::add_title(scene, "visits " + config.label + ": " + std::to_string(episodes) +
+                               " recorded episodes, " + std::to_string(config.runs.size()) +
+                               " seeds");
+  r.render_png(scene, path);
+  return true;
+}
+
+const ReportRun& representative_run(const ReportConfig& config, const Figure& primary) {
+  std::vector<std::pair<double, std::size_t>> v;
+  for (std::size_t i = 0; i < config.runs.size(); ++i) {
+    const double x = figure_value(*config.runs[i], primary);
+    v.push_back({std::isnan(x) ? std::numeric_limits<double>::infinity() : x, i});
+  }
+  std::stable_sort(v.begin(), v.end(),
+                   [](const auto& a, const auto& b) { return a.first < b.first; });
+  return *config.runs[v[(v.size() - 1) / 2].second];
+}
+
+std::vector<fs::path> trajectory_images(const ReportRun& run, const fs::path& out_dir) {
+  if (run.files.world.kind != worlds::ExperimentKind::kBallFinding) return {};
+  std::vector<fs::path> out;
+  const fs::path images = run.files.dir / "images";
+  for (const char* name : {"episodes_overlay.png", "greedy.png"}) {
+    if (fs::is_regular_file(images / name)) {
+      out.push_back(images / name);
+    } else {
+      RenderRunOptions o;
+      o.out = out_dir;
+      const auto written = render_run(run.files.dir, o);
+      out.clear();
+      for (const char* n : {"episodes_overlay.png", "greedy.png"})
+        if (std::find(written.begin(), written.end(), out_dir / n) != written.end())
+          out.push_back(out_dir / n);
+      return out;
+    }
+  }
+  return out;
+}
+
+}  // namespace pitch::report

@@ -1,0 +1,46 @@
+// pitch report images: learning curves with 95% bands, policy maps, state-visit heat maps and
+// the trajectory images of representative runs, all drawn with render/.
+#pragma once
+
+#include <filesystem>
+#include <string>
+#include <vector>
+
+#include "render/renderer.h"
+#include "tools/report/report_data.h"
+
+namespace pitch::report {
+
+/// One curve's numbers per configuration: per-episode mean and 95% CI over seeds.
+struct CurveBand {
+  std::string config;
+  std::vector<double> episode, mean, lower, upper;
+};
+
+/// The per-episode mean and 95% band of `column` for every configuration (episodes up to the
+/// shortest run of each configuration).
+std::vector<CurveBand> curve_bands(const ReportExperiment& e, const std::string& column);
+
+/// Draws the learning curve of `column` (one colour per configuration, log y for step counts
+/// spanning over a decade) to `path`.
+void draw_curve(render::Renderer& r, const ReportExperiment& e, const std::string& column,
+                const std::filesystem::path& path);
+
+/// Draws the greedy action of every cell for the ball's area from the run's q.qtable; false
+/// (nothing drawn) when the run is not ball finding.
+bool draw_policy_map(render::Renderer& r, const ReportRun& run, const std::filesystem::path& path);
+
+/// Draws how often the agent visited each area in the recorded episodes of the
+/// configuration's runs; false when nothing was recorded or it is not ball finding.
+bool draw_visit_heat_map(render::Renderer& r, const ReportConfig& config,
+                         const std::filesystem::path& path);
+
+/// The run whose primary figure is the median of its configuration (ties: the first).
+const ReportRun& representative_run(const ReportConfig& config, const Figure& primary);
+
+/// The trajectory images of `run` (its images/ or, when absent, drawn into `out_dir`):
+/// the overlay of recorded episodes and the greedy path. Empty for runs render cannot draw.
+std::vector<std::filesystem::path> trajectory_images(const ReportRun& run,
+                                                     const std::filesystem::path& out_dir);
+
+}  // namespace pitch::report

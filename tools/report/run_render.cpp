@@ -1,0 +1,199 @@
+#include "tools/report/run_render.h"
+
+#include <algorithm>
+#include <charconv>
+#include <string_view>
+
+#include "render/render.h"
+#include "tools/report/confrontation_render.h"
+#include "tools/runs/errors.h"
+#include "tools/runs/experiment.h"
+#include "tools/runs/run_reader.h"
+#include "tools/runs/trajectory_file.h"
+
+namespace pitch::report {
+
+using namespace pitch::runs;  // NOLINT(google-build-using-namespace): the run files read here
+namespace {
+
+namespace fs = std::filesystem;
+
+/// The 1-based episodes that have a trajectory file in the run.
+std::vector<std::uint64_t> recorded_episodes(const fs::path& dir) {
+  std::vector<std::uint64_t> out;
+  if (!fs::is_directory(dir / "trajectories")) return out;
+  for (const auto& entry : fs::directory_iterator(dir / "trajectories")) {
+    const std::string name = entry.path().filename().string();
+    // episode_NNNN.csv (not episode_NNNN_areas.csv)
+    const std::string_view prefix = "episode_", suffix = ".csv";
+    if (name.size() <= prefix.size() + suffix.size() || name.rfind(prefix, 0) != 0 ||
+        name.compare(name.size() - suffix.size(), suffix.size(), suffix) != 0)
+      continue;
+    const char* b = name.data() + prefix.size();
+    const char* end = name.data() + name.size() - suffix.size();
+    std::uint64_t e = 0;
+    const auto [ptr, ec] = std::from_chars(b, end, e);
+    if (ec == std::errc() && ptr == end) out.push_back(e);
+  }
+  std::sort(out.begin(), out.end());
+  return out;
+}
+
+std::string list_text(const std::vector<std::uint64_t>& xs) {
+  std::string s;
+  for (auto x : xs) s += (s.empty() ? "" : ", ") + std::to_string(x);
+  return s.empty() ? "none" : s;
+}
+
+render::Scene base_scene(const worlds::World& w, const RenderRunOptions& o) {
+  render::FieldStyle style;
+  style.width_px = o.width;
+  style.height_px = o.height;
+  if (o.grid) {
+    style.grid_cols = w.ball_finding.grid.cols;
+    style.grid_rows = w.ball_finding.grid.rows;
+  }
+  return render::field_scene(w.sim, style);
+}
+
+void add_start_and_ball(render::Scene& scene, const worlds::World& w, const Trajectory& t) {
+  const double size = w.sim.teams[0].robots.empty() ? 0.075 : w.sim.teams[0].robots[0].size;
+  if (!t.agent.empty()) render::add_robot(scene, t.agent.back(), size, render::rgb(0xD55E00));
+  if (!t.ball.empty()) {
+    render::add_marker(scene, t.ball.front(), render::MarkerShape::kRing, render::rgb(0xffffff),
+                       18.0);
+    render::add_ball(scene, t.ball.back(), w.sim.ball.radius);
+  }
+}
+
+std::string episode_caption(std::uint64_t e, const MetricsColumns& m, std::size_t row) {
+  std::string text = "episode " + std::to_string(e);
+  if (row < m.rows()) {
+    text += ": " + std::to_string(static_cast<long long>(m.at("steps")[row])) + " decisions";
+    if (m.columns.count("optimal_steps"))
+      text +=
+          " (optimum " + std::to_string(static_cast<long long>(m.at("optimal_steps")[row])) + ")";
+    text += m.at("success")[row] != 0 ? ", ball found" : ", not found";
+  }
+  return text;
+}
+
+std::vector<fs::path> render_ball_finding(const RunFiles& run, const RenderRunOptions& o) {
+  const fs::path out = o.out.empty() ? run.dir / "images" : o.out;
+  fs::create_directories(out);
+  const auto recorded = recorded_episodes(run.dir);
+  const std::uint64_t total = run.summary.value("episodes", std::uint64_t{0});
+  std::vector<std::uint64_t> wanted =
+      o.episodes.empty() ? recorded : parse_episode_list(o.episodes, total);
+  for (auto e : wanted)
+    if (!std::binary_search(recorded.begin(), recorded.end(), e))
+      throw runs::InputError(run.dir.string() + ": episode " + std::to_string(e) +
+                             " was not recorded (recorded: " + list_text(recorded) +
+                             "; train with --record-episodes to keep others)");
+  const MetricsColumns metrics = read_metrics(run.dir / "metrics.csv");
+
+  render::Renderer renderer;
+  std::vector<fs::path> written;
+  std::vector<std::vector<sim::Pose>> paths;
+  std::vector<render::LegendEntry> legend;
+  Trajectory last;
+  for (auto e : wanted) {
+    const Trajectory t = read_trajectory(run.dir / "trajectories" / episode_file_name(e));
+    render::Scene scene = base_scene(run.world, o);
+    render::add_trajectory(scene, t.agent, {});
+    add_start_and_ball(scene, run.world, t);
+    render::add_title(scene, episode_caption(e, metrics, e - 1));
+    const fs::path file = out / ("episode_" + std::to_string(e) + ".png");
+    renderer.render_png(scene, file);
+    written.push_back(file);
+    paths.push_back(t.agent);
+    legend.push_back({{},
+                      "episode " + std::to_string(e) + " (" +
+                          std::to_string(static_cast<long long>(metrics.at("steps")[e - 1])) +
+                          " decisions)"});
+    last = t;
+  }
+  if (!paths.empty()) {
+    render::Scene scene = base_scene(run.world, o);
+    const auto colors = render::add_trajectories(scene, paths);
+    for (std::size_t i = 0; i < legend.size(); ++i) legend[i].color = colors[i];
+    add_start_and_ball(scene, run.world, last);
+    render::add_legend(scene, legend, render::Corner::kBottomRight);
+    render::add_title(scene, run.world.name + ": training episodes overlaid");
+    const fs::path file = out / "episodes_overlay.png";
+    renderer.render_png(scene, file);
+    written.push_back(file);
+  }
+  if (fs::exists(run.dir / "trajectories" / "greedy.csv")) {
+    const Trajectory t = read_trajectory(run.dir / "trajectories" / "greedy.csv");
+    render::Scene scene = base_scene(run.world, o);
+    render::TrajectoryStyle style;
+    style.color = render::rgb(0x56B4E9);
+    render::add_trajectory(scene, t.agent, style);
+    add_start_and_ball(scene, run.world, t);
+    const int steps = run.summary.value("greedy_steps", 0);
+    const int optimal = run.summary.value("optimal_steps", 0);
+    render::add_title(
+        scene, "greedy policy after " + std::to_string(total) + " episodes: " +
+                   std::to_string(steps) + " decisions (optimum " + std::to_string(optimal) + ")" +
+                   (run.summary.value("greedy_success", false) ? "" : ", ball not reached"));
+    const fs::path file = out / "greedy.png";
+    renderer.render_png(scene, file);
+    written.push_back(file);
+  }
+  return written;
+}
+
+std::vector<fs::path> render_gridworld(const RunFiles& run, const RenderRunOptions& o) {
+  const fs::path out = o.out.empty() ? run.dir / "images" : o.out;
+  fs::create_directories(out);
+  const auto& g = run.world.gridworld;
+  render::Scene scene =
+      render::grid_world_scene(g.cols, g.rows, std::max(16, std::min(48, o.width / g.cols)));
+  const render::GridLayout layout = render::grid_world_layout(g.cols, g.rows);
+  std::vector<int> cliff;
+  for (const auto& c : g.cliff) cliff.push_back(c.row * g.cols + c.col);
+  render::add_cells(scene, layout, cliff, render::rgb(0x555555));
+  const int start[] = {g.start.row * g.cols + g.start.col};
+  const int goal[] = {g.goal.row * g.cols + g.goal.col};
+  render::add_cells(scene, layout, start, render::rgb(0x56B4E9));
+  render::add_cells(scene, layout, goal, render::rgb(0x009E73));
+  std::vector<sim::Vec2> path;
+  if (run.summary.contains("greedy_path"))
+    for (const auto& cell : run.summary["greedy_path"]) {
+      const int r = cell.at(0).get<int>(), c = cell.at(1).get<int>();
+      if (r < 0 || r >= g.rows || c < 0 || c >= g.cols)
+        throw runs::InputError((run.dir / "summary.json").string() +
+                               ": greedy_path leaves the grid");
+      path.push_back(layout.cell_centre(c, r));
+    }
+  render::TrajectoryStyle style;
+  style.width_px = 4.0;
+  render::add_trajectory(scene, path, style);
+  render::add_title(scene, run.world.name + ": greedy path, " +
+                               std::to_string(run.summary.value("greedy_steps", 0)) + " steps");
+  const fs::path file = out / "greedy.png";
+  render::Renderer renderer;
+  renderer.render_png(scene, file);
+  return {file};
+}
+
+}  // namespace
+
+std::vector<fs::path> render_run(const fs::path& dir, const RenderRunOptions& options) {
+  const RunFiles run = read_run(dir);
+  switch (run.world.kind) {
+    case worlds::ExperimentKind::kBallFinding:
+      return render_ball_finding(run, options);
+    case worlds::ExperimentKind::kGridworld:
+      return render_gridworld(run, options);
+    case worlds::ExperimentKind::kShoot:
+    case worlds::ExperimentKind::kConfrontation:
+      return render_confrontation(run, options);
+    case worlds::ExperimentKind::kNone:
+      break;
+  }
+  throw runs::InputError(dir.string() + ": nothing to render for a run without an experiment");
+}
+
+}  // namespace pitch::report

@@ -1,0 +1,62 @@
+#include "tools/runs/experiment.h"
+
+#include <algorithm>
+#include <charconv>
+
+#include "tools/runs/errors.h"
+
+namespace pitch::runs {
+
+std::unique_ptr<Experiment> make_experiment(const worlds::World& world,
+                                            const ExperimentOptions& options) {
+  switch (world.kind) {
+    case worlds::ExperimentKind::kGridworld:
+      return make_gridworld_experiment(world);
+    case worlds::ExperimentKind::kBallFinding:
+      return make_ball_finding_experiment(world, options);
+    case worlds::ExperimentKind::kShoot:
+      return make_shoot_experiment(world, options);
+    case worlds::ExperimentKind::kConfrontation:  // trained by train_confrontation
+    case worlds::ExperimentKind::kNone:
+      break;
+  }
+  throw InputError(world.path +
+                   ": the world has no experiment section to train on (try pitch simulate)");
+}
+
+std::vector<std::uint64_t> parse_episode_list(const std::string& list, std::uint64_t total,
+                                              bool drop_past_end) {
+  std::vector<std::uint64_t> out;
+  if (list == "all") {
+    for (std::uint64_t e = 1; e <= total; ++e) out.push_back(e);
+    return out;
+  }
+  if (list == "none" || list.empty()) return out;
+  std::size_t start = 0;
+  while (start <= list.size()) {
+    const std::size_t comma = std::min(list.find(',', start), list.size());
+    const std::string part = list.substr(start, comma - start);
+    std::uint64_t e = 0;
+    if (part == "last") {
+      e = total;
+    } else {
+      const auto [ptr, ec] = std::from_chars(part.data(), part.data() + part.size(), e);
+      if (ec != std::errc() || ptr != part.data() + part.size() || e == 0)
+        throw InputError("episode list '" + list + "': '" + part +
+                         "' is not an episode number (1-based), 'last', 'all' or 'none'");
+    }
+    if (e > total && drop_past_end) {
+      start = comma + 1;
+      continue;
+    }
+    if (e > total)
+      throw InputError("episode list '" + list + "': episode " + std::to_string(e) +
+                       " is past the last (" + std::to_string(total) + ")");
+    if (std::find(out.begin(), out.end(), e) == out.end()) out.push_back(e);
+    start = comma + 1;
+  }
+  std::sort(out.begin(), out.end());
+  return out;
+}
+
+}  // namespace pitch::runs

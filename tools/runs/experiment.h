@@ -1,0 +1,69 @@
+// pitch CLI experiments: what `pitch train` needs to know of a world's experiment kind —
+// how to build its environment, and what it adds to summary.json after training.
+#pragma once
+
+#include <filesystem>
+#include <memory>
+
+#include <nlohmann/json.hpp>
+
+#include "learning/trainer.h"
+#include "tools/runs/errors.h"
+#include "worlds/world.h"
+
+namespace pitch::runs {
+
+/// One experiment kind as the CLI drives it.
+class Experiment {
+ public:
+  virtual ~Experiment() = default;
+  /// Builds one environment copy (one per learning entity).
+  virtual learning::EnvironmentFactory factory() const = 0;
+  /// Called after every training episode (before the record is stored): may add columns to
+  /// `record.extra` and write files (recorded trajectories) into `run_dir`.
+  virtual void on_episode(learning::Trainer&, learning::EpisodeRecord&,
+                          const std::filesystem::path&) {}
+  /// Adds the experiment's own final figures to summary.json after training
+  /// (e.g. the greedy path); may write files into `run_dir`.
+  virtual void finish(learning::Trainer& trainer, nlohmann::json& summary,
+                      const std::filesystem::path& run_dir) const = 0;
+  /// The experiment's own state at an episode boundary, for a checkpoint (restore_state of it
+  /// into a fresh experiment of the same world continues identically). The default throws
+  /// InputError "checkpointing not supported for this experiment".
+  virtual nlohmann::json save_state(learning::Trainer&) const {
+    throw InputError("checkpointing not supported for this experiment");
+  }
+  /// Restores a save_state() into a fresh experiment; InputError when it does not fit.
+  virtual void restore_state(const nlohmann::json&) {
+    throw InputError("checkpointing not supported for this experiment");
+  }
+};
+
+/// What the command line asks of an experiment besides the world.
+struct ExperimentOptions {
+  std::string record_episodes = "1,10,20,last";  ///< episodes whose trajectories are written
+  bool record_strict = false;  ///< refuse (not drop) listed episodes past the last one
+  int placements = 0;  ///< greedy evaluation from this many random placements (0: the start)
+};
+
+/// The experiment of `world`; InputError when the world has none the CLI can train.
+std::unique_ptr<Experiment> make_experiment(const worlds::World& world,
+                                            const ExperimentOptions& options = {});
+
+/// The textbook gridworld experiment.
+std::unique_ptr<Experiment> make_gridworld_experiment(const worlds::World& world);
+/// The ball-finding experiment on the physics.
+std::unique_ptr<Experiment> make_ball_finding_experiment(const worlds::World& world,
+                                                         const ExperimentOptions& options);
+
+/// Shooting against a scripted goalkeeper on the physics.
+std::unique_ptr<Experiment> make_shoot_experiment(const worlds::World& world,
+                                                  const ExperimentOptions& options);
+
+/// The 1-based episodes named by a list like "1,10,20,last" or "all" (with `total`
+/// episodes); InputError for anything else, and for episodes past `total` unless
+/// `drop_past_end` (then they are left out).
+std::vector<std::uint64_t> parse_episode_list(const std::string& list, std::uint64_t total,
+                                              bool drop_past_end = false);
+
+}  // namespace pitch::runs

@@ -1,0 +1,113 @@
+// Shooting against a goalkeeper under `pitch train`: records the attacker's and the ball's paths
+// of chosen episodes, and at the end evaluates the learned greedy policy, a random policy and a
+// scripted shooter on the same K placements (goal_rate_greedy / _random / _scripted).
+#include <algorithm>
+#include <sstream>
+
+#include "agents/shoot.h"
+#include "agents/shoot_eval.h"
+#include "tools/runs/experiment.h"
+#include "tools/runs/output_files.h"
+#include "tools/runs/trajectory_file.h"
+
+namespace pitch::runs {
+namespace {
+
+/// Seed stream of the evaluation placements (shared by the three policies).
+constexpr std::uint64_t kEvalStream = 2'000'001;
+/// Physics steps between recorded trajectory points.
+constexpr int kRecordEvery = 2;
+
+/// `episode_NNNN_team.csv`: the team-trajectory format of confrontation runs (attacker robot 0,
+/// keeper robot 1; possession and events not recorded: -1), drawn by pitch render.
+std::string team_file_name(std::uint64_t episode) {
+  const std::string f = episode_file_name(episode);
+  return f.substr(0, f.size() - 4) + "_team.csv";
+}
+
+std::string team_csv(const agents::ShootEnv& env) {
+  std::ostringstream o;
+  o << "tick,ball_x,ball_y,possession_team,steal_team,goal_team,r0_x,r0_y,r0_heading,r1_x,r1_y,"
+       "r1_heading\n";
+  for (std::size_t i = 0; i < env.path_ticks().size(); ++i) {
+    const sim::Pose a = env.agent_path()[i], k = env.keeper_path()[i];
+    o << env.path_ticks()[i] << ',' << format_double(env.ball_path()[i].x) << ','
+      << format_double(env.ball_path()[i].y) << ",-1,-1,-1," << format_double(a.x) << ','
+      << format_double(a.y) << ',' << format_double(a.heading) << ',' << format_double(k.x) << ','
+      << format_double(k.y) << ',' << format_double(k.heading) << "\n";
+  }
+  return o.str();
+}
+
+class ShootExperiment : public Experiment {
+ public:
+  ShootExperiment(const worlds::World& world, const ExperimentOptions& options)
+      : world_(world),
+        recorded_(parse_episode_list(options.record_episodes,
+                                     static_cast<std::uint64_t>(world.training.episodes),
+                                     !options.record_strict)) {
+    if (options.placements > 0) world_.shoot.eval_episodes = options.placements;
+  }
+
+  learning::EnvironmentFactory factory() const override {
+    const sim::WorldDef sim = world_.sim;
+    const agents::ShootDef def = world_.shoot;
+    return [sim, def] { return std::make_unique<agents::ShootEnv>(sim, def, kRecordEvery); };
+  }
+
+  void on_episode(learning::Trainer& trainer, learning::EpisodeRecord&,
+                  const std::filesystem::path& run_dir) override {
+    const auto& env = static_cast<agents::ShootEnv&>(trainer.environment(0));
+    const std::uint64_t episode = trainer.episode();
+    goals_ += env.episode().goal;
+    if (std::binary_search(recorded_.begin(), recorded_.end(), episode)) {
+      Trajectory t;
+      t.ticks = env.path_ticks();
+      t.agent = env.agent_path();
+      t.ball = env.ball_path();
+      std::filesystem::create_directories(run_dir / "trajectories");
+      write_trajectory(run_dir / "trajectories" / episode_file_name(episode), t);
+      write_file_atomic(run_dir / "trajectories" / team_file_name(episode), team_csv(env));
+    }
+  }
+
+  void finish(learning::Trainer& trainer, nlohmann::json& summary,
+              const std::filesystem::path&) const override {
+    std::uint64_t physics_steps = 0;
+    for (int i = 0; i < trainer.num_entities(); ++i)
+      physics_steps += static_cast<agents::ShootEnv&>(trainer.environment(i)).total_physics_steps();
+    summary["physics_steps"] = physics_steps;
+    summary["training_goals"] = goals_;
+    agents::ShootEnv env(world_.sim, world_.shoot, 0);
+    summary["states"] = env.num_states();
+    summary["possession_states"] = env.num_states() - env.possession_base();
+    const int k = world_.shoot.eval_episodes;
+    const std::uint64_t seed = learning::derive_seed(trainer.seed(), kEvalStream);
+    const auto put = [&](const char* name, agents::ShooterPolicy p) {
+      const auto e = agents::evaluate_shooter(env, p, &trainer.q(0), k, seed);
+      summary[std::string("goal_rate_") + name] = e.goal_rate;
+      summary[std::string("eval_") + name] = {
+          {"episodes", e.episodes},     {"goals", e.goals},
+          {"saves", e.saves},           {"timeouts", e.timeouts},
+          {"mean_shots", e.mean_shots}, {"mean_time_to_goal", e.mean_time_to_goal}};
+    };
+    put("greedy", agents::ShooterPolicy::kGreedy);
+    put("random", agents::ShooterPolicy::kRandom);
+    put("scripted", agents::ShooterPolicy::kScripted);
+    summary["eval_episodes"] = k;
+  }
+
+ private:
+  worlds::World world_;
+  std::vector<std::uint64_t> recorded_;
+  std::uint64_t goals_ = 0;
+};
+
+}  // namespace
+
+std::unique_ptr<Experiment> make_shoot_experiment(const worlds::World& world,
+                                                  const ExperimentOptions& options) {
+  return std::make_unique<ShootExperiment>(world, options);
+}
+
+}  // namespace pitch::runs
