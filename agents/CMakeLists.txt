@@ -11,7 +11,6 @@ add_library(pitch_agents
   shoot_actions.cpp
   shoot_eval.cpp
   confrontation.cpp
-  team_trainer.cpp
   macro_action.cpp
   scripted_drivers.cpp)
 add_library(pitch::agents ALIAS pitch_agents)

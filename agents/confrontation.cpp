@@ -4,6 +4,8 @@
 #include <cmath>
 #include <stdexcept>
 
+#include "learning/policy.h"
+
 #include "agents/grid_action.h"
 #include "sim/field.h"
 
@@ -298,6 +300,94 @@ double ConfrontationEnv::steal_ratio(int team) const {
   const auto& r = match_.record();
   const int opp = r.possessions[static_cast<std::size_t>(1 - team)];
   return opp > 0 ? static_cast<double>(r.steals[static_cast<std::size_t>(team)]) / opp : 0.0;
+}
+
+void ConfrontationEnv::reset(learning::Rng& rng, std::span<std::uint32_t> states) {
+  reset(rng);
+  for (std::size_t k = 0; k < learners_.size(); ++k) states[k] = state(learners_[k]);
+}
+
+void ConfrontationEnv::step(std::span<const std::uint32_t> actions, learning::Rng&,
+                            std::span<learning::Step> steps) {
+  action_buffer_.assign(actions.begin(), actions.end());
+  const bool done = step(action_buffer_, reward_buffer_);
+  for (std::size_t k = 0; k < learners_.size(); ++k) {
+    learning::Step& st = steps[k];
+    st.next_state = state(learners_[k]);
+    st.reward = reward_buffer_[k];
+    st.terminal = false;
+    st.truncated = done;
+    st.success = false;
+  }
+}
+
+std::vector<std::string> ConfrontationEnv::metric_names() const {
+  return {"possession_ratio_home",
+          "possession_ratio_away",
+          "steal_ratio_home",
+          "steal_ratio_away",
+          "goals_home",
+          "goals_away",
+          "role_switches_home",
+          "return_home",
+          "physics_steps",
+          "reward_goal",
+          "reward_conceded",
+          "reward_steal",
+          "reward_lost",
+          "reward_attacker_progress",
+          "reward_defender_goal_side",
+          "reward_step"};
+}
+
+void ConfrontationEnv::episode_metrics(learning::Metrics& out) const {
+  out.emplace_back("possession_ratio_home", possession_ratio(0));
+  out.emplace_back("possession_ratio_away", possession_ratio(1));
+  out.emplace_back("steal_ratio_home", steal_ratio(0));
+  out.emplace_back("steal_ratio_away", steal_ratio(1));
+  out.emplace_back("goals_home", episode_.goals[0]);
+  out.emplace_back("goals_away", episode_.goals[1]);
+  out.emplace_back("role_switches_home", episode_.role_switches[0]);
+  out.emplace_back("return_home", episode_.reward[0]);
+  out.emplace_back("physics_steps", static_cast<double>(episode_.physics_steps));
+  const std::vector<std::string> names = metric_names();
+  for (std::size_t i = 9; i < names.size(); ++i) {
+    double v = 0.0;
+    for (const auto& [name, value] : episode_.reward_terms)
+      if (name == names[i]) v = value;
+    out.emplace_back(names[i], v);
+  }
+}
+
+TeamEvaluation evaluate_team_greedy(ConfrontationEnv& env,
+                                    const std::vector<const learning::AnyQTable*>& tables,
+                                    learning::Rng& rng) {
+  const std::size_t n = env.learners().size();
+  if (tables.size() != n)
+    throw std::invalid_argument("evaluate_team_greedy: one table per learner");
+  env.reset(rng);
+  std::vector<std::uint32_t> a(n);
+  std::vector<double> rewards;
+  bool done = false;
+  while (!done) {
+    for (std::size_t k = 0; k < n; ++k) {
+      const std::uint32_t s = env.state(env.learners()[k]);
+      a[k] = std::visit(
+          [&](const auto& q) {
+            return learning::argmax_random_tie(q.row(s), env.num_actions(), rng);
+          },
+          *tables[k]);
+    }
+    done = env.step(a, rewards);
+  }
+  TeamEvaluation out;
+  out.possession_ratio_home = env.possession_ratio(0);
+  out.possession_ratio_away = env.possession_ratio(1);
+  out.steal_ratio_home = env.steal_ratio(0);
+  out.steal_ratio_away = env.steal_ratio(1);
+  out.goals_home = env.episode().goals[0];
+  out.goals_away = env.episode().goals[1];
+  return out;
 }
 
 }  // namespace pitch::agents

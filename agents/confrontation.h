@@ -23,7 +23,9 @@
 #include "agents/goalkeeper.h"
 #include "agents/scripted_drivers.h"
 #include "agents/shoot_actions.h"
+#include "learning/multi_agent_environment.h"
 #include "learning/rng.h"
+#include "learning/rollout.h"
 #include "sim/match.h"
 
 namespace pitch::agents {
@@ -87,15 +89,34 @@ struct ConfrontationEpisode {
   bool done = false;
 };
 
-/// The two-team environment. Robots 0..n-1 are home, n..2n-1 away.
-class ConfrontationEnv {
+/// The two-team environment. Robots 0..n-1 are home, n..2n-1 away. As a
+/// learning::MultiAgentEnvironment its agents are the learners() (agent k = learners()[k], team 0
+/// home, 1 away); an episode ends for all at once, truncated (epochs never end in a terminal
+/// state: the time limit bootstraps from the next state).
+class ConfrontationEnv : public learning::MultiAgentEnvironment {
  public:
   /// Builds the match (teams resized to def.team_size, kick-off resets after goals).
   ConfrontationEnv(const sim::WorldDef& world, const ConfrontationDef& def, int record_every = 0);
   /// Number of learner states.
-  std::uint32_t num_states() const { return states_; }
+  std::uint32_t num_states() const override { return states_; }
   /// 5.
-  std::uint32_t num_actions() const { return 5; }
+  std::uint32_t num_actions() const override { return 5; }
+  /// Number of learners.
+  int num_agents() const override { return static_cast<int>(learners_.size()); }
+  /// 0 for home learners, 1 for away learners.
+  int team(int agent) const override {
+    return learners_[static_cast<std::size_t>(agent)] < n_ ? 0 : 1;
+  }
+  /// Starts an episode (reset(rng)) and writes every learner's state.
+  void reset(learning::Rng& rng, std::span<std::uint32_t> states) override;
+  /// One epoch (step(actions, rewards)); every Step is truncated when the episode ended.
+  void step(std::span<const std::uint32_t> actions, learning::Rng& rng,
+            std::span<learning::Step> steps) override;
+  /// possession_ratio_home/away, steal_ratio_home/away, goals_home/away, role_switches_home,
+  /// return_home, physics_steps, then the home team's reward terms.
+  void episode_metrics(learning::Metrics& out) const override;
+  /// The names episode_metrics() appends.
+  std::vector<std::string> metric_names() const override;
   /// Robots that learn: home robots, and away robots in head-to-head.
   const std::vector<int>& learners() const { return learners_; }
   /// Starts an episode: kick-off positions jittered by up to 10 cm from `rng`.
@@ -139,6 +160,21 @@ class ConfrontationEnv {
   std::optional<Goalkeeper> keeper_;
   ConfrontationEpisode episode_;
   std::vector<sim::MatchState> recorded_;
+  std::vector<std::uint32_t> action_buffer_;
+  std::vector<double> reward_buffer_;
 };
+
+/// Figures of one greedy evaluation episode.
+struct TeamEvaluation {
+  double possession_ratio_home = 0, possession_ratio_away = 0;
+  double steal_ratio_home = 0, steal_ratio_away = 0;
+  int goals_home = 0, goals_away = 0;
+};
+
+/// Runs one episode of `env` with every learner acting greedily on its table (tables[k] for
+/// learners()[k]; ties broken at random from `rng`), without learning.
+TeamEvaluation evaluate_team_greedy(ConfrontationEnv& env,
+                                    const std::vector<const learning::AnyQTable*>& tables,
+                                    learning::Rng& rng);
 
 }  // namespace pitch::agents

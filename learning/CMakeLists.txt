@@ -6,6 +6,7 @@ add_library(pitch_learning
   schedule.cpp
   table_errors.cpp
   table_file.cpp
+  learner.cpp
   trainer.cpp)
 add_library(pitch::learning ALIAS pitch_learning)
 target_include_directories(pitch_learning PUBLIC ${CMAKE_SOURCE_DIR})

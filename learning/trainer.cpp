@@ -1,12 +1,13 @@
 #include "learning/trainer.h"
 #include "learning/format_value.h"
 
+#include <algorithm>
 #include <cmath>
 #include <sstream>
 #include <stdexcept>
+#include <type_traits>
 
 #include "learning/policy.h"
-#include "learning/updates.h"
 
 namespace pitch::learning {
 
@@ -40,6 +41,29 @@ int entity_count(const LearnerConfig& config) {
   return config.algo == Algorithm::OptimizedSarsa ? config.entities : 1;
 }
 
+namespace {
+
+/// A single-agent Environment seen as a one-agent MultiAgentEnvironment (team 0).
+class SingleAgentAdapter final : public MultiAgentEnvironment {
+ public:
+  explicit SingleAgentAdapter(Environment& env) : env_(env) {}
+  std::uint32_t num_states() const override { return env_.num_states(); }
+  std::uint32_t num_actions() const override { return env_.num_actions(); }
+  int num_agents() const override { return 1; }
+  int team(int) const override { return 0; }
+  void reset(Rng& rng, std::span<std::uint32_t> states) override { states[0] = env_.reset(rng); }
+  void step(std::span<const std::uint32_t> actions, Rng& rng, std::span<Step> steps) override {
+    steps[0] = env_.step(actions[0], rng);
+  }
+  void episode_metrics(Metrics& out) const override { env_.episode_metrics(out); }
+  std::vector<std::string> metric_names() const override { return env_.metric_names(); }
+
+ private:
+  Environment& env_;
+};
+
+}  // namespace
+
 Trainer::Trainer(const LearnerConfig& config, const EnvironmentFactory& factory, std::uint64_t seed)
     : config_(config), seed_(seed) {
   validate(config_);
@@ -57,34 +81,102 @@ Trainer::Trainer(const LearnerConfig& config, const EnvironmentFactory& factory,
       throw std::invalid_argument("Trainer: environment copies disagree on their dimensions");
     }
     envs_.push_back(std::move(env));
+    adapters_.push_back(std::make_unique<SingleAgentAdapter>(*envs_.back()));
     rngs_.emplace_back(derive_seed(seed_, static_cast<std::uint64_t>(i)));
   }
-  for (int i = 0; i < k; ++i) {
-    if (config_.table == TableKind::Dense)
+  for (int i = 0; i < k; ++i) copies_.push_back({adapters_[i].get(), i, 1, &rngs_[i]});
+  build_actors(std::vector<int>(static_cast<std::size_t>(k), 0));
+}
+
+Trainer::Trainer(const LearnerConfig& config, const MultiAgentFactory& factory, std::uint64_t seed)
+    : config_(config), seed_(seed) {
+  validate(config_);
+  if (!factory) throw std::invalid_argument("Trainer: the environment factory is empty");
+  multi_ = factory();
+  if (!multi_) throw std::invalid_argument("Trainer: the environment factory returned null");
+  states_ = multi_->num_states();
+  actions_ = multi_->num_actions();
+  const int n = multi_->num_agents();
+  if (states_ == 0 || actions_ == 0 || n < 1)
+    throw std::invalid_argument("Trainer: the environment has no states, actions or agents");
+  std::vector<int> teams;
+  for (int a = 0; a < n; ++a) {
+    teams.push_back(multi_->team(a));
+    rngs_.emplace_back(derive_seed(seed_, static_cast<std::uint64_t>(a)));
+  }
+  env_rngs_.emplace_back(derive_seed(seed_, kEnvironmentStream));
+  copies_.push_back({multi_.get(), 0, n, &env_rngs_[0]});
+  build_actors(teams);
+}
+
+void Trainer::build_actors(const std::vector<int>& teams) {
+  const std::size_t k = teams.size();
+  const bool sparse = config_.table == TableKind::Sparse;
+  for (std::size_t i = 0; i < k; ++i) {
+    const Algorithm algo =
+        teams[i] == 0 ? config_.algo : config_.opponent_algo.value_or(config_.algo);
+    algos_.push_back(algo);
+    if (!sparse)
       q_.emplace_back(std::in_place_type<QTable>, states_, actions_, config_.initial_q,
                       config_.max_table_bytes);
     else
       q_.emplace_back(std::in_place_type<SparseQTable>, states_, actions_, config_.initial_q,
                       config_.max_table_bytes);
-    const bool sparse = config_.table == TableKind::Sparse;
     if (config_.alpha.needs_visits())
       q_visits_.emplace_back(static_cast<std::uint64_t>(states_) * actions_, sparse,
                              config_.max_table_bytes);
     else
       q_visits_.emplace_back();
-    if (config_.algo == Algorithm::Td0) {
-      v_.emplace_back(states_, config_.initial_q, config_.max_table_bytes);
-      if (config_.alpha.needs_visits())
-        v_visits_.emplace_back(states_, sparse, config_.max_table_bytes);
-      else
-        v_visits_.emplace_back();
-    } else {
+    if (algo == Algorithm::Td0 && config_.alpha.needs_visits())
+      v_visits_.emplace_back(states_, sparse, config_.max_table_bytes);
+    else
       v_visits_.emplace_back();
-    }
   }
+  // V tables: one per actor as soon as any actor learns TD(0) (v(i) is then defined for all).
+  for (std::size_t i = 0;
+       i < k && std::find(algos_.begin(), algos_.end(), Algorithm::Td0) != algos_.end(); ++i)
+    v_.emplace_back(states_, config_.initial_q, config_.max_table_bytes);
+  if (sparse)
+    build_learners<SparseQTable>(teams);
+  else
+    build_learners<QTable>(teams);
+}
+
+template <class Q>
+void Trainer::build_learners(const std::vector<int>& teams) {
+  const std::size_t k = teams.size();
+  const LearnerParams params{&config_.alpha, config_.gamma, config_.beta};
+  std::vector<std::unique_ptr<Learner<Q>>> out;
+  for (std::size_t i = 0; i < k; ++i) {
+    std::vector<Q*> peers;
+    for (std::size_t j = 0; j < k; ++j)
+      if (j != i && teams[j] == teams[i]) peers.push_back(&std::get<Q>(q_[j]));
+    const bool td0 = algos_[i] == Algorithm::Td0;
+    out.push_back(make_learner<Q>(algos_[i], params, std::get<Q>(q_[i]), q_visits_[i],
+                                  std::move(peers), td0 ? &v_[i] : nullptr,
+                                  td0 ? &v_visits_[i] : nullptr));
+  }
+  if constexpr (std::is_same_v<Q, QTable>)
+    dense_learners_ = std::move(out);
+  else
+    sparse_learners_ = std::move(out);
 }
 
 Trainer::~Trainer() = default;
+
+Environment& Trainer::environment(int entity) {
+  if (multi_) throw std::logic_error("Trainer::environment: a multi-agent trainer");
+  return *envs_[static_cast<std::size_t>(entity)];
+}
+
+MultiAgentEnvironment& Trainer::multi_environment() {
+  if (!multi_) throw std::logic_error("Trainer::multi_environment: a single-agent trainer");
+  return *multi_;
+}
+
+Algorithm Trainer::algorithm(int entity) const {
+  return algos_[static_cast<std::size_t>(entity)];
+}
 
 VTable& Trainer::v(int entity) {
   if (v_.empty()) throw std::logic_error("Trainer::v: only td0 learns a V table");
@@ -101,16 +193,19 @@ TrainerState Trainer::state() const {
   st.episode = episode_;
   st.total_steps = total_steps_;
   for (const Rng& r : rngs_) st.rngs.push_back(r.state());
+  for (const Rng& r : env_rngs_) st.rngs.push_back(r.state());
   return st;
 }
 
 void Trainer::set_state(const TrainerState& state) {
-  if (state.rngs.size() != rngs_.size())
+  if (state.rngs.size() != num_streams())
     throw std::invalid_argument("Trainer::set_state: " + std::to_string(state.rngs.size()) +
-                                " Rng states for " + std::to_string(rngs_.size()) + " entities");
+                                " Rng states for " + std::to_string(num_streams()) + " streams");
   episode_ = state.episode;
   total_steps_ = state.total_steps;
   for (std::size_t i = 0; i < rngs_.size(); ++i) rngs_[i].set_state(state.rngs[i]);
+  for (std::size_t i = 0; i < env_rngs_.size(); ++i)
+    env_rngs_[i].set_state(state.rngs[rngs_.size() + i]);
 }
 
 EpisodeRecord Trainer::run_episode() {
@@ -127,80 +222,74 @@ void Trainer::train(std::uint64_t episodes, const EpisodeCallback& on_episode) {
 
 template <class Q>
 EpisodeRecord Trainer::run_episode_with() {
-  const std::size_t k = envs_.size();
+  const std::size_t k = q_.size();
   const double epsilon = config_.epsilon.at(episode_);
-  const double alpha_episode = config_.alpha.at(episode_);
-  const bool visits = config_.alpha.needs_visits();
-  const double gamma = config_.gamma;
   const std::uint64_t max_steps = config_.max_steps_per_episode;
-
-  std::vector<Q*> tables(k);
-  for (std::size_t i = 0; i < k; ++i) tables[i] = &std::get<Q>(q_[i]);
-  // peers[i] = every table but i's, for optimized SARSA.
-  std::vector<std::vector<Q*>> peers(k);
-  for (std::size_t i = 0; i < k; ++i)
-    for (std::size_t j = 0; j < k; ++j)
-      if (j != i) peers[i].push_back(tables[j]);
+  auto& learners = [this]() -> std::vector<std::unique_ptr<Learner<Q>>>& {
+    if constexpr (std::is_same_v<Q, QTable>)
+      return dense_learners_;
+    else
+      return sparse_learners_;
+  }();
   std::vector<EpsilonGreedyPolicy<Q>> policies;
-  for (std::size_t i = 0; i < k; ++i) policies.emplace_back(*tables[i], epsilon);
+  for (std::size_t i = 0; i < k; ++i) policies.emplace_back(std::get<Q>(q_[i]), epsilon);
 
   struct Live {
-    std::uint32_t s = 0, a = 0;
+    std::uint32_t s = 0, a = 0, a2 = 0;
     std::uint64_t steps = 0;
     double ret = 0.0;
-    bool done = false, success = false, truncated = false;
+    bool success = false, truncated = false;
   };
   std::vector<Live> live(k);
-  for (std::size_t i = 0; i < k; ++i) {
-    live[i].s = envs_[i]->reset(rngs_[i]);
-    live[i].a = policies[i].action(live[i].s, rngs_[i]);
+  std::vector<std::uint32_t> states(k), actions(k);
+  std::vector<Step> steps(k);
+  std::vector<bool> copy_done(copies_.size(), false);
+  for (const Copy& c : copies_) {
+    c.env->reset(*c.rng, std::span<std::uint32_t>(states.data() + c.first, c.agents));
+    for (int j = 0; j < c.agents; ++j) {
+      const auto i = static_cast<std::size_t>(c.first + j);
+      live[i].s = states[i];
+      live[i].a = policies[i].action(live[i].s, rngs_[i]);
+    }
   }
 
-  std::size_t running = k;
+  std::size_t running = copies_.size();
   while (running > 0) {
-    for (std::size_t i = 0; i < k; ++i) {
-      Live& e = live[i];
-      if (e.done) continue;
-      Rng& rng = rngs_[i];
-      Q& q = *tables[i];
-      const Step st = envs_[i]->step(e.a, rng);
-      ++e.steps;
-      e.ret += st.reward;
-      const double alpha =
-          visits ? config_.alpha.at(episode_, q_visits_[i].increment(
-                                                  static_cast<std::uint64_t>(e.s) * actions_ + e.a))
-                 : alpha_episode;
-      std::uint32_t a2 = 0;
-      switch (config_.algo) {
-        case Algorithm::QLearning:
-          q_learning_update(q, e.s, e.a, st.reward, st.next_state, alpha, gamma, st.terminal);
-          if (!st.terminal) a2 = policies[i].action(st.next_state, rng);
-          break;
-        case Algorithm::Sarsa:
-          if (!st.terminal) a2 = policies[i].action(st.next_state, rng);
-          sarsa_update(q, e.s, e.a, st.reward, st.next_state, a2, alpha, gamma, st.terminal);
-          break;
-        case Algorithm::OptimizedSarsa:
-          if (!st.terminal) a2 = policies[i].action(st.next_state, rng);
-          optimized_sarsa_update(q, std::span<Q* const>(peers[i]), e.s, e.a, st.reward,
-                                 st.next_state, a2, alpha, config_.beta, gamma, st.terminal);
-          break;
-        case Algorithm::Td0: {
-          if (!st.terminal) a2 = policies[i].action(st.next_state, rng);
-          sarsa_update(q, e.s, e.a, st.reward, st.next_state, a2, alpha, gamma, st.terminal);
-          const double alpha_v =
-              visits ? config_.alpha.at(episode_, v_visits_[i].increment(e.s)) : alpha_episode;
-          td0_update(v_[i], e.s, st.reward, st.next_state, alpha_v, gamma, st.terminal);
-          break;
+    for (std::size_t ci = 0; ci < copies_.size(); ++ci) {
+      if (copy_done[ci]) continue;
+      const Copy& c = copies_[ci];
+      const auto first = static_cast<std::size_t>(c.first);
+      const auto n = static_cast<std::size_t>(c.agents);
+      for (std::size_t i = first; i < first + n; ++i) actions[i] = live[i].a;
+      c.env->step(std::span<const std::uint32_t>(actions.data() + first, n), *c.rng,
+                  std::span<Step>(steps.data() + first, n));
+      bool ended = false;
+      for (std::size_t i = first; i < first + n; ++i) {
+        const Step& st = steps[i];
+        ++live[i].steps;
+        live[i].ret += st.reward;
+        if (learners[i]->off_policy())
+          learners[i]->update({live[i].s, live[i].a, st.reward, st.next_state, 0, st.terminal},
+                              episode_);
+      }
+      for (std::size_t i = first; i < first + n; ++i)
+        live[i].a2 = steps[i].terminal ? 0 : policies[i].action(steps[i].next_state, rngs_[i]);
+      for (std::size_t i = first; i < first + n; ++i) {
+        const Step& st = steps[i];
+        Live& e = live[i];
+        if (!learners[i]->off_policy())
+          learners[i]->update({e.s, e.a, st.reward, st.next_state, e.a2, st.terminal}, episode_);
+        e.s = st.next_state;
+        e.a = e.a2;
+        const bool cut = st.truncated || (max_steps != 0 && e.steps >= max_steps);
+        if (st.terminal || cut) {
+          e.success = st.success;
+          e.truncated = !st.terminal;
+          ended = true;
         }
       }
-      e.s = st.next_state;
-      e.a = a2;
-      const bool cut = st.truncated || (max_steps != 0 && e.steps >= max_steps);
-      if (st.terminal || cut) {
-        e.done = true;
-        e.success = st.success;
-        e.truncated = !st.terminal;
+      if (ended) {
+        copy_done[ci] = true;
         --running;
       }
     }
@@ -218,9 +307,11 @@ EpisodeRecord Trainer::run_episode_with() {
     rec.mean_return += live[i].ret;
     rec.success_rate += live[i].success ? 1.0 : 0.0;
     total_steps_ += live[i].steps;
+  }
+  for (std::size_t ci = 0; ci < copies_.size(); ++ci) {
     Metrics m;
-    envs_[i]->episode_metrics(m);
-    if (i == 0) {
+    copies_[ci].env->episode_metrics(m);
+    if (ci == 0) {
       rec.extra = m;
       rec.extra_mean = m;
     } else {
@@ -232,7 +323,7 @@ EpisodeRecord Trainer::run_episode_with() {
   rec.mean_steps /= kd;
   rec.mean_return /= kd;
   rec.success_rate /= kd;
-  for (auto& [name, value] : rec.extra_mean) value /= kd;
+  for (auto& [name, value] : rec.extra_mean) value /= static_cast<double>(copies_.size());
   ++episode_;
   return rec;
 }

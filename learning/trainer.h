@@ -1,27 +1,37 @@
-// pitch::learning: the generic episodic training loop over an Environment.
+// pitch::learning: the one episodic training loop, for single-agent and multi-agent
+// environments alike.
 //
-// Behaviour policy: every algorithm acts epsilon-greedily (EpsilonSchedule per episode) on its
-// own Q table. TD(0) learns V of that behaviour policy: it keeps a Q table learned alongside by
-// plain SARSA (same alpha, gamma) to act on, and applies td0_update to its VTable on every
-// transition. With epsilon = 1 the behaviour is the uniform random policy of the book's TD(0)
-// prediction examples; with a decaying epsilon V follows the improving SARSA policy.
+// Actors: every learning agent is an actor with its own table, visit counts, Rng and Learner
+// (the update rule, chosen once at construction). A single-agent Environment gives one actor per
+// environment copy: OptimizedSarsa trains K = config.entities copies, every other algorithm one;
+// actor i's Rng, seeded derive_seed(seed, i), drives both its copy and its policy. A
+// MultiAgentEnvironment (team play) is one copy with num_agents() actors: actor k's Rng is seeded
+// derive_seed(seed, k) and drives its policy; the environment draws from its own Rng seeded
+// derive_seed(seed, kEnvironmentStream). Team 0's actors use config.algo, team 1's
+// config.opponent_algo (default: algo).
 //
-// Entities: OptimizedSarsa trains K = config.entities entities, each on its own environment
-// copy (from the factory) with its own Rng seeded derive_seed(seed, i) and its own table; every
-// transition of entity i is applied to its table as plain SARSA and to the other K-1 tables with
-// step alpha * beta. The entities step in lockstep (entity 0, 1, ..., K-1, then again), so the
-// sharing happens as the experience is made. Every other algorithm trains one entity (K = 1)
-// seeded derive_seed(seed, 0); OptimizedSarsa with entities = 1 is exactly Sarsa.
+// Behaviour policy: every actor acts epsilon-greedily (EpsilonSchedule per episode) on its own Q
+// table. TD(0) learns V of that behaviour policy: it keeps a Q table learned alongside by plain
+// SARSA (same alpha, gamma) to act on. OptimizedSarsa applies every transition of an actor to its
+// own table as plain SARSA and to the tables of the other actors of its team with step
+// alpha * beta (the K copies of a single-agent world are one team).
+//
+// Order: the copies step in lockstep (copy 0, 1, ..., then again); within a copy, after the
+// environment step, off-policy learners (Q-learning) update, then every actor draws its next
+// action, then on-policy learners update. OptimizedSarsa with entities = 1 is exactly Sarsa.
 #pragma once
 
 #include <cstdint>
 #include <functional>
 #include <memory>
+#include <optional>
 #include <string>
 #include <vector>
 
 #include "learning/algorithm.h"
 #include "learning/environment.h"
+#include "learning/learner.h"
+#include "learning/multi_agent_environment.h"
 #include "learning/rng.h"
 #include "learning/rollout.h"
 #include "learning/schedule.h"
@@ -35,6 +45,8 @@ namespace pitch::learning {
 /// Everything a learner needs besides its environment; validate() checks it.
 struct LearnerConfig {
   Algorithm algo = Algorithm::Sarsa;
+  /// Team 1's algorithm in a multi-agent environment (unset: algo).
+  std::optional<Algorithm> opponent_algo;
   AlphaSchedule alpha = AlphaSchedule::constant(0.5);
   double gamma = 1.0;  ///< in [0, 1]
   EpsilonSchedule epsilon = EpsilonSchedule::constant(0.1);
@@ -53,26 +65,32 @@ void validate(const LearnerConfig& config);
 /// The TableInfo to store with tables learned under `config` in a world of hash `world_hash`.
 TableInfo make_table_info(const LearnerConfig& config, std::uint64_t world_hash);
 
-/// Number of entities the trainer runs for `config` (entities for OptimizedSarsa, else 1).
+/// Number of environment copies the trainer runs for a single-agent environment under `config`
+/// (entities for OptimizedSarsa, else 1).
 int entity_count(const LearnerConfig& config);
 
-/// What one training episode did: entity 0's figures, the group means, the env's metrics.
+/// Seed stream of a multi-agent environment's own Rng (actors use streams 0 .. agents-1).
+inline constexpr std::uint64_t kEnvironmentStream = 1000;
+
+/// What one training episode did: actor 0's figures, the means over actors, the env's metrics.
 struct EpisodeRecord {
   std::uint64_t episode = 0;  ///< 0-based index of the episode
-  std::uint64_t steps = 0;    ///< decisions of entity 0
-  double ret = 0.0;           ///< undiscounted return of entity 0
-  bool success = false;       ///< entity 0 reached its goal
-  bool truncated = false;     ///< entity 0's episode was cut off
+  std::uint64_t steps = 0;    ///< decisions of actor 0
+  double ret = 0.0;           ///< undiscounted return of actor 0
+  bool success = false;       ///< actor 0 reached its goal
+  bool truncated = false;     ///< actor 0's episode was cut off
   double epsilon = 0.0;       ///< exploration used this episode
-  double mean_steps = 0.0;    ///< mean over the K entities (== steps when K = 1)
-  double mean_return = 0.0;   ///< mean over the K entities
-  double success_rate = 0.0;  ///< fraction of the K entities that succeeded
-  Metrics extra;              ///< entity 0's Environment::episode_metrics
-  Metrics extra_mean;         ///< the same names, averaged over the K entities
+  double mean_steps = 0.0;    ///< mean over the actors (== steps when there is one)
+  double mean_return = 0.0;   ///< mean over the actors
+  double success_rate = 0.0;  ///< fraction of the actors that succeeded
+  Metrics extra;              ///< environment copy 0's episode_metrics
+  Metrics extra_mean;         ///< the same names, averaged over the copies
 };
 
 /// Builds one environment copy; called once per entity by the Trainer's constructor.
 using EnvironmentFactory = std::function<std::unique_ptr<Environment>()>;
+/// Builds the multi-agent environment; called once by the Trainer's constructor.
+using MultiAgentFactory = std::function<std::unique_ptr<MultiAgentEnvironment>()>;
 /// Called after every episode.
 using EpisodeCallback = std::function<void(const EpisodeRecord&)>;
 
@@ -80,10 +98,11 @@ using EpisodeCallback = std::function<void(const EpisodeRecord&)>;
 struct TrainerState {
   std::uint64_t episode = 0;      ///< episodes done = schedule position
   std::uint64_t total_steps = 0;  ///< decisions done by all entities
-  std::vector<Rng::State> rngs;   ///< one per entity
+  std::vector<Rng::State> rngs;   ///< one per actor, then one per multi-agent environment
 };
 
-/// Owns K environments, tables, visit counts and Rngs; runs episodes one at a time.
+/// Owns the environments, and every actor's table, visit counts, Rng and Learner; runs episodes
+/// one at a time.
 /// Saving state() + every q(i) / v(i) / visits at an episode boundary and restoring them into a
 /// Trainer built with the same config and factory continues bit-identically.
 class Trainer {
@@ -92,6 +111,9 @@ class Trainer {
   /// agree on num_states/num_actions) and their tables; throws TableTooLarge when a table does
   /// not fit max_table_bytes.
   Trainer(const LearnerConfig& config, const EnvironmentFactory& factory, std::uint64_t seed);
+  /// Validates `config` and builds one multi-agent environment with one actor per agent
+  /// (config.entities does not apply); throws TableTooLarge as above.
+  Trainer(const LearnerConfig& config, const MultiAgentFactory& factory, std::uint64_t seed);
   ~Trainer();
   Trainer(const Trainer&) = delete;
   Trainer& operator=(const Trainer&) = delete;
@@ -105,15 +127,17 @@ class Trainer {
   const LearnerConfig& config() const { return config_; }
   /// The seed entity streams derive from.
   std::uint64_t seed() const { return seed_; }
-  /// K.
-  int num_entities() const { return static_cast<int>(envs_.size()); }
+  /// Number of actors (K for a single-agent environment, its agents for a multi-agent one).
+  int num_entities() const { return static_cast<int>(q_.size()); }
+  /// Whether the environment is a multi-agent one.
+  bool multi_agent() const { return multi_ != nullptr; }
   /// States of the environment.
   std::uint32_t num_states() const { return states_; }
   /// Actions of the environment.
   std::uint32_t num_actions() const { return actions_; }
   /// Episodes done (the next episode's 0-based index).
   std::uint64_t episode() const { return episode_; }
-  /// Decisions made by all entities so far.
+  /// Decisions made by all actors so far.
   std::uint64_t total_steps() const { return total_steps_; }
   /// Epsilon of the next episode.
   double epsilon() const { return config_.epsilon.at(episode_); }
@@ -134,15 +158,30 @@ class Trainer {
   VisitCounts& v_visits(int entity) { return v_visits_[entity]; }
   /// Entity i's Rng (drives its environment and its policy).
   Rng& rng(int entity) { return rngs_[entity]; }
-  /// Entity i's environment.
-  Environment& environment(int entity) { return *envs_[entity]; }
+  /// Copy i's single-agent environment (std::logic_error for a multi-agent trainer).
+  Environment& environment(int entity);
+  /// The multi-agent environment (std::logic_error for a single-agent trainer).
+  MultiAgentEnvironment& multi_environment();
+  /// Actor i's algorithm.
+  Algorithm algorithm(int entity) const;
 
   /// The scalar state (episode counter, step counter, Rng states).
   TrainerState state() const;
-  /// Restores a state() (rngs.size() must equal num_entities(), else std::invalid_argument).
+  /// Number of Rng streams in state(): one per actor plus one per multi-agent environment.
+  std::size_t num_streams() const { return rngs_.size() + env_rngs_.size(); }
+  /// Restores a state() (rngs.size() must equal num_streams(), else std::invalid_argument).
   void set_state(const TrainerState& state);
 
  private:
+  struct Copy {
+    MultiAgentEnvironment* env = nullptr;
+    int first = 0;   ///< its first actor
+    int agents = 1;  ///< its actors
+    Rng* rng = nullptr;
+  };
+  void build_actors(const std::vector<int>& teams);
+  template <class Q>
+  void build_learners(const std::vector<int>& teams);
   template <class Q>
   EpisodeRecord run_episode_with();
 
@@ -150,7 +189,14 @@ class Trainer {
   std::uint64_t seed_;
   std::uint32_t states_ = 0;
   std::uint32_t actions_ = 0;
-  std::vector<std::unique_ptr<Environment>> envs_;
+  std::vector<std::unique_ptr<Environment>> envs_;                ///< single-agent copies
+  std::vector<std::unique_ptr<MultiAgentEnvironment>> adapters_;  ///< one per single copy
+  std::unique_ptr<MultiAgentEnvironment> multi_;
+  std::vector<Copy> copies_;
+  std::vector<Algorithm> algos_;
+  std::vector<std::unique_ptr<Learner<QTable>>> dense_learners_;
+  std::vector<std::unique_ptr<Learner<SparseQTable>>> sparse_learners_;
+  std::vector<Rng> env_rngs_;
   std::vector<AnyQTable> q_;
   std::vector<VTable> v_;
   std::vector<VisitCounts> q_visits_;

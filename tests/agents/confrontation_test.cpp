@@ -1,7 +1,8 @@
 // Team play: role assignment with hysteresis and determinism of multi-agent training.
 #include <gtest/gtest.h>
 
-#include "agents/team_trainer.h"
+#include "agents/confrontation.h"
+#include "learning/trainer.h"
 
 namespace pitch::agents {
 namespace {
@@ -15,24 +16,43 @@ sim::WorldDef team_world() {
   return w;
 }
 
+/// A team trainer of `def` (SARSA, or optimized SARSA when `share`) through the one training loop.
+std::unique_ptr<learning::Trainer> team_trainer(const ConfrontationDef& def, std::uint64_t seed,
+                                                bool share, double epsilon = 0.1) {
+  learning::LearnerConfig c;
+  c.algo = share ? learning::Algorithm::OptimizedSarsa : learning::Algorithm::Sarsa;
+  c.alpha = learning::AlphaSchedule::constant(0.2);
+  c.gamma = 0.95;
+  c.epsilon = learning::EpsilonSchedule::constant(epsilon);
+  const sim::WorldDef w = team_world();
+  return std::make_unique<learning::Trainer>(c, learning::MultiAgentFactory([w, def] {
+                                               return std::make_unique<ConfrontationEnv>(w, def);
+                                             }),
+                                             seed);
+}
+
+double metric(const learning::EpisodeRecord& r, const std::string& name) {
+  for (const auto& [n, v] : r.extra)
+    if (n == name) return v;
+  ADD_FAILURE() << "no metric " << name;
+  return 0.0;
+}
+
 std::vector<double> run(std::uint64_t seed, bool share) {
   ConfrontationDef d;
   d.max_decisions = 20;
-  ConfrontationEnv env(team_world(), d);
-  TeamLearnerConfig c;
-  c.share = {share, false};
-  TeamTrainer t(env, c, seed);
+  auto t = team_trainer(d, seed, share);
   std::vector<double> out;
   for (int e = 0; e < 3; ++e) {
-    const auto r = t.run_episode();
-    out.insert(out.end(), {r.possession_ratio_home, r.steal_ratio_home, r.return_home,
-                           static_cast<double>(r.physics_steps)});
+    const auto r = t->run_episode();
+    out.insert(out.end(), {metric(r, "possession_ratio_home"), metric(r, "steal_ratio_home"),
+                           metric(r, "return_home"), metric(r, "physics_steps")});
   }
-  out.push_back(t.q(0).value(0, 0));
+  out.push_back(std::get<learning::QTable>(t->q(0)).value(0, 0));
   return out;
 }
 
-TEST(TeamTrainer, SameSeedRepeatsDifferentSeedsDiffer) {
+TEST(TeamTraining, SameSeedRepeatsDifferentSeedsDiffer) {
   EXPECT_EQ(run(3, true), run(3, true));
   EXPECT_NE(run(3, true), run(4, true));
 }
@@ -40,13 +60,11 @@ TEST(TeamTrainer, SameSeedRepeatsDifferentSeedsDiffer) {
 TEST(ConfrontationEnv, RatiosAndStealRewardsFollowTheReferee) {
   ConfrontationDef d;
   d.max_decisions = 150;
-  ConfrontationEnv env(team_world(), d);
-  TeamLearnerConfig c;
-  c.epsilon = learning::EpsilonSchedule::constant(1.0);  // random play: plenty of duels
-  TeamTrainer t(env, c, 7);
+  auto t = team_trainer(d, 7, false, 1.0);  // random play: plenty of duels
+  auto& env = static_cast<ConfrontationEnv&>(t->multi_environment());
   int steals_seen = 0;
   for (int e = 0; e < 4; ++e) {
-    t.run_episode();
+    t->run_episode();
     const sim::RefereeRecord& r = env.match().record();
     const double both = r.possession_time[0] + r.possession_time[1];
     ASSERT_GT(both, 0.0);

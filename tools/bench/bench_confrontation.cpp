@@ -4,7 +4,8 @@
 // rate compares with BM_RawBox2D/4.
 #include <benchmark/benchmark.h>
 
-#include "agents/team_trainer.h"
+#include "agents/confrontation.h"
+#include "learning/trainer.h"
 
 namespace {
 
@@ -18,16 +19,23 @@ void BM_ConfrontationDecision2v2(benchmark::State& state) {
   w.teams[1].robots[0].kicker.enabled = true;
   pitch::agents::ConfrontationDef def;
   def.opponent_learns = true;
-  pitch::agents::ConfrontationEnv env(w, def);
-  pitch::agents::TeamLearnerConfig config;
-  config.share = {true, true};
-  pitch::agents::TeamTrainer trainer(env, config, 1);
+  pitch::learning::LearnerConfig config;
+  config.algo = pitch::learning::Algorithm::OptimizedSarsa;
+  config.alpha = pitch::learning::AlphaSchedule::constant(0.2);
+  config.gamma = 0.95;
+  config.epsilon = pitch::learning::EpsilonSchedule::constant(0.1);
+  pitch::learning::Trainer trainer(config, pitch::learning::MultiAgentFactory([w, def] {
+                                     return std::make_unique<pitch::agents::ConfrontationEnv>(w,
+                                                                                              def);
+                                   }),
+                                   1);
+  const auto& env = static_cast<pitch::agents::ConfrontationEnv&>(trainer.multi_environment());
   std::int64_t epochs = 0;
   std::uint64_t steps = 0;
   for (auto _ : state) {
-    trainer.step_epoch();  // every epoch runs epoch_steps() physics steps (no faults here)
-    steps += static_cast<std::uint64_t>(env.epoch_steps());
-    ++epochs;
+    trainer.run_episode();  // the one training loop, a whole episode of decision epochs
+    steps += env.episode().physics_steps;
+    epochs += static_cast<std::int64_t>(env.episode().decisions);
   }
   state.SetItemsProcessed(static_cast<std::int64_t>(steps));
   state.counters["physics_steps_per_epoch"] =

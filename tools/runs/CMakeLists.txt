@@ -10,7 +10,7 @@ add_library(pitch_runs STATIC
   gridworld_experiment.cpp
   ball_finding_experiment.cpp
   shoot_experiment.cpp
-  confrontation_job.cpp
+  confrontation_experiment.cpp
   confrontation_eval.cpp
   checkpoint.cpp
   train_job.cpp

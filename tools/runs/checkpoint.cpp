@@ -257,10 +257,10 @@ Checkpoint read_checkpoint(const fs::path& dir) {
 void restore_checkpoint(const fs::path& dir, const Checkpoint& checkpoint,
                         learning::Trainer& trainer) {
   const auto& config = trainer.config();
-  if (checkpoint.trainer.rngs.size() != static_cast<std::size_t>(trainer.num_entities()))
+  if (checkpoint.trainer.rngs.size() != trainer.num_streams())
     throw InputError((dir / kCheckpointFile).string() + ": checkpoint of " +
-                     std::to_string(checkpoint.trainer.rngs.size()) + " entities, the run has " +
-                     std::to_string(trainer.num_entities()));
+                     std::to_string(checkpoint.trainer.rngs.size()) +
+                     " random streams, the run has " + std::to_string(trainer.num_streams()));
   std::string visits_name;
   for (const auto& f : checkpoint.manifest.at("files")) {
     const std::string role = f.at("role").get<std::string>();

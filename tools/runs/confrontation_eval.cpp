@@ -2,8 +2,8 @@
 
 #include <cstdio>
 
+#include "agents/confrontation.h"
 #include "agents/shoot_eval.h"
-#include "agents/team_trainer.h"
 #include "learning/table_file.h"
 #include "tools/runs/errors.h"
 
@@ -48,16 +48,16 @@ nlohmann::json evaluate_confrontation_run(const RunFiles& run, int episodes, std
   const auto& def = run.world.confrontation;
   const int k = episodes > 0 ? episodes : def.eval_episodes;
   agents::ConfrontationEnv env(run.world.sim, def);
-  agents::TeamTrainer team(env, {}, seed);
-  for (std::size_t i = 0; i < env.learners().size(); ++i) {
-    auto q = load(run, "q_robot" + std::to_string(env.learners()[i]) + ".qtable", env.num_states(),
-                  env.num_actions());
-    team.q(i) = std::get<learning::QTable>(std::move(q));
-  }
+  std::vector<learning::AnyQTable> tables;
+  for (std::size_t i = 0; i < env.learners().size(); ++i)
+    tables.push_back(load(run, "q_robot" + std::to_string(env.learners()[i]) + ".qtable",
+                          env.num_states(), env.num_actions()));
+  std::vector<const learning::AnyQTable*> view;
+  for (const auto& t : tables) view.push_back(&t);
   double pos[2] = {0, 0}, steal[2] = {0, 0}, goals[2] = {0, 0};
   for (int i = 0; i < k; ++i) {
     learning::Rng rng(learning::derive_seed(seed, static_cast<std::uint64_t>(i)));
-    const auto r = team.evaluate_episode(rng);
+    const auto r = agents::evaluate_team_greedy(env, view, rng);
     pos[0] += r.possession_ratio_home / k;
     pos[1] += r.possession_ratio_away / k;
     steal[0] += r.steal_ratio_home / k;

@@ -16,7 +16,8 @@ std::unique_ptr<Experiment> make_experiment(const worlds::World& world,
       return make_ball_finding_experiment(world, options);
     case worlds::ExperimentKind::kShoot:
       return make_shoot_experiment(world, options);
-    case worlds::ExperimentKind::kConfrontation:  // trained by train_confrontation
+    case worlds::ExperimentKind::kConfrontation:
+      return make_confrontation_experiment(world, options);
     case worlds::ExperimentKind::kNone:
       break;
   }

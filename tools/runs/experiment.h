@@ -17,8 +17,20 @@ namespace pitch::runs {
 class Experiment {
  public:
   virtual ~Experiment() = default;
-  /// Builds one environment copy (one per learning entity).
+  /// Builds one environment copy (one per learning entity) of a single-agent experiment.
   virtual learning::EnvironmentFactory factory() const = 0;
+  /// The trainer of this experiment under `config` (the default: a single-agent Trainer over
+  /// factory()); throws learning::TableTooLarge when a table does not fit.
+  virtual std::unique_ptr<learning::Trainer> make_trainer(const learning::LearnerConfig& config,
+                                                          std::uint64_t seed) const {
+    return std::make_unique<learning::Trainer>(config, factory(), seed);
+  }
+  /// The run directory's file name of actor i's Q table (q.qtable, q_entity<i>.qtable).
+  virtual std::string table_name(int actor) const {
+    return actor == 0 ? std::string("q.qtable") : "q_entity" + std::to_string(actor) + ".qtable";
+  }
+  /// Called before every training episode (1-based `episode`), e.g. to turn recording on.
+  virtual void before_episode(learning::Trainer&, std::uint64_t episode) { (void)episode; }
   /// Called after every training episode (before the record is stored): may add columns to
   /// `record.extra` and write files (recorded trajectories) into `run_dir`.
   virtual void on_episode(learning::Trainer&, learning::EpisodeRecord&,
@@ -55,6 +67,10 @@ std::unique_ptr<Experiment> make_gridworld_experiment(const worlds::World& world
 /// The ball-finding experiment on the physics.
 std::unique_ptr<Experiment> make_ball_finding_experiment(const worlds::World& world,
                                                          const ExperimentOptions& options);
+
+/// Team play (2v2, 3v3) on the physics.
+std::unique_ptr<Experiment> make_confrontation_experiment(const worlds::World& world,
+                                                          const ExperimentOptions& options);
 
 /// Shooting against a scripted goalkeeper on the physics.
 std::unique_ptr<Experiment> make_shoot_experiment(const worlds::World& world,

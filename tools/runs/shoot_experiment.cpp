@@ -71,12 +71,23 @@ class ShootExperiment : public Experiment {
     }
   }
 
+  nlohmann::json save_state(learning::Trainer& trainer) const override {
+    return {{"training_goals", goals_}, {"physics_steps", physics_steps(trainer)}};
+  }
+
+  void restore_state(const nlohmann::json& state) override {
+    try {
+      goals_ = state.at("training_goals").get<std::uint64_t>();
+      // The environments restart their totals at 0: this is added in finish().
+      base_physics_steps_ = state.at("physics_steps").get<std::uint64_t>();
+    } catch (const nlohmann::json::exception& e) {
+      throw InputError(std::string("shooting checkpoint state: ") + e.what());
+    }
+  }
+
   void finish(learning::Trainer& trainer, nlohmann::json& summary,
               const std::filesystem::path&) const override {
-    std::uint64_t physics_steps = 0;
-    for (int i = 0; i < trainer.num_entities(); ++i)
-      physics_steps += static_cast<agents::ShootEnv&>(trainer.environment(i)).total_physics_steps();
-    summary["physics_steps"] = physics_steps;
+    summary["physics_steps"] = physics_steps(trainer);
     summary["training_goals"] = goals_;
     agents::ShootEnv env(world_.sim, world_.shoot, 0);
     summary["states"] = env.num_states();
@@ -98,9 +109,18 @@ class ShootExperiment : public Experiment {
   }
 
  private:
+  /// Physics steps of all entities since the run began (resumes included).
+  std::uint64_t physics_steps(learning::Trainer& trainer) const {
+    std::uint64_t steps = base_physics_steps_;
+    for (int i = 0; i < trainer.num_entities(); ++i)
+      steps += static_cast<agents::ShootEnv&>(trainer.environment(i)).total_physics_steps();
+    return steps;
+  }
+
   worlds::World world_;
   std::vector<std::uint64_t> recorded_;
   std::uint64_t goals_ = 0;
+  std::uint64_t base_physics_steps_ = 0;  ///< before the checkpoint this run resumed from
 };
 
 }  // namespace

@@ -7,7 +7,6 @@
 
 #include "learning/table_file.h"
 #include "tools/runs/checkpoint.h"
-#include "tools/runs/confrontation_job.h"
 #include "tools/runs/errors.h"
 #include "tools/runs/output_files.h"
 #include "tools/runs/run_files.h"
@@ -15,10 +14,6 @@
 
 namespace pitch::runs {
 namespace {
-
-std::string table_name(int entity) {
-  return entity == 0 ? std::string("q.qtable") : "q_entity" + std::to_string(entity) + ".qtable";
-}
 
 learning::TableInfo table_info(const learning::LearnerConfig& c, const worlds::World& w) {
   learning::TableInfo info;
@@ -64,7 +59,6 @@ std::string stop_name(int code) {
 }  // namespace
 
 nlohmann::json train_world(const worlds::World& world, const TrainJob& job) {
-  if (world.kind == worlds::ExperimentKind::kConfrontation) return train_confrontation(world, job);
   const std::filesystem::path& dir = job.out;
   TrainJob opt = job;
   Checkpoint resumed;
@@ -101,7 +95,7 @@ nlohmann::json train_world(const worlds::World& world, const TrainJob& job) {
   }
   std::unique_ptr<learning::Trainer> trainer;
   try {
-    trainer = std::make_unique<learning::Trainer>(config, experiment->factory(), world.seed);
+    trainer = experiment->make_trainer(config, world.seed);
   } catch (const learning::TableTooLarge& e) {
     throw InputError(world.path + ": learning.max_table_mb: " + e.what());
   }
@@ -124,7 +118,7 @@ nlohmann::json train_world(const worlds::World& world, const TrainJob& job) {
     write_json(dir / "manifest.json", make_manifest(world, opt.command, "train"));
   }
 
-  MetricsTable metrics(trainer->num_entities() > 1);
+  MetricsTable metrics(trainer->num_entities() > 1 && !trainer->multi_agent());
   auto checkpoint = [&] {
     CheckpointMeta meta;
     meta.episodes = episodes;
@@ -141,6 +135,7 @@ nlohmann::json train_world(const worlds::World& world, const TrainJob& job) {
   const auto start = std::chrono::steady_clock::now();
   const auto every = static_cast<std::uint64_t>(opt.checkpoint_every);
   while (trainer->episode() < episodes) {
+    experiment->before_episode(*trainer, trainer->episode() + 1);
     learning::EpisodeRecord r = trainer->run_episode();
     experiment->on_episode(*trainer, r, dir);
     metrics.add(r);
@@ -164,7 +159,7 @@ nlohmann::json train_world(const worlds::World& world, const TrainJob& job) {
 
   write_file_atomic(dir / "metrics.csv", joined_metrics(resumed.metrics_csv, metrics));
   for (int i = 0; i < trainer->num_entities(); ++i)
-    learning::save_table(dir / table_name(i), trainer->q(i), info);
+    learning::save_table(dir / experiment->table_name(i), trainer->q(i), info);
   if (trainer->has_v()) learning::save_table(dir / "v.vtable", trainer->v(0), info);
 
   nlohmann::json summary = {

@@ -1,0 +1,183 @@
+// Team play on the physics under `pitch train`: the learners of a ConfrontationEnv train through
+// the one training loop (learning::Trainer over a MultiAgentEnvironment), against a scripted team
+// or a learning one. Records team trajectories of chosen episodes, evaluates the greedy policies
+// at evenly spread points of training (the curve of summary.json) and at the end.
+#include <algorithm>
+#include <sstream>
+
+#include "agents/confrontation.h"
+#include "tools/runs/experiment.h"
+#include "tools/runs/output_files.h"
+#include "tools/runs/trajectory_file.h"
+
+namespace pitch::runs {
+namespace {
+
+/// Seed stream of the greedy evaluation episodes (the same for every algorithm).
+constexpr std::uint64_t kEvalStream = 3'000'001;
+/// Physics steps between recorded snapshots of recorded episodes.
+constexpr int kRecordEvery = 3;
+
+/// tick,ball_x,ball_y,possession_team,steal_team,goal_team then x,y,heading per robot.
+std::string team_trajectory_csv(const std::vector<sim::MatchState>& states) {
+  std::ostringstream o;
+  o << "tick,ball_x,ball_y,possession_team,steal_team,goal_team";
+  const int n = states.empty() ? 0 : states[0].robot_count;
+  for (int r = 0; r < n; ++r) o << ",r" << r << "_x,r" << r << "_y,r" << r << "_heading";
+  o << "\n";
+  for (const auto& s : states) {
+    o << s.tick << ',' << format_double(s.ball.position.x) << ','
+      << format_double(s.ball.position.y) << ',' << s.possession.team << ',' << s.events.steal_team
+      << ',' << s.events.goal_team;
+    for (int r = 0; r < n; ++r) {
+      const auto& p = s.robots[static_cast<std::size_t>(r)].pose;
+      o << ',' << format_double(p.x) << ',' << format_double(p.y) << ','
+        << format_double(p.heading);
+    }
+    o << "\n";
+  }
+  return o.str();
+}
+
+/// Mean figures of `episodes` greedy evaluation episodes.
+nlohmann::json evaluate(agents::ConfrontationEnv& env, learning::Trainer& trainer, int episodes,
+                        std::uint64_t seed) {
+  std::vector<const learning::AnyQTable*> tables;
+  for (int k = 0; k < trainer.num_entities(); ++k) tables.push_back(&trainer.q(k));
+  double pos[2] = {0, 0}, steal[2] = {0, 0}, goals[2] = {0, 0};
+  for (int i = 0; i < episodes; ++i) {
+    learning::Rng rng(learning::derive_seed(seed, static_cast<std::uint64_t>(i)));
+    const agents::TeamEvaluation r = agents::evaluate_team_greedy(env, tables, rng);
+    pos[0] += r.possession_ratio_home;
+    pos[1] += r.possession_ratio_away;
+    steal[0] += r.steal_ratio_home;
+    steal[1] += r.steal_ratio_away;
+    goals[0] += r.goals_home;
+    goals[1] += r.goals_away;
+  }
+  const double n = episodes;
+  return {{"possession_ratio_home", pos[0] / n}, {"possession_ratio_away", pos[1] / n},
+          {"steal_ratio_home", steal[0] / n},    {"steal_ratio_away", steal[1] / n},
+          {"goals_home", goals[0] / n},          {"goals_away", goals[1] / n}};
+}
+
+class ConfrontationExperiment : public Experiment {
+ public:
+  ConfrontationExperiment(const worlds::World& world, const ExperimentOptions& options)
+      : world_(world),
+        recorded_(parse_episode_list(options.record_episodes,
+                                     static_cast<std::uint64_t>(world.training.episodes),
+                                     !options.record_strict)) {
+    if (options.placements > 0) world_.confrontation.eval_episodes = options.placements;
+    try {
+      agents::validate(world_.confrontation);
+      agents::ConfrontationEnv probe(world_.sim, world_.confrontation);
+      learners_ = probe.learners();
+    } catch (const std::invalid_argument& e) {
+      throw InputError(world.path + ": experiment: " + e.what());
+    }
+    const auto episodes = static_cast<std::uint64_t>(world.training.episodes);
+    every_ = std::max<std::uint64_t>(
+        1, episodes / static_cast<std::uint64_t>(std::max(1, world.confrontation.checkpoints)));
+  }
+
+  learning::EnvironmentFactory factory() const override { return {}; }
+
+  std::unique_ptr<learning::Trainer> make_trainer(const learning::LearnerConfig& config,
+                                                  std::uint64_t seed) const override {
+    learning::LearnerConfig c = config;
+    if (world_.confrontation.opponent_learns)
+      c.opponent_algo = learning::algorithm_from_string(world_.confrontation.opponent_algo);
+    const sim::WorldDef sim = world_.sim;
+    const agents::ConfrontationDef def = world_.confrontation;
+    return std::make_unique<learning::Trainer>(c, learning::MultiAgentFactory([sim, def] {
+                                                 return std::make_unique<agents::ConfrontationEnv>(
+                                                     sim, def);
+                                               }),
+                                               seed);
+  }
+
+  std::string table_name(int actor) const override {
+    return "q_robot" + std::to_string(learners_[static_cast<std::size_t>(actor)]) + ".qtable";
+  }
+
+  void before_episode(learning::Trainer& trainer, std::uint64_t episode) override {
+    const bool record = std::binary_search(recorded_.begin(), recorded_.end(), episode);
+    env(trainer).set_record_every(record ? kRecordEvery : 0);
+  }
+
+  void on_episode(learning::Trainer& trainer, learning::EpisodeRecord& record,
+                  const std::filesystem::path& run_dir) override {
+    const std::uint64_t e = record.episode + 1;
+    agents::ConfrontationEnv& team = env(trainer);
+    physics_steps_ += team.episode().physics_steps;
+    if (std::binary_search(recorded_.begin(), recorded_.end(), e)) {
+      std::filesystem::create_directories(run_dir / "trajectories");
+      const std::string f = episode_file_name(e);
+      write_file_atomic(run_dir / "trajectories" / (f.substr(0, f.size() - 4) + "_team.csv"),
+                        team_trajectory_csv(team.recorded()));
+    }
+    const auto episodes = static_cast<std::uint64_t>(world_.training.episodes);
+    if (e % every_ == 0 || e == episodes) {
+      team.set_record_every(0);
+      nlohmann::json point = evaluate(team, trainer, world_.confrontation.eval_episodes,
+                                      learning::derive_seed(world_.seed, kEvalStream));
+      point["episode"] = e;
+      curve_.push_back(point);
+    }
+  }
+
+  nlohmann::json save_state(learning::Trainer&) const override {
+    return {{"physics_steps", physics_steps_}, {"curve", curve_}};
+  }
+
+  void restore_state(const nlohmann::json& state) override {
+    try {
+      physics_steps_ = state.at("physics_steps").get<std::uint64_t>();
+      curve_ = state.at("curve");
+      if (!curve_.is_array()) throw InputError("team-play checkpoint state: curve is not a list");
+    } catch (const nlohmann::json::exception& e) {
+      throw InputError(std::string("team-play checkpoint state: ") + e.what());
+    }
+  }
+
+  void finish(learning::Trainer& trainer, nlohmann::json& summary,
+              const std::filesystem::path&) const override {
+    const auto& def = world_.confrontation;
+    agents::ConfrontationEnv& team = env(trainer);
+    summary["opponent"] = def.opponent_learns ? "learning-" + def.opponent_algo : "scripted";
+    summary["team_size"] = def.team_size;
+    summary["learners"] = learners_.size();
+    summary["physics_steps"] = physics_steps_;
+    summary["physics_steps_per_epoch"] = team.epoch_steps();
+    const double wall = summary.value("wall_seconds", 0.0);
+    summary["physics_steps_per_second"] =
+        wall > 0 ? static_cast<double>(physics_steps_) / wall : 0.0;
+    summary["eval_episodes"] = def.eval_episodes;
+    summary["curve"] = curve_;
+    if (!curve_.empty())
+      for (const auto& [k, v] : curve_.back().items())
+        if (k != "episode") summary[k] = v;
+  }
+
+ private:
+  static agents::ConfrontationEnv& env(learning::Trainer& trainer) {
+    return static_cast<agents::ConfrontationEnv&>(trainer.multi_environment());
+  }
+
+  worlds::World world_;
+  std::vector<std::uint64_t> recorded_;
+  std::vector<int> learners_;
+  std::uint64_t every_ = 1;
+  std::uint64_t physics_steps_ = 0;
+  nlohmann::json curve_ = nlohmann::json::array();
+};
+
+}  // namespace
+
+std::unique_ptr<Experiment> make_confrontation_experiment(const worlds::World& world,
+                                                          const ExperimentOptions& options) {
+  return std::make_unique<ConfrontationExperiment>(world, options);
+}
+
+}  // namespace pitch::runs
