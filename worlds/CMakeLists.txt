@@ -12,7 +12,8 @@ add_library(pitch_worlds
   world_loader.cpp
   sweep_loader.cpp
   describe.cpp
-  learner_config.cpp)
+  learner_config.cpp
+  key_use.cpp)
 add_library(pitch::worlds ALIAS pitch_worlds)
 target_include_directories(pitch_worlds PUBLIC ${CMAKE_SOURCE_DIR})
 target_link_libraries(pitch_worlds PUBLIC pitch_learning PRIVATE yaml-cpp)

@@ -18,7 +18,6 @@ learning:
   alpha: {start: 0.5, end: 0.1, decay: linear, episodes: 50}
   gamma: 0.99
   epsilon: {start: 0.1, end: 0.01, decay: exponential, episodes: 50}
-  entities: 4
-  beta: 1.0
+  # optimized-sarsa only (refused with sarsa): entities (default 4), beta (default 1.0)
   initial_q: -5.0    # pessimistic: a never-tried action does not look best to the greedy policy
 training: {episodes: 100, checkpoint_every: 0}

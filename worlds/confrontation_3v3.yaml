@@ -20,9 +20,10 @@ experiment:
   max_decisions: 150                # 60 s of play per episode
   opponent:
     kind: scripted                  # or learning (head to head)
-    algo: sarsa                     # the learning opponent's algorithm
-    skill: 0.5                      # scripted opponents' wheel-speed scale
-    keeper: {speed: 0.4, reaction_delay: 0.3, line_offset: 0.05, gain: 8.0}
+    # algo: sarsa                   # a learning opponent's algorithm (kind: learning only)
+    # skill: 0.5                    # scripted opponents' wheel-speed scale (the default)
+    # keeper: {speed: 0.4, reaction_delay: 0.3, line_offset: 0.05, gain: 8.0}   # the default
+    # (the scripted-opponent keys are refused with kind: learning, so the defaults stay unset)
   actions: {approach_speed: 0.8, shot_speed: 1.2, dribble_speed: 0.35, dribble_distance: 0.25, timeout: 3.0}
   rewards: {goal: 10.0, conceded: -10.0, steal: 2.0, lost: -2.0, attacker_progress: 1.0,
             defender_goal_side: 0.05, step: -0.01}
@@ -33,6 +34,6 @@ learning:
   alpha: 0.2
   gamma: 0.95
   epsilon: {start: 0.2, end: 0.05, decay: linear, episodes: 300}
-  beta: 1.0
+  # beta: 1.0                     # optimized-sarsa only: weight of a teammate's experience
   initial_q: 0.0
 training: {episodes: 300}

@@ -29,7 +29,6 @@ learning:
   alpha: {start: 0.3, end: 0.1, decay: linear, episodes: 500}
   gamma: 0.95
   epsilon: {start: 0.3, end: 0.02, decay: exponential, episodes: 500}
-  entities: 4
-  beta: 1.0
+  # optimized-sarsa only (refused with sarsa): entities (default 4), beta (default 1.0)
   initial_q: 0.0
 training: {episodes: 600, checkpoint_every: 0}

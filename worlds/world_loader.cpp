@@ -1,5 +1,7 @@
 #include "worlds/world_loader.h"
 
+#include "worlds/key_use.h"
+
 #include <filesystem>
 #include <set>
 
@@ -84,6 +86,7 @@ World read_world(Value tree, const std::string& path, const std::vector<std::str
   read_training(training, w.training);
   training.finish();
   root.finish();
+  refuse_unused_keys(tree, w);
 
   w.resolved_yaml = emit_yaml(tree);
   w.content_hash = fnv1a64(w.resolved_yaml);

@@ -1,0 +1,255 @@
+// pitch::runs training jobs in-process, for every experiment kind: a run trains through the one
+// training loop, a stop request checkpoints and resumes byte-identically, and the settings that
+// team play used to drop (alpha schedules, table kinds, checkpoints, resume of a finished run)
+// take effect or are refused.
+#include <gtest/gtest.h>
+
+#include <csignal>
+#include <fstream>
+#include <sstream>
+
+#include "tools/runs/errors.h"
+#include "tools/runs/train_job.h"
+#include "worlds/config_error.h"
+#include "worlds/world_loader.h"
+
+namespace pitch::runs {
+namespace {
+
+namespace fs = std::filesystem;
+const std::string kWorlds = std::string(PITCH_SOURCE_DIR) + "/worlds/";
+
+std::string slurp(const fs::path& p) {
+  std::ifstream in(p, std::ios::binary);
+  std::ostringstream s;
+  s << in.rdbuf();
+  return s.str();
+}
+
+/// A fresh directory under the test's temp dir.
+fs::path fresh(const std::string& name) {
+  const fs::path d = fs::path(::testing::TempDir()) / "pitch_runs_tests" / name;
+  fs::remove_all(d);
+  fs::create_directories(d.parent_path());
+  return d;
+}
+
+struct Kind {
+  const char* name;
+  const char* world;
+  int episodes;
+  std::vector<std::string> overrides;
+  std::vector<std::string> figures;  ///< summary.json keys the kind must report
+};
+
+std::vector<Kind> kinds() {
+  return {
+      {"gridworld", "gridworld/windy.yaml", 12, {}, {"greedy_steps"}},
+      {"ball_finding", "ball_finding_402.yaml", 6, {}, {"greedy_steps", "converged_episode"}},
+      {"shoot", "shoot_vs_keeper.yaml", 12, {"experiment.eval_episodes=4"}, {"goal_rate_greedy"}},
+      {"confrontation",
+       "confrontation_2v2.yaml",
+       6,
+       {"experiment.eval_episodes=2"},
+       {"possession_ratio_home", "curve"}},
+  };
+}
+
+worlds::World load(const Kind& k, std::vector<std::string> extra = {}) {
+  std::vector<std::string> o = k.overrides;
+  o.push_back("training.episodes=" + std::to_string(k.episodes));
+  o.insert(o.end(), extra.begin(), extra.end());
+  return worlds::load_world(kWorlds + k.world, o);
+}
+
+/// Every file of a finished run but summary.json (wall-clock figures) and manifest.json.
+std::map<std::string, std::string> files_of(const fs::path& dir) {
+  std::map<std::string, std::string> out;
+  for (const auto& e : fs::recursive_directory_iterator(dir)) {
+    if (!e.is_regular_file()) continue;
+    const std::string rel = fs::relative(e.path(), dir).string();
+    if (rel == "summary.json" || rel == "manifest.json") continue;
+    out[rel] = slurp(e.path());
+  }
+  return out;
+}
+
+/// summary.json without its wall-clock figures.
+nlohmann::json stable_summary(const fs::path& dir) {
+  nlohmann::json j = nlohmann::json::parse(slurp(dir / "summary.json"));
+  for (const char* k : {"wall_seconds", "decisions_per_second", "physics_steps_per_second"})
+    j.erase(k);
+  return j;
+}
+
+class EveryKind : public ::testing::TestWithParam<Kind> {};
+
+TEST_P(EveryKind, TrainsThroughTheOneLoopWithTypedFigures) {
+  const Kind& k = GetParam();
+  TrainJob job;
+  job.out = fresh(std::string(k.name) + "_plain");
+  int progress_calls = 0;
+  job.progress = [&](std::int64_t done, std::int64_t total, const std::string&) {
+    ++progress_calls;
+    EXPECT_LE(done, total);
+  };
+  const nlohmann::json summary = train_world(load(k), job);
+  EXPECT_EQ(progress_calls, k.episodes);
+  EXPECT_EQ(summary.at("episodes").get<int>(), k.episodes);
+  for (const auto& f : k.figures) EXPECT_TRUE(summary.contains(f)) << f;
+  // metrics.csv: a header and one row per episode, the common columns first.
+  const std::string csv = slurp(job.out / "metrics.csv");
+  EXPECT_EQ(csv.rfind("episode,steps,return,success,epsilon", 0), 0u) << csv.substr(0, 80);
+  EXPECT_EQ(std::count(csv.begin(), csv.end(), '\n'), k.episodes + 1);
+}
+
+TEST_P(EveryKind, StopRequestCheckpointsAndResumeIsByteIdentical) {
+  const Kind& k = GetParam();
+  TrainJob plain;
+  plain.out = fresh(std::string(k.name) + "_whole");
+  train_world(load(k), plain);
+
+  TrainJob stopped;
+  stopped.out = fresh(std::string(k.name) + "_stopped");
+  stopped.checkpoint_every = 0;  // only the stop request writes one
+  int episodes_seen = 0;
+  stopped.stop = [&] { return ++episodes_seen == 3 ? SIGINT : 0; };
+  try {
+    train_world(load(k), stopped);
+    FAIL() << "the stop request was ignored";
+  } catch (const Interrupted& e) {
+    EXPECT_EQ(e.signal(), SIGINT);
+  }
+  EXPECT_TRUE(fs::exists(stopped.out / "checkpoint.json"));
+  EXPECT_FALSE(fs::exists(stopped.out / "summary.json"));
+
+  TrainJob resume;
+  resume.out = stopped.out;
+  resume.resume = true;
+  train_world(worlds::load_world((stopped.out / "config.yaml").string(), {}), resume);
+  EXPECT_EQ(files_of(plain.out), files_of(stopped.out));
+  EXPECT_EQ(stable_summary(plain.out), stable_summary(stopped.out));
+
+  // A finished run is not resumed again (team play used to retrain from scratch).
+  EXPECT_THROW(train_world(worlds::load_world((stopped.out / "config.yaml").string(), {}), resume),
+               InputError);
+  EXPECT_EQ(files_of(plain.out), files_of(stopped.out));
+}
+
+TEST_P(EveryKind, PeriodicCheckpointsAreWrittenAndRemovedAtTheEnd) {
+  const Kind& k = GetParam();
+  TrainJob job;
+  job.out = fresh(std::string(k.name) + "_periodic");
+  job.checkpoint_every = 2;
+  bool saw_checkpoint = false;
+  job.stop = [&] {
+    saw_checkpoint = saw_checkpoint || fs::exists(job.out / "checkpoint.json");
+    return 0;
+  };
+  train_world(load(k), job);
+  EXPECT_TRUE(saw_checkpoint);
+  EXPECT_FALSE(fs::exists(job.out / "checkpoint.json"));
+}
+
+void PrintTo(const Kind& k, std::ostream* os) {
+  *os << k.name;
+}
+
+INSTANTIATE_TEST_SUITE_P(Kinds, EveryKind, ::testing::ValuesIn(kinds()),
+                         [](const auto& info) { return std::string(info.param.name); });
+
+const Kind kTeam = kinds()[3];
+
+std::string team_table(const std::vector<std::string>& extra, const std::string& name) {
+  TrainJob job;
+  job.out = fresh("team_" + name);
+  train_world(load(kTeam, extra), job);
+  return slurp(job.out / "q_robot0.qtable");
+}
+
+TEST(TeamPlay, AlphaSchedulesTakeEffect) {
+  // Team play used to train at the schedule's start value whatever the schedule said.
+  const std::string constant = team_table({"learning.alpha=1.0"}, "alpha_one");
+  const std::string visits = team_table({"learning.alpha=visits"}, "alpha_visits");
+  const std::string decay = team_table(
+      {"learning.alpha={start: 1.0, end: 0.1, decay: linear, episodes: 3}"}, "alpha_decay");
+  EXPECT_NE(constant, visits);
+  EXPECT_NE(constant, decay);
+  EXPECT_NE(visits, decay);
+}
+
+TEST(TeamPlay, SparseTablesLearnWhatDenseTablesLearn) {
+  TrainJob dense, sparse;
+  dense.out = fresh("team_dense");
+  sparse.out = fresh("team_sparse");
+  train_world(load(kTeam, {"learning.table=dense"}), dense);
+  train_world(load(kTeam, {"learning.table=sparse"}), sparse);
+  EXPECT_EQ(slurp(dense.out / "metrics.csv"), slurp(sparse.out / "metrics.csv"));
+  // The setting took effect: the tables are stored in their own kinds.
+  EXPECT_NE(slurp(dense.out / "q_robot0.qtable"), slurp(sparse.out / "q_robot0.qtable"));
+  EXPECT_EQ(stable_summary(dense.out).at("curve"), stable_summary(sparse.out).at("curve"));
+}
+
+TEST(TeamPlay, EveryAlgorithmTrains) {
+  for (const char* algo : {"sarsa", "optimized-sarsa", "q-learning", "td0"}) {
+    TrainJob job;
+    job.out = fresh(std::string("team_algo_") + algo);
+    const nlohmann::json s = train_world(load(kTeam, {std::string("learning.algo=") + algo}), job);
+    EXPECT_EQ(s.at("algo").get<std::string>(), algo);
+    EXPECT_TRUE(fs::exists(job.out / "q_robot1.qtable")) << algo;
+  }
+}
+
+TEST(TeamPlay, SameSeedRepeatsDifferentSeedsDiffer) {
+  const std::string a = team_table({"seed=5"}, "seed5a");
+  const std::string b = team_table({"seed=5"}, "seed5b");
+  const std::string c = team_table({"seed=6"}, "seed6");
+  EXPECT_EQ(a, b);
+  EXPECT_NE(a, c);
+}
+
+/// The message of the ConfigError that loading `world` with `overrides` throws ("" if none).
+std::string refusal(const std::string& world, const std::vector<std::string>& overrides) {
+  try {
+    worlds::load_world(kWorlds + world, overrides);
+  } catch (const worlds::ConfigError& e) {
+    return e.what();
+  }
+  return "";
+}
+
+TEST(KeyUse, KeysWithoutEffectAreRefusedWithTheirPlace) {
+  // Accepted and dropped by team play before: now refused where they cannot take effect.
+  EXPECT_NE(refusal("confrontation_2v2.yaml", {"learning.entities=3"})
+                .find("learning.entities: not used by kind 'confrontation'"),
+            std::string::npos);
+  EXPECT_NE(refusal("ball_finding_402.yaml", {"learning.entities=3"})
+                .find("learning.entities: not used by learning.algo 'sarsa'"),
+            std::string::npos);
+  EXPECT_NE(refusal("ball_finding_402.yaml", {"learning.beta=0.5"}).find("--set:1:"),
+            std::string::npos);
+  EXPECT_NE(refusal("confrontation_2v2.yaml", {"experiment.opponent.algo=sarsa"})
+                .find("not used by a scripted opponent"),
+            std::string::npos);
+  EXPECT_NE(refusal("confrontation_2v2.yaml",
+                    {"experiment.opponent.kind=learning", "experiment.opponent.skill=0.7"})
+                .find("experiment.opponent.skill: not used by a learning opponent"),
+            std::string::npos);
+  EXPECT_NE(refusal("gridworld/cliff.yaml", {"field.length=3"}).find("a gridworld has no physics"),
+            std::string::npos);
+  // ... and accepted where they do.
+  EXPECT_EQ(refusal("ball_finding_402.yaml",
+                    {"learning.algo=optimized-sarsa", "learning.entities=3", "learning.beta=0.5"}),
+            "");
+  EXPECT_EQ(refusal("confrontation_2v2.yaml",
+                    {"experiment.opponent.kind=learning",
+                     "experiment.opponent.algo=optimized-sarsa", "learning.beta=0.5"}),
+            "");
+  for (const char* w : {"ball_finding_402.yaml", "ball_finding_1602.yaml", "shoot_vs_keeper.yaml",
+                        "confrontation_2v2.yaml", "confrontation_3v3.yaml", "gridworld/cliff.yaml",
+                        "gridworld/windy.yaml", "msrs_field.yaml"})
+    EXPECT_EQ(refusal(w, {}), "") << w;
+}
+
+}  // namespace
+}  // namespace pitch::runs

@@ -1,0 +1,103 @@
+#include "worlds/key_use.h"
+
+#include <functional>
+#include <string>
+#include <vector>
+
+#include "worlds/config_error.h"
+
+namespace pitch::worlds {
+namespace {
+
+/// Why `key` does not apply to `w`, or "" when it does.
+struct Rule {
+  const char* path;
+  std::function<std::string(const World& w)> unused;
+};
+
+bool shares(const std::string& algo) {
+  return algo == "optimized-sarsa";
+}
+
+std::string kind_text(const World& w) {
+  return std::string("kind '") + kind_name(w.kind) + "'";
+}
+
+const std::vector<Rule>& rules() {
+  static const std::vector<Rule> r = {
+      {"learning.entities",
+       [](const World& w) -> std::string {
+         if (w.kind == ExperimentKind::kConfrontation)
+           return "not used by " + kind_text(w) +
+                  " (every learning robot is an actor of one match; there are no copies)";
+         if (!shares(w.learning.algo))
+           return "not used by learning.algo '" + w.learning.algo +
+                  "' (only optimized-sarsa runs entities)";
+         return "";
+       }},
+      {"learning.beta",
+       [](const World& w) -> std::string {
+         const bool opponent_shares = w.kind == ExperimentKind::kConfrontation &&
+                                      w.confrontation.opponent_learns &&
+                                      shares(w.confrontation.opponent_algo);
+         if (shares(w.learning.algo) || opponent_shares) return "";
+         return "not used by learning.algo '" + w.learning.algo +
+                "' (only optimized-sarsa shares experience)";
+       }},
+      {"experiment.opponent.algo",
+       [](const World& w) -> std::string {
+         return w.confrontation.opponent_learns
+                    ? ""
+                    : "not used by a scripted opponent (experiment.opponent.kind: learning)";
+       }},
+      {"experiment.opponent.skill",
+       [](const World& w) -> std::string {
+         return w.confrontation.opponent_learns ? "not used by a learning opponent" : "";
+       }},
+      {"experiment.opponent.keeper",
+       [](const World& w) -> std::string {
+         return w.confrontation.opponent_learns ? "not used by a learning opponent" : "";
+       }},
+  };
+  return r;
+}
+
+/// The node at dotted `path` and the mark of its key, or null.
+const Value* find_path(const Value& root, const std::string& path, Mark& key_mark) {
+  const Value* v = &root;
+  std::size_t start = 0;
+  while (v != nullptr) {
+    const std::size_t dot = path.find('.', start);
+    const std::string key = path.substr(start, dot == std::string::npos ? dot : dot - start);
+    if (!v->is_map()) return nullptr;
+    const int i = v->index_of(key);
+    if (i < 0) return nullptr;
+    key_mark = v->key_marks.size() > static_cast<std::size_t>(i) ? v->key_marks[i] : v->mark;
+    v = &v->map[static_cast<std::size_t>(i)].second;
+    if (dot == std::string::npos) return v;
+    start = dot + 1;
+  }
+  return nullptr;
+}
+
+/// The sections of the physics world, unused by a world without physics (gridworld).
+constexpr const char* kPhysicsSections[] = {"physics", "field", "ball",
+                                            "robot",   "teams", "referee"};
+
+}  // namespace
+
+void refuse_unused_keys(const Value& tree, const World& world) {
+  Mark mark;
+  if (world.kind == ExperimentKind::kGridworld)
+    for (const char* section : kPhysicsSections)
+      if (find_path(tree, section, mark))
+        throw ConfigError(mark, section,
+                          "not used by " + kind_text(world) + " (a gridworld has no physics)");
+  for (const Rule& rule : rules()) {
+    if (!find_path(tree, rule.path, mark)) continue;
+    const std::string why = rule.unused(world);
+    if (!why.empty()) throw ConfigError(mark, rule.path, why);
+  }
+}
+
+}  // namespace pitch::worlds
