@@ -28,6 +28,9 @@ const WorldDef& validated(const WorldDef& def) {
   require(def.physics.dt > 0.0, "physics.dt must be positive");
   require(def.ball.radius > 0.0 && def.ball.mass > 0.0, "ball radius and mass must be positive");
   require(def.field.length > 0.0 && def.field.width > 0.0, "field size must be positive");
+  require(std::isfinite(def.noise.kickoff_jitter) && def.noise.kickoff_jitter >= 0.0 &&
+              std::isfinite(def.noise.wheel_jitter) && def.noise.wheel_jitter >= 0.0,
+          "noise amplitudes must be finite and not negative");
   for (int t = 0; t < 2; ++t) {
     require(def.teams[t].robots.size() <= static_cast<std::size_t>(kMaxRobotsPerTeam),
             "a team has more than " + std::to_string(kMaxRobotsPerTeam) + " robots");
@@ -67,6 +70,10 @@ Match::Match(Match&&) noexcept = default;
 Match& Match::operator=(Match&&) noexcept = default;
 
 void Match::reset() {
+  reset(def_.seed);
+}
+
+void Match::reset(std::uint64_t noise_seed) {
   // A rebuilt world rather than repositioned bodies: Box2D's broad-phase tree and contact list
   // keep their history, which changes the solver's contact order and so the float results.
   // Building a world this small costs about as much as a few steps.
@@ -74,12 +81,15 @@ void Match::reset() {
   physics_ = detail::build_physics(def_);
   wheels_.assign(robot_defs_.size(), {});
   referee_.reset();
+  noise_ = NoiseRng(noise_seed);
   placed_ = false;
   state_ = {};
   state_.robot_count = static_cast<int>(robot_defs_.size());
   for (int i = 0; i < state_.robot_count; ++i)
     state_.robots[i].team = i < static_cast<int>(def_.teams[0].robots.size()) ? 0 : 1;
   read_bodies();
+  // The world is built at the exact kick-off positions; jitter moves the bodies before any step.
+  if (def_.noise.kickoff_jitter > 0.0) kick_off();
 }
 
 const MatchState& Match::step(std::span<const WheelCommand> commands) {
@@ -122,7 +132,12 @@ bool Match::apply_commands(std::span<const WheelCommand> commands) {
     // Keep Box2D's float angle small: it accumulates without bound while a robot spins.
     if (std::abs(body.GetAngle()) > 2.0 * std::numbers::pi)
       body.SetTransform(body.GetPosition(), static_cast<float>(wrap_angle(body.GetAngle())));
-    wheels_[i] = detail::slew_wheels(robot, wheels_[i], commands[i], dt);
+    WheelCommand command = commands[i];
+    if (def_.noise.wheel_jitter > 0.0) {
+      command.left += noise_.symmetric(def_.noise.wheel_jitter);
+      command.right += noise_.symmetric(def_.noise.wheel_jitter);
+    }
+    wheels_[i] = detail::slew_wheels(robot, wheels_[i], command, dt);
     detail::apply_drive(body, robot, wheels_[i], dt);
     if (commands[i].kick && robot.kicker.enabled &&
         detail::ball_at_front(body, robot, ball.GetPosition(), def_.ball.radius))
@@ -156,15 +171,28 @@ void Match::snapshot() {
 }
 
 void Match::kick_off() {
-  const b2Vec2 ball = to_units(def_.ball.position);
+  const b2Vec2 ball = to_units(jittered(def_.ball.position));
   physics_->ball->SetTransform(ball, 0.0f);
   physics_->ball->SetLinearVelocity(b2Vec2(0.0f, 0.0f));
   for (int i = 0; i < state_.robot_count; ++i) {
-    const Pose& start = robot_defs_[i]->start;
+    Pose start = robot_defs_[i]->start;
+    const Vec2 p = jittered(start.position());
+    start.x = p.x;
+    start.y = p.y;
     set_robot_pose(i, start);
   }
   referee_.kick_off(state_);
   read_bodies();
+}
+
+// Without kick-off jitter the position is returned untouched (not even + 0.0, which would turn
+// a -0.0 into +0.0) and nothing is drawn, so noise-free worlds step exactly as before.
+Vec2 Match::jittered(Vec2 position) {
+  const double a = def_.noise.kickoff_jitter;
+  if (a <= 0.0) return position;
+  const double dx = noise_.symmetric(a);
+  const double dy = noise_.symmetric(a);
+  return {position.x + dx, position.y + dy};
 }
 
 void Match::read_bodies() {

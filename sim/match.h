@@ -9,6 +9,7 @@
 
 #include "sim/command.h"
 #include "sim/match_state.h"
+#include "sim/noise.h"
 #include "sim/referee.h"
 #include "sim/world_def.h"
 
@@ -22,16 +23,21 @@ struct WheelState;
 /// A match. Robot i is the i-th of the home robots followed by the away robots.
 class Match {
  public:
-  /// Builds the world for def (copied) and kicks off. Throws std::invalid_argument if a team has
-  /// more than kMaxRobotsPerTeam robots or a size, mass or dt is not positive.
+  /// Builds the world for def (copied) and kicks off, as reset(). Throws std::invalid_argument
+  /// if a team has more than kMaxRobotsPerTeam robots, a size, mass or dt is not positive or a
+  /// noise amplitude is negative or not finite.
   explicit Match(const WorldDef& def);
   ~Match();
   Match(Match&&) noexcept;
   Match& operator=(Match&&) noexcept;
 
-  /// Starts a new episode from kick-off: a freshly built world, zero tick, cleared referee.
-  /// A match after reset() steps bit-identically to a newly constructed one.
+  /// Starts a new episode from kick-off: a freshly built world, zero tick, cleared referee, the
+  /// noise (def.noise) drawn afresh from def.seed. A match after reset() steps bit-identically
+  /// to a newly constructed one.
   void reset();
+  /// As reset(), but the episode's noise is drawn from a generator seeded with noise_seed
+  /// (give each episode its own). Without noise (def.noise all zero) the same as reset().
+  void reset(std::uint64_t noise_seed);
   /// Advances one step; commands holds one entry per robot. After a fault it does nothing
   /// until reset(). Throws std::invalid_argument if commands.size() != robot_count().
   const MatchState& step(std::span<const WheelCommand> commands);
@@ -61,6 +67,7 @@ class Match {
   void snapshot();
 
   void kick_off();
+  Vec2 jittered(Vec2 position);
   void read_bodies();
   Fault check_bodies() const;
   void fail(Fault fault);
@@ -70,6 +77,7 @@ class Match {
   std::unique_ptr<detail::Physics> physics_;
   std::vector<detail::WheelState> wheels_;
   Referee referee_;
+  NoiseRng noise_;
   MatchState state_;
   bool placed_ = false;  ///< set_ball/set_robot_pose since the last step: check before stepping
 };

@@ -76,15 +76,27 @@ struct RefereeDef {
   double max_speed = 20.0;           ///< any body faster than this (m/s) is a fault
 };
 
+/// Seeded physics noise (the `noise` section), drawn from a NoiseRng seeded by the world's
+/// seed (Match::reset). All zero, the default, is a deterministic world: a run's only
+/// randomness is then what its drivers or learners draw.
+struct NoiseDef {
+  double kickoff_jitter = 0.0;  ///< each kick-off moves ball and robots by U[-j, j) per axis, m
+  double wheel_jitter = 0.0;    ///< added to each commanded wheel speed every step, U[-w, w), m/s
+
+  /// True when any noise is on.
+  bool any() const { return kickoff_jitter > 0.0 || wheel_jitter > 0.0; }
+};
+
 /// A whole world: what Match needs to build and run the physics.
 struct WorldDef {
   std::string name = "world";
-  std::uint64_t seed = 1;
+  std::uint64_t seed = 1;  ///< seeds the noise (and, in the layers above, drivers and learners)
   PhysicsDef physics;
   FieldDef field;
   BallDef ball;
   std::array<TeamDef, 2> teams;  ///< [0] home, [1] away; 0-5 robots each
   RefereeDef referee;
+  NoiseDef noise;
 };
 
 }  // namespace pitch::sim

@@ -5,6 +5,7 @@ add_executable(pitch_sim_tests
   fault_test.cpp
   field_test.cpp
   match_state_test.cpp
+  noise_test.cpp
   referee_test.cpp)
 target_link_libraries(pitch_sim_tests PRIVATE pitch::sim GTest::gtest_main)
 target_include_directories(pitch_sim_tests PRIVATE ${CMAKE_SOURCE_DIR})
