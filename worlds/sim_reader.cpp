@@ -1,6 +1,10 @@
 // Reads and checks the physics sections of a world file into sim::WorldDef.
+#include <algorithm>
 #include <cmath>
+#include <limits>
 #include <string>
+#include <utility>
+#include <vector>
 
 #include "worlds/section_readers.h"
 
@@ -47,6 +51,46 @@ void check_inside(const sim::FieldDef& field, double x, double y, double margin,
     throw ConfigError(mark, path,
                       std::string(what) + " outside the field (x must be within +-" +
                           std::to_string(hx) + ", y within +-" + std::to_string(hy) + ")");
+}
+
+// The largest kick-off jitter that keeps every body inside the field and off every other body
+// however the draws fall (each moves up to j per axis, so up to j * sqrt(2)); `why` says which
+// pair or wall limits it.
+double max_kickoff_jitter(const sim::WorldDef& def, std::string& why) {
+  const double r2 = std::sqrt(2.0);
+  double limit = std::numeric_limits<double>::infinity();
+  const auto bound = [&](double j, std::string reason) {
+    if (j < limit) {
+      limit = j;
+      why = std::move(reason);
+    }
+  };
+  const double hx = def.field.length / 2, hy = def.field.width / 2;
+  const sim::Vec2 b = def.ball.position;
+  bound(std::min(hx - def.ball.radius - std::abs(b.x), hy - def.ball.radius - std::abs(b.y)),
+        "the ball would leave the field");
+  struct Body {
+    sim::Vec2 p;
+    double reach;  // half-diagonal of a robot
+    std::string path;
+  };
+  std::vector<Body> robots;
+  const char* team_names[2] = {"home", "away"};
+  for (int t = 0; t < 2; ++t)
+    for (std::size_t i = 0; i < def.teams[t].robots.size(); ++i) {
+      const sim::RobotDef& r = def.teams[t].robots[i];
+      const std::string path =
+          std::string("teams.") + team_names[t] + ".robots." + std::to_string(i);
+      bound(std::min(hx - r.size / 2 - std::abs(r.start.x), hy - r.size / 2 - std::abs(r.start.y)),
+            path + " would leave the field");
+      bound(((b - r.start.position()).norm() - r.size / 2 * r2 - def.ball.radius) / (2 * r2),
+            path + " could touch the ball");
+      for (const Body& o : robots)
+        bound(((o.p - r.start.position()).norm() - o.reach - r.size / 2 * r2) / (2 * r2),
+              path + " could touch " + o.path);
+      robots.push_back({r.start.position(), r.size / 2 * r2, path});
+    }
+  return limit;
 }
 
 }  // namespace
@@ -156,6 +200,21 @@ void read_sim(MapReader& root, sim::WorldDef& def) {
     if (db < ra.size * 0.5 * std::sqrt(2.0) + def.ball.radius)
       throw ConfigError(placed[a].mark, placed[a].path, "overlaps the ball position");
   }
+
+  MapReader noise = root.child("noise");
+  def.noise.kickoff_jitter =
+      noise.number("kickoff_jitter", def.noise.kickoff_jitter, {0.0, 0.5, false, false});
+  def.noise.wheel_jitter =
+      noise.number("wheel_jitter", def.noise.wheel_jitter, {0.0, 10.0, false, false});
+  if (def.noise.kickoff_jitter > 0.0) {
+    std::string why;
+    const double limit = max_kickoff_jitter(def, why);
+    if (def.noise.kickoff_jitter > limit)
+      throw ConfigError(noise.mark_of("kickoff_jitter"), noise.path_of("kickoff_jitter"),
+                        "too large for these start positions: " + why + " (at most " +
+                            std::to_string(std::max(limit, 0.0)) + " m here)");
+  }
+  noise.finish();
 }
 
 }  // namespace pitch::worlds
