@@ -1,7 +1,7 @@
 # One test executable per module; tests/<module>/ mirrors <module>/.
 # PITCH_SOURCE_DIR lets tests find the shipped worlds and tests/golden.
 add_compile_definitions(PITCH_SOURCE_DIR="${CMAKE_SOURCE_DIR}")
-foreach(module learning sim render agents worlds tools)
+foreach(module learning sim render agents worlds runs tools)
   if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/${module}/CMakeLists.txt)
     add_subdirectory(${module})
   endif()

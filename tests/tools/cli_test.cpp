@@ -151,7 +151,7 @@ TEST(Cli, SimulatePrintsTheFinalHashLast) {
   const std::string a = simulate("a", 5, "random");
   EXPECT_EQ(a, simulate("b", 5, "random"));
   EXPECT_NE(a, simulate("c", 6, "random"));
-  EXPECT_EQ(simulate("d", 5, "chase"), simulate("e", 5, "chase"));
+  // chase with --seed is refused (no randomness): simulate_cli_test.cpp
 }
 
 TEST(Cli, SimulateAnyFieldAndFiveRobotsPerTeam) {

@@ -14,6 +14,7 @@ add_library(pitch_runs STATIC
   confrontation_eval.cpp
   checkpoint.cpp
   train_job.cpp
+  simulate.cpp
   sweep_cluster.cpp
   sweep_run.cpp)
 add_library(pitch::runs ALIAS pitch_runs)
