@@ -81,8 +81,8 @@ const Value* find_path(const Value& root, const std::string& path, Mark& key_mar
 }
 
 /// The sections of the physics world, unused by a world without physics (gridworld).
-constexpr const char* kPhysicsSections[] = {"physics", "field", "ball",
-                                            "robot",   "teams", "referee"};
+constexpr const char* kPhysicsSections[] = {"physics", "field",   "ball", "robot",
+                                            "teams",   "referee", "noise"};
 
 }  // namespace
 
