@@ -9,10 +9,13 @@ add_library(pitch_worlds
   shoot_reader.cpp
   confrontation_reader.cpp
   learning_reader.cpp
+  experiment_checks.cpp
   world_loader.cpp
   sweep_loader.cpp
   describe.cpp
   learner_config.cpp)
 add_library(pitch::worlds ALIAS pitch_worlds)
 target_include_directories(pitch_worlds PUBLIC ${CMAKE_SOURCE_DIR})
-target_link_libraries(pitch_worlds PUBLIC pitch_learning PRIVATE yaml-cpp)
+# pitch_agents: the load-time checks use the environments' own geometry (agents/area_grid.h) and
+# validators, so that the loader refuses exactly what they would refuse at train time.
+target_link_libraries(pitch_worlds PUBLIC pitch_learning PRIVATE pitch_agents yaml-cpp)

@@ -1,5 +1,8 @@
 // Reads and checks `experiment` of kind gridworld (windy gridworld, cliff walking, any layout).
+#include <cstddef>
+#include <cstdint>
 #include <string>
+#include <vector>
 
 #include "worlds/section_readers.h"
 
@@ -36,14 +39,16 @@ void read_cell_range(const Value& v, const std::string& path, learning::Gridworl
       horizontal ? r.integer("row", 0, 0, s.rows - 1) : r.integer("col", 0, 0, s.cols - 1);
   const char* span_key = horizontal ? "cols" : "rows";
   r.require(span_key);
-  const auto span = r.numbers(span_key, {}, 2);
+  const Value& span = *r.raw(span_key);
   const std::int64_t limit = horizontal ? s.cols - 1 : s.rows - 1;
-  const std::int64_t a = static_cast<std::int64_t>(span[0]);
-  const std::int64_t b = static_cast<std::int64_t>(span[1]);
-  if (span[0] != static_cast<double>(a) || span[1] != static_cast<double>(b) || a < 0 ||
-      b > limit || a > b)
-    throw ConfigError(r.mark_of(span_key), r.path_of(span_key),
-                      "expected [first, last] with 0 <= first <= last <= " + std::to_string(limit));
+  const std::string expected =
+      "expected [first, last] with 0 <= first <= last <= " + std::to_string(limit);
+  if (!span.is_seq() || span.seq.size() != 2)
+    throw ConfigError(span.mark, r.path_of(span_key), expected);
+  // Integers through the common helper (a fraction, or 1e300, is not a cell).
+  const std::int64_t a = parse_integer(span.seq[0], r.path_of(span_key) + ".0", 0, limit);
+  const std::int64_t b = parse_integer(span.seq[1], r.path_of(span_key) + ".1", 0, limit);
+  if (a > b) throw ConfigError(span.mark, r.path_of(span_key), expected);
   r.finish();
   for (std::int64_t i = a; i <= b; ++i)
     s.cliff.push_back(horizontal ? learning::Cell{static_cast<int>(fixed), static_cast<int>(i)}
@@ -75,10 +80,8 @@ void read_gridworld(MapReader& e, learning::GridworldSpec& s) {
                             std::to_string(wind->seq.size()));
     for (std::size_t i = 0; i < wind->seq.size(); ++i) {
       const std::string path = e.path_of("wind") + "." + std::to_string(i);
-      const std::int64_t w = parse_integer(wind->seq[i], path);
-      if (w < -s.rows || w > s.rows)
-        throw ConfigError(wind->seq[i].mark, path, "wind stronger than the grid is tall");
-      s.wind.push_back(static_cast<int>(w));
+      // The wind pushes toward row 0 (learning::validate refuses a negative one).
+      s.wind.push_back(static_cast<int>(parse_integer(wind->seq[i], path, 0, s.rows)));
     }
   }
 
@@ -86,13 +89,26 @@ void read_gridworld(MapReader& e, learning::GridworldSpec& s) {
   if (const Value* cliff = e.raw("cliff"); cliff && !cliff->is_null()) {
     if (!cliff->is_seq())
       throw ConfigError(cliff->mark, e.path_of("cliff"), "expected a list of cells or ranges");
+    // A cell may be a cliff cell once: runs of up to 4096 cells could otherwise list the
+    // 16.7M cells of the largest grid many times over.
+    std::vector<bool> taken(static_cast<std::size_t>(s.rows) * static_cast<std::size_t>(s.cols));
     for (std::size_t i = 0; i < cliff->seq.size(); ++i) {
       const std::string path = e.path_of("cliff") + "." + std::to_string(i);
       const Value& item = cliff->seq[i];
+      const std::size_t before = s.cliff.size();
       if (item.is_map())
         read_cell_range(item, path, s);
       else
         s.cliff.push_back(read_cell(item, path, s));
+      for (std::size_t k = before; k < s.cliff.size(); ++k) {
+        const learning::Cell& c = s.cliff[k];
+        const std::size_t at = static_cast<std::size_t>(c.row) * s.cols + c.col;
+        if (taken[at])
+          throw ConfigError(item.mark, path,
+                            "cell [" + std::to_string(c.row) + ", " + std::to_string(c.col) +
+                                "] is already a cliff cell");
+        taken[at] = true;
+      }
     }
     for (const auto& c : s.cliff) {
       if (c.row == s.start.row && c.col == s.start.col)

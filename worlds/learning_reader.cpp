@@ -42,7 +42,8 @@ void read_learning(MapReader& r, LearningDef& def) {
   def.entities = r.integer("entities", def.entities, 1, 64);
   def.beta = r.number("beta", def.beta, kNonNegative);
   def.table = r.choice("table", def.table, {"dense", "sparse"});
-  def.initial_q = r.number("initial_q", def.initial_q);
+  // Tables hold float32: a larger initial value would be infinite.
+  def.initial_q = r.number("initial_q", def.initial_q, {-3.0e38, 3.0e38, false, false});
   def.max_table_mb = r.integer("max_table_mb", def.max_table_mb, 1, 1 << 20);
 }
 

@@ -13,7 +13,7 @@ std::string kind_name(const Value& v) {
     case Value::Kind::kNull:
       return "nothing";
     case Value::Kind::kScalar:
-      return v.quoted ? "a string" : "'" + v.scalar + "'";
+      return v.quoted ? "a string" : "'" + excerpt(v.scalar) + "'";
     case Value::Kind::kMap:
       return "a map";
     case Value::Kind::kSeq:
@@ -67,10 +67,12 @@ double parse_number(const Value& v, const std::string& path) {
   const char* end = s.data() + s.size();
   if (begin != end && *begin == '+') ++begin;
   const auto [ptr, ec] = std::from_chars(begin, end, x);
+  if (ec == std::errc::result_out_of_range && ptr == end)
+    throw ConfigError(v.mark, path, "must be a finite number, got '" + excerpt(s) + "'");
   if (ec != std::errc() || ptr != end)
-    throw ConfigError(v.mark, path, "expected a number, got '" + s + "'");
+    throw ConfigError(v.mark, path, "expected a number, got '" + excerpt(s) + "'");
   if (!std::isfinite(x))
-    throw ConfigError(v.mark, path, "must be a finite number, got '" + s + "'");
+    throw ConfigError(v.mark, path, "must be a finite number, got '" + excerpt(s) + "'");
   return x;
 }
 
@@ -83,15 +85,43 @@ std::int64_t parse_integer(const Value& v, const std::string& path) {
   const char* end = s.data() + s.size();
   if (begin != end && *begin == '+') ++begin;
   const auto [ptr, ec] = std::from_chars(begin, end, x);
-  if (ec == std::errc::result_out_of_range)
-    throw ConfigError(v.mark, path, "integer out of range: '" + s + "'");
+  if (ec == std::errc::result_out_of_range && ptr == end)
+    throw ConfigError(v.mark, path, "integer out of range (beyond 64 bits): '" + excerpt(s) + "'");
   if (ec != std::errc() || ptr != end)
-    throw ConfigError(v.mark, path, "expected an integer, got '" + s + "'");
+    throw ConfigError(v.mark, path, "expected an integer, got '" + excerpt(s) + "'");
   return x;
+}
+
+std::int64_t parse_integer(const Value& v, const std::string& path, std::int64_t lo,
+                           std::int64_t hi) {
+  const auto range = [&] {
+    return "must be in [" + std::to_string(lo) + ", " + std::to_string(hi) + "], got " +
+           excerpt(v.scalar);
+  };
+  if (!v.is_scalar() || v.quoted)
+    throw ConfigError(v.mark, path, "expected an integer, got " + kind_name(v));
+  const std::string& s = v.scalar;
+  std::int64_t x = 0;
+  const char* begin = s.data();
+  const char* end = s.data() + s.size();
+  if (begin != end && *begin == '+') ++begin;
+  const auto [ptr, ec] = std::from_chars(begin, end, x);
+  if (ec == std::errc::result_out_of_range && ptr == end) throw ConfigError(v.mark, path, range());
+  if (ec != std::errc() || ptr != end)
+    throw ConfigError(v.mark, path, "expected an integer, got '" + excerpt(s) + "'");
+  if (x < lo || x > hi) throw ConfigError(v.mark, path, range());
+  return x;
+}
+
+std::string excerpt(std::string_view text) {
+  constexpr std::size_t kShown = 60;
+  if (text.size() <= kShown) return std::string(text);
+  return std::string(text.substr(0, kShown - 3)) + "...";
 }
 
 std::string closest_match(std::string_view word, const std::vector<std::string>& candidates) {
   std::string best;
+  if (word.size() > 64) return best;  // no key is that long; and edit distance is quadratic
   std::size_t best_distance = std::max<std::size_t>(2, word.size() / 3) + 1;
   for (const auto& c : candidates) {
     const std::size_t d = edit_distance(word, c);
@@ -140,7 +170,7 @@ double MapReader::number(std::string_view key, double current, Range range) {
   const double x = parse_number(*v, path_of(key));
   if (!range.contains(x))
     throw ConfigError(v->mark, path_of(key),
-                      "must be in " + range.describe() + ", got " + v->scalar);
+                      "must be in " + range.describe() + ", got " + excerpt(v->scalar));
   return x;
 }
 
@@ -148,12 +178,7 @@ std::int64_t MapReader::integer(std::string_view key, std::int64_t current, std:
                                 std::int64_t hi) {
   const Value* v = raw(key);
   if (!v) return current;
-  const std::int64_t x = parse_integer(*v, path_of(key));
-  if (x < lo || x > hi)
-    throw ConfigError(
-        v->mark, path_of(key),
-        "must be in [" + std::to_string(lo) + ", " + std::to_string(hi) + "], got " + v->scalar);
-  return x;
+  return parse_integer(*v, path_of(key), lo, hi);
 }
 
 bool MapReader::boolean(std::string_view key, bool current) {
@@ -182,7 +207,7 @@ std::string MapReader::choice(std::string_view key, const std::string& current,
   if (std::find(choices.begin(), choices.end(), s) != choices.end()) return s;
   std::string list;
   for (const auto& c : choices) list += (list.empty() ? "" : ", ") + c;
-  std::string message = "must be one of " + list + ", got '" + s + "'";
+  std::string message = "must be one of " + list + ", got '" + excerpt(s) + "'";
   if (const std::string guess = closest_match(s, choices); !guess.empty())
     message += " (did you mean '" + guess + "'?)";
   throw ConfigError(v->mark, path_of(key), message);

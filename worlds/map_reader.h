@@ -87,6 +87,13 @@ class MapReader {
 double parse_number(const Value& v, const std::string& path);
 /// Parses a whole scalar as an integer; throws ConfigError at `v` for `path`.
 std::int64_t parse_integer(const Value& v, const std::string& path);
+/// Parses a whole scalar as an integer in [lo, hi] (any number of digits: a value past the
+/// 64-bit range is out of range too); throws ConfigError at `v` for `path`. Every integer key
+/// is read through this.
+std::int64_t parse_integer(const Value& v, const std::string& path, std::int64_t lo,
+                           std::int64_t hi);
+/// `text` for an error message: at most 60 characters (longer text is cut, with "...").
+std::string excerpt(std::string_view text);
 /// The closest of `candidates` to `word` if it is a plausible misspelling, else "".
 std::string closest_match(std::string_view word, const std::vector<std::string>& candidates);
 

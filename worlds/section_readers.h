@@ -9,6 +9,7 @@
 #include "sim/world_def.h"
 #include "worlds/map_reader.h"
 #include "worlds/world.h"
+#include "worlds/world_loader.h"
 
 namespace pitch::worlds {
 
@@ -39,5 +40,16 @@ void read_learning(MapReader& learning, LearningDef& def);
 
 /// training -> TrainingDef.
 void read_training(MapReader& training, TrainingDef& def);
+
+/// Checks that need several sections, with marks from `tree` (experiment_checks.cpp): the dense
+/// table against learning.max_table_mb, the ball-finding state index and start positions, the
+/// environments' own validators. Throws ConfigError.
+void check_experiment(const World& world, const Value& tree);
+
+/// The merged tree of a world file and its `extends` chain, before overrides (world_loader.cpp;
+/// the sweep loader reads it once for all its configurations).
+Value load_world_tree(const std::string& path);
+/// The world of a tree from load_world_tree with `overrides` applied, named `path`.
+World read_world_tree(Value tree, const std::string& path, const std::vector<Override>& overrides);
 
 }  // namespace pitch::worlds

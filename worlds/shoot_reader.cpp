@@ -19,9 +19,16 @@ void read_range(MapReader& r, std::string_view key, double& lo, double& hi, doub
   hi = v[1];
 }
 
+/// The most edges of one bucket list: (angle edges + 1) x (distance edges + 1) possession states.
+constexpr std::size_t kMaxEdges = 64;
+
 /// `key: [e0, e1, ...]`: non-negative, strictly ascending bucket edges.
 void read_edges(MapReader& r, std::string_view key, std::vector<double>& edges) {
   if (!r.has(key)) return;
+  if (const Value* raw = r.raw(key); raw->is_seq() && raw->seq.size() > kMaxEdges)
+    throw ConfigError(
+        raw->mark, r.path_of(key),
+        "at most " + std::to_string(kMaxEdges) + " edges, got " + std::to_string(raw->seq.size()));
   const auto v = r.numbers(key, edges, 0);
   if (v.empty()) throw ConfigError(r.mark_of(key), r.path_of(key), "expected at least one edge");
   for (std::size_t i = 0; i < v.size(); ++i)

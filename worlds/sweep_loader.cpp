@@ -5,6 +5,7 @@
 #include <set>
 
 #include "worlds/map_reader.h"
+#include "worlds/section_readers.h"
 #include "worlds/world_loader.h"
 
 namespace pitch::worlds {
@@ -12,13 +13,45 @@ namespace {
 
 namespace fs = std::filesystem;
 
+/// A YAML double-quoted scalar that reads back as exactly `s` (control bytes escaped: a raw
+/// line break inside quotes would be folded into a space).
 std::string quote(const std::string& s) {
   std::string out = "\"";
   for (char c : s) {
-    if (c == '"' || c == '\\') out += '\\';
-    out += c;
+    const auto u = static_cast<unsigned char>(c);
+    if (c == '"' || c == '\\') {
+      out += '\\';
+      out += c;
+    } else if (c == '\n') {
+      out += "\\n";
+    } else if (c == '\t') {
+      out += "\\t";
+    } else if (c == '\r') {
+      out += "\\r";
+    } else if (u < 0x20 || u == 0x7f) {
+      static const char* hex = "0123456789abcdef";
+      out += "\\x";
+      out += hex[u >> 4];
+      out += hex[u & 15];
+    } else {
+      out += c;
+    }
   }
   return out + "\"";
+}
+
+/// True when a plain scalar reads back as the same plain scalar in flow context (inside
+/// [..] or {..}): names, numbers, paths. Anything else is written quoted; it cannot be a number
+/// or a boolean, so quoting does not change what the loader makes of it.
+bool plain_is_safe(const std::string& s) {
+  if (s.empty()) return false;
+  for (char c : s) {
+    const bool ok = std::isalnum(static_cast<unsigned char>(c)) || c == '.' || c == '_' ||
+                    c == '-' || c == '+' || c == '/';
+    if (!ok) return false;
+  }
+  // A leading '-' is a list entry unless a number or word follows it at once.
+  return !(s[0] == '-' && s.size() == 1);
 }
 
 /// A label fit for a directory name: letters, digits, '.', '-' and '+'; others become '-'.
@@ -26,9 +59,11 @@ std::string check_label(const std::string& label, const Mark& mark, const std::s
   if (label.empty()) throw ConfigError(mark, path, "a value label cannot be empty");
   for (char c : label)
     if (!(std::isalnum(static_cast<unsigned char>(c)) || c == '.' || c == '-' || c == '+'))
-      throw ConfigError(
-          mark, path,
-          "label '" + label + "' names run directories: use letters, digits, '.', '-' or '+'");
+      throw ConfigError(mark, path,
+                        "label '" + excerpt(label) +
+                            "' names run directories: use letters, digits, '.', '-' or '+'");
+  if (label.size() > 100)
+    throw ConfigError(mark, path, "label '" + excerpt(label) + "' is longer than 100 characters");
   return label;
 }
 
@@ -52,18 +87,22 @@ std::vector<SweepOverride> read_assignments(const Value& v, const std::string& p
 std::vector<std::uint64_t> read_seeds(const Value& v, const std::string& path) {
   std::vector<std::uint64_t> seeds;
   if (v.is_seq()) {
+    if (v.seq.size() > kMaxSweepJobs)
+      throw ConfigError(v.mark, path,
+                        std::to_string(v.seq.size()) + " seeds, over the limit of " +
+                            std::to_string(kMaxSweepJobs) + " jobs");
+    std::set<std::int64_t> seen;
     for (std::size_t i = 0; i < v.seq.size(); ++i) {
-      const std::int64_t s = parse_integer(v.seq[i], path + "." + std::to_string(i));
-      if (s < 0) throw ConfigError(v.seq[i].mark, path, "a seed is a non-negative integer");
-      if (std::find(seeds.begin(), seeds.end(), std::uint64_t(s)) != seeds.end())
+      const std::int64_t s = parse_integer(v.seq[i], path + "." + std::to_string(i), 0, kMaxSeed);
+      if (!seen.insert(s).second)
         throw ConfigError(v.seq[i].mark, path, "seed " + std::to_string(s) + " is listed twice");
       seeds.push_back(static_cast<std::uint64_t>(s));
     }
   } else if (v.is_map()) {
     MapReader r(&v, path, v.mark);
     r.require("count");
-    const std::int64_t first = r.integer("first", 1, 0, INT64_MAX / 2);
-    const std::int64_t count = r.integer("count", 1, 1, 100000);
+    const std::int64_t first = r.integer("first", 1, 0, kMaxSeed / 2);
+    const std::int64_t count = r.integer("count", 1, 1, static_cast<std::int64_t>(kMaxSweepJobs));
     r.finish();
     for (std::int64_t i = 0; i < count; ++i) seeds.push_back(static_cast<std::uint64_t>(first + i));
   } else {
@@ -120,8 +159,33 @@ SweepFactor read_factor(const std::string& name, const Mark& name_mark, const Va
   return f;
 }
 
+/// a x b, or UINT64_MAX when it overflows.
+std::uint64_t times(std::uint64_t a, std::uint64_t b) {
+  std::uint64_t out = 0;
+  return __builtin_mul_overflow(a, b, &out) ? UINT64_MAX : out;
+}
+
+/// Refuses a sweep of more than kMaxSweepJobs jobs, before anything is enumerated.
+void check_job_count(const Sweep& s, const std::vector<std::uint64_t>& seeds, const Mark& where,
+                     const std::string& path) {
+  std::uint64_t configurations = 1;
+  std::string product;
+  for (const auto& f : s.factors) {
+    configurations = times(configurations, f.values.size());
+    product += std::to_string(f.values.size()) + " x ";
+  }
+  const std::uint64_t jobs = times(configurations, seeds.size());
+  if (jobs <= kMaxSweepJobs) return;
+  const std::string total = jobs == UINT64_MAX ? "more than 2^64 - 2" : std::to_string(jobs);
+  throw ConfigError(where, path,
+                    product + std::to_string(seeds.size()) + " seeds = " + total +
+                        " jobs, over the limit of " + std::to_string(kMaxSweepJobs) + " jobs");
+}
+
 /// Loads every configuration once so that a bad value fails now, at its line in the sweep file.
 void validate(const Sweep& s, const std::vector<SweepOverride>& extra) {
+  // The world file (and its extends chain) is read once; each configuration copies its tree.
+  const Value tree = load_world_tree(s.world);
   std::vector<std::size_t> index(s.factors.size(), 0);
   while (true) {
     std::vector<SweepOverride> all = s.set;
@@ -130,17 +194,11 @@ void validate(const Sweep& s, const std::vector<SweepOverride>& extra) {
       const auto& o = s.factors[f].values[index[f]].overrides;
       all.insert(all.end(), o.begin(), o.end());
     }
-    std::vector<std::string> assignments;
-    for (const auto& o : all) assignments.push_back(o.assignment);
-    try {
-      load_world(s.world, assignments);
-    } catch (const ConfigError& e) {
-      if (e.mark().file != "--set" || e.mark().line < 1 ||
-          e.mark().line > static_cast<int>(all.size()))
-        throw;
-      throw ConfigError(all[static_cast<std::size_t>(e.mark().line - 1)].mark, e.path(),
-                        e.message());
-    }
+    // Each override is blamed on its value's place in the sweep file.
+    std::vector<Override> overrides;
+    overrides.reserve(all.size());
+    for (const auto& o : all) overrides.push_back(Override::at(o.mark, o.assignment));
+    read_world_tree(tree, s.world, overrides);
     std::size_t f = 0;
     for (; f < index.size(); ++f) {
       if (++index[f] < s.factors[f].values.size()) break;
@@ -163,11 +221,17 @@ Sweep read_sweep(const Value& root, const std::string& name, const std::string& 
   if (s.name.empty() || s.name.find_first_of("/\\ ") != std::string::npos)
     throw ConfigError(r.mark_of("name"), "name", "a sweep name has no '/', '\\' or spaces");
   const std::string world = r.text("world", "");
+  if (world.empty() || world.find('\0') != std::string::npos)
+    throw ConfigError(r.mark_of("world"), "world", "expected the path of a world file");
   fs::path wp(world);
   if (wp.is_relative()) wp = fs::path(base_dir) / wp;
   s.world = wp.lexically_normal().string();
-  if (!fs::is_regular_file(s.world))
-    throw ConfigError(r.mark_of("world"), "world", "no such world file: " + s.world);
+  // Only stat()ed here: a FIFO or a device is refused without being opened.
+  if (const std::string problem = file_problem(s.world); !problem.empty()) {
+    if (problem.rfind("cannot open", 0) == 0)
+      throw ConfigError(r.mark_of("world"), "world", "no such world file: " + s.world);
+    throw ConfigError(r.mark_of("world"), "world", s.world + ": " + problem);
+  }
   if (const Value* set = r.raw("set")) s.set = read_assignments(*set, "set");
   if (const Value* vary = r.raw("vary")) {
     if (!vary->is_map()) throw ConfigError(vary->mark, "vary", "expected a map of factor: {...}");
@@ -186,6 +250,12 @@ Sweep read_sweep(const Value& root, const std::string& name, const std::string& 
     q.finish();
   }
   r.finish();
+  const Value* vary = r.raw("vary");
+  const Mark count_mark = vary ? vary->mark : r.mark_of("seeds");
+  const std::string count_path = vary ? "vary" : "seeds";
+  check_job_count(s, s.seeds, count_mark, count_path);
+  if (s.quick.present && !s.quick.seeds.empty())
+    check_job_count(s, s.quick.seeds, r.mark_of("quick"), "quick.seeds");
   validate(s, {});
   if (s.quick.present) validate(s, s.quick.set);
   return s;
@@ -198,7 +268,7 @@ std::string flow_yaml(const Value& v) {
     case Value::Kind::kNull:
       return "null";
     case Value::Kind::kScalar:
-      return v.quoted ? quote(v.scalar) : v.scalar;
+      return v.quoted || !plain_is_safe(v.scalar) ? quote(v.scalar) : v.scalar;
     case Value::Kind::kSeq: {
       std::string out = "[";
       for (std::size_t i = 0; i < v.seq.size(); ++i) out += (i ? ", " : "") + flow_yaml(v.seq[i]);
@@ -207,7 +277,9 @@ std::string flow_yaml(const Value& v) {
     case Value::Kind::kMap: {
       std::string out = "{";
       for (std::size_t i = 0; i < v.map.size(); ++i)
-        out += (i ? ", " : "") + v.map[i].first + ": " + flow_yaml(v.map[i].second);
+        out += (i ? ", " : "") +
+               (plain_is_safe(v.map[i].first) ? v.map[i].first : quote(v.map[i].first)) + ": " +
+               flow_yaml(v.map[i].second);
       return out + "}";
     }
   }

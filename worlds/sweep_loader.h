@@ -11,6 +11,10 @@
 
 namespace pitch::worlds {
 
+/// The most jobs one sweep may describe: (product of the factors' value counts) x seeds, for its
+/// seeds and for its `quick:` seeds. Checked (without overflow) before anything is enumerated.
+inline constexpr std::uint64_t kMaxSweepJobs = 100'000;
+
 /// One "key.path=value" override of the world, with where it was written in the sweep file.
 struct SweepOverride {
   std::string assignment;  ///< as for `--set`: value in YAML flow form
@@ -48,7 +52,8 @@ struct Sweep {
 };
 
 /// Reads and validates a sweep file: every configuration is loaded as a world once, so a bad
-/// value is reported at its line in the sweep file. Throws ConfigError.
+/// value is reported at its line in the sweep file; more than kMaxSweepJobs jobs are refused
+/// first. Throws ConfigError.
 Sweep load_sweep(const std::string& path);
 
 /// Reads a sweep from YAML text; `name` labels errors and `base_dir` resolves `world`.

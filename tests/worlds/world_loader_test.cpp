@@ -218,7 +218,7 @@ TEST(WorldLoader, MissingFileIsAConfigError) {
     load_world("/nonexistent/world.yaml");
     FAIL();
   } catch (const ConfigError& e) {
-    EXPECT_STREQ(e.what(), "/nonexistent/world.yaml: cannot open file");
+    EXPECT_STREQ(e.what(), "/nonexistent/world.yaml: cannot open file (no such file or directory)");
   }
 }
 

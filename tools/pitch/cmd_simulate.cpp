@@ -76,9 +76,11 @@ std::string json_row(const sim::MatchState& s) {
 }
 
 void run_simulate(const SimulateOptions& opt, CliContext& ctx) {
-  std::vector<std::string> overrides = opt.overrides;
-  if (opt.seed >= 0) overrides.push_back("seed=" + std::to_string(opt.seed));
-  const worlds::World world = worlds::load_world(opt.world, overrides);
+  std::vector<worlds::Override> overrides;
+  for (const auto& s : opt.overrides) overrides.push_back(worlds::Override::set(s));
+  if (opt.seed >= 0)
+    overrides.push_back(worlds::Override::flag("--seed", "seed=" + std::to_string(opt.seed)));
+  const worlds::World world = worlds::load_world_labelled(opt.world, overrides);
   auto driver = agents::make_driver(opt.drive, world.sim, world.seed);
   sim::Match match(world.sim);
 

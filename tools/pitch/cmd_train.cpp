@@ -30,12 +30,17 @@ struct TrainOptions {
   ExperimentOptions experiment;
 };
 
-/// Command-line flags become overrides, so config.yaml and error messages see them too.
-std::vector<std::string> overrides_of(const TrainOptions& o) {
-  std::vector<std::string> all = o.overrides;
-  if (!o.algo.empty()) all.push_back("learning.algo=" + o.algo);
-  if (o.episodes > 0) all.push_back("training.episodes=" + std::to_string(o.episodes));
-  if (o.seed >= 0) all.push_back("seed=" + std::to_string(o.seed));
+/// Command-line flags become overrides, so config.yaml and error messages see them too; an error
+/// in one names its flag (`--episodes: training.episodes: ...`).
+std::vector<worlds::Override> overrides_of(const TrainOptions& o) {
+  std::vector<worlds::Override> all;
+  for (const auto& s : o.overrides) all.push_back(worlds::Override::set(s));
+  if (!o.algo.empty()) all.push_back(worlds::Override::flag("--algo", "learning.algo=" + o.algo));
+  if (o.episodes > 0)
+    all.push_back(
+        worlds::Override::flag("--episodes", "training.episodes=" + std::to_string(o.episodes)));
+  if (o.seed >= 0)
+    all.push_back(worlds::Override::flag("--seed", "seed=" + std::to_string(o.seed)));
   return all;
 }
 
@@ -47,7 +52,7 @@ void run_train(const TrainOptions& opt, CliContext& ctx) {
     job.resume = true;
     world = worlds::load_world((job.out / "config.yaml").string(), {});
   } else {
-    world = worlds::load_world(opt.world, overrides_of(opt));
+    world = worlds::load_world_labelled(opt.world, overrides_of(opt));
     job.out = opt.out.empty() ? default_run_dir(world.name, world.learning.algo, world.seed)
                               : std::filesystem::path(opt.out);
   }

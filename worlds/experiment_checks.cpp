@@ -1,0 +1,244 @@
+// Checks of a whole world that need more than one section (the experiment and the learner), made
+// at load with the key's mark, so that nothing the environments or the trainer would refuse later
+// reaches train time: the table size against learning.max_table_mb, the ball-finding state index,
+// the ball-finding start positions, and the environments' own validators as a backstop.
+#include <cmath>
+#include <cstdint>
+#include <stdexcept>
+#include <string>
+#include <vector>
+
+#include "agents/area_grid.h"
+#include "agents/confrontation.h"
+#include "agents/goalkeeper.h"
+#include "agents/grid_action.h"
+#include "agents/possession_state.h"
+#include "agents/shoot_actions.h"
+#include "learning/gridworld.h"
+#include "learning/trainer.h"
+#include "worlds/learner_config.h"
+#include "worlds/section_readers.h"
+
+namespace pitch::worlds {
+namespace {
+
+// The ball-finding environment's free space between a random ball and the robot
+// (agents/ball_finding.cpp, kPlacementClearance).
+constexpr double kPlacementClearance = 0.01;
+// The (agent area, ball area) state is a 32-bit index: areas^2 <= 2^32 - 1.
+constexpr std::uint64_t kMaxAreas = 65535;
+
+/// The value at a key path of the tree, or nullptr.
+const Value* at_path(const Value& tree, std::initializer_list<std::string_view> keys) {
+  const Value* v = &tree;
+  for (std::string_view k : keys) {
+    if (!v->is_map()) return nullptr;
+    v = v->find(k);
+    if (!v) return nullptr;
+  }
+  return v;
+}
+
+/// Where to blame a problem: the first key present of `candidates` (path, keys), else `fallback`.
+struct Blame {
+  Mark mark;
+  std::string path;
+};
+Blame blame(const Value& tree,
+            std::initializer_list<std::pair<const char*, std::initializer_list<std::string_view>>>
+                candidates,
+            const Blame& fallback) {
+  for (const auto& [path, keys] : candidates)
+    if (const Value* v = at_path(tree, keys)) return {v->mark, path};
+  return fallback;
+}
+
+std::string mib(std::uint64_t bytes) {
+  return std::to_string((bytes + (std::uint64_t{1} << 20) - 1) >> 20) + " MiB";
+}
+
+/// The learner's table dimensions for the experiment (0 states: none).
+struct TableShape {
+  std::uint64_t states = 0;
+  std::uint64_t actions = 0;
+  std::string grid;  ///< "40 x 40 grid" / "7 x 10 gridworld"
+};
+
+std::uint64_t areas_of(const agents::GridDef& g) {
+  return static_cast<std::uint64_t>(g.cols) * static_cast<std::uint64_t>(g.rows) + 2;
+}
+
+std::string grid_text(const agents::GridDef& g) {
+  return std::to_string(g.cols) + " x " + std::to_string(g.rows) + " grid";
+}
+
+TableShape table_shape(const World& w) {
+  TableShape t;
+  switch (w.kind) {
+    case ExperimentKind::kNone:
+      break;
+    case ExperimentKind::kGridworld:
+      t.states = static_cast<std::uint64_t>(w.gridworld.rows) *
+                 static_cast<std::uint64_t>(w.gridworld.cols);
+      t.actions = 4;
+      t.grid = std::to_string(w.gridworld.rows) + " x " + std::to_string(w.gridworld.cols) +
+               " gridworld";
+      break;
+    case ExperimentKind::kBallFinding: {
+      const std::uint64_t a = areas_of(w.ball_finding.grid);
+      t.states = a * a;
+      t.actions = agents::kNumGridActions;
+      t.grid = grid_text(w.ball_finding.grid);
+      break;
+    }
+    case ExperimentKind::kShoot: {
+      const std::uint64_t a = areas_of(w.shoot.grid);
+      t.states =
+          a * a + (w.shoot.buckets.angle_deg.size() + 1) * (w.shoot.buckets.distance_cm.size() + 1);
+      t.actions = agents::kNumGridActions;
+      t.grid = grid_text(w.shoot.grid);
+      break;
+    }
+    case ExperimentKind::kConfrontation: {
+      const std::uint64_t a = areas_of(w.confrontation.grid);
+      t.states = a * a * 4 * 3;  // agents::confrontation_states
+      t.actions = agents::kNumGridActions;
+      t.grid = grid_text(w.confrontation.grid);
+      break;
+    }
+  }
+  return t;
+}
+
+/// A dense table is allocated whole at the start of training: it must fit max_table_mb.
+void check_table_size(const World& w, const Value& tree) {
+  const TableShape t = table_shape(w);
+  if (t.states == 0 || w.learning.table != "dense") return;
+  // states <= 2^41 and actions <= 5: no overflow.
+  const std::uint64_t bytes = t.states * t.actions * sizeof(float);
+  const std::uint64_t limit = static_cast<std::uint64_t>(w.learning.max_table_mb) << 20;
+  if (bytes <= limit) return;
+  const Value* experiment = at_path(tree, {"experiment"});
+  const Blame where = blame(tree,
+                            {{"experiment.grid", {"experiment", "grid"}},
+                             {"experiment.rows", {"experiment", "rows"}},
+                             {"learning.max_table_mb", {"learning", "max_table_mb"}}},
+                            {experiment ? experiment->mark : tree.mark, "experiment"});
+  throw ConfigError(
+      where.mark, where.path,
+      "a " + t.grid + " has " + std::to_string(t.states) + " states x " +
+          std::to_string(t.actions) + " actions: its dense Q table needs " + std::to_string(bytes) +
+          " bytes (" + mib(bytes) +
+          "), over learning.max_table_mb = " + std::to_string(w.learning.max_table_mb) +
+          " MiB (use a smaller grid, a larger max_table_mb or table: sparse)");
+}
+
+/// What BallFindingEnv refuses at construction or at its first reset, refused here with marks.
+void check_ball_finding(const World& w, const Value& tree) {
+  const agents::BallFindingDef& d = w.ball_finding;
+  const Value* experiment = at_path(tree, {"experiment"});
+  const Blame grid_blame = blame(tree, {{"experiment.grid", {"experiment", "grid"}}},
+                                 {experiment ? experiment->mark : tree.mark, "experiment.grid"});
+  const std::uint64_t areas = areas_of(d.grid);
+  if (areas > kMaxAreas)
+    throw ConfigError(grid_blame.mark, grid_blame.path,
+                      std::to_string(d.grid.cols) + " x " + std::to_string(d.grid.rows) +
+                          " cells + 2 goals = " + std::to_string(areas) + " areas, over the " +
+                          std::to_string(kMaxAreas) +
+                          " areas of the 32-bit (agent area, ball area) state index "
+                          "(cols x rows <= " +
+                          std::to_string(kMaxAreas - 2) + ")");
+  agents::AreaGrid grid;
+  try {
+    grid = agents::make_area_grid(w.sim.field, d.grid);
+  } catch (const std::invalid_argument& e) {
+    throw ConfigError(grid_blame.mark, grid_blame.path, e.what());
+  }
+  const Blame start_blame =
+      blame(tree, {{"experiment.agent.start", {"experiment", "agent", "start"}}}, grid_blame);
+  const Blame ball_blame =
+      blame(tree, {{"experiment.ball.position", {"experiment", "ball", "position"}}}, grid_blame);
+  const auto cell_text = [&](int area) {
+    return "cell [col " + std::to_string(agents::area_col(grid, area)) + ", row " +
+           std::to_string(agents::area_row(grid, area)) + "] of the " + grid_text(d.grid);
+  };
+  if (grid.num_cells() < 2 && (d.agent_random || d.ball_random)) {
+    const Blame& b = d.ball_random ? ball_blame : start_blame;
+    throw ConfigError(b.mark, b.path,
+                      "random: a 1 x 1 grid has no second area, and the agent and the ball must "
+                      "start in different areas");
+  }
+  if (!d.agent_random && !d.ball_random) {
+    const int agent = agents::area_of(grid, d.agent_start.position());
+    const int ball = agents::area_of(grid, d.ball_position);
+    if (agent == ball) {
+      const Blame& b = at_path(tree, {"experiment", "ball", "position"}) ? ball_blame : start_blame;
+      throw ConfigError(b.mark, b.path,
+                        "the agent and the ball start in the same area (" + cell_text(ball) +
+                            "): every episode would be over before it began");
+    }
+  }
+  if (d.agent_random && !d.ball_random) {
+    // The environment draws cell centres until one is in another area than the ball and clear
+    // of it: there must be such a cell.
+    const double reach = w.sim.teams[0].robots[0].size * std::sqrt(0.5);
+    const double clear = reach + w.sim.ball.radius + kPlacementClearance;
+    const int ball = agents::area_of(grid, d.ball_position);
+    bool free = false;
+    for (int c = 0; c < grid.num_cells() && !free; ++c) {
+      const sim::Vec2 centre = agents::area_centre(grid, c);
+      free = agents::area_of(grid, centre) != ball && (d.ball_position - centre).norm() > clear;
+    }
+    if (!free)
+      throw ConfigError(start_blame.mark, start_blame.path,
+                        "random: no cell centre of the " + grid_text(d.grid) +
+                            " is in another area than the ball and clear of it");
+  }
+}
+
+/// Runs an environment's own validator; its std::invalid_argument becomes a located error.
+template <class F>
+void backstop(const Value& tree, const char* section, F&& check) {
+  try {
+    check();
+  } catch (const std::invalid_argument& e) {
+    const Value* v = at_path(tree, {section});
+    throw ConfigError(v ? v->mark : tree.mark, section, e.what());
+  }
+}
+
+}  // namespace
+
+void check_experiment(const World& w, const Value& tree) {
+  check_table_size(w, tree);
+  switch (w.kind) {
+    case ExperimentKind::kNone:
+      break;
+    case ExperimentKind::kGridworld:
+      backstop(tree, "experiment", [&] { learning::validate(w.gridworld); });
+      break;
+    case ExperimentKind::kBallFinding:
+      check_ball_finding(w, tree);
+      break;
+    case ExperimentKind::kShoot:
+      backstop(tree, "experiment", [&] {
+        agents::validate(w.shoot.buckets);
+        agents::validate(w.shoot.keeper);
+        agents::validate(w.shoot.actions);
+      });
+      break;
+    case ExperimentKind::kConfrontation: {
+      backstop(tree, "experiment", [&] { agents::validate(w.confrontation); });
+      const std::string& algo = w.learning.algo;
+      if (algo != "sarsa" && algo != "optimized-sarsa") {
+        const Value* v = at_path(tree, {"learning", "algo"});
+        throw ConfigError(v ? v->mark : tree.mark, "learning.algo",
+                          "team play trains sarsa or optimized-sarsa, not " + algo);
+      }
+      break;
+    }
+  }
+  backstop(tree, "learning", [&] { learning::validate(to_learner_config(w.learning)); });
+}
+
+}  // namespace pitch::worlds
