@@ -23,9 +23,11 @@ struct SimulateFlags {
 };
 
 void run_simulate(const SimulateFlags& opt, CliContext& ctx) {
-  std::vector<std::string> overrides = opt.overrides;
-  if (opt.seed >= 0) overrides.push_back("seed=" + std::to_string(opt.seed));
-  const worlds::World world = worlds::load_world(opt.world, overrides);
+  std::vector<worlds::Override> overrides;
+  for (const auto& o : opt.overrides) overrides.push_back(worlds::Override::set(o));
+  if (opt.seed >= 0)
+    overrides.push_back(worlds::Override::flag("--seed", "seed=" + std::to_string(opt.seed)));
+  const worlds::World world = worlds::load_world_labelled(opt.world, overrides);
   runs::SimulateOptions run = opt.run;
   run.out = opt.out;
   run.command = ctx.command;
