@@ -3,6 +3,8 @@
 
 #include <CLI/CLI.hpp>
 
+#include <charconv>
+#include <cstdint>
 #include <string>
 
 namespace pitch::runs {}
@@ -13,6 +15,21 @@ namespace pitch::cli {
 // The subcommands are thin front ends over the run engine and the report.
 using namespace pitch::runs;    // NOLINT(google-build-using-namespace)
 using namespace pitch::report;  // NOLINT(google-build-using-namespace)
+
+/// A whole number written in plain decimal digits that fits an int64 (CLI11 2.1 alone takes
+/// 0x10 and 010 as 16 and 8, and clamps 2^64 silently).
+inline const CLI::Validator kDecimal(
+    [](std::string& text) -> std::string {
+      std::int64_t value = 0;
+      const char* end = text.data() + text.size();
+      const auto [ptr, ec] = std::from_chars(text.data(), end, value);
+      if (text.empty() || ec != std::errc() || ptr != end || (text.size() > 1 && text[0] == '0') ||
+          text[0] == '+')
+        return "'" + text + "' is not a whole number in plain decimal digits within [" +
+               std::to_string(INT64_MIN) + ", " + std::to_string(INT64_MAX) + "]";
+      return "";
+    },
+    "INT");
 
 /// What every subcommand shares: the exit code it sets and the command line it records.
 struct CliContext {
