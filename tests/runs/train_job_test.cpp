@@ -9,6 +9,7 @@
 #include <sstream>
 
 #include "tools/runs/errors.h"
+#include "tools/runs/kinds.h"
 #include "tools/runs/train_job.h"
 #include "worlds/config_error.h"
 #include "worlds/world_loader.h"
@@ -101,6 +102,13 @@ TEST_P(EveryKind, TrainsThroughTheOneLoopWithTypedFigures) {
   const std::string csv = slurp(job.out / "metrics.csv");
   EXPECT_EQ(csv.rfind("episode,steps,return,success,epsilon", 0), 0u) << csv.substr(0, 80);
   EXPECT_EQ(std::count(csv.begin(), csv.end(), '\n'), k.episodes + 1);
+  // Every figure column has a direction in the kind's descriptor (the report ranks by it).
+  const worlds::World world = load(k);
+  std::istringstream header(csv.substr(0, csv.find('\n')));
+  for (std::string column; std::getline(header, column, ',');)
+    if (column != "episode" && column != "epsilon")
+      EXPECT_TRUE(lower_is_better(world.kind, column).has_value()) << k.name << ": " << column;
+  EXPECT_EQ(kind_spec(world.kind).name, k.name);
 }
 
 TEST_P(EveryKind, StopRequestCheckpointsAndResumeIsByteIdentical) {

@@ -7,6 +7,7 @@ add_library(pitch_runs STATIC
   run_reader.cpp
   trajectory_file.cpp
   experiment.cpp
+  kinds.cpp
   gridworld_experiment.cpp
   ball_finding_experiment.cpp
   shoot_experiment.cpp

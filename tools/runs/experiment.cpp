@@ -4,25 +4,17 @@
 #include <charconv>
 
 #include "tools/runs/errors.h"
+#include "tools/runs/kinds.h"
 
 namespace pitch::runs {
 
 std::unique_ptr<Experiment> make_experiment(const worlds::World& world,
                                             const ExperimentOptions& options) {
-  switch (world.kind) {
-    case worlds::ExperimentKind::kGridworld:
-      return make_gridworld_experiment(world);
-    case worlds::ExperimentKind::kBallFinding:
-      return make_ball_finding_experiment(world, options);
-    case worlds::ExperimentKind::kShoot:
-      return make_shoot_experiment(world, options);
-    case worlds::ExperimentKind::kConfrontation:
-      return make_confrontation_experiment(world, options);
-    case worlds::ExperimentKind::kNone:
-      break;
-  }
-  throw InputError(world.path +
-                   ": the world has no experiment section to train on (try pitch simulate)");
+  std::unique_ptr<Experiment> e = kind_spec(world.kind).make(world, options);
+  if (!e)
+    throw InputError(world.path +
+                     ": the world has no experiment section to train on (try pitch simulate)");
+  return e;
 }
 
 std::vector<std::uint64_t> parse_episode_list(const std::string& list, std::uint64_t total,

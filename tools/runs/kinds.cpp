@@ -1,0 +1,118 @@
+#include "tools/runs/kinds.h"
+
+#include <stdexcept>
+
+namespace pitch::runs {
+namespace {
+
+using worlds::ExperimentKind;
+
+/// Figures of every trained run (metrics.csv and summary.json).
+const std::vector<FigureSpec>& common_figures() {
+  static const std::vector<FigureSpec> f = {{"steps", true},
+                                            {"return", false},
+                                            {"success", false},
+                                            {"mean_steps", true},
+                                            {"mean_return", false},
+                                            {"success_rate", false},
+                                            {"decisions", true},
+                                            {"physics_steps", true},
+                                            {"wall_seconds", true},
+                                            {"decisions_per_second", false},
+                                            {"physics_steps_per_second", false},
+                                            {"seconds_to_convergence", true}};
+  return f;
+}
+
+std::unique_ptr<Experiment> make_none(const worlds::World&, const ExperimentOptions&) {
+  return nullptr;
+}
+
+std::unique_ptr<Experiment> make_gridworld(const worlds::World& w, const ExperimentOptions&) {
+  return make_gridworld_experiment(w);
+}
+
+}  // namespace
+
+const std::vector<KindSpec>& experiment_kinds() {
+  static const std::vector<KindSpec> kinds = {
+      {ExperimentKind::kNone, "none", make_none, {}},
+      {ExperimentKind::kGridworld,
+       "gridworld",
+       make_gridworld,
+       {{"greedy_steps", true},
+        {"greedy_return", false},
+        {"greedy_success", false},
+        {"cliff_falls", true}}},
+      {ExperimentKind::kBallFinding,
+       "ball_finding",
+       make_ball_finding_experiment,
+       {{"greedy_steps", true},
+        {"greedy_success", false},
+        {"greedy_optimal", false},
+        {"converged_episode", true},
+        {"optimal_steps", true},
+        {"physics_time", true},
+        {"physics_seconds", true},
+        {"epoch_success_share", false},
+        {"ball_area_changes", true},
+        {"faults", true}}},
+      {ExperimentKind::kShoot,
+       "shoot",
+       make_shoot_experiment,
+       {{"goal_rate_greedy", false},
+        {"goal_rate_random", false},
+        {"goal_rate_scripted", false},
+        {"training_goals", false},
+        {"goal", false},
+        {"save", true},
+        {"lost", true},
+        {"own_goal", true},
+        {"timeout", true},
+        {"faults", true},
+        {"shots", true},
+        {"dribbles", true},
+        {"moves", true},
+        {"time_to_goal", true},
+        {"reward_goal", false},
+        {"reward_save", false},
+        {"reward_lost", false},
+        {"reward_timeout", false},
+        {"reward_step", false}}},
+      {ExperimentKind::kConfrontation,
+       "confrontation",
+       make_confrontation_experiment,
+       {{"possession_ratio_home", false},
+        {"possession_ratio_away", true},
+        {"steal_ratio_home", false},
+        {"steal_ratio_away", true},
+        {"goals_home", false},
+        {"goals_away", true},
+        {"role_switches_home", true},
+        {"return_home", false},
+        {"reward_goal", false},
+        {"reward_conceded", false},
+        {"reward_steal", false},
+        {"reward_lost", false},
+        {"reward_attacker_progress", false},
+        {"reward_defender_goal_side", false},
+        {"reward_step", false}}},
+  };
+  return kinds;
+}
+
+const KindSpec& kind_spec(worlds::ExperimentKind kind) {
+  for (const KindSpec& k : experiment_kinds())
+    if (k.kind == kind) return k;
+  throw std::logic_error("kind_spec: an experiment kind without a descriptor");
+}
+
+std::optional<bool> lower_is_better(worlds::ExperimentKind kind, const std::string& name) {
+  for (const FigureSpec& f : kind_spec(kind).figures)
+    if (f.name == name) return f.lower_is_better;
+  for (const FigureSpec& f : common_figures())
+    if (f.name == name) return f.lower_is_better;
+  return std::nullopt;
+}
+
+}  // namespace pitch::runs

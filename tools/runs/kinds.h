@@ -1,0 +1,42 @@
+// pitch::runs experiment kinds: one descriptor per kind (its name, how to make its experiment,
+// and every figure it reports with an explicit direction), so that training, evaluation and the
+// report look a kind up here instead of switching on it or guessing from figure names.
+#pragma once
+
+#include <memory>
+#include <optional>
+#include <string>
+#include <vector>
+
+#include "tools/runs/experiment.h"
+#include "worlds/world.h"
+
+namespace pitch::runs {
+
+/// A figure of a run (a metrics.csv column or a summary.json key) and which way is better.
+struct FigureSpec {
+  std::string name;
+  bool lower_is_better = true;
+};
+
+/// One experiment kind.
+struct KindSpec {
+  worlds::ExperimentKind kind = worlds::ExperimentKind::kNone;
+  std::string name;  ///< experiment.kind in world files
+  /// Makes the kind's experiment; null for a kind that cannot be trained.
+  std::unique_ptr<Experiment> (*make)(const worlds::World&, const ExperimentOptions&) = nullptr;
+  std::vector<FigureSpec> figures;  ///< every figure it reports (common ones included)
+};
+
+/// Every kind, in the order of worlds::ExperimentKind.
+const std::vector<KindSpec>& experiment_kinds();
+
+/// The descriptor of `kind`.
+const KindSpec& kind_spec(worlds::ExperimentKind kind);
+
+/// Whether a smaller value of figure `name` is better in runs of `kind`: the kind's own list,
+/// then the figures every run has; nullopt for a figure the kind does not report (the report
+/// then does not rank by it).
+std::optional<bool> lower_is_better(worlds::ExperimentKind kind, const std::string& name);
+
+}  // namespace pitch::runs
