@@ -3,6 +3,7 @@
 #include <fcntl.h>
 #include <unistd.h>
 
+#include <cctype>
 #include <cerrno>
 #include <charconv>
 #include <cstring>
@@ -12,8 +13,25 @@
 #include "tools/runs/errors.h"
 
 namespace pitch::runs {
+namespace fs = std::filesystem;
+namespace {
 
-void write_file_atomic(const std::filesystem::path& path, std::string_view content) {
+/// Makes the directory entries of `dir` durable (best effort: some file systems refuse).
+void sync_dir(const fs::path& dir) {
+  const int fd = ::open(dir.c_str(), O_RDONLY | O_DIRECTORY | O_CLOEXEC);
+  if (fd < 0) return;
+  ::fsync(fd);
+  ::close(fd);
+}
+
+/// The directory as given, for messages ("." for an empty path).
+std::string shown(const fs::path& dir) {
+  return dir.empty() ? std::string(".") : dir.string();
+}
+
+}  // namespace
+
+void write_file_atomic(const fs::path& path, std::string_view content) {
   const std::string tmp = path.string() + ".tmp." + std::to_string(::getpid());
   const int fd = ::open(tmp.c_str(), O_WRONLY | O_CREAT | O_TRUNC | O_CLOEXEC, 0644);
   if (fd < 0) throw std::runtime_error(path.string() + ": cannot write: " + std::strerror(errno));
@@ -41,7 +59,13 @@ void write_file_atomic(const std::filesystem::path& path, std::string_view conte
   }
 }
 
-std::string read_file(const std::filesystem::path& path) {
+std::string read_file(const fs::path& path, std::uint64_t max_bytes) {
+  std::error_code ec;
+  if (fs::is_directory(path, ec)) throw InputError(path.string() + ": is a directory, not a file");
+  const auto size = fs::file_size(path, ec);
+  if (!ec && size > max_bytes)
+    throw InputError(path.string() + ": " + std::to_string(size) + " bytes, more than the " +
+                     std::to_string(max_bytes) + " a pitch file of this kind may have");
   std::ifstream in(path, std::ios::binary);
   if (!in) throw InputError(path.string() + ": cannot open file");
   std::ostringstream s;
@@ -49,35 +73,146 @@ std::string read_file(const std::filesystem::path& path) {
   return s.str();
 }
 
-void prepare_run_dir(const std::filesystem::path& dir) {
-  namespace fs = std::filesystem;
+bool is_pitch_temporary(const std::string& name) {
+  if (name == ".pitch-write-test") return true;
+  const std::size_t at = name.rfind(".tmp.");
+  if (at == std::string::npos || at == 0 || at + 5 >= name.size()) return false;
+  for (std::size_t i = at + 5; i < name.size(); ++i)
+    if (!std::isdigit(static_cast<unsigned char>(name[i]))) return false;
+  return true;
+}
+
+nlohmann::json directory_manifest(std::string_view what) {
+  return {
+      {"format", kManifestFormat}, {"what", std::string(what)}, {"pitch_version", PITCH_VERSION}};
+}
+
+std::string manifest_problem(const nlohmann::json& m, std::string_view what) {
+  if (!m.is_object()) return "manifest.json is not a JSON object";
+  if (!m.contains("format")) {
+    // Before "format" and "what": a run's manifest with its pitch version and command.
+    const bool legacy = m.contains("pitch_version") && m["pitch_version"].is_string() &&
+                        m.contains("command_line") && m["command_line"].is_string() &&
+                        m.contains("kind") && (m["kind"] == "train" || m["kind"] == "simulate");
+    if (legacy && what == "run") return "";
+    return "manifest.json is not a pitch manifest (no \"format\": \"" +
+           std::string(kManifestFormat) + "\")";
+  }
+  if (m["format"] != kManifestFormat)
+    return "manifest.json is not a pitch manifest (/format is not \"" +
+           std::string(kManifestFormat) + "\")";
+  if (!m.contains("what") || !m["what"].is_string()) return "manifest.json has no /what string";
+  if (m["what"].get<std::string>() != what)
+    return "manifest.json says it is a pitch " + m["what"].get<std::string>() +
+           " directory, not a " + std::string(what) + " directory";
+  if (!m.contains("pitch_version") || !m["pitch_version"].is_string())
+    return "manifest.json has no /pitch_version string";
+  return "";
+}
+
+std::string output_dir_problem(const fs::path& dir, std::string_view what) {
+  std::error_code ec;
+  const fs::file_status st = fs::status(dir, ec);
+  if (!fs::exists(st)) {
+    // Absent: every existing ancestor must be a directory.
+    for (fs::path p = dir.parent_path(); !p.empty(); p = p.parent_path()) {
+      const fs::file_status ps = fs::status(p, ec);
+      if (fs::exists(ps)) {
+        if (!fs::is_directory(ps))
+          return p.string() + " exists and is not a directory, so " + shown(dir) +
+                 " cannot be created";
+        break;
+      }
+      if (p == p.parent_path()) break;
+    }
+    return "";
+  }
+  if (!fs::is_directory(st))
+    return "exists and is not a directory (a " + std::string(what) +
+           " directory is needed); choose another --out";
+  bool has_manifest = false;
+  std::string foreign;
+  for (const auto& entry : fs::directory_iterator(dir, ec)) {
+    const std::string name = entry.path().filename().string();
+    if (name == kManifestFile)
+      has_manifest = true;
+    else if (!is_pitch_temporary(name) && foreign.empty())
+      foreign = name;
+  }
+  if (ec) return "cannot list the directory: " + ec.message();
+  if (!has_manifest) {
+    if (foreign.empty()) return "";  // empty, or only pitch's leftovers of a killed command
+    return "directory exists, is not empty and is not a pitch " + std::string(what) +
+           " directory (no manifest.json, holds " + foreign + "); choose another --out";
+  }
+  nlohmann::json m;
+  try {
+    m = nlohmann::json::parse(read_file(dir / kManifestFile, 1 << 20));
+  } catch (const std::exception&) {
+    return "is not a pitch " + std::string(what) +
+           " directory (manifest.json is not a pitch manifest: unreadable or not JSON); choose "
+           "another --out";
+  }
+  const std::string why = manifest_problem(m, what);
+  if (!why.empty())
+    return "is not a pitch " + std::string(what) + " directory (" + why + "); choose another --out";
+  return "";
+}
+
+void prepare_output_dir(const fs::path& dir, std::string_view what) {
+  const std::string why = output_dir_problem(dir, what);
+  if (!why.empty()) throw InputError(shown(dir) + ": " + why);
   std::error_code ec;
   if (fs::exists(dir, ec)) {
-    if (!fs::is_directory(dir, ec))
-      throw InputError(dir.string() + ": exists and is not a directory");
-    if (!fs::is_empty(dir, ec)) {
-      if (!fs::exists(dir / "manifest.json"))
-        throw InputError(dir.string() +
-                         ": directory exists, is not empty and is not a pitch run directory "
-                         "(no manifest.json); choose another --out");
-      for (const auto& entry : fs::directory_iterator(dir)) fs::remove_all(entry.path());
+    for (const auto& entry : fs::directory_iterator(dir)) {
+      if (entry.path().filename() == kManifestFile) continue;
+      fs::remove_all(entry.path(), ec);
+      if (ec) throw std::runtime_error(entry.path().string() + ": cannot remove: " + ec.message());
     }
   } else {
     fs::create_directories(dir, ec);
-    if (ec) throw InputError(dir.string() + ": cannot create directory: " + ec.message());
+    if (ec) throw InputError(shown(dir) + ": cannot create directory: " + ec.message());
   }
-  // Probe that the directory is writable before any work starts.
-  const fs::path probe = dir / ".pitch-write-test";
-  {
-    std::ofstream out(probe);
-    if (!out) throw InputError(dir.string() + ": directory is not writable");
+  // The mark first (it replaces an old manifest atomically): from here on the directory is
+  // pitch's whatever happens. It also proves that the directory is writable.
+  nlohmann::json mark = directory_manifest(what);
+  mark["complete"] = false;
+  try {
+    write_file_atomic(dir / kManifestFile, mark.dump(2) + "\n");
+  } catch (const std::runtime_error& e) {
+    throw InputError(shown(dir) + ": directory is not writable (" + e.what() + ")");
   }
-  fs::remove(probe, ec);
+  sync_dir(dir);
 }
 
-std::filesystem::path default_run_dir(const std::string& world, const std::string& what,
-                                      std::uint64_t seed) {
-  return std::filesystem::path("runs") / (world + "-" + what + "-" + std::to_string(seed));
+void prepare_run_dir(const fs::path& dir) {
+  prepare_output_dir(dir, "run");
+}
+
+void check_path_name(const std::string& name, const std::string& where) {
+  auto bad = [&](const std::string& why) {
+    throw InputError(where + ": '" + name + "' cannot name a directory: " + why);
+  };
+  if (name.empty()) bad("it is empty");
+  if (name.size() > 128) bad("longer than 128 bytes");
+  if (name == "." || name == "..") bad("it is . or ..");
+  if (name.front() == '.') bad("it starts with a dot");
+  for (unsigned char c : name) {
+    if (c == '/' || c == '\\') bad("it holds a path separator");
+    if (c < 0x20 || c == 0x7f) bad("it holds a control character");
+  }
+}
+
+fs::path default_run_dir(const std::string& world, const std::string& what, std::uint64_t seed) {
+  check_path_name(world, "name (the world's name, used for the default run directory)");
+  check_path_name(what, "learning.algo (used for the default run directory)");
+  const fs::path runs("runs");
+  const fs::path dir = runs / (world + "-" + what + "-" + std::to_string(seed));
+  // Belt and braces: the directory must stay inside runs/.
+  const fs::path rel = dir.lexically_normal().lexically_relative(runs);
+  if (rel.empty() || *rel.begin() == ".." || rel.has_parent_path())
+    throw InputError(dir.string() + ": the default run directory would leave runs/");
+  return dir;
 }
 
 std::string format_double(double x) {

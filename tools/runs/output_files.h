@@ -1,26 +1,65 @@
-// pitch CLI output files: run directories and atomic writes, so that a failed or bad command
-// never leaves a half-written or corrupted file behind.
+// pitch CLI output files: the one output-directory rule (what pitch may create, replace or
+// must refuse), names that become paths, and atomic writes, so that a failed, bad or killed
+// command never leaves a half-written file behind and never deletes a file of the user's.
 #pragma once
 
+#include <cstdint>
 #include <filesystem>
 #include <string>
 #include <string_view>
 
+#include <nlohmann/json.hpp>
+
 namespace pitch::runs {
+
+/// The name of the file that marks a directory as pitch's.
+inline constexpr const char* kManifestFile = "manifest.json";
+/// manifest.json's "format" value.
+inline constexpr const char* kManifestFormat = "pitch-manifest";
 
 /// Writes `content` to `path` atomically: a temporary file beside it, fsync, rename.
 /// Throws std::runtime_error naming the path on failure.
 void write_file_atomic(const std::filesystem::path& path, std::string_view content);
 
-/// Reads a whole file; throws InputError naming the path when it cannot.
-std::string read_file(const std::filesystem::path& path);
+/// Reads a whole file; throws InputError naming the path when it cannot or when it is larger
+/// than `max_bytes` (checked before reading).
+std::string read_file(const std::filesystem::path& path,
+                      std::uint64_t max_bytes = std::uint64_t{1} << 32);
 
-/// Makes `dir` ready for a new run: created if absent; an existing pitch run directory
-/// (it holds manifest.json) is emptied; any other non-empty directory is refused (InputError),
-/// so that no file of the user's is ever deleted.
+/// Whether `name` is one of pitch's own temporary files (`<file>.tmp.<pid>`, the legacy
+/// `.pitch-write-test` probe): what a command killed mid-write leaves behind.
+bool is_pitch_temporary(const std::string& name);
+
+/// The smallest manifest.json that marks a directory as pitch's: format, what, version.
+/// `what` is the directory's kind: "run", "sweep", "report", "eval" or "images".
+nlohmann::json directory_manifest(std::string_view what);
+
+/// Why `manifest` is not a valid pitch manifest of a `what` directory ("" when it is). A
+/// manifest of pitch 0.x before "what" existed (kind train or simulate) counts as a run's.
+std::string manifest_problem(const nlohmann::json& manifest, std::string_view what);
+
+/// Why pitch may not write into `dir` as a `what` directory ("" when it may): the one rule.
+/// Allowed: an absent or empty directory, one holding only pitch's temporary files, one whose
+/// manifest.json is a valid pitch manifest of `what`. Never touches the disk.
+std::string output_dir_problem(const std::filesystem::path& dir, std::string_view what);
+
+/// Makes `dir` ready for a new `what` directory by the rule of output_dir_problem (else
+/// InputError naming the directory and why): created if absent, emptied when it is pitch's
+/// (manifest.json removed last, so that a kill while emptying leaves it pitch's), and marked
+/// with directory_manifest(what) at once, so that a directory killed at any moment later is
+/// still recognised as pitch's and can be replaced by the same command.
+void prepare_output_dir(const std::filesystem::path& dir, std::string_view what);
+
+/// prepare_output_dir(dir, "run"): the run directory of `pitch train` and `pitch simulate`.
 void prepare_run_dir(const std::filesystem::path& dir);
 
-/// The default run directory: runs/<world>-<what>-<seed>.
+/// Checks a name that becomes one path component (a world's or sweep's name, a job id):
+/// InputError "<where>: <why>" when it is empty, longer than 128 bytes, starts with a dot,
+/// holds a path separator, a NUL or a control character, or is "." or "..".
+void check_path_name(const std::string& name, const std::string& where);
+
+/// The default run directory: runs/<world>-<what>-<seed>. InputError when the world's name
+/// cannot be a path component (check_path_name) or the directory would leave runs/.
 std::filesystem::path default_run_dir(const std::string& world, const std::string& what,
                                       std::uint64_t seed);
 

@@ -15,7 +15,9 @@ std::string command_line(int argc, const char* const* argv) {
 
 nlohmann::json make_manifest(const worlds::World& world, const std::string& command,
                              const std::string& what) {
-  return {{"pitch_version", PITCH_VERSION},
+  return {{"format", kManifestFormat},
+          {"what", "run"},
+          {"pitch_version", PITCH_VERSION},
           {"git_revision", PITCH_GIT_REVISION},
           {"kind", what},
           {"seed", world.seed},

@@ -16,7 +16,8 @@ namespace pitch::runs {
 /// The command line as one string (recorded in manifest.json).
 std::string command_line(int argc, const char* const* argv);
 
-/// manifest.json: pitch version, git revision, seed, command line, world and its hash.
+/// manifest.json of a run: format "pitch-manifest", what "run", pitch version, git revision,
+/// kind (`what`: "train", "simulate"), seed, command line, world and its hash.
 nlohmann::json make_manifest(const worlds::World& world, const std::string& command,
                              const std::string& what);
 
