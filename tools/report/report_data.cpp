@@ -6,6 +6,7 @@
 #include <set>
 
 #include "tools/runs/errors.h"
+#include "tools/runs/output_files.h"
 
 namespace pitch::report {
 
@@ -18,7 +19,7 @@ ReportRun read_one(const fs::path& dir, const std::string& id) {
   ReportRun r;
   r.id = id;
   r.files = read_run(dir);
-  r.metrics = read_metrics(dir / "metrics.csv");
+  r.metrics = r.files.metrics;
   return r;
 }
 
@@ -91,8 +92,12 @@ std::vector<ReportRun> load_report_runs(const std::vector<fs::path>& inputs,
                                job.at("status").get<std::string>() + ", left out");
             continue;
           }
-          ReportRun r =
-              read_one(in / job.at("dir").get<std::string>(), job.at("id").get<std::string>());
+          const std::string id = job.at("id").get<std::string>();
+          check_path_name(id, (in / "index.json").string() + ": job id");
+          if (job.at("dir").get<std::string>() != "runs/" + id)
+            throw runs::InputError((in / "index.json").string() + ": job " + id + ": /dir " +
+                                   job.at("dir").dump() + " is not runs/" + id);
+          ReportRun r = read_one(in / "runs" / id, id);
           r.config = job.at("config").get<std::string>();
           for (const auto& [k, v] : job.at("values").items()) r.values[k] = v.get<std::string>();
           runs.push_back(std::move(r));

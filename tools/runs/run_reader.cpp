@@ -1,22 +1,188 @@
 #include "tools/runs/run_reader.h"
 
 #include <charconv>
+#include <set>
 #include <sstream>
 
 #include "tools/runs/errors.h"
+#include "tools/runs/experiment.h"
 #include "tools/runs/output_files.h"
 #include "worlds/world_loader.h"
 
 namespace pitch::runs {
+namespace fs = std::filesystem;
+namespace {
+
+enum class Type { kUnsigned, kInteger, kNumber, kNumberOrNull, kBool, kString, kArray, kObject };
+
+/// The summary.json keys pitch writes that a reader relies on, with their types.
+const std::map<std::string, Type>& summary_types() {
+  static const std::map<std::string, Type> types = {
+      {"world", Type::kString},
+      {"algo", Type::kString},
+      {"opponent", Type::kString},
+      {"seed", Type::kUnsigned},
+      {"episodes", Type::kUnsigned},
+      {"entities", Type::kUnsigned},
+      {"learners", Type::kUnsigned},
+      {"team_size", Type::kUnsigned},
+      {"decisions", Type::kUnsigned},
+      {"physics_steps", Type::kUnsigned},
+      {"successes", Type::kUnsigned},
+      {"states", Type::kUnsigned},
+      {"actions", Type::kUnsigned},
+      {"table_bytes", Type::kUnsigned},
+      {"faults", Type::kUnsigned},
+      {"eval_episodes", Type::kUnsigned},
+      {"training_goals", Type::kUnsigned},
+      {"greedy_steps", Type::kInteger},
+      {"optimal_steps", Type::kInteger},
+      {"wall_seconds", Type::kNumber},
+      {"decisions_per_second", Type::kNumber},
+      {"physics_seconds", Type::kNumber},
+      {"physics_steps_per_second", Type::kNumber},
+      {"epoch_success_share", Type::kNumber},
+      {"greedy_return", Type::kNumber},
+      {"converged_episode", Type::kNumberOrNull},
+      {"greedy_success", Type::kBool},
+      {"greedy_optimal", Type::kBool},
+      {"greedy_path", Type::kArray},
+      {"greedy_area_path", Type::kArray},
+      {"placements", Type::kObject},
+  };
+  return types;
+}
+
+const char* type_name(Type t) {
+  switch (t) {
+    case Type::kUnsigned:
+      return "a non-negative integer";
+    case Type::kInteger:
+      return "an integer";
+    case Type::kNumber:
+      return "a number";
+    case Type::kNumberOrNull:
+      return "a number or null";
+    case Type::kBool:
+      return "true or false";
+    case Type::kString:
+      return "a string";
+    case Type::kArray:
+      return "a list";
+    case Type::kObject:
+      return "an object";
+  }
+  return "?";
+}
+
+bool has_type(const nlohmann::json& v, Type t) {
+  switch (t) {
+    case Type::kUnsigned:
+      return v.is_number_unsigned() || (v.is_number_integer() && v.get<std::int64_t>() >= 0);
+    case Type::kInteger:
+      return v.is_number_integer();
+    case Type::kNumber:
+      return v.is_number();
+    case Type::kNumberOrNull:
+      return v.is_number() || v.is_null();
+    case Type::kBool:
+      return v.is_boolean();
+    case Type::kString:
+      return v.is_string();
+    case Type::kArray:
+      return v.is_array();
+    case Type::kObject:
+      return v.is_object();
+  }
+  return false;
+}
+
+[[noreturn]] void refuse(const fs::path& path, const std::string& where, const std::string& why) {
+  throw InputError(path.string() + (where.empty() ? "" : ": " + where) + ": " + why);
+}
+
+/// The value of `--record-episodes` in a recorded command line, or the default.
+std::string recorded_list(const std::string& command) {
+  std::istringstream in(command);
+  std::string word, list = ExperimentOptions{}.record_episodes;
+  while (in >> word) {
+    if (word == "--record-episodes") {
+      if (in >> word) list = word;
+    } else if (word.rfind("--record-episodes=", 0) == 0) {
+      list = word.substr(std::string("--record-episodes=").size());
+    }
+  }
+  return list;
+}
+
+/// The episode number of a recorded file name episode_NNNN[_suffix].csv, or 0; `main` tells
+/// whether it is a trajectory itself (not its `_areas` companion).
+std::uint64_t episode_of(const std::string& name, bool& main) {
+  const std::string prefix = "episode_";
+  if (name.rfind(prefix, 0) != 0 || name.size() < prefix.size() + 5 ||
+      name.compare(name.size() - 4, 4, ".csv") != 0)
+    return 0;
+  const char* b = name.data() + prefix.size();
+  const char* end = name.data() + name.size() - 4;
+  std::uint64_t e = 0;
+  const auto [ptr, ec] = std::from_chars(b, end, e);
+  if (ec != std::errc() || ptr == b) return 0;
+  const std::string rest(ptr, end);
+  if (!rest.empty() && rest != "_areas" && rest != "_team") return 0;
+  main = rest != "_areas";
+  return e;
+}
+
+void check_trajectories(const RunFiles& run, std::uint64_t episodes) {
+  const auto kind = run.world.kind;
+  if (kind != worlds::ExperimentKind::kBallFinding && kind != worlds::ExperimentKind::kShoot &&
+      kind != worlds::ExperimentKind::kConfrontation)
+    return;
+  const std::string command = run.manifest.value("command_line", std::string());
+  std::vector<std::uint64_t> wanted;
+  try {
+    wanted = parse_episode_list(recorded_list(command), episodes, true);
+  } catch (const InputError&) {
+    return;  // a command line pitch cannot read back: nothing to compare with
+  }
+  const fs::path dir = run.dir / "trajectories";
+  const std::set<std::uint64_t> expected(wanted.begin(), wanted.end());
+  std::error_code ec;
+  if (!fs::is_directory(dir, ec)) {
+    if (expected.empty()) return;
+    refuse(dir, "",
+           "missing (manifest.json /command_line records " + std::to_string(expected.size()) +
+               " episodes, the first " + std::to_string(*expected.begin()) + ")");
+  }
+  std::set<std::uint64_t> found;
+  for (const auto& entry : fs::directory_iterator(dir, ec)) {
+    const std::string name = entry.path().filename().string();
+    bool main = false;
+    const std::uint64_t e = episode_of(name, main);
+    if (e == 0) continue;  // greedy.csv and files of others
+    if (!expected.count(e))
+      refuse(entry.path(), "",
+             "a trajectory of episode " + std::to_string(e) +
+                 ", which the run never recorded (manifest.json /command_line records " +
+                 recorded_list(command) + " of " + std::to_string(episodes) + " episodes)");
+    if (main) found.insert(e);
+  }
+  for (std::uint64_t e : expected)
+    if (!found.count(e)) refuse(dir, "", "no trajectory of recorded episode " + std::to_string(e));
+}
+
+}  // namespace
 
 const std::vector<double>& MetricsColumns::at(const std::string& name) const {
   const auto it = columns.find(name);
-  if (it == columns.end()) throw InputError("metrics.csv has no column '" + name + "'");
+  if (it == columns.end())
+    throw InputError((path.empty() ? std::string("metrics.csv") : path) + ":1: no column '" + name +
+                     "'");
   return it->second;
 }
 
-nlohmann::json read_json(const std::filesystem::path& path) {
-  const std::string text = read_file(path);
+nlohmann::json read_json(const fs::path& path, std::uint64_t max_bytes) {
+  const std::string text = read_file(path, max_bytes);
   try {
     return nlohmann::json::parse(text);
   } catch (const nlohmann::json::exception& e) {
@@ -24,25 +190,100 @@ nlohmann::json read_json(const std::filesystem::path& path) {
   }
 }
 
-RunFiles read_run(const std::filesystem::path& dir) {
-  if (!std::filesystem::is_directory(dir)) throw InputError(dir.string() + ": not a run directory");
-  for (const char* f : {"config.yaml", "manifest.json", "summary.json"})
-    if (!std::filesystem::exists(dir / f))
+void check_summary(const nlohmann::json& s, const fs::path& path) {
+  if (!s.is_object()) refuse(path, "", "must be a JSON object");
+  for (const char* key : {"world", "episodes", "seed"})
+    if (!s.contains(key)) refuse(path, std::string("/") + key, "missing");
+  for (const auto& [key, type] : summary_types()) {
+    if (!s.contains(key)) continue;
+    if (!has_type(s[key], type)) refuse(path, "/" + key, std::string("must be ") + type_name(type));
+  }
+  for (const auto& [key, v] : s.items())
+    if (key.rfind("goal_rate_", 0) == 0 && !v.is_number())
+      refuse(path, "/" + key, "must be a number");
+  if (s.contains("greedy_path"))
+    for (std::size_t i = 0; i < s["greedy_path"].size(); ++i) {
+      const auto& c = s["greedy_path"][i];
+      if (!c.is_array() || c.size() != 2 || !c[0].is_number_integer() || !c[1].is_number_integer())
+        refuse(path, "/greedy_path/" + std::to_string(i), "must be a [row, col] pair of integers");
+    }
+  const auto episodes = s["episodes"].get<std::uint64_t>();
+  if (s.contains("converged_episode") && s["converged_episode"].is_number() &&
+      !(s["converged_episode"].get<double>() >= 1 &&
+        s["converged_episode"].get<double>() <= static_cast<double>(episodes)))
+    refuse(path, "/converged_episode", "must be between 1 and /episodes");
+  if (s.contains("successes") && s["successes"].get<std::uint64_t>() > episodes)
+    refuse(path, "/successes", "more than /episodes");
+}
+
+RunFiles read_run(const fs::path& dir) {
+  std::error_code ec;
+  if (!fs::is_directory(dir, ec)) throw InputError(dir.string() + ": not a run directory");
+  for (const char* f : {"manifest.json", "config.yaml", "summary.json", "metrics.csv"})
+    if (!fs::exists(dir / f, ec))
       throw InputError(dir.string() + ": not a complete pitch run directory (no " + f + ")");
   RunFiles run;
   run.dir = dir;
+  const fs::path manifest_path = dir / "manifest.json";
+  run.manifest = read_json(manifest_path, 1 << 20);
+  const std::string why = manifest_problem(run.manifest, "run");
+  if (!why.empty()) throw InputError(manifest_path.string() + ": " + why);
+  if (run.manifest.value("complete", true) != true || !run.manifest.contains("world"))
+    throw InputError(manifest_path.string() +
+                     ": the mark of a run that never got past its start (no /world)");
+  for (const char* key : {"command_line", "world", "world_content_hash"})
+    if (!run.manifest.contains(key) || !run.manifest[key].is_string())
+      refuse(manifest_path, std::string("/") + key, "missing or not a string");
+
   run.world = worlds::load_world((dir / "config.yaml").string());
-  run.summary = read_json(dir / "summary.json");
-  run.manifest = read_json(dir / "manifest.json");
-  if (!run.summary.is_object() || !run.manifest.is_object())
-    throw InputError(dir.string() + ": summary.json and manifest.json must be JSON objects");
+  if (run.manifest["world_content_hash"] != hex64(run.world.content_hash))
+    refuse(manifest_path, "/world_content_hash",
+           run.manifest["world_content_hash"].get<std::string>() + " is not config.yaml's " +
+               hex64(run.world.content_hash) + " (config.yaml was changed after training)");
+
+  const fs::path summary_path = dir / "summary.json";
+  run.summary = read_json(summary_path);
+  check_summary(run.summary, summary_path);
+  const auto episodes = run.summary["episodes"].get<std::uint64_t>();
+  if (run.summary["world"] != run.world.name)
+    refuse(summary_path, "/world", "is not config.yaml's name '" + run.world.name + "'");
+  if (run.summary["seed"].get<std::uint64_t>() != run.world.seed)
+    refuse(summary_path, "/seed", "is not config.yaml's seed " + std::to_string(run.world.seed));
+  if (episodes != static_cast<std::uint64_t>(run.world.training.episodes))
+    refuse(summary_path, "/episodes",
+           std::to_string(episodes) + ", config.yaml's training.episodes says " +
+               std::to_string(run.world.training.episodes));
+
+  run.metrics = read_metrics(dir / "metrics.csv");
+  const std::string metrics_path = (dir / "metrics.csv").string();
+  if (run.metrics.rows() != episodes)
+    throw InputError(metrics_path + ":" + std::to_string(run.metrics.rows() + 1) + ": " +
+                     std::to_string(run.metrics.rows()) + " episode rows, summary.json /episodes " +
+                     "says " + std::to_string(episodes));
+  const auto& numbers = run.metrics.at("episode");
+  for (std::size_t i = 0; i < numbers.size(); ++i)
+    if (numbers[i] != static_cast<double>(i + 1))
+      throw InputError(metrics_path + ":" + std::to_string(i + 2) + ": episode " +
+                       format_double(numbers[i]) + " where episode " + std::to_string(i + 1) +
+                       " belongs");
+  check_trajectories(run, episodes);
   return run;
 }
 
-MetricsColumns read_metrics(const std::filesystem::path& path) {
+std::string run_problem(const fs::path& dir) {
+  try {
+    (void)read_run(dir);
+    return "";
+  } catch (const std::exception& e) {
+    return e.what();
+  }
+}
+
+MetricsColumns read_metrics(const fs::path& path) {
   std::istringstream in(read_file(path));
   std::string line;
   MetricsColumns m;
+  m.path = path.string();
   if (!std::getline(in, line) || line.empty())
     throw InputError(path.string() + ":1: empty metrics file");
   {
@@ -55,6 +296,8 @@ MetricsColumns read_metrics(const std::filesystem::path& path) {
       m.columns[name];
     }
   }
+  if (m.names.empty() || line.back() == ',')
+    throw InputError(path.string() + ":1: empty column name at the end of the header");
   int number = 1;
   while (std::getline(in, line)) {
     ++number;

@@ -1,7 +1,10 @@
 // pitch run directory readers: the files `pitch train` writes, read back strictly for
-// `pitch eval`, `pitch render` and `pitch report`. Any malformed file is a InputError naming it.
+// `pitch eval`, `pitch render`, `pitch report` and `pitch sweep --resume`. Every malformed
+// file, and every file that disagrees with another one of the same run, is an InputError
+// naming the file with its line (CSV) or JSON pointer (JSON) and the reason.
 #pragma once
 
+#include <cstdint>
 #include <filesystem>
 #include <map>
 #include <string>
@@ -15,30 +18,43 @@ namespace pitch::runs {
 
 /// metrics.csv as columns of numbers.
 struct MetricsColumns {
+  std::string path;                                    ///< the file, for messages
   std::vector<std::string> names;                      ///< in file order
   std::map<std::string, std::vector<double>> columns;  ///< name -> one value per episode
   /// Rows (episodes).
   std::size_t rows() const { return columns.empty() ? 0 : columns.begin()->second.size(); }
-  /// A column; InputError when missing.
+  /// A column; InputError naming the file when missing.
   const std::vector<double>& at(const std::string& name) const;
 };
 
-/// A run directory as written by `pitch train`.
+/// A run directory as written by `pitch train`, checked for consistency.
 struct RunFiles {
   std::filesystem::path dir;
   worlds::World world;  ///< from config.yaml
   nlohmann::json summary;
   nlohmann::json manifest;
+  MetricsColumns metrics;  ///< metrics.csv, one row per episode of summary.json
 };
 
-/// Reads config.yaml, summary.json and manifest.json of a run; InputError if `dir` is not a
-/// complete run directory.
+/// Reads and cross-checks a finished run: manifest.json (a valid pitch run manifest whose
+/// world hash is config.yaml's), config.yaml, summary.json (typed figures that agree with
+/// config.yaml), metrics.csv (one row per episode, episodes 1..N in order) and trajectories/
+/// (the recorded episodes the run's command line asked for, no others). InputError otherwise.
 RunFiles read_run(const std::filesystem::path& dir);
+
+/// Why `dir` is not a verifiably complete run ("" when read_run accepts it).
+std::string run_problem(const std::filesystem::path& dir);
 
 /// Reads a metrics.csv; InputError naming file and line for a malformed row.
 MetricsColumns read_metrics(const std::filesystem::path& path);
 
-/// Parses a JSON file; InputError naming the file when it is not JSON.
-nlohmann::json read_json(const std::filesystem::path& path);
+/// Parses a JSON file (at most `max_bytes`); InputError naming the file, line and column when
+/// it is not JSON.
+nlohmann::json read_json(const std::filesystem::path& path,
+                         std::uint64_t max_bytes = std::uint64_t{64} << 20);
+
+/// Checks the figures of a summary.json (types and ranges of the keys pitch writes);
+/// InputError "<path>: /<key>: <why>".
+void check_summary(const nlohmann::json& summary, const std::filesystem::path& path);
 
 }  // namespace pitch::runs
