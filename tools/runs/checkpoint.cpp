@@ -3,6 +3,7 @@
 #include <fcntl.h>
 #include <unistd.h>
 
+#include <charconv>
 #include <cstdio>
 #include <cstring>
 #include <set>
@@ -16,7 +17,13 @@ namespace fs = std::filesystem;
 namespace {
 
 constexpr const char* kFormat = "pitch-checkpoint";
-constexpr int kVersion = 1;
+constexpr int kVersion = 2;  // 2: the /checksum field
+/// Stated limits, checked before anything is allocated for them.
+constexpr std::uint64_t kMaxCheckpointJsonBytes = 64ull << 20;
+constexpr std::uint64_t kMaxEntities = 4096;
+constexpr std::uint64_t kMaxEpisodes = 100'000'000;  // pitch train --episodes
+constexpr std::int64_t kMaxPlacements = 100'000;     // pitch train --placements
+constexpr std::size_t kMaxEpisodeList = 4096;
 constexpr char kVisitsMagic[8] = {'P', 'I', 'T', 'C', 'H', 'V', 'I', 'S'};
 
 std::string generation_prefix(std::uint64_t episode) {
@@ -25,11 +32,61 @@ std::string generation_prefix(std::uint64_t episode) {
   return buf;
 }
 
-std::uint64_t parse_hex64(const std::string& s) {
-  std::size_t used = 0;
-  const std::uint64_t v = std::stoull(s, &used, 16);
-  if (used != s.size() || s.empty()) throw std::invalid_argument("not a hex number: " + s);
-  return v;
+/// The checksum of checkpoint.json: FNV-1a 64 of its compact dump without /checksum (keys
+/// sorted, so the dump is canonical).
+std::string checksum_of(nlohmann::json manifest) {
+  manifest.erase("checksum");
+  const std::string text = manifest.dump();
+  return hex64(learning::fnv1a64(text.data(), text.size()));
+}
+
+[[noreturn]] void bad(const fs::path& path, const std::string& pointer, const std::string& why) {
+  throw InputError(path.string() + ": " + pointer + ": " + why);
+}
+
+const nlohmann::json& field(const nlohmann::json& j, const char* key, const fs::path& path,
+                            const std::string& at) {
+  if (!j.is_object() || !j.contains(key)) bad(path, at + "/" + key, "missing");
+  return j[key];
+}
+
+std::uint64_t get_u64(const nlohmann::json& j, const char* key, std::uint64_t max,
+                      const fs::path& path, const std::string& at = "") {
+  const nlohmann::json& v = field(j, key, path, at);
+  if (!v.is_number_unsigned() && !(v.is_number_integer() && v.get<std::int64_t>() >= 0))
+    bad(path, at + "/" + key, "must be a non-negative integer");
+  const auto x = v.get<std::uint64_t>();
+  if (x > max)
+    bad(path, at + "/" + key, std::to_string(x) + " is over the limit " + std::to_string(max));
+  return x;
+}
+
+std::string get_string(const nlohmann::json& j, const char* key, std::size_t max,
+                       const fs::path& path, const std::string& at = "") {
+  const nlohmann::json& v = field(j, key, path, at);
+  if (!v.is_string()) bad(path, at + "/" + key, "must be a string");
+  if (v.get_ref<const std::string&>().size() > max)
+    bad(path, at + "/" + key, "longer than " + std::to_string(max) + " bytes");
+  return v.get<std::string>();
+}
+
+std::uint64_t parse_hex64(const nlohmann::json& v, const fs::path& path, const std::string& at) {
+  if (!v.is_string()) bad(path, at, "must be a string of 16 hex digits");
+  const std::string& s = v.get_ref<const std::string&>();
+  std::uint64_t x = 0;
+  const auto [ptr, ec] = std::from_chars(s.data(), s.data() + s.size(), x, 16);
+  if (s.size() != 16 || ec != std::errc() || ptr != s.data() + s.size())
+    bad(path, at, "'" + s.substr(0, 40) + "' is not 16 hex digits");
+  return x;
+}
+
+/// "q3" -> 3 for roles q<i> / v<i>; -1 otherwise.
+int role_entity(const std::string& role) {
+  if (role.size() < 2 || (role[0] != 'q' && role[0] != 'v')) return -1;
+  int i = -1;
+  const auto [ptr, ec] = std::from_chars(role.data() + 1, role.data() + role.size(), i);
+  if (ec != std::errc() || ptr != role.data() + role.size() || i < 0) return -1;
+  return i;
 }
 
 /// Makes the renames done in `dir` durable (best effort: some file systems refuse).
@@ -97,17 +154,25 @@ void put_visits(std::string& out, const learning::VisitCounts& visits, const lea
 }
 
 void take_visits(const std::string& in, std::size_t& at, learning::VisitCounts& visits,
-                 const fs::path& path) {
+                 std::uint64_t max_total, const fs::path& path) {
   const auto size = take<std::uint64_t>(in, at, path);
   const auto n = take<std::uint64_t>(in, at, path);
   if (size != visits.size())
     throw InputError(path.string() + ": visit counts of " + std::to_string(size) +
                      " keys, the trainer has " + std::to_string(visits.size()));
+  if (n > (in.size() - at) / 12)
+    throw InputError(path.string() + ": " + std::to_string(n) +
+                     " visit count entries, more than the file holds");
+  std::uint64_t total = 0;
   for (std::uint64_t i = 0; i < n; ++i) {
     const auto key = take<std::uint64_t>(in, at, path);
     const auto count = take<std::uint32_t>(in, at, path);
     if (key >= size || visits.count(key) != 0)
       throw InputError(path.string() + ": bad visit count entry");
+    total += count;
+    if (total > max_total)
+      throw InputError(path.string() + ": more visits than the checkpoint's decisions (" +
+                       std::to_string(max_total) + ")");
     // VisitCounts has no setter: replaying the increments costs no more than training did.
     for (std::uint32_t c = 0; c < count; ++c) visits.increment(key);
   }
@@ -176,18 +241,19 @@ void write_checkpoint(const fs::path& dir, learning::Trainer& trainer,
     nlohmann::json rngs = nlohmann::json::array();
     for (const auto& r : state.rngs)
       rngs.push_back({hex64(r.s[0]), hex64(r.s[1]), hex64(r.s[2]), hex64(r.s[3])});
-    const nlohmann::json manifest = {{"format", kFormat},
-                                     {"version", kVersion},
-                                     {"episode", state.episode},
-                                     {"episodes", meta.episodes},
-                                     {"total_steps", state.total_steps},
-                                     {"rngs", rngs},
-                                     {"successes", meta.successes},
-                                     {"checkpoint_every", meta.checkpoint_every},
-                                     {"world_hash", hex64(meta.world_hash)},
-                                     {"options", meta.options},
-                                     {"experiment", meta.experiment},
-                                     {"files", files}};
+    nlohmann::json manifest = {{"format", kFormat},
+                               {"version", kVersion},
+                               {"episode", state.episode},
+                               {"episodes", meta.episodes},
+                               {"total_steps", state.total_steps},
+                               {"rngs", rngs},
+                               {"successes", meta.successes},
+                               {"checkpoint_every", meta.checkpoint_every},
+                               {"world_hash", hex64(meta.world_hash)},
+                               {"options", meta.options},
+                               {"experiment", meta.experiment},
+                               {"files", files}};
+    manifest["checksum"] = checksum_of(manifest);
     write_json(dir / kCheckpointFile, manifest);
   } catch (const std::exception& e) {
     std::error_code ec;
@@ -212,45 +278,91 @@ bool has_checkpoint(const fs::path& dir) {
 Checkpoint read_checkpoint(const fs::path& dir) {
   const fs::path path = dir / kCheckpointFile;
   Checkpoint c;
+  std::string text;
   try {
-    c.manifest = nlohmann::json::parse(slurp(path));
-    const auto& m = c.manifest;
-    if (m.at("format").get<std::string>() != kFormat)
-      throw InputError(path.string() + ": not a pitch checkpoint");
-    if (m.at("version").get<int>() != kVersion)
-      throw InputError(path.string() + ": checkpoint version " + m.at("version").dump() +
-                       " (this build reads " + std::to_string(kVersion) + ")");
-    c.trainer.episode = m.at("episode").get<std::uint64_t>();
-    c.trainer.total_steps = m.at("total_steps").get<std::uint64_t>();
-    for (const auto& r : m.at("rngs")) {
-      learning::Rng::State s{};
-      for (int i = 0; i < 4; ++i) s.s[i] = parse_hex64(r.at(i).get<std::string>());
-      c.trainer.rngs.push_back(s);
-    }
-    c.meta.episodes = m.at("episodes").get<std::uint64_t>();
-    c.meta.successes = m.at("successes").get<std::uint64_t>();
-    c.meta.checkpoint_every = m.at("checkpoint_every").get<std::uint64_t>();
-    c.meta.world_hash = parse_hex64(m.at("world_hash").get<std::string>());
-    c.meta.options = m.at("options");
-    c.meta.experiment = m.at("experiment");
-    for (const auto& f : m.at("files")) {
-      const std::string name = f.at("name").get<std::string>();
-      if (name.find('/') != std::string::npos || name.rfind("checkpoint-", 0) != 0)
-        throw InputError(path.string() + ": bad file name " + name);
-      const std::string bytes = slurp(dir / name);
-      if (bytes.size() != f.at("bytes").get<std::uint64_t>() ||
-          hex64(hash_of(bytes)) != f.at("fnv1a64").get<std::string>())
-        throw InputError((dir / name).string() +
-                         ": checkpoint file corrupt (size or hash mismatch)");
-      if (f.at("role").get<std::string>() == "metrics") c.metrics_csv = bytes;
-    }
-  } catch (const nlohmann::json::exception& e) {
-    throw InputError(path.string() + ": malformed checkpoint: " + e.what());
-  } catch (const std::invalid_argument& e) {
-    throw InputError(path.string() + ": malformed checkpoint: " + e.what());
-  } catch (const std::out_of_range& e) {
-    throw InputError(path.string() + ": malformed checkpoint: " + e.what());
+    text = read_file(path, kMaxCheckpointJsonBytes);
+  } catch (const InputError& e) {
+    throw InputError(std::string(e.what()) + " (checkpoint missing, unreadable or too large)");
   }
+  try {
+    c.manifest = nlohmann::json::parse(text);
+  } catch (const nlohmann::json::exception& e) {
+    throw InputError(path.string() + ": malformed checkpoint (not JSON): " + e.what());
+  }
+  const auto& m = c.manifest;
+  if (!m.is_object()) bad(path, "/", "a checkpoint is a JSON object");
+  if (!m.contains("format") || m["format"] != kFormat)
+    bad(path, "/format", "not a pitch checkpoint");
+  if (!m.contains("version") || m["version"] != kVersion)
+    bad(path, "/version",
+        "checkpoint version " + (m.contains("version") ? m["version"].dump() : "none") +
+            " (this build reads " + std::to_string(kVersion) + ")");
+  const std::string sum = get_string(m, "checksum", 16, path);
+  if (sum != checksum_of(m))
+    bad(path, "/checksum",
+        sum + " does not match the file's content (" + checksum_of(m) +
+            "): checkpoint.json was changed or corrupted; resume refused");
+
+  c.meta.episodes = get_u64(m, "episodes", kMaxEpisodes, path);
+  c.trainer.episode = get_u64(m, "episode", c.meta.episodes, path);
+  c.trainer.total_steps = get_u64(m, "total_steps", UINT64_MAX / 4, path);
+  c.meta.successes = get_u64(m, "successes", c.trainer.episode, path);
+  c.meta.checkpoint_every = get_u64(m, "checkpoint_every", kMaxEpisodes, path);
+  c.meta.world_hash = parse_hex64(field(m, "world_hash", path, ""), path, "/world_hash");
+  const nlohmann::json& rngs = field(m, "rngs", path, "");
+  if (!rngs.is_array() || rngs.empty()) bad(path, "/rngs", "must be a non-empty list");
+  if (rngs.size() > kMaxEntities)
+    bad(path, "/rngs",
+        std::to_string(rngs.size()) + " entities, over the limit " + std::to_string(kMaxEntities));
+  for (std::size_t k = 0; k < rngs.size(); ++k) {
+    const std::string at = "/rngs/" + std::to_string(k);
+    if (!rngs[k].is_array() || rngs[k].size() != 4) bad(path, at, "must be 4 hex strings");
+    learning::Rng::State st{};
+    for (std::size_t i = 0; i < 4; ++i)
+      st.s[i] = parse_hex64(rngs[k][i], path, at + "/" + std::to_string(i));
+    c.trainer.rngs.push_back(st);
+  }
+  c.meta.options = field(m, "options", path, "");
+  (void)get_string(c.meta.options, "record_episodes", kMaxEpisodeList, path, "/options");
+  if (!field(c.meta.options, "record_strict", path, "/options").is_boolean())
+    bad(path, "/options/record_strict", "must be true or false");
+  (void)get_u64(c.meta.options, "placements", kMaxPlacements, path, "/options");
+  c.meta.experiment = field(m, "experiment", path, "");
+
+  const nlohmann::json& files = field(m, "files", path, "");
+  if (!files.is_array() || files.size() > 2 * kMaxEntities + 2)
+    bad(path, "/files",
+        "must be a list of at most " + std::to_string(2 * kMaxEntities + 2) + " files");
+  std::set<std::string> names, roles;
+  for (std::size_t k = 0; k < files.size(); ++k) {
+    const std::string at = "/files/" + std::to_string(k);
+    const std::string name = get_string(files[k], "name", 128, path, at);
+    const std::string role = get_string(files[k], "role", 16, path, at);
+    const std::uint64_t bytes = get_u64(files[k], "bytes", std::uint64_t{1} << 40, path, at);
+    const std::uint64_t hash =
+        parse_hex64(field(files[k], "fnv1a64", path, at), path, at + "/fnv1a64");
+    if (name.find('/') != std::string::npos || name.rfind("checkpoint-", 0) != 0 ||
+        name.find("..") != std::string::npos)
+      bad(path, at + "/name", "bad file name " + name);
+    if (role != "visits" && role != "metrics" &&
+        (role_entity(role) < 0 || role_entity(role) >= static_cast<int>(rngs.size())))
+      bad(path, at + "/role", "'" + role + "' is not visits, metrics, q<i> or v<i> of an entity");
+    if (!names.insert(name).second || !roles.insert(role).second)
+      bad(path, at, "repeats a file name or role");
+    std::error_code ec;
+    const auto size = fs::file_size(dir / name, ec);
+    if (ec) throw InputError((dir / name).string() + ": checkpoint file missing or unreadable");
+    if (size != bytes)
+      throw InputError((dir / name).string() + ": checkpoint file corrupt (" +
+                       std::to_string(size) + " bytes, checkpoint.json says " +
+                       std::to_string(bytes) + ")");
+    const std::string content = slurp(dir / name);
+    if (hash_of(content) != hash)
+      throw InputError((dir / name).string() + ": checkpoint file corrupt (size or hash mismatch)");
+    if (role == "metrics") c.metrics_csv = content;
+  }
+  for (const char* role : {"visits", "metrics", "q0"})
+    if (!roles.count(role)) bad(path, "/files", std::string("no file of role ") + role);
   return c;
 }
 
@@ -267,8 +379,11 @@ void restore_checkpoint(const fs::path& dir, const Checkpoint& checkpoint,
     const fs::path path = dir / f.at("name").get<std::string>();
     if (role == "visits") visits_name = path.string();
     if (role.size() < 2 || (role[0] != 'q' && role[0] != 'v') || role == "visits") continue;
-    const int i = std::stoi(role.substr(1));
-    if (i < 0 || i >= trainer.num_entities()) throw InputError(path.string() + ": bad entity");
+    const int i = role_entity(role);  // checked by read_checkpoint
+    if (i < 0 || i >= trainer.num_entities())
+      throw InputError((dir / kCheckpointFile).string() + ": /files: role " + role +
+                       " names no entity of the run (it has " +
+                       std::to_string(trainer.num_entities()) + ")");
     if (role[0] == 'q') {
       trainer.q(i) = learning::load_any_q_table(path, trainer.num_states(), trainer.num_actions(),
                                                 nullptr, config.max_table_bytes);
@@ -278,6 +393,8 @@ void restore_checkpoint(const fs::path& dir, const Checkpoint& checkpoint,
     }
   }
   if (visits_name.empty()) throw InputError((dir / kCheckpointFile).string() + ": no visit counts");
+  // Each decision of any entity updates a table entry at most once per entity.
+  const std::uint64_t max_total = 2 * checkpoint.trainer.total_steps + 16;
   const std::string in = slurp(visits_name);
   std::size_t at = 0;
   if (in.size() < sizeof kVisitsMagic ||
@@ -289,8 +406,8 @@ void restore_checkpoint(const fs::path& dir, const Checkpoint& checkpoint,
           static_cast<std::uint32_t>(trainer.num_entities()))
     throw InputError(visits_name + ": visit counts of another version or entity count");
   for (int i = 0; i < trainer.num_entities(); ++i) {
-    take_visits(in, at, trainer.q_visits(i), visits_name);
-    take_visits(in, at, trainer.v_visits(i), visits_name);
+    take_visits(in, at, trainer.q_visits(i), max_total, visits_name);
+    take_visits(in, at, trainer.v_visits(i), max_total, visits_name);
   }
   trainer.set_state(checkpoint.trainer);
 }
