@@ -3,6 +3,7 @@
 #include <chrono>
 #include <filesystem>
 #include <iostream>
+#include <vector>
 
 #include "tools/pitch/cli_error.h"
 #include "tools/pitch/commands.h"
@@ -46,7 +47,8 @@ void run_reproduce(const ReproduceOptions& o, CliContext& ctx) {
   ReportOptions report;
   report.out = out / "report";
   report.quiet = o.quiet;
-  int failed = 0;
+  // Every sweep file is loaded and checked before anything is written.
+  std::vector<worlds::Sweep> sweeps;
   for (const char* name : kReproduceSweeps) {
     const fs::path file = dir / name;
     if (!fs::is_regular_file(file)) {
@@ -55,6 +57,22 @@ void run_reproduce(const ReproduceOptions& o, CliContext& ctx) {
     }
     worlds::Sweep sweep = worlds::load_sweep(file.string());
     if (o.quick) sweep = worlds::quick_variant(sweep);
+    check_sweep_names(sweep);
+    sweeps.push_back(std::move(sweep));
+  }
+  if (sweeps.empty()) throw UsageError(dir.string() + ": none of the paper's sweep files");
+  for (const worlds::Sweep& sweep : sweeps) {
+    const fs::path sweep_out = out / (sweep.name + (o.quick ? "-quick" : ""));
+    const std::string why = output_dir_problem(sweep_out, "sweep");
+    if (!why.empty() && !fs::exists(sweep_out / "sweep.json"))
+      throw UsageError(sweep_out.string() + ": " + why);
+  }
+  {
+    const std::string why = output_dir_problem(report.out, "report");
+    if (!why.empty()) throw UsageError(report.out.string() + ": " + why);
+  }
+  int failed = 0;
+  for (const worlds::Sweep& sweep : sweeps) {
     SweepOptions so;
     so.out = out / (sweep.name + (o.quick ? "-quick" : ""));
     so.jobs = o.jobs;

@@ -20,6 +20,7 @@ struct SweepCliOptions {
 
 void run_sweep_command(SweepCliOptions& opt, CliContext& ctx) {
   const worlds::Sweep sweep = worlds::load_sweep(opt.file);
+  check_sweep_names(sweep);  // its name becomes the default directory
   opt.run.out = opt.out.empty() ? std::filesystem::path("runs") / ("sweep-" + sweep.name)
                                 : std::filesystem::path(opt.out);
   opt.run.command = ctx.command;

@@ -57,6 +57,8 @@ std::string csv_cell(const nlohmann::json& v) {
 }
 
 /// Checks or prepares the sweep directory on the writer; returns an error message or "".
+/// The directory follows the one output-directory rule (output_dir_problem): it is marked with
+/// a sweep manifest.json first, then gets runs/ and sweep.json (the sweep's identity).
 std::string prepare_sweep_dir(const worlds::Sweep& sweep, const SweepOptions& o) {
   const nlohmann::json description = sweep_description(sweep);
   std::error_code ec;
@@ -67,20 +69,29 @@ std::string prepare_sweep_dir(const worlds::Sweep& sweep, const SweepOptions& o)
     } catch (const std::exception& e) {
       return e.what();
     }
+    if (fs::exists(o.out / kManifestFile)) {
+      const std::string why = output_dir_problem(o.out, "sweep");
+      if (!why.empty()) return o.out.string() + ": " + why;
+    }
     if (!o.resume)
       return o.out.string() +
              ": holds a sweep already; add --resume to continue it or choose "
              "another --out";
     if (old != description)
-      return o.out.string() + ": holds a different sweep (" + old.value("name", "?") +
+      return o.out.string() + ": holds a different sweep (" +
+             (old.is_object() ? old.value("name", "?") : std::string("?")) +
              ", other values or seeds); choose another --out";
-  } else if (fs::exists(o.out) && !fs::is_empty(o.out, ec)) {
-    return o.out.string() +
-           ": exists, is not empty and is not a sweep directory; choose another --out";
+  } else {
+    const std::string why = output_dir_problem(o.out, "sweep");
+    if (!why.empty()) return o.out.string() + ": " + why;
   }
-  fs::create_directories(o.out / "runs", ec);
-  if (ec) return o.out.string() + ": cannot create directory: " + ec.message();
   try {
+    fs::create_directories(o.out, ec);
+    if (ec) return o.out.string() + ": cannot create directory: " + ec.message();
+    if (!fs::exists(o.out / kManifestFile))
+      write_json(o.out / kManifestFile, directory_manifest("sweep"));
+    fs::create_directories(o.out / "runs", ec);
+    if (ec) return o.out.string() + ": cannot create directory: " + ec.message();
     write_json(o.out / "sweep.json", description);
   } catch (const std::exception& e) {
     return e.what();
@@ -122,8 +133,18 @@ std::vector<SweepJob> plan_jobs(const worlds::Sweep& sweep) {
   return jobs;
 }
 
+std::string job_problem(const fs::path& sweep_dir, const SweepJob& job) {
+  return run_problem(run_dir(sweep_dir, job));
+}
+
 bool job_finished(const fs::path& sweep_dir, const SweepJob& job) {
-  return fs::is_regular_file(run_dir(sweep_dir, job) / "summary.json");
+  return job_problem(sweep_dir, job).empty();
+}
+
+void check_sweep_names(const worlds::Sweep& sweep) {
+  check_path_name(sweep.name, sweep.path + ": name (the sweep's name, used for its directory)");
+  for (const SweepJob& job : plan_jobs(sweep))
+    check_path_name(job.id, sweep.path + ": job id (from the vary labels)");
 }
 
 nlohmann::json build_index(const worlds::Sweep& sweep, const fs::path& dir,
@@ -139,7 +160,8 @@ nlohmann::json build_index(const worlds::Sweep& sweep, const fs::path& dir,
                           {"values", values},
                           {"seed", job.seed},
                           {"dir", "runs/" + job.id}};
-    if (job_finished(dir, job)) {
+    const std::string problem = job_problem(dir, job);
+    if (problem.empty()) {
       row["status"] = "done";
       try {
         row["summary"] = read_json(run_dir(dir, job) / "summary.json");
@@ -150,6 +172,9 @@ nlohmann::json build_index(const worlds::Sweep& sweep, const fs::path& dir,
     } else if (errors.count(job.id)) {
       row["status"] = "failed";
       row["error"] = errors.at(job.id);
+    } else if (fs::exists(run_dir(dir, job) / "summary.json")) {
+      row["status"] = "failed";  // finished once, but no longer verifiably complete
+      row["error"] = problem;
     } else {
       row["status"] = "pending";
     }
@@ -206,6 +231,7 @@ SweepOutcome run_sweep(const worlds::Sweep& sweep, const SweepOptions& o) {
     outcome.writer = false;
     return outcome;
   }
+  check_sweep_names(sweep);  // every rank: before anything is written
   std::string message = cluster.rank == 0 ? prepare_sweep_dir(sweep, o) : "";
   if (!cluster_broadcast(cluster, message.empty(), message)) {
     if (cluster.rank == 0) throw InputError(message);
@@ -306,8 +332,12 @@ SweepOutcome run_sweep(const worlds::Sweep& sweep, const SweepOptions& o) {
     outcome.ran += r;
     outcome.skipped += s;
   }
-  outcome.failed = static_cast<int>(all_errors.size());
-  write_index(o.out, build_index(sweep, o.out, all_errors));
+  // Success is what the disk proves: every job verifiably complete (a resumed sweep reran the
+  // rest), not only "no job threw".
+  const nlohmann::json index = build_index(sweep, o.out, all_errors);
+  write_index(o.out, index);
+  outcome.failed = 0;
+  for (const auto& job : index["jobs"]) outcome.failed += job["status"] != "done";
   return outcome;
 }
 

@@ -44,13 +44,20 @@ struct SweepOutcome {
   int total = 0;
   int ran = 0;
   int skipped = 0;  ///< finished before (--resume)
-  int failed = 0;
+  int failed = 0;   ///< jobs not verifiably complete at the end (failed, or left broken)
   double wall_seconds = 0.0;
   bool writer = true;  ///< this process wrote the index (rank 0)
 };
 
-/// A job is finished when its run directory holds summary.json (written last, atomically).
+/// Why a job's run directory is not verifiably complete ("" when it is): read_run's checks
+/// (a valid manifest, summary.json and metrics.csv that agree, the recorded trajectories).
+std::string job_problem(const std::filesystem::path& sweep_dir, const SweepJob& job);
+
+/// A job is finished when job_problem finds nothing; anything else is rerun by --resume.
 bool job_finished(const std::filesystem::path& sweep_dir, const SweepJob& job);
+
+/// InputError when the sweep's name or a job id cannot name a directory (check_path_name).
+void check_sweep_names(const worlds::Sweep& sweep);
 
 /// Runs the sweep (locally, or split over MPI ranks under mpirun) and writes the index.
 /// InputError when `out` holds another sweep or an unfinished one without `resume`.
