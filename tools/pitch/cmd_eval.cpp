@@ -94,9 +94,18 @@ void run_eval(const EvalOptions& opt, CliContext& ctx) {
   } else {
     throw UsageError(run.dir.string() + ": nothing to evaluate for a run without an experiment");
   }
-  const std::filesystem::path out = opt.out.empty() ? run.dir : std::filesystem::path(opt.out);
-  std::filesystem::create_directories(out);
+  namespace fs = std::filesystem;
+  const fs::path out = opt.out.empty() ? run.dir : fs::path(opt.out);
+  std::error_code ec;
+  const bool into_run = opt.out.empty() || fs::equivalent(out, run.dir, ec);
+  // Another directory follows the one output-directory rule (an eval directory of its own).
+  if (!into_run) prepare_output_dir(out, "eval");
   write_json(out / "eval.json", result);
+  if (!into_run) {
+    nlohmann::json manifest = directory_manifest("eval");
+    manifest["run"] = run.dir.string();
+    write_json(out / kManifestFile, manifest);
+  }
   if (!opt.quiet) std::cout << report << "written to " << (out / "eval.json").string() << "\n";
   ctx.exit_code = kExitOk;
 }
@@ -112,7 +121,8 @@ void add_eval(CLI::App& app, CliContext& ctx) {
       ->check(CLI::Range(0, 100000));
   sub->add_option("--seed", opt->seed, "Seed of the placements and tie-breaking (default 1)")
       ->check(CLI::Range(std::int64_t{0}, INT64_MAX));
-  sub->add_option("--out", opt->out, "Directory for eval.json (default RUN)");
+  sub->add_option("--out", opt->out,
+                  "Directory for eval.json (default RUN); absent, empty or an earlier eval's");
   sub->add_flag("--quiet", opt->quiet, "Print nothing");
   sub->callback([opt, &ctx] { run_eval(*opt, ctx); });
 }

@@ -4,6 +4,9 @@
 
 #include "tools/pitch/commands.h"
 #include "tools/report/run_render.h"
+#include "tools/runs/output_files.h"
+#include "tools/runs/run_files.h"
+#include "tools/runs/run_reader.h"
 
 namespace pitch::cli {
 
@@ -20,7 +23,8 @@ void add_render(CLI::App& app, CliContext& ctx) {
   sub->add_option("run", opt->run, "Run directory (from pitch train)")->required();
   sub->add_option("--episodes", opt->render.episodes,
                   "Episodes to draw, e.g. 1,10,20,last (default: all recorded)");
-  sub->add_option("--out", opt->out, "Image directory (default RUN/images)");
+  sub->add_option("--out", opt->out,
+                  "Image directory (default RUN/images); absent, empty or an earlier render's");
   sub->add_option("--width", opt->render.width, "Image width in pixels (default 800)")
       ->check(CLI::Range(64, 8192));
   sub->add_option("--height", opt->render.height, "Image height in pixels (default 560)")
@@ -31,7 +35,18 @@ void add_render(CLI::App& app, CliContext& ctx) {
     RenderRunOptions o = opt->render;
     o.out = opt->out;
     o.grid = !opt->no_grid;
+    if (!o.out.empty()) {
+      // The run is checked before anything is written; another directory follows the one
+      // output-directory rule (an images directory of its own).
+      (void)runs::read_run(opt->run);
+      runs::prepare_output_dir(o.out, "images");
+    }
     const auto files = render_run(opt->run, o);
+    if (!o.out.empty()) {
+      nlohmann::json manifest = runs::directory_manifest("images");
+      manifest["run"] = opt->run;
+      runs::write_json(o.out / runs::kManifestFile, manifest);
+    }
     if (!opt->quiet)
       for (const auto& f : files) std::cout << f.string() << "\n";
     ctx.exit_code = 0;

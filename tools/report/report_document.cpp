@@ -444,6 +444,9 @@ nlohmann::json write_report(const ReportOptions& o) {
   std::vector<std::string> warnings;
   const std::vector<ReportRun> runs = load_report_runs(o.inputs, warnings);
   const std::vector<ReportExperiment> experiments = group_runs(runs);
+  // Every input is read and checked above; only now is anything written. The report directory
+  // follows the one output-directory rule: a report's own manifest.json or nothing.
+  prepare_output_dir(o.out, "report");
   std::error_code ec;
   fs::create_directories(o.out / "images", ec);
   if (ec) throw runs::InputError(o.out.string() + ": cannot create directory: " + ec.message());
@@ -490,6 +493,9 @@ nlohmann::json write_report(const ReportOptions& o) {
   write_file_atomic(o.out / "report.md", doc.markdown());
   write_file_atomic(o.out / "report.html", doc.html("pitch decision report"));
   write_json(o.out / "report.json", report);
+  nlohmann::json manifest = directory_manifest("report");
+  manifest["inputs"] = inputs;
+  write_json(o.out / kManifestFile, manifest);
   return report;
 }
 
