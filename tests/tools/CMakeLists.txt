@@ -22,3 +22,10 @@ target_compile_definitions(sweep_report_tests PRIVATE PITCH_BINARY="$<TARGET_FIL
                                                       $<$<BOOL:${MPI_FOUND}>:PITCH_TEST_MPI=1>)
 add_dependencies(sweep_report_tests pitch)
 gtest_discover_tests(sweep_report_tests PROPERTIES TIMEOUT 120)
+# The run-directory layer against hostile input: the output-directory rule, escaping names,
+# strict cross-checked readers, directories of killed commands (docs/reliability.md).
+add_executable(rundir_test rundir_test.cpp cli_runner.cpp)
+target_link_libraries(rundir_test PRIVATE GTest::gtest_main nlohmann_json::nlohmann_json)
+target_compile_definitions(rundir_test PRIVATE PITCH_BINARY="$<TARGET_FILE:pitch>")
+add_dependencies(rundir_test pitch)
+gtest_discover_tests(rundir_test PROPERTIES TIMEOUT 600)

@@ -10,7 +10,10 @@
 
 #include <chrono>
 #include <csignal>
+#include <cstdio>
+#include <cstdlib>
 #include <fstream>
+#include <functional>
 #include <nlohmann/json.hpp>
 #include <random>
 #include <set>
@@ -118,6 +121,13 @@ void expect_same_run(const fs::path& reference, const fs::path& run) {
   EXPECT_FALSE(fs::exists(run / "checkpoint.json"));
 }
 
+/// The seed of the kill times: PITCH_TEST_SEED when set (to replay a failure), else fresh.
+unsigned kill_seed() {
+  if (const char* env = std::getenv("PITCH_TEST_SEED"))
+    return static_cast<unsigned>(std::stoul(env));
+  return std::random_device{}();
+}
+
 TEST(Resume, RandomSigkillsThenResumeFinishIdentically) {
   TempDir tmp("resume_kill");
   // Four entities sharing experience with 1/n step sizes: every table and visit count matters.
@@ -130,38 +140,52 @@ TEST(Resume, RandomSigkillsThenResumeFinishIdentically) {
                           std::chrono::steady_clock::now() - start)
                           .count();
 
-  const unsigned seed = std::random_device{}();
-  SCOPED_TRACE("kill-time seed " + std::to_string(seed));
+  const unsigned seed = kill_seed();
+  std::cout << "resume test: kill-time seed " << seed << " (replay with PITCH_TEST_SEED=" << seed
+            << ")\n";
+  SCOPED_TRACE("kill-time seed " + std::to_string(seed) + " (PITCH_TEST_SEED)");
   std::mt19937 rng(seed);
-  // Kill moments spread over about one uninterrupted run's time (+ a little): some land
-  // during episodes, some during checkpoint writes, some in start-up.
+  // Rounds 0 and 1 kill in the start-up window on purpose (the first milliseconds: the run
+  // directory being created, its mark, config.yaml, the first checkpoint); later rounds
+  // spread over about one uninterrupted run's time, landing in episodes and checkpoint writes.
+  std::uniform_int_distribution<long> startup(0, 3000);
   std::uniform_int_distribution<long> delay(0, ref_us + ref_us / 4);
   const fs::path run = tmp.path() / "run";
   const std::string first = train + run.string() + " --checkpoint-every 7";
-  int kills = 0, resumes = 0;
-  bool started = false;
-  for (int round = 0; round < 6; ++round) {
-    const bool resume = started && fs::exists(run / "checkpoint.json");
-    const std::string args = resume ? "train --resume " + run.string() + " --quiet" : first;
+  const std::string resume_args = "train --resume " + run.string() + " --quiet";
+  int kills = 0, resumes = 0, restarts = 0;
+  for (int round = 0; round < 8; ++round) {
+    const bool resume = fs::exists(run / "checkpoint.json");
     resumes += resume;
-    started = true;
-    Child child(words(args), tmp.path() / "log.txt");
-    std::this_thread::sleep_for(std::chrono::microseconds(delay(rng)));
+    restarts += !resume && round > 0;
+    Child child(words(resume ? resume_args : first), tmp.path() / "log.txt");
+    const bool ensure = round >= 6 && resumes == 0;
+    if (ensure) {
+      // No kill has left a checkpoint yet: make sure one does (the first one is written at
+      // once), so that the resume path is exercised whatever the seed.
+      wait_for_file(child, run / "checkpoint.json");
+    }
+    std::this_thread::sleep_for(
+        std::chrono::microseconds(round < 2 || ensure ? startup(rng) : delay(rng)));
     child.signal(SIGKILL);
     const int code = child.wait();
-    if (code == 0) break;  // finished before the kill
-    ASSERT_EQ(code, 128 + SIGKILL) << slurp(tmp.path() / "log.txt");
+    if (code == 0) {
+      if (resumes > 0) break;  // finished before the kill
+      continue;                // finished without a resume yet: go on (the run restarts)
+    }
+    ASSERT_EQ(code, 128 + SIGKILL) << "round " << round << ": " << slurp(tmp.path() / "log.txt");
     ++kills;
     // Never a corrupt file: a checkpoint that exists is complete (resume verifies hashes).
   }
   if (!fs::exists(run / "summary.json") || fs::exists(run / "checkpoint.json")) {
-    const std::string args = fs::exists(run / "checkpoint.json")
-                                 ? "train --resume " + run.string() + " --quiet"
-                                 : first;  // killed before even the first checkpoint
-    const CommandResult r = run_pitch(args);
+    const bool resume = fs::exists(run / "checkpoint.json");
+    resumes += resume;
+    const CommandResult r = run_pitch(resume ? resume_args : first);  // or killed before it
     ASSERT_EQ(r.exit_code, 0) << r.err;
   }
-  std::cout << "resume test: " << kills << " kills, " << resumes << " resumes\n";
+  std::cout << "resume test: " << kills << " kills, " << resumes << " resumes, " << restarts
+            << " restarts with the same --out\n";
+  EXPECT_GE(resumes, 1) << "the test must exercise pitch train --resume";
   expect_same_run(tmp.path() / "ref", run);
 }
 
@@ -202,6 +226,108 @@ TEST(Resume, SigintAndSigtermCheckpointThenExit130And143) {
   const CommandResult again = run_pitch("train --resume " + run.string());
   EXPECT_EQ(again.exit_code, 2);
   EXPECT_NE(again.err.find("the run is finished"), std::string::npos) << again.err;
+}
+
+/// checkpoint.json's /checksum as pitch computes it: FNV-1a 64 (hex) of the compact dump
+/// without /checksum. Lets a test forge a "consistent" hostile checkpoint.
+std::string checksum_of(nlohmann::json j) {
+  j.erase("checksum");
+  const std::string text = j.dump();
+  std::uint64_t h = 0xcbf29ce484222325ULL;
+  for (unsigned char c : text) h = (h ^ c) * 0x100000001b3ULL;
+  char buf[17];
+  std::snprintf(buf, sizeof buf, "%016llx", static_cast<unsigned long long>(h));
+  return buf;
+}
+
+TEST(Resume, ACorruptOrHostileCheckpointIsALocatedRefusal) {
+  TempDir tmp("resume_corrupt");
+  const std::string train =
+      "train " + kBall + " --episodes 400 --seed 4 --record-episodes none --quiet --out ";
+  const fs::path made = tmp.path() / "made";
+  Child child(words(train + made.string() + " --checkpoint-every 5"), tmp.path() / "log.txt");
+  wait_for_file(child, made / "checkpoint.json");
+  child.signal(SIGKILL);
+  child.wait();
+  ASSERT_TRUE(fs::exists(made / "checkpoint.json"));
+  const nlohmann::json good = nlohmann::json::parse(slurp(made / "checkpoint.json"));
+  ASSERT_EQ(good.at("checksum"), checksum_of(good));
+
+  struct Case {
+    std::string name;
+    std::function<void(std::string&, nlohmann::json&)> edit;  // text edits, or JSON + checksum
+    std::string needle;
+  };
+  const std::vector<Case> cases = {
+      {"one digit of the episode",
+       [](std::string& text, nlohmann::json&) {
+         const auto at = text.find("\"episode\": ");
+         char& d = text[at + 11];
+         d = d == '9' ? '8' : static_cast<char>(d + 1);
+       },
+       "checkpoint.json: /checksum: "},
+      {"one digit of an RNG state",
+       [](std::string& text, nlohmann::json&) {
+         const auto at = text.find("\"rngs\": [[\"") + 11;
+         text[at] = text[at] == '0' ? '1' : '0';
+       },
+       "checkpoint.json: /checksum: "},
+      {"no checksum", [](std::string&, nlohmann::json& j) { j.erase("checksum"); },
+       "/checksum: missing"},
+      {"a huge entity count",
+       [](std::string&, nlohmann::json& j) {
+         const nlohmann::json one = j["rngs"][0];
+         j["rngs"] = nlohmann::json::array();
+         for (int i = 0; i < 100000; ++i) j["rngs"].push_back(one);
+         j["checksum"] = checksum_of(j);
+       },
+       "/rngs: 100000 entities, over the limit"},
+      {"a huge placement count",
+       [](std::string&, nlohmann::json& j) {
+         j["options"]["placements"] = 2000000000;
+         j["checksum"] = checksum_of(j);
+       },
+       "/options/placements: 2000000000 is over the limit"},
+      {"a bad role",
+       [](std::string&, nlohmann::json& j) {
+         j["files"][0]["role"] = "qx";
+         j["checksum"] = checksum_of(j);
+       },
+       "/files/0/role: 'qx'"},
+      {"a bad RNG hex",
+       [](std::string&, nlohmann::json& j) {
+         j["rngs"][0][0] = "zz";
+         j["checksum"] = checksum_of(j);
+       },
+       "/rngs/0/0: 'zz' is not 16 hex digits"},
+      {"an episode past the run's",
+       [](std::string&, nlohmann::json& j) {
+         j["episode"] = 5000;
+         j["checksum"] = checksum_of(j);
+       },
+       "/episode: 5000 is over the limit 400"},
+      {"the previous format version", [](std::string&, nlohmann::json& j) { j["version"] = 1; },
+       "/version: checkpoint version 1"},
+  };
+  int n = 0;
+  for (const Case& c : cases) {
+    SCOPED_TRACE(c.name);
+    const fs::path run = tmp.path() / ("c" + std::to_string(n++));
+    fs::copy(made, run, fs::copy_options::recursive);
+    std::string text = slurp(run / "checkpoint.json");
+    nlohmann::json j = good;
+    c.edit(text, j);
+    if (j != good) text = j.dump(2);
+    std::ofstream(run / "checkpoint.json") << text;
+    const CommandResult r = run_pitch("train --resume " + run.string() + " --quiet");
+    EXPECT_EQ(r.exit_code, 2) << r.err;
+    EXPECT_NE(r.err.find(c.needle), std::string::npos) << r.err;
+    EXPECT_EQ(std::count(r.err.begin(), r.err.end(), '\n'), 1) << r.err;
+    EXPECT_FALSE(fs::exists(run / "summary.json"));
+  }
+  // The untouched checkpoint resumes.
+  const CommandResult ok = run_pitch("train --resume " + made.string() + " --quiet");
+  EXPECT_EQ(ok.exit_code, 0) << ok.err;
 }
 
 /// A small tmpfs, unmounted by the destructor; mounted() is false where mount is not allowed.

@@ -118,6 +118,51 @@ TEST(SweepCli, ResumeSkipsFinishedJobsAndRedoesTheRest) {
   EXPECT_EQ(run_pitch("sweep " + g.string() + " --resume --out " + out.string()).exit_code, 2);
 }
 
+TEST(SweepCli, ResumeRerunsEveryJobThatIsNotVerifiablyComplete) {
+  TempDir tmp("sweep_verify");
+  const fs::path f = write(tmp.path(), "s.yaml", small_sweep());
+  const fs::path out = tmp.path() / "out";
+  ASSERT_EQ(run_pitch("sweep " + f.string() + " --quiet --out " + out.string()).exit_code, 0);
+  const std::string before = results(out);
+  // summary.json present but corrupt (a string where a number belongs); metrics.csv of another
+  // job cut to its header: both jobs must be rerun, not skipped.
+  const fs::path s2 = out / "runs" / "sarsa_s2" / "summary.json";
+  auto summary = nlohmann::json::parse(slurp(s2));
+  summary["episodes"] = "twelve";
+  std::ofstream(s2) << summary.dump();
+  const fs::path m1 = out / "runs" / "optimized-sarsa_s1" / "metrics.csv";
+  const std::string metrics = slurp(m1);
+  std::ofstream(m1) << metrics.substr(0, metrics.find('\n') + 1);
+  const CommandResult r = run_pitch("sweep " + f.string() + " --resume --out " + out.string());
+  ASSERT_EQ(r.exit_code, 0) << r.err;
+  EXPECT_NE(r.out.find("2 ran, 2 already finished, 0 failed"), std::string::npos) << r.out;
+  const auto index = nlohmann::json::parse(slurp(out / "index.json"));
+  for (const auto& job : index["jobs"]) EXPECT_EQ(job["status"], "done") << job.dump();
+  EXPECT_EQ(results(out), before);
+  // The sweep directory is pitch's by its own manifest; a user's directory is refused.
+  EXPECT_NE(slurp(out / "manifest.json").find("\"sweep\""), std::string::npos);
+  fs::create_directories(tmp.path() / "mine");
+  std::ofstream(tmp.path() / "mine" / "manifest.json") << "{}";
+  const CommandResult mine =
+      run_pitch("sweep " + f.string() + " --quiet --out " + (tmp.path() / "mine").string());
+  EXPECT_EQ(mine.exit_code, 2) << mine.err;
+  EXPECT_NE(mine.err.find("not a pitch sweep directory"), std::string::npos) << mine.err;
+}
+
+TEST(SweepCli, ReproduceChecksEverySweepBeforeWritingAnything) {
+  TempDir tmp("reproduce_bad");
+  const fs::path sweeps = tmp.path() / "sweeps";
+  fs::create_directories(sweeps);
+  write(sweeps, "ball_finding.yaml", small_sweep());
+  write(sweeps, "shoot_vs_keeper.yaml", "name: k\nworld: " + kWorld + "\nseeds: [1, x]\n");
+  const fs::path out = tmp.path() / "out";
+  const CommandResult r =
+      run_pitch("reproduce --quiet --sweeps " + sweeps.string() + " --out " + out.string());
+  EXPECT_EQ(r.exit_code, 2) << r.err;
+  EXPECT_NE(r.err.find("shoot_vs_keeper.yaml:3"), std::string::npos) << r.err;
+  EXPECT_FALSE(fs::exists(out)) << "nothing may be written before every sweep is checked";
+}
+
 TEST(SweepCli, MpiRunMatchesLocalRun) {
   if (std::system("command -v mpirun > /dev/null 2>&1") != 0) GTEST_SKIP() << "no mpirun";
   TempDir tmp("sweep_mpi");
