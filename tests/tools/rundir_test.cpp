@@ -174,6 +174,12 @@ TEST(RunReaders, EveryFileIsCheckedAndCrossChecked) {
          put(r / "summary.json", s.dump());
        },
        {"summary.json: /episodes"}},
+      {"summary.json a link to a device",
+       [](const fs::path& r) {
+         fs::remove(r / "summary.json");
+         fs::create_symlink("/dev/zero", r / "summary.json");
+       },
+       {"summary.json: not a regular file"}},
       {"empty manifest",
        [](const fs::path& r) { put(r / "manifest.json", ""); },
        {"manifest.json", "not valid JSON"}},

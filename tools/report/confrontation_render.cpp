@@ -7,6 +7,7 @@
 #include "render/render.h"
 #include "tools/runs/errors.h"
 #include "tools/runs/experiment.h"
+#include "tools/runs/output_files.h"
 #include "tools/runs/trajectory_file.h"
 
 namespace pitch::report {
@@ -22,8 +23,7 @@ struct TeamTrajectory {
 };
 
 TeamTrajectory read_team_csv(const fs::path& path) {
-  std::ifstream in(path);
-  if (!in) throw runs::InputError(path.string() + ": cannot read");
+  std::istringstream in(read_file(path));
   std::string line;
   std::getline(in, line);
   const auto columns = static_cast<std::size_t>(std::count(line.begin(), line.end(), ',') + 1);
@@ -47,6 +47,11 @@ TeamTrajectory read_team_csv(const fs::path& path) {
     if (v.size() != columns)
       throw runs::InputError(path.string() + ":" + std::to_string(row) + ": expected " +
                              std::to_string(columns) + " values");
+    for (std::size_t k : {std::size_t{3}, std::size_t{4}})
+      if (!(v[k] == -1.0 || v[k] == 0.0 || v[k] == 1.0))
+        throw runs::InputError(path.string() + ":" + std::to_string(row) +
+                               (k == 3 ? ": possession" : ": steal") +
+                               " must be -1 (none), 0 (home) or 1 (away)");
     t.ball.push_back({v[1], v[2]});
     t.possession.push_back(static_cast<int>(v[3]));
     t.steal.push_back(static_cast<int>(v[4]));

@@ -345,8 +345,8 @@ Checkpoint read_checkpoint(const fs::path& dir) {
         name.find("..") != std::string::npos)
       bad(path, at + "/name", "bad file name " + name);
     if (role != "visits" && role != "metrics" &&
-        (role_entity(role) < 0 || role_entity(role) >= static_cast<int>(rngs.size())))
-      bad(path, at + "/role", "'" + role + "' is not visits, metrics, q<i> or v<i> of an entity");
+        (role_entity(role) < 0 || role_entity(role) >= static_cast<int>(kMaxEntities)))
+      bad(path, at + "/role", "'" + role + "' is not visits, metrics, q<i> or v<i> (i < 4096)");
     if (!names.insert(name).second || !roles.insert(role).second)
       bad(path, at, "repeats a file name or role");
     std::error_code ec;

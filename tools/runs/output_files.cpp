@@ -61,7 +61,11 @@ void write_file_atomic(const fs::path& path, std::string_view content) {
 
 std::string read_file(const fs::path& path, std::uint64_t max_bytes) {
   std::error_code ec;
-  if (fs::is_directory(path, ec)) throw InputError(path.string() + ": is a directory, not a file");
+  const fs::file_status st = fs::status(path, ec);
+  if (!fs::exists(st)) throw InputError(path.string() + ": cannot open file (it does not exist)");
+  if (fs::is_directory(st)) throw InputError(path.string() + ": is a directory, not a file");
+  if (!fs::is_regular_file(st))
+    throw InputError(path.string() + ": not a regular file (a device, FIFO or socket)");
   const auto size = fs::file_size(path, ec);
   if (!ec && size > max_bytes)
     throw InputError(path.string() + ": " + std::to_string(size) + " bytes, more than the " +

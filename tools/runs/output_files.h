@@ -21,8 +21,9 @@ inline constexpr const char* kManifestFormat = "pitch-manifest";
 /// Throws std::runtime_error naming the path on failure.
 void write_file_atomic(const std::filesystem::path& path, std::string_view content);
 
-/// Reads a whole file; throws InputError naming the path when it cannot or when it is larger
-/// than `max_bytes` (checked before reading).
+/// Reads a whole regular file; throws InputError naming the path when it cannot, when it is
+/// not a regular file (a device would never end) or when it is larger than `max_bytes`
+/// (checked before reading).
 std::string read_file(const std::filesystem::path& path,
                       std::uint64_t max_bytes = std::uint64_t{1} << 32);
 
