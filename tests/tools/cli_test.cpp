@@ -263,7 +263,8 @@ TEST(CliBallFinding, TrainRenderEvalEndToEnd) {
   EXPECT_EQ(e["start"]["steps"], summary["greedy_steps"]);
   EXPECT_EQ(e["start"]["optimal_steps"], 17);
 
-  // A table from another world is refused.
+  // A run whose config.yaml was edited after training (its table is of another world) is
+  // refused: manifest.json's world hash no longer matches, before the table is even read.
   std::filesystem::copy_file(run / "config.yaml", dir.path() / "config.bak");
   {
     std::string cfg = slurp(run / "config.yaml");
@@ -272,7 +273,9 @@ TEST(CliBallFinding, TrainRenderEvalEndToEnd) {
   }
   const CommandResult other = run_pitch("eval " + run.string());
   EXPECT_EQ(other.exit_code, 2);
-  EXPECT_NE(other.err.find("trained on another world"), std::string::npos) << other.err;
+  EXPECT_NE(other.err.find("manifest.json: /world_content_hash"), std::string::npos) << other.err;
+  EXPECT_NE(other.err.find("config.yaml was changed after training"), std::string::npos)
+      << other.err;
 }
 
 }  // namespace

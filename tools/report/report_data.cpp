@@ -106,7 +106,8 @@ std::vector<ReportRun> load_report_runs(const std::vector<fs::path>& inputs,
                                  ": malformed job entry: " + e.what());
         }
       }
-    } else if (fs::is_regular_file(in / "summary.json")) {
+    } else if (fs::exists(in / "summary.json") || fs::exists(in / "manifest.json")) {
+      // A run directory, or what is left of one: read_run says precisely what is wrong.
       ReportRun r = read_one(in, in.filename().string());
       const std::string algo = r.files.summary.value("algo", std::string("?"));
       r.values = {{"algo", algo}, {"world", r.files.world.name}};
