@@ -6,3 +6,5 @@ foreach(module learning sim render agents worlds runs tools)
     add_subdirectory(${module})
   endif()
 endforeach()
+# The hostile-input corpus runs the pitch binary (tests/hostile/README.md).
+add_subdirectory(hostile)
