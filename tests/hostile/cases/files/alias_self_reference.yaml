@@ -1,0 +1,6 @@
+extends: grid.yaml
+a: &a [*a]
+# cmd: validate {file}
+# exit: 2
+# where: {file}:2:\d+: 
+# xfail: crash: SIGSEGV (a self-referencing anchor)

@@ -1,0 +1,7 @@
+extends: grid.yaml
+...
+name: b
+# cmd: validate {file}
+# exit: 2
+# where: {file}:\d+:\d+: 
+# xfail: a second YAML document is silently ignored (exit 0)

@@ -1,0 +1,7 @@
+extends: grid.yaml
+---
+[1, 2
+# cmd: validate {file}
+# exit: 2
+# where: {file}:\d+:\d+: 
+# xfail: a second YAML document is silently ignored (exit 0)

@@ -1,0 +1,7 @@
+extends: grid.yaml
+learning:
+  epsilon: {start: 0.2, start: 0.3}
+# cmd: validate {file}
+# exit: 2
+# where: {file}:3:\d+: learning\.epsilon\.start: duplicate key
+# xfail: the duplicate-key error gives the last key only, not the key path

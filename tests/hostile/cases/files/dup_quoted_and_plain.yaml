@@ -1,0 +1,6 @@
+extends: grid.yaml
+"seed": 1
+seed: 2
+# cmd: validate {file}
+# exit: 2
+# where: {file}:3:\d+: seed: duplicate key

@@ -1,0 +1,6 @@
+extends: bf.yaml
+learning: {max_table_mb: 1}
+training: {episodes: 1}
+# cmd: train {file} --quiet --out out
+# exit: 2
+# where: {file}(:\d+:\d+)?: learning\.max_table_mb

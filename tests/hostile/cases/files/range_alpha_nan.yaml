@@ -1,0 +1,5 @@
+extends: grid.yaml
+learning: {alpha: .nan}
+# cmd: validate {file}
+# exit: 2
+# where: {file}:2:\d+: learning\.alpha: 

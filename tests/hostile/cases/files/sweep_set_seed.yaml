@@ -1,0 +1,6 @@
+world: grid.yaml
+set: {seed: 4}
+seeds: [1]
+# cmd: sweep {file} --quiet --out sw
+# exit: 2
+# where: {file}:2:\d+: (set\.)?seed

@@ -1,0 +1,8 @@
+world: grid.yaml
+seeds: [1]
+---
+seeds: [2]
+# cmd: sweep {file} --quiet --out sw
+# exit: 2
+# where: {file}:\d+:\d+: 
+# xfail: a second YAML document is silently ignored (exit 0)

@@ -1,0 +1,7 @@
+extends: grid.yaml
+learning:
+    alpha: 0.5
+  gamma: 0.9
+# cmd: validate {file}
+# exit: 2
+# where: {file}:\d+:\d+: .*YAML syntax

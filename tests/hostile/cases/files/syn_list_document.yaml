@@ -1,0 +1,5 @@
+- a
+- b
+# cmd: validate {file}
+# exit: 2
+# where: {file}:1:1: 

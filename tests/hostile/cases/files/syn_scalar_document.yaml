@@ -1,0 +1,4 @@
+42
+# cmd: validate {file}
+# exit: 2
+# where: {file}:1:1: 

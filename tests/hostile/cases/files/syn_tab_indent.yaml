@@ -1,0 +1,6 @@
+extends: grid.yaml
+learning:
+	alpha: 0.5
+# cmd: validate {file}
+# exit: 2
+# where: {file}:\d+:\d+: .*YAML syntax

@@ -1,0 +1,6 @@
+extends: grid.yaml
+? [a, b]
+: 1
+# cmd: validate {file}
+# exit: 2
+# where: {file}:2:\d+: 
