@@ -427,7 +427,7 @@ def run_case(case, pitch, fixtures, base, timeout):
         lines.pop()
     if len(lines) != 1:
         problems.append(f"stderr has {len(lines)} lines, expected 1")
-    elif case.where:
+    elif case.where and case.where != "-":
         pattern = expand(case.where, env)
         if not re.search(pattern, lines[0]):
             problems.append(f"stderr does not match /{pattern}/")
