@@ -52,17 +52,23 @@ inline void report_pipeline(const std::filesystem::path& dir, const BaseRun& run
     const auto runs = pitch::report::load_report_runs({dir, dir}, warnings);
     for (const auto& e : pitch::report::group_runs(runs)) {
       for (const auto& f : e.figures) {
-        std::vector<double> values;
-        for (const auto& c : e.configs)
+        // As report_document: per configuration the values of the runs that have the figure
+        // (NaN left out), its mean and CI; tests between consecutive configurations.
+        std::vector<std::vector<double>> per_config;
+        for (const auto& c : e.configs) {
+          std::vector<double> values;
           for (const auto* r : c.runs) {
-            // As report_document's values_of: runs without the figure (NaN) are left out.
             const double x = pitch::report::figure_value(*r, f);
             if (!std::isnan(x)) values.push_back(x);
             (void)pitch::report::converged(*r);
           }
-        (void)pitch::report::mean_ci(values);
-        (void)pitch::report::welch_t_test(values, values);
-        (void)pitch::report::mann_whitney_u(values, values);
+          (void)pitch::report::mean_ci(values);
+          per_config.push_back(std::move(values));
+        }
+        for (std::size_t i = 1; i < per_config.size(); ++i) {
+          (void)pitch::report::welch_t_test(per_config[i - 1], per_config[i]);
+          (void)pitch::report::mann_whitney_u(per_config[i - 1], per_config[i]);
+        }
       }
       for (const auto& curve : e.curves)
         for (const auto& c : e.configs)
