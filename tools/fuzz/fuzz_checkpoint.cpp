@@ -4,7 +4,8 @@
 // rewrites the size and FNV-1a hash of every file checkpoint.json names to match the files
 // given (bit 2; without it the fuzzer could hardly get past the hash check). The rest is
 // checkpoint.json, then parts separated by a line "#file", each a file name, a newline and the
-// file's bytes. Only InputError may come out; anything else is a finding.
+// file's bytes. Only InputError and TableFileError (both exit 2 in the CLI) may come out;
+// anything else is a finding.
 #include <cstdint>
 #include <filesystem>
 #include <memory>
@@ -82,6 +83,7 @@ extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size
     // The restored trainer must be usable: one more episode.
     (void)trainer.run_episode();
   } catch (const pitch::runs::InputError&) {
+  } catch (const pitch::learning::TableFileError&) {  // the CLI's exit 2 with the table's name
   }
   return 0;
 }
