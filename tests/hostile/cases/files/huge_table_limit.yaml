@@ -3,4 +3,4 @@ learning: {max_table_mb: 1}
 training: {episodes: 1}
 # cmd: train {file} --quiet --out out
 # exit: 2
-# where: {file}(:\d+:\d+)?: learning\.max_table_mb
+# where: \.yaml:\d+:\d+: experiment\.grid: .*max_table_mb
