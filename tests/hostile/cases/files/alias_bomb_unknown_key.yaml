@@ -11,4 +11,3 @@ a8: &a8 [*a7, *a7, *a7, *a7, *a7, *a7, *a7, *a7, *a7, *a7]
 # cmd: validate {file}
 # exit: 2
 # where: {file}:\d+:\d+: 
-# xfail: alias bomb: aliases are expanded without a limit (hang)

@@ -13,4 +13,3 @@ learning:
 # cmd: validate {file}
 # exit: 2
 # where: {file}:\d+:\d+: 
-# xfail: alias bomb: aliases are expanded without a limit (hang)

@@ -3,4 +3,3 @@ a: &a [*a]
 # cmd: validate {file}
 # exit: 2
 # where: {file}:2:\d+: 
-# xfail: crash: SIGSEGV (a self-referencing anchor)

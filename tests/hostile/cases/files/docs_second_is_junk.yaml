@@ -4,4 +4,3 @@ extends: grid.yaml
 # cmd: validate {file}
 # exit: 2
 # where: {file}:\d+:\d+: 
-# xfail: a second YAML document is silently ignored (exit 0)

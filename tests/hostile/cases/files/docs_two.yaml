@@ -4,4 +4,3 @@ name: b
 # cmd: validate {file}
 # exit: 2
 # where: {file}:\d+:\d+: .*(document|YAML)
-# xfail: a second YAML document is silently ignored (exit 0)

@@ -3,4 +3,3 @@
 # cmd: validate {file}
 # exit: 2
 # where: {file}:\d+:\d+: 
-# xfail: a second YAML document is silently ignored (exit 0)

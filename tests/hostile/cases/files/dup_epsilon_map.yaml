@@ -4,4 +4,3 @@ learning:
 # cmd: validate {file}
 # exit: 2
 # where: {file}:3:\d+: learning\.epsilon\.start: duplicate key
-# xfail: the duplicate-key error gives the last key only, not the key path

@@ -3,4 +3,3 @@ learning: {alpha: 0.5, alpha: 0.6}
 # cmd: validate {file}
 # exit: 2
 # where: {file}:2:\d+: learning\.alpha: duplicate key
-# xfail: the duplicate-key error gives the last key only, not the key path

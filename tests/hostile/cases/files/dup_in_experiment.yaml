@@ -6,4 +6,3 @@ experiment:
 # cmd: validate {file}
 # exit: 2
 # where: {file}:5:\d+: experiment\.rows: duplicate key
-# xfail: the duplicate-key error gives the last key only, not the key path

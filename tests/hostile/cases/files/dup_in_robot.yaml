@@ -6,4 +6,3 @@ teams:
 # cmd: validate {file}
 # exit: 2
 # where: {file}:5:\d+: teams\.home\.robots\.0\.start: duplicate key
-# xfail: the duplicate-key error gives the last key only, not the key path

@@ -5,4 +5,3 @@ learning:
 # cmd: validate {file}
 # exit: 2
 # where: {file}:4:\d+: learning\.alpha: duplicate key
-# xfail: the duplicate-key error gives the last key only, not the key path

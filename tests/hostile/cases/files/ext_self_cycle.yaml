@@ -2,4 +2,3 @@ extends: ext_self_cycle.yaml
 # cmd: validate {file}
 # exit: 2
 # where: ext_self_cycle\.yaml:1:\d+: extends: .*cycle
-# xfail: the cycle error has no LINE:COL

@@ -2,6 +2,5 @@ extends: b.yaml
 # cmd: validate {file}
 # exit: 2
 # where: \.yaml:1:\d+: extends: .*cycle
-# xfail: the cycle error has no LINE:COL
 #== file b.yaml
 extends: ext_two_cycle.yaml

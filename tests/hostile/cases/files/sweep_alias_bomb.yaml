@@ -12,4 +12,3 @@ a8: &a8 [*a7, *a7, *a7, *a7, *a7, *a7, *a7, *a7, *a7, *a7]
 # cmd: sweep {file} --quiet --out sw
 # exit: 2
 # where: {file}:\d+:\d+: 
-# xfail: alias bomb: aliases are expanded without a limit (hang)

@@ -16,4 +16,3 @@ seeds: [1]
 # cmd: sweep {file} --quiet --out sw
 # exit: 2
 # where: {file}:\d+:\d+: (vary|seeds)
-# xfail: 10^12 configurations: every one is loaded before anything is checked (hang)

@@ -5,4 +5,3 @@ seeds: [2]
 # cmd: sweep {file} --quiet --out sw
 # exit: 2
 # where: {file}:\d+:\d+: 
-# xfail: a second YAML document is silently ignored (exit 0)
