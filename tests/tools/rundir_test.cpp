@@ -126,7 +126,7 @@ TEST(OutputDir, NamesThatBecomePathsCannotEscapeRuns) {
     SCOPED_TRACE(name);
     const CommandResult r =
         run_pitch("train " + kWindy + " --episodes 2 --quiet --set 'name=\"" + name + "\"'", cwd);
-    expect_refusal(r, {"cannot name a directory"});
+    expect_refusal(r, {"name", "cannot name a"});
   }
   EXPECT_FALSE(fs::exists(tmp.path() / "escaped-sarsa-1"));
   EXPECT_FALSE(fs::exists(cwd / "runs"));

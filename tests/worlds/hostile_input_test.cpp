@@ -209,14 +209,15 @@ TEST(HostileInput, DeepNestingIsRefusedAtTheLevelPastTheLimit) {
   EXPECT_LT(seconds([&] { unclosed = text_error("a: " + std::string((1 << 20) - 10, '[')); }), 1.0);
   EXPECT_EQ(unclosed, "w.yaml:1:68: maps and lists nested deeper than 64 levels");
   // Brackets in quotes, comments, block scalars and plain text do not count.
-  std::string brackets(100, '[');
+  std::string brackets(70, '[');  // past the nesting limit, within a name's 128 bytes
   EXPECT_NO_THROW(load_world_text("name: \"" + brackets + "\"\n# " + brackets +
                                       "\nexperiment: {kind: gridworld, rows: 2, cols: 2, start: "
                                       "[0, 0], goal: [1, 1], rewards: {step: -1}} # " +
                                       brackets + "\n",
                                   "w.yaml"));
-  EXPECT_EQ(load_world_text("name: |\n  " + brackets + "\n  " + brackets + "\nseed: 3\n", "w").name,
-            brackets + "\n" + brackets + "\n");
+  const std::string b60(60, '[');  // a name holds no line break: a folded block scalar
+  EXPECT_EQ(load_world_text("name: >-\n  " + b60 + "\n  " + b60 + "\nseed: 3\n", "w").name,
+            b60 + " " + b60);
   EXPECT_EQ(load_world_text("name: a" + brackets + "\n", "w").name, "a" + brackets);
   EXPECT_EQ(load_world_text("name: '" + brackets + "''s'\n", "w").name, brackets + "'s");
   // An alias may not carry the nesting past the limit either.
@@ -509,19 +510,20 @@ TEST(HostileInput, ShootBucketListsAreBounded) {
 }
 
 TEST(HostileInput, SweepValuesReachTheWorldUnchanged) {
-  // Sweep values travel as flow YAML text: strings with line breaks, commas or colons must not
-  // be folded or split on the way.
+  // Sweep values travel as flow YAML text: strings with commas or colons must not be folded or
+  // split on the way, and a line break arrives too (a name holding one is then refused).
   TempDir dir("flow");
   dir.write("w.yaml", "name: w\n");
+  EXPECT_THROW(load_sweep_text("world: w.yaml\nseeds: [1]\nvary:\n  n:\n    values:\n"
+                               "      a: {name: \"x\\ny\"}\n",
+                               "s.yaml", dir.path().string()),
+               ConfigError);
   const Sweep s = load_sweep_text(
-      "world: w.yaml\nseeds: [1]\nvary:\n  n:\n    values:\n      a: {name: \"x\\ny\"}\n"
+      "world: w.yaml\nseeds: [1]\nvary:\n  n:\n    values:\n      a: {name: \"x y\"}\n"
       "      b: {name: \"p, q: r\"}\n",
       "s.yaml", dir.path().string());
   ASSERT_EQ(s.factors.size(), 1u);
-  EXPECT_EQ(s.factors[0].values[0].overrides[0].assignment, "name=\"x\\ny\"");
-  EXPECT_EQ(
-      load_world_text("name: w\n", "w", {s.factors[0].values[0].overrides[0].assignment}).name,
-      "x\ny");
+  EXPECT_EQ(s.factors[0].values[0].overrides[0].assignment, "name=\"x y\"");
   EXPECT_EQ(
       load_world_text("name: w\n", "w", {s.factors[0].values[1].overrides[0].assignment}).name,
       "p, q: r");

@@ -2,8 +2,10 @@
 // Draws a run's recorded training trajectories (one image each and overlaid) and its greedy path.
 #include <iostream>
 
+#include "tools/pitch/cli_error.h"
 #include "tools/pitch/commands.h"
 #include "tools/report/run_render.h"
+#include "tools/runs/experiment.h"
 #include "tools/runs/output_files.h"
 #include "tools/runs/run_files.h"
 #include "tools/runs/run_reader.h"
@@ -35,13 +37,25 @@ void add_render(CLI::App& app, CliContext& ctx) {
     RenderRunOptions o = opt->render;
     o.out = opt->out;
     o.grid = !opt->no_grid;
+    try {  // the list's syntax, before anything is read or written
+      runs::parse_episode_list(o.episodes, UINT64_MAX, true);
+    } catch (const runs::InputError& e) {
+      throw UsageError(std::string("--episodes: ") + e.what());
+    }
     if (!o.out.empty()) {
       // The run is checked before anything is written; another directory follows the one
       // output-directory rule (an images directory of its own).
       (void)runs::read_run(opt->run);
       runs::prepare_output_dir(o.out, "images");
     }
-    const auto files = render_run(opt->run, o);
+    std::vector<std::filesystem::path> files;
+    try {
+      files = render_run(opt->run, o);
+    } catch (const runs::InputError& e) {
+      const std::string what = e.what();
+      if (what.rfind("episode list", 0) != 0) throw;
+      throw UsageError("--episodes: " + what);
+    }
     if (!o.out.empty()) {
       nlohmann::json manifest = runs::directory_manifest("images");
       manifest["run"] = opt->run;

@@ -23,6 +23,9 @@ struct SimulateFlags {
 };
 
 void run_simulate(const SimulateFlags& opt, CliContext& ctx) {
+  if (!(opt.run.seconds >= 1e-3 && opt.run.seconds <= 1e6))  // NaN passes CLI11's range check
+    throw UsageError("--seconds: " + format_double(opt.run.seconds) +
+                     " is not a number of seconds in [0.001, 1000000]");
   std::vector<worlds::Override> overrides;
   for (const auto& o : opt.overrides) overrides.push_back(worlds::Override::set(o));
   if (opt.seed >= 0)

@@ -66,6 +66,15 @@ void run_train(const TrainOptions& opt, CliContext& ctx) {
   // SIGINT / SIGTERM: finish the episode, checkpoint, exit 130 / 143 (docs/reliability.md).
   install_stop_handlers();
   job.stop = [] { return stop_signal().load(); };
+  if (!job.resume) {
+    try {  // the flag's own check, before anything is written
+      runs::parse_episode_list(job.experiment.record_episodes,
+                               static_cast<std::uint64_t>(world.training.episodes),
+                               !job.experiment.record_strict);
+    } catch (const runs::InputError& e) {
+      throw UsageError(std::string("--record-episodes: ") + e.what());
+    }
+  }
   try {
     train_world(world, job);
   } catch (const runs::Interrupted& e) {
