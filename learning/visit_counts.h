@@ -30,6 +30,17 @@ class VisitCounts {
     if (n != UINT32_MAX) ++n;
     return n;
   }
+  /// Sets the visits of `key` (restoring a checkpoint); 0 leaves a hashed table without it.
+  void set(std::uint64_t key, std::uint32_t count) {
+    if (sparse_) {
+      if (count == 0)
+        hashed_.erase(key);
+      else
+        hashed_[key] = count;
+    } else {
+      dense_[key] = count;
+    }
+  }
   /// Visits of `key` so far.
   std::uint64_t count(std::uint64_t key) const {
     if (!sparse_) return dense_[key];

@@ -173,8 +173,7 @@ void take_visits(const std::string& in, std::size_t& at, learning::VisitCounts& 
     if (total > max_total)
       throw InputError(path.string() + ": more visits than the checkpoint's decisions (" +
                        std::to_string(max_total) + ")");
-    // VisitCounts has no setter: replaying the increments costs no more than training did.
-    for (std::uint32_t c = 0; c < count; ++c) visits.increment(key);
+    visits.set(key, count);  // at once: a crafted count of 2^32-1 must not replay increments
   }
 }
 
