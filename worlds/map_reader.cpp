@@ -76,40 +76,41 @@ double parse_number(const Value& v, const std::string& path) {
   return x;
 }
 
-std::int64_t parse_integer(const Value& v, const std::string& path) {
+namespace {
+
+/// The integer of scalar `v` into `x`; false when it has more than 64 bits. Anything that is not
+/// a whole number is a ConfigError.
+bool read_int64(const Value& v, const std::string& path, std::int64_t& x) {
   if (!v.is_scalar() || v.quoted)
     throw ConfigError(v.mark, path, "expected an integer, got " + kind_name(v));
   const std::string& s = v.scalar;
-  std::int64_t x = 0;
   const char* begin = s.data();
   const char* end = s.data() + s.size();
   if (begin != end && *begin == '+') ++begin;
   const auto [ptr, ec] = std::from_chars(begin, end, x);
-  if (ec == std::errc::result_out_of_range && ptr == end)
-    throw ConfigError(v.mark, path, "integer out of range (beyond 64 bits): '" + excerpt(s) + "'");
+  if (ec == std::errc::result_out_of_range && ptr == end) return false;
   if (ec != std::errc() || ptr != end)
     throw ConfigError(v.mark, path, "expected an integer, got '" + excerpt(s) + "'");
+  return true;
+}
+
+}  // namespace
+
+std::int64_t parse_integer(const Value& v, const std::string& path) {
+  std::int64_t x = 0;
+  if (!read_int64(v, path, x))
+    throw ConfigError(v.mark, path,
+                      "integer out of range (beyond 64 bits): '" + excerpt(v.scalar) + "'");
   return x;
 }
 
 std::int64_t parse_integer(const Value& v, const std::string& path, std::int64_t lo,
                            std::int64_t hi) {
-  const auto range = [&] {
-    return "must be in [" + std::to_string(lo) + ", " + std::to_string(hi) + "], got " +
-           excerpt(v.scalar);
-  };
-  if (!v.is_scalar() || v.quoted)
-    throw ConfigError(v.mark, path, "expected an integer, got " + kind_name(v));
-  const std::string& s = v.scalar;
   std::int64_t x = 0;
-  const char* begin = s.data();
-  const char* end = s.data() + s.size();
-  if (begin != end && *begin == '+') ++begin;
-  const auto [ptr, ec] = std::from_chars(begin, end, x);
-  if (ec == std::errc::result_out_of_range && ptr == end) throw ConfigError(v.mark, path, range());
-  if (ec != std::errc() || ptr != end)
-    throw ConfigError(v.mark, path, "expected an integer, got '" + excerpt(s) + "'");
-  if (x < lo || x > hi) throw ConfigError(v.mark, path, range());
+  if (!read_int64(v, path, x) || x < lo || x > hi)
+    throw ConfigError(v.mark, path,
+                      "must be in [" + std::to_string(lo) + ", " + std::to_string(hi) + "], got " +
+                          excerpt(v.scalar));
   return x;
 }
 
