@@ -1,7 +1,7 @@
 // libFuzzer target: the run-directory readers of `pitch eval`, `pitch render`, `pitch report`.
 // The first byte picks the reader: 0 read_metrics, 1 read_trajectory (the rest split at a line
 // "#areas" into the trajectory and its _areas.csv), 2 read_json, 3 read_run (the rest split at
-// lines "#file" into config.yaml, summary.json, manifest.json). Only UsageError (or the
+// lines "#file" into config.yaml, summary.json, manifest.json). Only InputError (or the
 // world loader's ConfigError for config.yaml) may come out.
 #include <cstdint>
 #include <string>

@@ -1,6 +1,7 @@
 #include "tools/runs/run_reader.h"
 
 #include <charconv>
+#include <cmath>
 #include <set>
 #include <sstream>
 
@@ -311,6 +312,9 @@ MetricsColumns read_metrics(const fs::path& path) {
       if (comma == std::string::npos || ec != std::errc() || ptr != e)
         throw InputError(path.string() + ":" + std::to_string(number) +
                          ": malformed value in column '" + m.names[i] + "'");
+      if (!std::isfinite(x))  // pitch writes no NaN or infinity: the figures would be poisoned
+        throw InputError(path.string() + ":" + std::to_string(number) + ": value " +
+                         std::string(b, e) + " in column '" + m.names[i] + "' is not finite");
       m.columns[m.names[i]].push_back(x);
       start = comma + 1;
     }

@@ -1,5 +1,8 @@
 #include "tools/runs/trajectory_file.h"
 
+#include <cmath>
+#include <type_traits>
+
 #include <charconv>
 #include <cstdio>
 #include <sstream>
@@ -16,9 +19,12 @@ std::filesystem::path areas_path(const std::filesystem::path& path) {
   return path.parent_path() / (path.stem().string() + "_areas.csv");
 }
 
+/// A whole field as a number; a NaN or infinite double is no field pitch writes.
 template <typename T>
 bool parse_field(std::string_view s, T& out) {
   const auto [ptr, ec] = std::from_chars(s.data(), s.data() + s.size(), out);
+  if constexpr (std::is_floating_point_v<T>)
+    if (!std::isfinite(out)) return false;
   return ec == std::errc() && ptr == s.data() + s.size();
 }
 
