@@ -6,6 +6,7 @@
 #include <set>
 
 #include "tools/runs/errors.h"
+#include "tools/runs/kinds.h"
 #include "tools/runs/output_files.h"
 
 namespace pitch::report {
@@ -27,17 +28,6 @@ bool contains_any(const std::string& s, std::initializer_list<const char*> words
   for (const char* w : words)
     if (s.find(w) != std::string::npos) return true;
   return false;
-}
-
-/// Lower is better for counts of steps, episodes, seconds and faults; higher otherwise.
-bool lower_better(const std::string& name) {
-  if (contains_any(name, {"per_second"})) return false;
-  // From the learner's (home) side: the opponent's figures, own goals, conceded and lost balls,
-  // faults and anything measured in steps or time are better small.
-  if (contains_any(name, {"away", "own_goal", "conceded", "lost", "fault", "steps", "episode",
-                          "seconds", "time"}))
-    return true;
-  return !contains_any(name, {"success", "rate", "ratio", "goal", "return", "share"});
 }
 
 }  // namespace
@@ -168,11 +158,14 @@ std::vector<ReportExperiment> group_runs(const std::vector<ReportRun>& runs) {
       if (contains_any(n, {"rate", "ratio", "goal"}) &&
           std::find(e.curves.begin(), e.curves.end(), n) == e.curves.end())
         e.curves.push_back(n);
-    // Figures: the primary curve's final value first, then convergence, then the others.
+    // Figures: the primary curve's final value first, then convergence, then the others; which
+    // way is better comes from the kind's descriptor (tools/runs/kinds.h), never from the name.
+    const ReportRun& any = *e.configs.front().runs.front();
+    const worlds::ExperimentKind kind = any.files.world.kind;
     for (std::size_t i = 0; i < e.curves.size(); ++i)
       if (i == 0 || contains_any(e.curves[i], {"rate", "ratio", "goal", "return"}))
-        e.figures.push_back({"final " + e.curves[i], lower_better(e.curves[i]), false});
-    const ReportRun& any = *e.configs.front().runs.front();
+        if (const auto lower = runs::lower_is_better(kind, e.curves[i]))
+          e.figures.push_back({"final " + e.curves[i], *lower, false});
     e.has_convergence = any.files.summary.contains("converged_episode");
     std::vector<Figure> summary_figures;
     if (e.has_convergence) summary_figures.push_back({"converged_episode", true, true});
@@ -180,7 +173,8 @@ std::vector<ReportExperiment> group_runs(const std::vector<ReportRun>& runs) {
          {"greedy_steps", "goal_rate_greedy", "goal_rate_random", "goal_rate_scripted",
           "epoch_success_share", "wall_seconds", "decisions_per_second"})
       if (any.files.summary.contains(k) && any.files.summary[k].is_number())
-        summary_figures.push_back({k, lower_better(k), true});
+        if (const auto lower = runs::lower_is_better(kind, k))
+          summary_figures.push_back({k, *lower, true});
     if (e.has_convergence && any.files.summary.contains("wall_seconds"))
       summary_figures.push_back({"seconds_to_convergence", true, false});
     e.figures.insert(e.figures.begin() + (e.figures.empty() ? 0 : 1), summary_figures.begin(),
