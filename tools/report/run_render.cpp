@@ -78,9 +78,28 @@ std::string episode_caption(std::uint64_t e, const MetricsColumns& m, std::size_
   return text;
 }
 
+/// A ball-finding trajectory as pitch wrote it: with its area sequence, every area on the grid.
+Trajectory read_ball_finding_trajectory(const RunFiles& run, const fs::path& path) {
+  Trajectory t = read_trajectory(path);
+  const auto& g = run.world.ball_finding.grid;
+  const long areas = static_cast<long>(g.cols) * g.rows + 2;
+  const fs::path areas_file = path.parent_path() / (path.stem().string() + "_areas.csv");
+  if (t.areas.empty() && !t.agent.empty())
+    throw runs::InputError(areas_file.string() + ": missing (the area sequence of " +
+                           path.filename().string() + ")");
+  for (std::size_t i = 0; i < t.areas.size(); ++i)
+    if (t.areas[i] >= areas)
+      throw runs::InputError(areas_file.string() + ":" + std::to_string(i + 2) + ": area " +
+                             std::to_string(t.areas[i]) + " is not on the " +
+                             std::to_string(areas) + "-area grid of config.yaml");
+  return t;
+}
+
 std::vector<fs::path> render_ball_finding(const RunFiles& run, const RenderRunOptions& o) {
   const fs::path out = o.out.empty() ? run.dir / "images" : o.out;
-  fs::create_directories(out);
+  const fs::path greedy_file = run.dir / "trajectories" / "greedy.csv";
+  if (!fs::exists(greedy_file))  // written by every finished ball-finding run
+    throw runs::InputError(greedy_file.string() + ": missing (summary.json says the run finished)");
   const auto recorded = recorded_episodes(run.dir);
   const std::uint64_t total = run.summary.value("episodes", std::uint64_t{0});
   std::vector<std::uint64_t> wanted =
@@ -91,14 +110,22 @@ std::vector<fs::path> render_ball_finding(const RunFiles& run, const RenderRunOp
                              " was not recorded (recorded: " + list_text(recorded) +
                              "; train with --record-episodes to keep others)");
   const MetricsColumns metrics = read_metrics(run.dir / "metrics.csv");
+  // Every file is read and checked before the first image is written.
+  std::vector<Trajectory> episodes;
+  for (auto e : wanted)
+    episodes.push_back(
+        read_ball_finding_trajectory(run, run.dir / "trajectories" / episode_file_name(e)));
+  const Trajectory greedy = read_ball_finding_trajectory(run, greedy_file);
+  fs::create_directories(out);
 
   render::Renderer renderer;
   std::vector<fs::path> written;
   std::vector<std::vector<sim::Pose>> paths;
   std::vector<render::LegendEntry> legend;
   Trajectory last;
-  for (auto e : wanted) {
-    const Trajectory t = read_trajectory(run.dir / "trajectories" / episode_file_name(e));
+  for (std::size_t k = 0; k < wanted.size(); ++k) {
+    const std::uint64_t e = wanted[k];
+    const Trajectory& t = episodes[k];
     render::Scene scene = base_scene(run.world, o);
     render::add_trajectory(scene, t.agent, {});
     add_start_and_ball(scene, run.world, t);
@@ -124,8 +151,8 @@ std::vector<fs::path> render_ball_finding(const RunFiles& run, const RenderRunOp
     renderer.render_png(scene, file);
     written.push_back(file);
   }
-  if (fs::exists(run.dir / "trajectories" / "greedy.csv")) {
-    const Trajectory t = read_trajectory(run.dir / "trajectories" / "greedy.csv");
+  {
+    const Trajectory& t = greedy;
     render::Scene scene = base_scene(run.world, o);
     render::TrajectoryStyle style;
     style.color = render::rgb(0x56B4E9);

@@ -175,7 +175,15 @@ void prepare_output_dir(const fs::path& dir, std::string_view what) {
     }
   } else {
     fs::create_directories(dir, ec);
-    if (ec) throw InputError(shown(dir) + ": cannot create directory: " + ec.message());
+    if (ec) {
+      // No permission, a read-only or full file system: the machine refuses, not the input.
+      const auto e = static_cast<std::errc>(ec.value());
+      const std::string what = shown(dir) + ": cannot create directory: " + ec.message();
+      if (e == std::errc::permission_denied || e == std::errc::operation_not_permitted ||
+          e == std::errc::read_only_file_system || e == std::errc::no_space_on_device)
+        throw std::runtime_error(what);
+      throw InputError(what);
+    }
   }
   // The mark first (it replaces an old manifest atomically): from here on the directory is
   // pitch's whatever happens. It also proves that the directory is writable.
