@@ -121,11 +121,12 @@ void expect_same_run(const fs::path& reference, const fs::path& run) {
   EXPECT_FALSE(fs::exists(run / "checkpoint.json"));
 }
 
-/// The seed of the kill times: PITCH_TEST_SEED when set (to replay a failure), else fresh.
+/// The seed of the kill times: PITCH_TEST_SEED when set (other seeds, or a failure to replay),
+/// else a fixed one, so that every run of the suite kills at the same drawn moments.
 unsigned kill_seed() {
   if (const char* env = std::getenv("PITCH_TEST_SEED"))
     return static_cast<unsigned>(std::stoul(env));
-  return std::random_device{}();
+  return 20261215u;
 }
 
 TEST(Resume, RandomSigkillsThenResumeFinishIdentically) {
