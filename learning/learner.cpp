@@ -35,7 +35,6 @@ class SarsaLearner final : public Base<Q> {
     sarsa_update(this->q_, t.s, t.a, t.reward, t.s2, t.a2, this->alpha(t, episode), this->p_.gamma,
                  t.terminal);
   }
-  Algorithm algorithm() const override { return Algorithm::Sarsa; }
 };
 
 template <class Q>
@@ -46,7 +45,6 @@ class QLearner final : public Base<Q> {
     q_learning_update(this->q_, t.s, t.a, t.reward, t.s2, this->alpha(t, episode), this->p_.gamma,
                       t.terminal);
   }
-  Algorithm algorithm() const override { return Algorithm::QLearning; }
   bool off_policy() const override { return true; }
 };
 
@@ -59,7 +57,6 @@ class OptimizedSarsaLearner final : public Base<Q> {
     optimized_sarsa_update(this->q_, std::span<Q* const>(peers_), t.s, t.a, t.reward, t.s2, t.a2,
                            this->alpha(t, episode), this->p_.beta, this->p_.gamma, t.terminal);
   }
-  Algorithm algorithm() const override { return Algorithm::OptimizedSarsa; }
 
  private:
   std::vector<Q*> peers_;
@@ -78,7 +75,6 @@ class Td0Learner final : public Base<Q> {
                                             : this->p_.alpha->at(episode);
     td0_update(v_, t.s, t.reward, t.s2, alpha_v, this->p_.gamma, t.terminal);
   }
-  Algorithm algorithm() const override { return Algorithm::Td0; }
 
  private:
   VTable& v_;

@@ -41,8 +41,6 @@ class Learner {
   virtual ~Learner() = default;
   /// Applies `t`, made during 0-based episode `episode`, to the actor's table(s).
   virtual void update(const Transition& t, std::uint64_t episode) = 0;
-  /// The algorithm.
-  virtual Algorithm algorithm() const = 0;
   /// Whether the update ignores a' (Q-learning): the trainer then updates before it draws a'
   /// from the updated table; on-policy learners draw a' first and update with it.
   virtual bool off_policy() const { return false; }

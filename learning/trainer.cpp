@@ -133,9 +133,9 @@ void Trainer::build_actors(const std::vector<int>& teams) {
       v_visits_.emplace_back();
   }
   // V tables: one per actor as soon as any actor learns TD(0) (v(i) is then defined for all).
-  for (std::size_t i = 0;
-       i < k && std::find(algos_.begin(), algos_.end(), Algorithm::Td0) != algos_.end(); ++i)
-    v_.emplace_back(states_, config_.initial_q, config_.max_table_bytes);
+  if (std::find(algos_.begin(), algos_.end(), Algorithm::Td0) != algos_.end())
+    for (std::size_t i = 0; i < k; ++i)
+      v_.emplace_back(states_, config_.initial_q, config_.max_table_bytes);
   if (sparse)
     build_learners<SparseQTable>(teams);
   else

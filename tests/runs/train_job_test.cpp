@@ -105,9 +105,11 @@ TEST_P(EveryKind, TrainsThroughTheOneLoopWithTypedFigures) {
   // Every figure column has a direction in the kind's descriptor (the report ranks by it).
   const worlds::World world = load(k);
   std::istringstream header(csv.substr(0, csv.find('\n')));
-  for (std::string column; std::getline(header, column, ',');)
-    if (column != "episode" && column != "epsilon")
+  for (std::string column; std::getline(header, column, ',');) {
+    if (column != "episode" && column != "epsilon") {
       EXPECT_TRUE(lower_is_better(world.kind, column).has_value()) << k.name << ": " << column;
+    }
+  }
   EXPECT_EQ(kind_spec(world.kind).name, k.name);
 }
 

@@ -59,7 +59,8 @@ void add_simulate(CLI::App& app, CliContext& ctx) {
   sub->add_option("--seed", opt->seed,
                   "Seed (overrides seed); refused when the run has no randomness (noise.*, "
                   "--drive random)")
-      ->check(kDecimal & CLI::Range(std::int64_t{0}, INT64_MAX));
+      ->check(kDecimal)
+      ->check(CLI::Range(std::int64_t{0}, INT64_MAX));
   sub->add_option("--drive", opt->run.drive,
                   "Scripted drivers: idle, random or chase (default chase)")
       ->check(CLI::IsMember({"idle", "random", "chase"}));

@@ -107,9 +107,11 @@ void add_train(CLI::App& app, CliContext& ctx) {
   sub->add_option("--algo", opt->algo, "Learning algorithm (overrides learning.algo)")
       ->check(CLI::IsMember({"sarsa", "q-learning", "optimized-sarsa", "td0"}));
   sub->add_option("--episodes", opt->episodes, "Training episodes (overrides training.episodes)")
-      ->check(kDecimal & CLI::Range(std::int64_t{1}, std::int64_t{100'000'000}));
+      ->check(kDecimal)
+      ->check(CLI::Range(std::int64_t{1}, std::int64_t{100'000'000}));
   sub->add_option("--seed", opt->seed, "Seed (overrides seed)")
-      ->check(kDecimal & CLI::Range(std::int64_t{0}, INT64_MAX));
+      ->check(kDecimal)
+      ->check(CLI::Range(std::int64_t{0}, INT64_MAX));
   sub->add_option("--set", opt->overrides, "Override a key: key.path=value (value as YAML)");
   sub->add_option("--out", opt->out, "Run directory (default runs/<world>-<algo>-<seed>)");
   sub->add_option("--record-episodes", opt->experiment.record_episodes,
@@ -120,7 +122,8 @@ void add_train(CLI::App& app, CliContext& ctx) {
       ->check(CLI::Range(0, 100000));
   sub->add_option("--checkpoint-every", opt->checkpoint_every,
                   "Checkpoint every K episodes (overrides training.checkpoint_every; 0: none)")
-      ->check(kDecimal & CLI::Range(std::int64_t{0}, std::int64_t{100'000'000}));
+      ->check(kDecimal)
+      ->check(CLI::Range(std::int64_t{0}, std::int64_t{100'000'000}));
   sub->add_option("--resume", opt->resume,
                   "Continue the run directory RUN from its last checkpoint (no world, no options "
                   "but --checkpoint-every, --quiet, --render)");

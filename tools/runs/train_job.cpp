@@ -15,17 +15,6 @@
 namespace pitch::runs {
 namespace {
 
-learning::TableInfo table_info(const learning::LearnerConfig& c, const worlds::World& w) {
-  learning::TableInfo info;
-  info.algorithm = c.algo;
-  info.alpha = c.alpha.start();
-  info.gamma = c.gamma;
-  info.epsilon = c.epsilon.start();
-  info.beta = c.beta;
-  info.world_hash = w.content_hash;
-  return info;
-}
-
 /// The metrics text of a resumed run: the checkpoint's rows, then the rows trained since.
 std::string joined_metrics(const std::string& before, MetricsTable& since) {
   if (since.rows() == 0) return before;
@@ -101,7 +90,7 @@ nlohmann::json train_world(const worlds::World& world, const TrainJob& job) {
   }
 
   const auto episodes = static_cast<std::uint64_t>(world.training.episodes);
-  const learning::TableInfo info = table_info(config, world);
+  const learning::TableInfo info = learning::make_table_info(config, world.content_hash);
   std::uint64_t successes = 0;
   if (opt.resume) {
     if (resumed.meta.episodes != episodes || resumed.trainer.episode > episodes)
