@@ -2,6 +2,7 @@
 # the episodic environment interface, the trainer, table files, textbook gridworlds.
 add_library(pitch_learning
   algorithm.cpp
+  atomic_file.cpp
   gridworld.cpp
   schedule.cpp
   table_errors.cpp

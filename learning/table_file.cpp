@@ -11,6 +11,8 @@
 #include <string>
 #include <vector>
 
+#include "learning/atomic_file.h"
+
 namespace pitch::learning {
 
 static_assert(std::endian::native == std::endian::little,
@@ -73,63 +75,41 @@ std::uint64_t file_bytes(TableFileKind kind, std::uint64_t actions, std::uint64_
 
 // --- writing -------------------------------------------------------------------------------
 
-class AtomicWriter {
+/// The one atomic writer (learning/atomic_file.h) plus the running checksum; its errors become
+/// TableFileError naming the table file.
+class ChecksummedWriter {
  public:
-  explicit AtomicWriter(const std::filesystem::path& path) : path_(path) {
-    tmp_ = path.string() + ".tmp." + std::to_string(::getpid());
-    fd_ = ::open(tmp_.c_str(), O_WRONLY | O_CREAT | O_TRUNC | O_CLOEXEC, 0644);
-    if (fd_ < 0) throw TableFileError(path.string(), "cannot create " + tmp_ + ": " + errno_text());
-  }
-  ~AtomicWriter() {
-    if (fd_ >= 0) ::close(fd_);
-    if (!committed_) ::unlink(tmp_.c_str());
-  }
+  explicit ChecksummedWriter(const std::filesystem::path& path) : file_(open(path)) {}
   void write(const void* data, std::size_t n) {
     hash_ = fnv1a64(data, n, hash_);
-    raw_write(data, n);
+    guarded([&] { file_.write(data, n); });
   }
   void commit() {
     const std::uint64_t sum = hash_;
-    raw_write(&sum, sizeof(sum));
-    if (::fsync(fd_) != 0) fail("fsync failed");
-    if (::close(fd_) != 0) {
-      fd_ = -1;
-      fail("close failed");
-    }
-    fd_ = -1;
-    if (::rename(tmp_.c_str(), path_.c_str()) != 0) fail("rename from " + tmp_ + " failed");
-    committed_ = true;
-    // Make the rename itself durable.
-    std::filesystem::path dir = path_.parent_path();
-    if (dir.empty()) dir = ".";
-    const int dfd = ::open(dir.c_str(), O_RDONLY | O_DIRECTORY | O_CLOEXEC);
-    if (dfd >= 0) {
-      ::fsync(dfd);
-      ::close(dfd);
-    }
+    guarded([&] {
+      file_.write(&sum, sizeof(sum));
+      file_.commit();
+    });
   }
 
  private:
-  void raw_write(const void* data, std::size_t n) {
-    const char* p = static_cast<const char*>(data);
-    while (n > 0) {
-      const ssize_t w = ::write(fd_, p, n);
-      if (w < 0) {
-        if (errno == EINTR) continue;
-        fail("write failed");
-      }
-      p += w;
-      n -= static_cast<std::size_t>(w);
+  static AtomicFile open(const std::filesystem::path& path) {
+    try {
+      return AtomicFile(path);
+    } catch (const FileWriteError& e) {
+      throw TableFileError(e.path(), e.reason());
     }
   }
-  [[noreturn]] void fail(const std::string& what) {
-    throw TableFileError(path_.string(), what + ": " + errno_text());
+  template <class F>
+  void guarded(F&& f) {
+    try {
+      f();
+    } catch (const FileWriteError& e) {
+      throw TableFileError(e.path(), e.reason());
+    }
   }
 
-  std::filesystem::path path_;
-  std::string tmp_;
-  int fd_ = -1;
-  bool committed_ = false;
+  AtomicFile file_;
   std::uint64_t hash_ = fnv1a64(nullptr, 0);
 };
 
@@ -156,7 +136,7 @@ void write_dense(const std::filesystem::path& path, TableFileKind kind, std::uin
                  const TableInfo& info) {
   unsigned char h[kTableHeaderBytes];
   make_header(h, kind, states, actions, states, initial, info);
-  AtomicWriter w(path);
+  ChecksummedWriter w(path);
   w.write(h, sizeof(h));
   const char* p = reinterpret_cast<const char*>(data);
   std::size_t bytes = n * sizeof(float);
@@ -323,7 +303,7 @@ void save_table(const std::filesystem::path& path, const SparseQTable& q, const 
   unsigned char h[kTableHeaderBytes];
   make_header(h, TableFileKind::SparseQ, q.num_states(), q.num_actions(), q.stored_rows(),
               q.initial_value(), info);
-  AtomicWriter w(path);
+  ChecksummedWriter w(path);
   w.write(h, sizeof(h));
   const std::size_t record = 4 + 4 * static_cast<std::size_t>(q.num_actions());
   std::vector<char> buf;
