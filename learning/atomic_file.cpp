@@ -26,17 +26,15 @@ bool all_digits(std::string_view s) {
   return true;
 }
 
-/// Step 4 of the rule: makes the rename durable. Best effort, as the header says.
-void sync_directory_of(const std::filesystem::path& path) {
-  std::filesystem::path dir = path.parent_path();
-  if (dir.empty()) dir = ".";
-  const int fd = ::open(dir.c_str(), O_RDONLY | O_DIRECTORY | O_CLOEXEC);
+}  // namespace
+
+void sync_directory(const std::filesystem::path& dir) {
+  const std::filesystem::path d = dir.empty() ? std::filesystem::path(".") : dir;
+  const int fd = ::open(d.c_str(), O_RDONLY | O_DIRECTORY | O_CLOEXEC);
   if (fd < 0) return;
   ::fsync(fd);
   ::close(fd);
 }
-
-}  // namespace
 
 FileWriteError::FileWriteError(const std::string& path, const std::string& reason)
     : std::runtime_error(path + ": " + reason), path_(path), reason_(reason) {}
@@ -61,12 +59,30 @@ void AtomicFile::fail(const std::string& what, int err) {
   fd_ = -1;
   ::unlink(tmp_.c_str());
   committed_ = true;  // nothing left for the destructor to remove
+  buffer_.clear();
   throw FileWriteError(path_.string(), what + ": " + std::strerror(err));
 }
 
 void AtomicFile::write(const void* data, std::size_t n) {
   if (fd_ < 0) throw std::logic_error("AtomicFile::write after commit or failure");
   const char* p = static_cast<const char*>(data);
+  if (buffer_.size() + n <= kBufferBytes) {
+    buffer_.append(p, n);
+    return;
+  }
+  flush();
+  if (n < kBufferBytes)
+    buffer_.append(p, n);
+  else
+    write_through(p, n);
+}
+
+void AtomicFile::flush() {
+  write_through(buffer_.data(), buffer_.size());
+  buffer_.clear();
+}
+
+void AtomicFile::write_through(const char* p, std::size_t n) {
   while (n > 0) {
     const ssize_t w = ::write(fd_, p, n);
     if (w < 0) {
@@ -80,13 +96,14 @@ void AtomicFile::write(const void* data, std::size_t n) {
 
 void AtomicFile::commit() {
   if (fd_ < 0) throw std::logic_error("AtomicFile::commit twice or after a failure");
+  flush();
   if (::fsync(fd_) != 0) fail("write failed (fsync)", errno);
   const int fd = fd_;
   fd_ = -1;
   if (::close(fd) != 0) fail("write failed (close)", errno);
   if (::rename(tmp_.c_str(), path_.c_str()) != 0) fail("cannot rename into place", errno);
   committed_ = true;
-  sync_directory_of(path_);
+  sync_directory(path_.parent_path());  // step 4: the rename survives a power cut
 }
 
 void write_file_atomic(const std::filesystem::path& path, std::string_view content) {

@@ -54,7 +54,8 @@ class AtomicFile {
   AtomicFile(const AtomicFile&) = delete;
   AtomicFile& operator=(const AtomicFile&) = delete;
 
-  /// Appends `n` bytes; FileWriteError "write failed: ..." (the temporary file is removed).
+  /// Appends `n` bytes, through a 64 KiB buffer (so many small writes cost few system calls);
+  /// FileWriteError "write failed: ..." here or at commit() (the temporary file is removed).
   void write(const void* data, std::size_t n);
   /// Appends text.
   void write(std::string_view text) { write(text.data(), text.size()); }
@@ -69,9 +70,13 @@ class AtomicFile {
   const std::filesystem::path& temporary_path() const { return tmp_; }
 
  private:
+  static constexpr std::size_t kBufferBytes = 64 * 1024;
+  void flush();
+  void write_through(const char* p, std::size_t n);
   [[noreturn]] void fail(const std::string& what, int err);
 
   std::filesystem::path path_;
+  std::string buffer_;
   std::filesystem::path tmp_;
   int fd_ = -1;
   bool committed_ = false;
@@ -81,6 +86,11 @@ class AtomicFile {
 void write_file_atomic(const std::filesystem::path& path, std::string_view content);
 /// Writes bytes (e.g. an encoded PNG) to `path` by the rule above; FileWriteError on failure.
 void write_file_atomic(const std::filesystem::path& path, std::span<const std::uint8_t> content);
+
+/// fsyncs directory `dir` ("" is the current directory), best effort like step 4 of the rule:
+/// makes removals and renames in it durable. For callers that delete files (old checkpoint
+/// generations); a write by this writer syncs its directory itself.
+void sync_directory(const std::filesystem::path& dir);
 
 /// Whether a file name is one of the writer's temporary files (`<name>.tmp.<digits>` or
 /// `<name>.tmp.<digits>.<digits>`): what a process killed mid-write leaves behind.

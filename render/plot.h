@@ -5,7 +5,7 @@
 //   plot.title = "Ball finding"; plot.x.title = "episode"; plot.y.title = "steps";
 //   plot.y.scale = AxisScale::kLog;
 //   plot.series.push_back({"SARSA", x, mean, lo95, hi95});
-//   renderer.render_png(plot_scene(plot, 900, 560), "curve.png");
+//   const std::vector<std::uint8_t> png = encode_png(renderer.render(plot_scene(plot, 900, 560)));
 #pragma once
 
 #include <limits>

@@ -3,7 +3,6 @@
 #include "render/png_io.h"
 
 #include <png.h>
-#include <unistd.h>
 
 #include <cerrno>
 #include <csetjmp>
@@ -13,7 +12,6 @@
 #include <iterator>
 #include <stdexcept>
 #include <string>
-#include <thread>
 
 namespace pitch::render {
 namespace {
@@ -98,36 +96,6 @@ std::vector<std::uint8_t> encode_png(const Image& image) {
     throw std::runtime_error(std::string("PNG encoding failed: ") + state.message);
   }
   return out;
-}
-
-void write_file_atomically(const std::filesystem::path& path, std::span<const std::uint8_t> bytes) {
-  std::filesystem::path temp = path;
-  // Unique per process and thread, in the target's directory so that rename() stays atomic.
-  temp += ".tmp." + std::to_string(::getpid()) + "." +
-          std::to_string(std::hash<std::thread::id>{}(std::this_thread::get_id()));
-  std::FILE* file = std::fopen(temp.c_str(), "wb");
-  if (file == nullptr) {
-    throw std::runtime_error("cannot write '" + path.string() + "': " + std::strerror(errno));
-  }
-  const bool written = std::fwrite(bytes.data(), 1, bytes.size(), file) == bytes.size();
-  const int saved_errno = errno;
-  const bool closed = std::fclose(file) == 0;
-  if (!written || !closed) {
-    std::remove(temp.c_str());
-    throw std::runtime_error("cannot write '" + path.string() +
-                             "': " + std::strerror(written ? errno : saved_errno));
-  }
-  std::error_code ec;
-  std::filesystem::rename(temp, path, ec);
-  if (ec) {
-    std::remove(temp.c_str());
-    throw std::runtime_error("cannot write '" + path.string() + "': " + ec.message());
-  }
-}
-
-void write_png(const std::filesystem::path& path, const Image& image) {
-  const std::vector<std::uint8_t> bytes = encode_png(image);
-  write_file_atomically(path, bytes);
 }
 
 Image decode_png(std::span<const std::uint8_t> bytes) {

@@ -1,5 +1,6 @@
-// pitch::render PNG files: fast writing (zlib level 1, no filter), atomic file replacement,
-// reading.
+// pitch::render PNG: fast encoding to memory (zlib level 1, no filter) and decoding, reading a
+// file. render writes no files: callers write encode_png's bytes with the project's one atomic
+// writer (learning/atomic_file.h; pitch::report's write_png), render depending on sim only.
 #pragma once
 
 #include <cstdint>
@@ -14,18 +15,10 @@ namespace pitch::render {
 /// Encodes an image as PNG bytes (zlib level 1, filter none; RGB when fully opaque, else RGBA).
 std::vector<std::uint8_t> encode_png(const Image& image);
 
-/// Writes an image as a PNG file atomically (temporary file, then rename); throws
-/// std::runtime_error naming the path when it cannot.
-void write_png(const std::filesystem::path& path, const Image& image);
-
 /// Decodes PNG bytes of any colour type to RGBA8; throws std::runtime_error on bad data.
 Image decode_png(std::span<const std::uint8_t> bytes);
 
 /// Reads a PNG file to RGBA8; throws std::runtime_error naming the path on failure.
 Image read_png(const std::filesystem::path& path);
-
-/// Writes bytes to a file atomically (temporary file in the same directory, then rename);
-/// throws std::runtime_error naming the path on failure.
-void write_file_atomically(const std::filesystem::path& path, std::span<const std::uint8_t> bytes);
 
 }  // namespace pitch::render

@@ -1,8 +1,6 @@
 // pitch::render renderer.
 #include "render/renderer.h"
 
-#include "render/png_io.h"
-
 namespace pitch::render {
 
 Renderer::Renderer(RenderOptions options) : options_(options) {}
@@ -18,10 +16,6 @@ void Renderer::render(const Scene& scene, Image& out) {
     font_ = std::make_unique<Font>();
   }
   rasterize(context_, font_.get(), scene, options_, out);
-}
-
-void Renderer::render_png(const Scene& scene, const std::filesystem::path& path) {
-  write_png(path, render(scene));
 }
 
 }  // namespace pitch::render

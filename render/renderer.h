@@ -1,8 +1,7 @@
 // pitch::render renderer: the object callers keep (an OSMesa context and the font) to turn
-// scenes into images and PNG files.
+// scenes into images (encode_png makes PNG bytes of them; render writes no files).
 #pragma once
 
-#include <filesystem>
 #include <memory>
 
 #include "render/gl_context.h"
@@ -25,9 +24,6 @@ class Renderer {
 
   /// Renders a scene into `out`, reusing its storage (saves an allocation per frame in loops).
   void render(const Scene& scene, Image& out);
-
-  /// Renders a scene and writes it as a PNG file (atomically); throws naming the path.
-  void render_png(const Scene& scene, const std::filesystem::path& path);
 
   /// The GL context, e.g. for its description.
   GlContext& context() { return context_; }

@@ -78,10 +78,13 @@ TEST_F(AtomicFileTest, StreamsInPiecesAndOnlyCommitMakesTheTarget) {
   EXPECT_EQ(f.temporary_path().parent_path(), dir_);  // beside the target: rename stays atomic
   EXPECT_TRUE(is_atomic_temporary(f.temporary_path().filename().string()));
   f.write("abc");
-  f.write(std::string(100000, 'x'));
+  f.write(std::string(100000, 'x'));  // past the buffer: written through
+  for (int i = 0; i < 1000; ++i) f.write("0123456789");
   EXPECT_FALSE(fs::exists(p));
   f.commit();
-  EXPECT_EQ(slurp(p), "abc" + std::string(100000, 'x'));
+  std::string expected = "abc" + std::string(100000, 'x');
+  for (int i = 0; i < 1000; ++i) expected += "0123456789";
+  EXPECT_EQ(slurp(p), expected);
   EXPECT_EQ(names(dir_), std::vector<std::string>{"stream.bin"});
 }
 
@@ -130,10 +133,16 @@ TEST_F(AtomicFileTest, ARefusedWriteKeepsTheOldContentAndRemovesTheTemporaryFile
   small.rlim_cur = 4096;
   ASSERT_EQ(::setrlimit(RLIMIT_FSIZE, &small), 0);
   expect_refused([&] { write_file_atomic(p, std::string(20000, 'n')); }, p, "write failed");
+  expect_refused([&] { write_file_atomic(p, std::string(200000, 'n')); }, p, "write failed");
   {
     AtomicFile f(p);
     f.write("fits");
-    expect_refused([&] { f.write(std::string(20000, 'n')); }, p, "write failed");
+    expect_refused(
+        [&] {
+          f.write(std::string(20000, 'n'));  // buffered: the failure may come at commit()
+          f.commit();
+        },
+        p, "write failed");
     EXPECT_THROW(f.commit(), std::logic_error);  // a failed file cannot be committed
   }
   ASSERT_EQ(::setrlimit(RLIMIT_FSIZE, &saved), 0);

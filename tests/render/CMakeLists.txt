@@ -9,7 +9,8 @@ add_executable(pitch_render_tests
   tessellate_test.cpp
   text_test.cpp
   ticks_test.cpp)
-target_link_libraries(pitch_render_tests PRIVATE pitch::render GTest::gtest_main)
+# pitch::learning for the one atomic writer only (render itself writes no files).
+target_link_libraries(pitch_render_tests PRIVATE pitch::render pitch::learning GTest::gtest_main)
 # LeakSanitizer (asan preset): ignore Mesa's process-lifetime framebuffer records.
 gtest_discover_tests(pitch_render_tests PROPERTIES
   ENVIRONMENT "LSAN_OPTIONS=suppressions=${CMAKE_SOURCE_DIR}/tests/lsan.supp")

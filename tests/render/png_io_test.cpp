@@ -1,4 +1,5 @@
-// Tests of PNG writing and reading.
+// Tests of PNG encoding and reading (render writes no files; tests/tools/png_file_test.cpp
+// covers the PNG files pitch writes).
 #include "render/png_io.h"
 
 #include <gtest/gtest.h>
@@ -6,6 +7,8 @@
 
 #include <filesystem>
 #include <fstream>
+
+#include "learning/atomic_file.h"
 
 namespace pitch::render {
 namespace {
@@ -36,7 +39,7 @@ TEST(PngTest, RoundTripOpaqueAndTranslucent) {
   for (bool translucent : {false, true}) {
     const Image image = pattern(37, 23, translucent);
     const auto path = dir / (translucent ? "rgba.png" : "rgb.png");
-    write_png(path, image);
+    learning::write_file_atomic(path, encode_png(image));
     const Image back = read_png(path);
     EXPECT_EQ(back.width, 37);
     EXPECT_EQ(back.height, 23);
@@ -55,29 +58,12 @@ TEST(PngTest, EncodesToMemoryAndDecodes) {
   EXPECT_EQ(decode_png(bytes).rgba, image.rgba);
 }
 
-TEST(PngTest, AtomicWriteLeavesNoTemporaryFile) {
-  const auto dir = temp_dir();
-  const auto path = dir / "out.png";
-  write_png(path, pattern(8, 8, false));
-  write_png(path, pattern(9, 9, false));  // replaces
-  int files = 0;
-  for (const auto& entry : std::filesystem::directory_iterator(dir)) {
-    ++files;
-    EXPECT_EQ(entry.path().filename(), "out.png");
-  }
-  EXPECT_EQ(files, 1);
-  EXPECT_EQ(read_png(path).width, 9);
-  std::filesystem::remove_all(dir);
-}
-
-TEST(PngTest, UnwritablePathThrowsWithThePath) {
-  const std::string path = "/nonexistent_dir_pitch/sub/image.png";
-  try {
-    write_png(path, pattern(4, 4, false));
-    FAIL() << "expected an exception";
-  } catch (const std::runtime_error& e) {
-    EXPECT_NE(std::string(e.what()).find(path), std::string::npos) << e.what();
-  }
+TEST(PngTest, EncodingIsDeterministicAndRgbOnlyWhenOpaque) {
+  const Image opaque = pattern(9, 7, false);
+  EXPECT_EQ(encode_png(opaque), encode_png(opaque));
+  // IHDR colour type (byte 25): 2 RGB, 6 RGBA.
+  EXPECT_EQ(encode_png(opaque)[25], 2);
+  EXPECT_EQ(encode_png(pattern(9, 7, true))[25], 6);
 }
 
 TEST(PngTest, BadInputThrows) {

@@ -12,6 +12,7 @@
 #include <memory>
 #include <numbers>
 
+#include "learning/atomic_file.h"
 #include "render/png_io.h"
 #include "render/renderer.h"
 #include "render/scene_builders.h"
@@ -95,7 +96,7 @@ TEST(GoldenTest, FieldGridRobotBallTrajectoryMatchesStoredImage) {
   const Scene scene = golden_scene(true);
   const Image image = shared_renderer().render(scene);
   if (const char* update = std::getenv("PITCH_UPDATE_GOLDEN"); update && *update == '1') {
-    write_png(golden_file(), image);
+    learning::write_file_atomic(golden_file(), encode_png(image));
     std::cout << "updated " << golden_file() << "\n";
   }
   ASSERT_TRUE(std::filesystem::exists(golden_file()))
@@ -104,7 +105,7 @@ TEST(GoldenTest, FieldGridRobotBallTrajectoryMatchesStoredImage) {
   const double share = differing_share(image, golden);
   if (share > kMaxDifferingShare) {
     const auto actual = std::filesystem::path(testing::TempDir()) / "field_trajectory.actual.png";
-    write_png(actual, image);
+    learning::write_file_atomic(actual, encode_png(image));
     ADD_FAILURE() << share * 100 << "% of pixels differ from " << golden_file()
                   << "; this render is in " << actual;
   }
@@ -228,13 +229,10 @@ TEST(RenderTest, MultisamplingSmoothsHardEdges) {
   EXPECT_EQ(partial_pixels(hard), 0);
 }
 
-TEST(RenderTest, RenderPngWritesAReadableFile) {
-  const auto path = std::filesystem::path(testing::TempDir()) / "pitch_render_test_field.png";
-  shared_renderer().render_png(golden_scene(true), path);
-  const Image back = read_png(path);
+TEST(RenderTest, ARenderEncodesToAPngOfItsSize) {
+  const Image back = decode_png(encode_png(shared_renderer().render(golden_scene(true))));
   EXPECT_EQ(back.width, 480);
   EXPECT_EQ(back.height, 336);
-  std::filesystem::remove(path);
 }
 
 TEST(RenderTest, BadViewIsRejected) {

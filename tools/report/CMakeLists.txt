@@ -3,6 +3,7 @@
 add_library(pitch_report STATIC
   stats.cpp
   report_data.cpp
+  png_file.cpp
   report_images.cpp
   report_document.cpp
   run_render.cpp

@@ -5,6 +5,7 @@
 #include <sstream>
 
 #include "render/render.h"
+#include "tools/report/png_file.h"
 #include "tools/runs/errors.h"
 #include "tools/runs/experiment.h"
 #include "tools/runs/output_files.h"
@@ -135,7 +136,7 @@ std::vector<fs::path> render_confrontation(const RunFiles& run, const RenderRunO
                                  std::to_string(possessions) + " possessions, " +
                                  std::to_string(steals) + " steals");
     const fs::path file = out / ("episode_" + std::to_string(e) + ".png");
-    renderer.render_png(scene, file);
+    render_png(renderer, scene, file);
     written.push_back(file);
   }
   return written;

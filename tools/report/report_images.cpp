@@ -7,6 +7,7 @@
 #include "agents/area_grid.h"
 #include "learning/table_file.h"
 #include "render/render.h"
+#include "tools/report/png_file.h"
 #include "tools/report/run_render.h"
 #include "tools/report/stats.h"
 #include "tools/runs/errors.h"
@@ -86,7 +87,7 @@ void draw_curve(render::Renderer& r, const ReportExperiment& e, const std::strin
     for (auto& s : plot.series)
       for (double& v : s.lower) v = std::max(v, lo * 0.5);  // a band may reach below 0
   }
-  r.render_png(render::plot_scene(plot, 900, 540), path);
+  render_png(r, render::plot_scene(plot, 900, 540), path);
 }
 
 bool draw_policy_map(render::Renderer& r, const ReportRun& run, const fs::path& path) {
@@ -123,7 +124,7 @@ bool draw_policy_map(render::Renderer& r, const ReportRun& run, const fs::path& 
   render::add_ball(scene, w.ball_finding.ball_position, w.sim.ball.radius * 1.5);
   render::add_title(scene, "greedy action per cell, " + run.id + ", ball area " +
                                std::to_string(ball) + " (none: not learnt)");
-  r.render_png(scene, path);
+  render_png(r, scene, path);
   return true;
 }
 
@@ -164,7 +165,7 @@ bool draw_visit_heat_map(render::Renderer& r, const ReportConfig& config, const 
   render::add_title(scene, "visits " + config.label + ": " + std::to_string(episodes) +
                                " recorded episodes, " + std::to_string(config.runs.size()) +
                                " seeds");
-  r.render_png(scene, path);
+  render_png(r, scene, path);
   return true;
 }
 

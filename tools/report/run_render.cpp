@@ -6,6 +6,7 @@
 
 #include "render/render.h"
 #include "tools/report/confrontation_render.h"
+#include "tools/report/png_file.h"
 #include "tools/runs/errors.h"
 #include "tools/runs/experiment.h"
 #include "tools/runs/run_reader.h"
@@ -131,7 +132,7 @@ std::vector<fs::path> render_ball_finding(const RunFiles& run, const RenderRunOp
     add_start_and_ball(scene, run.world, t);
     render::add_title(scene, episode_caption(e, metrics, e - 1));
     const fs::path file = out / ("episode_" + std::to_string(e) + ".png");
-    renderer.render_png(scene, file);
+    render_png(renderer, scene, file);
     written.push_back(file);
     paths.push_back(t.agent);
     legend.push_back({{},
@@ -148,7 +149,7 @@ std::vector<fs::path> render_ball_finding(const RunFiles& run, const RenderRunOp
     render::add_legend(scene, legend, render::Corner::kBottomRight);
     render::add_title(scene, run.world.name + ": training episodes overlaid");
     const fs::path file = out / "episodes_overlay.png";
-    renderer.render_png(scene, file);
+    render_png(renderer, scene, file);
     written.push_back(file);
   }
   {
@@ -165,7 +166,7 @@ std::vector<fs::path> render_ball_finding(const RunFiles& run, const RenderRunOp
                    std::to_string(steps) + " decisions (optimum " + std::to_string(optimal) + ")" +
                    (run.summary.value("greedy_success", false) ? "" : ", ball not reached"));
     const fs::path file = out / "greedy.png";
-    renderer.render_png(scene, file);
+    render_png(renderer, scene, file);
     written.push_back(file);
   }
   return written;
@@ -201,7 +202,7 @@ std::vector<fs::path> render_gridworld(const RunFiles& run, const RenderRunOptio
                                std::to_string(run.summary.value("greedy_steps", 0)) + " steps");
   const fs::path file = out / "greedy.png";
   render::Renderer renderer;
-  renderer.render_png(scene, file);
+  render_png(renderer, scene, file);
   return {file};
 }
 

@@ -1,13 +1,11 @@
 #include "tools/runs/checkpoint.h"
 
-#include <fcntl.h>
-#include <unistd.h>
-
 #include <charconv>
 #include <cstdio>
 #include <cstring>
 #include <set>
 
+#include "learning/atomic_file.h"
 #include "tools/runs/errors.h"
 #include "tools/runs/output_files.h"
 #include "tools/runs/run_files.h"
@@ -87,14 +85,6 @@ int role_entity(const std::string& role) {
   const auto [ptr, ec] = std::from_chars(role.data() + 1, role.data() + role.size(), i);
   if (ec != std::errc() || ptr != role.data() + role.size() || i < 0) return -1;
   return i;
-}
-
-/// Makes the renames done in `dir` durable (best effort: some file systems refuse).
-void sync_dir(const fs::path& dir) {
-  const int fd = ::open(dir.c_str(), O_RDONLY | O_DIRECTORY | O_CLOEXEC);
-  if (fd < 0) return;
-  ::fsync(fd);
-  ::close(fd);
 }
 
 template <class T>
@@ -265,7 +255,6 @@ void write_checkpoint(const fs::path& dir, learning::Trainer& trainer,
                                          dir.string() + ")"
                                    : "; no checkpoint was written"));
   }
-  sync_dir(dir);
   remove_checkpoint_files(dir, true);
 }
 
@@ -429,7 +418,7 @@ void remove_checkpoint_files(const fs::path& dir, bool keep_current) {
     const bool ours = name.rfind("checkpoint", 0) == 0 || name.find(".tmp.") != std::string::npos;
     if (ours && !keep.count(name)) fs::remove(entry.path(), ec);
   }
-  sync_dir(dir);
+  learning::sync_directory(dir);  // the removals too
 }
 
 }  // namespace pitch::runs

@@ -4,8 +4,9 @@
 // One checkpoint is a generation of files "checkpoint-<episode>.*" (tables, visit counts,
 // metrics so far) followed by checkpoint.json, written last: it names the generation's files
 // with their sizes and FNV-1a 64 hashes, so a generation is only ever taken as complete once
-// checkpoint.json points at it. Every file is written atomically (temp + fsync + rename); the
-// previous generation is deleted only after the new checkpoint.json is in place.
+// checkpoint.json points at it. Every file goes through the one atomic writer
+// (learning/atomic_file.h: temp + fsync + rename + directory fsync); the previous generation is
+// deleted only after the new checkpoint.json is in place.
 #pragma once
 
 #include <cstdint>

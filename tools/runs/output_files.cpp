@@ -1,12 +1,7 @@
 #include "tools/runs/output_files.h"
 
-#include <fcntl.h>
-#include <unistd.h>
-
-#include <cctype>
-#include <cerrno>
 #include <charconv>
-#include <cstring>
+#include <cstdio>
 #include <fstream>
 #include <sstream>
 
@@ -16,48 +11,12 @@ namespace pitch::runs {
 namespace fs = std::filesystem;
 namespace {
 
-/// Makes the directory entries of `dir` durable (best effort: some file systems refuse).
-void sync_dir(const fs::path& dir) {
-  const int fd = ::open(dir.c_str(), O_RDONLY | O_DIRECTORY | O_CLOEXEC);
-  if (fd < 0) return;
-  ::fsync(fd);
-  ::close(fd);
-}
-
 /// The directory as given, for messages ("." for an empty path).
 std::string shown(const fs::path& dir) {
   return dir.empty() ? std::string(".") : dir.string();
 }
 
 }  // namespace
-
-void write_file_atomic(const fs::path& path, std::string_view content) {
-  const std::string tmp = path.string() + ".tmp." + std::to_string(::getpid());
-  const int fd = ::open(tmp.c_str(), O_WRONLY | O_CREAT | O_TRUNC | O_CLOEXEC, 0644);
-  if (fd < 0) throw std::runtime_error(path.string() + ": cannot write: " + std::strerror(errno));
-  std::size_t done = 0;
-  while (done < content.size()) {
-    const ssize_t n = ::write(fd, content.data() + done, content.size() - done);
-    if (n < 0) {
-      if (errno == EINTR) continue;
-      const int err = errno;
-      ::close(fd);
-      ::unlink(tmp.c_str());
-      throw std::runtime_error(path.string() + ": write failed: " + std::strerror(err));
-    }
-    done += static_cast<std::size_t>(n);
-  }
-  if (::fsync(fd) != 0 || ::close(fd) != 0) {
-    const int err = errno;
-    ::unlink(tmp.c_str());
-    throw std::runtime_error(path.string() + ": write failed: " + std::strerror(err));
-  }
-  if (::rename(tmp.c_str(), path.c_str()) != 0) {
-    const int err = errno;
-    ::unlink(tmp.c_str());
-    throw std::runtime_error(path.string() + ": cannot rename into place: " + std::strerror(err));
-  }
-}
 
 std::string read_file(const fs::path& path, std::uint64_t max_bytes) {
   std::error_code ec;
@@ -78,12 +37,7 @@ std::string read_file(const fs::path& path, std::uint64_t max_bytes) {
 }
 
 bool is_pitch_temporary(const std::string& name) {
-  if (name == ".pitch-write-test") return true;
-  const std::size_t at = name.rfind(".tmp.");
-  if (at == std::string::npos || at == 0 || at + 5 >= name.size()) return false;
-  for (std::size_t i = at + 5; i < name.size(); ++i)
-    if (!std::isdigit(static_cast<unsigned char>(name[i]))) return false;
-  return true;
+  return name == ".pitch-write-test" || learning::is_atomic_temporary(name);
 }
 
 nlohmann::json directory_manifest(std::string_view what) {
@@ -194,7 +148,6 @@ void prepare_output_dir(const fs::path& dir, std::string_view what) {
   } catch (const std::runtime_error& e) {
     throw InputError(shown(dir) + ": directory is not writable (" + e.what() + ")");
   }
-  sync_dir(dir);
 }
 
 void prepare_run_dir(const fs::path& dir) {

@@ -10,6 +10,8 @@
 
 #include <nlohmann/json.hpp>
 
+#include "learning/atomic_file.h"
+
 namespace pitch::runs {
 
 /// The name of the file that marks a directory as pitch's.
@@ -17,9 +19,10 @@ inline constexpr const char* kManifestFile = "manifest.json";
 /// manifest.json's "format" value.
 inline constexpr const char* kManifestFormat = "pitch-manifest";
 
-/// Writes `content` to `path` atomically: a temporary file beside it, fsync, rename.
-/// Throws std::runtime_error naming the path on failure.
-void write_file_atomic(const std::filesystem::path& path, std::string_view content);
+/// The one atomic writer (learning/atomic_file.h), for text and bytes: a temporary file beside
+/// `path`, fsync, rename, directory fsync; learning::FileWriteError (a std::runtime_error)
+/// naming the path on failure.
+using learning::write_file_atomic;
 
 /// Reads a whole regular file; throws InputError naming the path when it cannot, when it is
 /// not a regular file (a device would never end) or when it is larger than `max_bytes`
@@ -27,7 +30,8 @@ void write_file_atomic(const std::filesystem::path& path, std::string_view conte
 std::string read_file(const std::filesystem::path& path,
                       std::uint64_t max_bytes = std::uint64_t{1} << 32);
 
-/// Whether `name` is one of pitch's own temporary files (`<file>.tmp.<pid>`, the legacy
+/// Whether `name` is one of pitch's own temporary files (`<file>.tmp.<pid>.<n>` of the atomic
+/// writer, `<file>.tmp.<pid>` of older versions, the legacy
 /// `.pitch-write-test` probe): what a command killed mid-write leaves behind.
 bool is_pitch_temporary(const std::string& name);
 

@@ -2,7 +2,6 @@
 
 #include <algorithm>
 #include <cmath>
-#include <fstream>
 #include <memory>
 #include <stdexcept>
 #include <vector>
@@ -10,6 +9,7 @@
 #include <nlohmann/json.hpp>
 
 #include "agents/scripted_drivers.h"
+#include "learning/atomic_file.h"
 #include "learning/rng.h"
 #include "sim/match.h"
 #include "tools/runs/errors.h"
@@ -99,42 +99,6 @@ void check_options(const worlds::World& world, const SimulateOptions& opt) {
     throw InputError(seed_without_randomness(world, opt.drive));
 }
 
-/// The snapshot file, written beside its final name and renamed into place when complete.
-class SnapshotFile {
- public:
-  explicit SnapshotFile(std::filesystem::path path)
-      : path_(std::move(path)), tmp_(path_.string() + ".tmp"), out_(tmp_, std::ios::binary) {
-    if (!out_) throw std::runtime_error(path_.string() + ": cannot write");
-  }
-  ~SnapshotFile() {
-    if (!done_) {
-      out_.close();
-      std::error_code ec;
-      std::filesystem::remove(tmp_, ec);
-    }
-  }
-  SnapshotFile(const SnapshotFile&) = delete;
-  SnapshotFile& operator=(const SnapshotFile&) = delete;
-
-  void write(const std::string& text) { out_ << text; }
-
-  void commit() {
-    out_.close();
-    if (!out_) throw std::runtime_error(path_.string() + ": write failed");
-    std::error_code ec;
-    std::filesystem::rename(tmp_, path_, ec);
-    if (ec)
-      throw std::runtime_error(path_.string() + ": cannot rename into place: " + ec.message());
-    done_ = true;
-  }
-
- private:
-  std::filesystem::path path_;
-  std::filesystem::path tmp_;
-  std::ofstream out_;
-  bool done_ = false;
-};
-
 }  // namespace
 
 bool simulate_is_random(const worlds::World& world, std::string_view drive) {
@@ -173,7 +137,7 @@ SimulateResult simulate_world(const worlds::World& world, const SimulateOptions&
   write_file_atomic(result.dir / "config.yaml", world.resolved_yaml);
   write_json(result.dir / "manifest.json", make_manifest(world, opt.command, "simulate"));
 
-  SnapshotFile file(result.snapshots);
+  learning::AtomicFile file(result.snapshots);  // streamed, renamed into place when complete
   if (csv) file.write(csv_header(match.robot_count()));
   std::vector<sim::WheelCommand> commands(match.robot_count());
   std::uint64_t hash = sim::hash_state(match.state());
