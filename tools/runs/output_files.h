@@ -1,7 +1,7 @@
 // pitch CLI output files: the one output-directory rule (what pitch may create, replace or
 // must refuse), names that become paths, and atomic writes (the one writer of
-// learning/atomic_file.h, re-exported), so that a failed, bad or killed
-// command never leaves a half-written file behind and never deletes a file of the user's.
+// learning/atomic_file.h, re-exported), so that a failed, bad or killed command never leaves a
+// half-written file behind and never deletes a file of the user's.
 #pragma once
 
 #include <cstdint>
