@@ -23,6 +23,7 @@
 #include "agents/goalkeeper.h"
 #include "agents/scripted_drivers.h"
 #include "agents/shoot_actions.h"
+#include "learning/algorithm.h"
 #include "learning/multi_agent_environment.h"
 #include "learning/rng.h"
 #include "learning/rollout.h"
@@ -46,15 +47,16 @@ struct ConfrontationRewards {
 
 /// The confrontation experiment.
 struct ConfrontationDef {
-  int team_size = 2;                    ///< robots per team (2 or 3)
-  GridDef grid{6, 4};                   ///< the learners' coarse area grid
-  EpochDef epoch{0.3, 1.0, 0.1};        ///< grid-move tolerance (timeout capped by epoch_time)
-  double epoch_time = 0.4;              ///< length of every decision epoch, s
-  double role_hysteresis = 0.1;         ///< m
-  int max_decisions = 150;              ///< epochs per episode
-  bool opponent_learns = false;         ///< head to head: the away team learns too
-  std::string opponent_algo = "sarsa";  ///< head to head: the away team's algorithm
-  double opponent_skill = 0.5;          ///< scripted opponents' wheel-speed scale, (0, 1]
+  int team_size = 2;              ///< robots per team (2 or 3)
+  GridDef grid{6, 4};             ///< the learners' coarse area grid
+  EpochDef epoch{0.3, 1.0, 0.1};  ///< grid-move tolerance (timeout capped by epoch_time)
+  double epoch_time = 0.4;        ///< length of every decision epoch, s
+  double role_hysteresis = 0.1;   ///< m
+  int max_decisions = 150;        ///< epochs per episode
+  bool opponent_learns = false;   ///< head to head: the away team learns too
+  /// Head to head: the away team's algorithm.
+  learning::Algorithm opponent_algo = learning::Algorithm::Sarsa;
+  double opponent_skill = 0.5;                ///< scripted opponents' wheel-speed scale, (0, 1]
   GoalkeeperDef keeper{0.4, 0.3, 0.05, 8.0};  ///< the scripted team's defender
   BallActionDef actions;
   ConfrontationRewards rewards;

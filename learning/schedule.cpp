@@ -46,15 +46,26 @@ void check_range(std::string_view name, double value, double lo, double hi, bool
                                 format_value(value) + ")");
 }
 
+std::string_view to_string(ScheduleDecay decay) {
+  return name_in(alpha_decay_names(), decay);
+}
+
+std::optional<Decay> decay_shape(ScheduleDecay decay) {
+  if (decay == ScheduleDecay::Linear) return Decay::Linear;
+  if (decay == ScheduleDecay::Exponential) return Decay::Exponential;
+  return std::nullopt;
+}
+
 std::string_view to_string(Decay decay) {
-  return decay == Decay::Linear ? "linear" : "exponential";
+  return to_string(decay == Decay::Linear ? ScheduleDecay::Linear : ScheduleDecay::Exponential);
 }
 
 Decay decay_from_string(std::string_view name) {
-  if (name == "linear") return Decay::Linear;
-  if (name == "exponential") return Decay::Exponential;
-  throw std::invalid_argument("decay must be 'linear' or 'exponential' (got '" + std::string(name) +
-                              "')");
+  if (const auto d = value_in(alpha_decay_names(), name))
+    if (const auto shape = decay_shape(*d)) return *shape;
+  throw std::invalid_argument("decay must be '" + std::string(to_string(Decay::Linear)) + "' or '" +
+                              std::string(to_string(Decay::Exponential)) + "' (got '" +
+                              std::string(name) + "')");
 }
 
 EpsilonSchedule EpsilonSchedule::constant(double epsilon) {

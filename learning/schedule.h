@@ -3,15 +3,44 @@
 #pragma once
 
 #include <cstdint>
+#include <optional>
+#include <span>
 #include <string>
 #include <string_view>
+
+#include "learning/names.h"
 
 namespace pitch::learning {
 
 /// How a decaying schedule goes from its start value to its floor.
 enum class Decay { Linear, Exponential };
 
-/// "linear" / "exponential".
+/// How a schedule setting changes over training, as a world file's `decay` names it: held
+/// constant, decaying linearly or exponentially, or (alpha only) 1/n by visit count.
+enum class ScheduleDecay { Constant, Linear, Exponential, Visits };
+
+/// The one spelling of every schedule decay; the first three are those of epsilon.
+inline constexpr Named<ScheduleDecay> kScheduleDecayNames[] = {
+    {ScheduleDecay::Constant, "constant"},
+    {ScheduleDecay::Linear, "linear"},
+    {ScheduleDecay::Exponential, "exponential"},
+    {ScheduleDecay::Visits, "visits"}};
+
+/// The decays an alpha schedule takes (all four).
+constexpr std::span<const Named<ScheduleDecay>> alpha_decay_names() {
+  return kScheduleDecayNames;
+}
+/// The decays an epsilon schedule takes (constant, linear, exponential).
+constexpr std::span<const Named<ScheduleDecay>> epsilon_decay_names() {
+  return std::span<const Named<ScheduleDecay>>(kScheduleDecayNames).first(3);
+}
+
+/// "constant", "linear", "exponential", "visits".
+std::string_view to_string(ScheduleDecay decay);
+/// The Decay of a linear or exponential schedule decay; nullopt for constant and visits.
+std::optional<Decay> decay_shape(ScheduleDecay decay);
+
+/// "linear" / "exponential" (the names of kScheduleDecayNames).
 std::string_view to_string(Decay decay);
 /// Parses "linear" / "exponential"; throws std::invalid_argument naming the accepted values.
 Decay decay_from_string(std::string_view name);

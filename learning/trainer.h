@@ -31,10 +31,12 @@
 #include "learning/algorithm.h"
 #include "learning/environment.h"
 #include "learning/learner.h"
+#include "learning/learner_defaults.h"
 #include "learning/multi_agent_environment.h"
 #include "learning/rng.h"
 #include "learning/rollout.h"
 #include "learning/schedule.h"
+#include "learning/seed_streams.h"
 #include "learning/table_errors.h"
 #include "learning/table_file.h"
 #include "learning/v_table.h"
@@ -44,18 +46,18 @@ namespace pitch::learning {
 
 /// Everything a learner needs besides its environment; validate() checks it.
 struct LearnerConfig {
-  Algorithm algo = Algorithm::Sarsa;
+  Algorithm algo = LearnerDefaults::kAlgo;
   /// Team 1's algorithm in a multi-agent environment (unset: algo).
   std::optional<Algorithm> opponent_algo;
-  AlphaSchedule alpha = AlphaSchedule::constant(0.5);
-  double gamma = 1.0;  ///< in [0, 1]
-  EpsilonSchedule epsilon = EpsilonSchedule::constant(0.1);
-  int entities = 4;   ///< K, OptimizedSarsa only; >= 1
-  double beta = 1.0;  ///< sharing weight, >= 0
-  TableKind table = TableKind::Dense;
-  float initial_q = 0.0f;                                 ///< initial Q (and V) values
-  std::uint64_t max_table_bytes = kDefaultMaxTableBytes;  ///< per table
-  std::uint64_t max_steps_per_episode = 0;                ///< 0 = the environment decides
+  AlphaSchedule alpha = AlphaSchedule::constant(LearnerDefaults::kAlpha);
+  double gamma = LearnerDefaults::kGamma;  ///< in [0, 1]
+  EpsilonSchedule epsilon = EpsilonSchedule::constant(LearnerDefaults::kEpsilon);
+  int entities = LearnerDefaults::kEntities;  ///< K, OptimizedSarsa only; >= 1
+  double beta = LearnerDefaults::kBeta;       ///< sharing weight, >= 0
+  TableKind table = LearnerDefaults::kTable;
+  float initial_q = static_cast<float>(LearnerDefaults::kInitialQ);  ///< initial Q (and V) values
+  std::uint64_t max_table_bytes = LearnerDefaults::kMaxTableBytes;   ///< per table
+  std::uint64_t max_steps_per_episode = 0;  ///< 0 = the environment decides
 };
 
 /// Throws std::invalid_argument naming the parameter and value (gamma outside [0,1], beta < 0
@@ -68,9 +70,6 @@ TableInfo make_table_info(const LearnerConfig& config, std::uint64_t world_hash)
 /// Number of environment copies the trainer runs for a single-agent environment under `config`
 /// (entities for OptimizedSarsa, else 1).
 int entity_count(const LearnerConfig& config);
-
-/// Seed stream of a multi-agent environment's own Rng (actors use streams 0 .. agents-1).
-inline constexpr std::uint64_t kEnvironmentStream = 1000;
 
 /// What one training episode did: actor 0's figures, the means over actors, the env's metrics.
 struct EpisodeRecord {

@@ -20,8 +20,7 @@ void read_confrontation(MapReader& e, agents::ConfrontationDef& d) {
   MapReader opponent = e.child("opponent");
   d.opponent_learns = opponent.choice("kind", d.opponent_learns ? "learning" : "scripted",
                                       {"scripted", "learning"}) == "learning";
-  d.opponent_algo =
-      opponent.choice("algo", d.opponent_algo, {"sarsa", "q-learning", "optimized-sarsa", "td0"});
+  d.opponent_algo = opponent.choice("algo", d.opponent_algo, learning::algorithm_names());
   d.opponent_skill = opponent.number("skill", d.opponent_skill, {0.0, 1.0, true, false});
   MapReader keeper = opponent.child("keeper");
   read_keeper(keeper, d.keeper);

@@ -79,12 +79,13 @@ std::string describe(const World& w) {
       << s.physics.velocity_iterations << "/" << s.physics.position_iterations << "\n";
   }
   const auto& l = w.learning;
-  o << "learning   " << l.algo << ", alpha "
-    << (l.alpha.decay == "visits" ? std::string("1/n") : fixed(l.alpha.start, 3)) << ", gamma "
-    << l.gamma << ", epsilon " << l.epsilon.start;
-  if (l.epsilon.decay != "constant")
-    o << " -> " << l.epsilon.end << " (" << l.epsilon.decay << " over " << l.epsilon.episodes
-      << " episodes)";
+  o << "learning   " << learning::to_string(l.algo) << ", alpha "
+    << (l.alpha.decay == learning::ScheduleDecay::Visits ? std::string("1/n")
+                                                         : fixed(l.alpha.start, 3))
+    << ", gamma " << l.gamma << ", epsilon " << l.epsilon.start;
+  if (l.epsilon.decay != learning::ScheduleDecay::Constant)
+    o << " -> " << l.epsilon.end << " (" << learning::to_string(l.epsilon.decay) << " over "
+      << l.epsilon.episodes << " episodes)";
   o << "\n";
   o << "training   " << w.training.episodes << " episodes\n";
   return o.str();

@@ -113,7 +113,7 @@ TableShape table_shape(const World& w) {
 /// A dense table is allocated whole at the start of training: it must fit max_table_mb.
 void check_table_size(const World& w, const Value& tree) {
   const TableShape t = table_shape(w);
-  if (t.states == 0 || w.learning.table != "dense") return;
+  if (t.states == 0 || w.learning.table != learning::TableKind::Dense) return;
   // states <= 2^41 and actions <= 5: no overflow.
   const std::uint64_t bytes = t.states * t.actions * sizeof(float);
   const std::uint64_t limit = static_cast<std::uint64_t>(w.learning.max_table_mb) << 20;

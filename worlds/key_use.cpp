@@ -15,8 +15,18 @@ struct Rule {
   std::function<std::string(const World& w)> unused;
 };
 
-bool shares(const std::string& algo) {
-  return algo == "optimized-sarsa";
+bool shares(learning::Algorithm algo) {
+  return algo == learning::Algorithm::OptimizedSarsa;
+}
+
+/// "learning.algo 'sarsa'".
+std::string algo_text(const World& w) {
+  return "learning.algo '" + std::string(learning::to_string(w.learning.algo)) + "'";
+}
+
+/// "only optimized-sarsa " (the algorithm that shares experience).
+std::string only_sharing() {
+  return "only " + std::string(learning::to_string(learning::Algorithm::OptimizedSarsa)) + " ";
 }
 
 std::string kind_text(const World& w) {
@@ -31,8 +41,7 @@ const std::vector<Rule>& rules() {
            return "not used by " + kind_text(w) +
                   " (every learning robot is an actor of one match; there are no copies)";
          if (!shares(w.learning.algo))
-           return "not used by learning.algo '" + w.learning.algo +
-                  "' (only optimized-sarsa runs entities)";
+           return "not used by " + algo_text(w) + " (" + only_sharing() + "runs entities)";
          return "";
        }},
       {"learning.beta",
@@ -41,8 +50,7 @@ const std::vector<Rule>& rules() {
                                       w.confrontation.opponent_learns &&
                                       shares(w.confrontation.opponent_algo);
          if (shares(w.learning.algo) || opponent_shares) return "";
-         return "not used by learning.algo '" + w.learning.algo +
-                "' (only optimized-sarsa shares experience)";
+         return "not used by " + algo_text(w) + " (" + only_sharing() + "shares experience)";
        }},
       {"experiment.opponent.algo",
        [](const World& w) -> std::string {

@@ -4,10 +4,12 @@
 
 #include <cstdint>
 #include <limits>
+#include <span>
 #include <string>
 #include <string_view>
 #include <vector>
 
+#include "learning/names.h"
 #include "worlds/yaml_tree.h"
 
 namespace pitch::worlds {
@@ -56,6 +58,14 @@ class MapReader {
   /// One of `choices`.
   std::string choice(std::string_view key, const std::string& current,
                      const std::vector<std::string>& choices);
+  /// One of the values of `names`, by its spelling there (the same errors as choice()).
+  template <class E>
+  E choice(std::string_view key, E current, std::span<const learning::Named<E>> names) {
+    std::vector<std::string> choices;
+    for (const auto& n : names) choices.emplace_back(n.name);
+    const std::string name = choice(key, std::string(learning::name_in(names, current)), choices);
+    return *learning::value_in(names, name);
+  }
   /// A list of exactly `n` numbers (n = 0: any length).
   std::vector<double> numbers(std::string_view key, const std::vector<double>& current,
                               std::size_t n);

@@ -10,30 +10,37 @@
 #include "agents/ball_finding_def.h"
 #include "agents/confrontation.h"
 #include "agents/shoot_def.h"
+#include "learning/algorithm.h"
 #include "learning/gridworld.h"
+#include "learning/learner_defaults.h"
+#include "learning/schedule.h"
 #include "sim/world_def.h"
 
 namespace pitch::worlds {
 
 /// A hyperparameter that may change over training: a number, or a decay from start to end.
 struct ScheduleDef {
-  std::string decay = "constant";  ///< constant | linear | exponential | visits (alpha: 1/n)
-  double start = 0.1;              ///< the value in episode 0 (the value when constant)
-  double end = 0.1;                ///< the value after `episodes` episodes (visits: the floor)
-  std::int64_t episodes = 1;       ///< episodes over which the value goes from start to end
+  learning::ScheduleDecay decay = learning::ScheduleDecay::Constant;  ///< visits: alpha only (1/n)
+  double start = 0.1;         ///< the value in episode 0 (the value when constant)
+  double end = 0.1;           ///< the value after `episodes` episodes (visits: the floor)
+  std::int64_t episodes = 1;  ///< episodes over which the value goes from start to end
 };
 
-/// The `learning` section: which learner and its hyperparameters.
+/// The `learning` section: which learner and its hyperparameters. The defaults are
+/// learning::LearnerDefaults (the same as learning::LearnerConfig's).
 struct LearningDef {
-  std::string algo = "sarsa";  ///< sarsa | q-learning | optimized-sarsa | td0
-  ScheduleDef alpha{"constant", 0.5, 0.5, 1};
-  double gamma = 0.99;  ///< discount in [0, 1]
-  ScheduleDef epsilon{"constant", 0.1, 0.1, 1};
-  std::int64_t entities = 4;         ///< optimized-sarsa learners in a single-agent world
-  double beta = 1.0;                 ///< weight of shared experience
-  std::string table = "dense";       ///< dense | sparse
-  double initial_q = 0.0;            ///< initial table values
-  std::int64_t max_table_mb = 4096;  ///< refuse a table larger than this (MiB)
+  using Defaults = learning::LearnerDefaults;
+  learning::Algorithm algo = Defaults::kAlgo;
+  ScheduleDef alpha{learning::ScheduleDecay::Constant, Defaults::kAlpha, Defaults::kAlpha, 1};
+  double gamma = Defaults::kGamma;  ///< discount in [0, 1]
+  ScheduleDef epsilon{learning::ScheduleDecay::Constant, Defaults::kEpsilon, Defaults::kEpsilon, 1};
+  std::int64_t entities =
+      Defaults::kEntities;        ///< optimized-sarsa learners in a single-agent world
+  double beta = Defaults::kBeta;  ///< weight of shared experience
+  learning::TableKind table = Defaults::kTable;
+  double initial_q = Defaults::kInitialQ;  ///< initial table values
+  /// Refuse a table larger than this (MiB).
+  std::int64_t max_table_mb = static_cast<std::int64_t>(Defaults::kMaxTableBytes >> 20);
 };
 
 /// The `training` section.

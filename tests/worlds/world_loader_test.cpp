@@ -68,7 +68,7 @@ TEST(WorldLoader, BallFindingWorldsLoad) {
   EXPECT_DOUBLE_EQ(w.sim.field.length, 4.0);  // from the base world
   EXPECT_FALSE(w.ball_finding.agent_random);
   EXPECT_DOUBLE_EQ(w.ball_finding.ball_position.x, 1.0);
-  EXPECT_EQ(w.learning.epsilon.decay, "exponential");
+  EXPECT_EQ(w.learning.epsilon.decay, learning::ScheduleDecay::Exponential);
   const World w402 =
       load_world(kSource + "/worlds/ball_finding_402.yaml",
                  {"experiment.agent.start=random", "experiment.ball.position=random"});
@@ -119,7 +119,7 @@ TEST(WorldLoader, OverridesParseValuesAsYaml) {
   ASSERT_EQ(w.sim.teams[0].robots.size(), 2u);
   EXPECT_DOUBLE_EQ(w.sim.teams[0].robots[1].start.heading, 1.0);
   EXPECT_DOUBLE_EQ(w.learning.epsilon.start, 0.2);
-  EXPECT_EQ(w.learning.epsilon.decay, "exponential");
+  EXPECT_EQ(w.learning.epsilon.decay, learning::ScheduleDecay::Exponential);
 }
 
 TEST(WorldLoader, RobotEntriesOverrideDefaults) {

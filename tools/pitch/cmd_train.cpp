@@ -3,6 +3,7 @@
 // Trains the world's learner episode by episode and writes the run directory.
 #include <iostream>
 
+#include "learning/algorithm.h"
 #include "tools/pitch/cli_error.h"
 #include "tools/pitch/commands.h"
 #include "tools/pitch/progress.h"
@@ -53,8 +54,11 @@ void run_train(const TrainOptions& opt, CliContext& ctx) {
     world = worlds::load_world((job.out / "config.yaml").string(), {});
   } else {
     world = worlds::load_world_labelled(opt.world, overrides_of(opt));
-    job.out = opt.out.empty() ? default_run_dir(world.name, world.learning.algo, world.seed)
-                              : std::filesystem::path(opt.out);
+    job.out =
+        opt.out.empty()
+            ? default_run_dir(world.name, std::string(learning::to_string(world.learning.algo)),
+                              world.seed)
+            : std::filesystem::path(opt.out);
   }
   job.experiment = opt.experiment;
   job.command = ctx.command;
@@ -97,6 +101,13 @@ void run_train(const TrainOptions& opt, CliContext& ctx) {
   ctx.exit_code = kExitOk;
 }
 
+/// The spellings --algo takes (learning's one table).
+std::vector<std::string> algo_choices() {
+  std::vector<std::string> names;
+  for (const auto& n : learning::algorithm_names()) names.emplace_back(n.name);
+  return names;
+}
+
 }  // namespace
 
 void add_train(CLI::App& app, CliContext& ctx) {
@@ -105,7 +116,7 @@ void add_train(CLI::App& app, CliContext& ctx) {
       app.add_subcommand("train", "Train a learner on a world and write a run directory");
   sub->add_option("world", opt->world, "World file (YAML); not with --resume");
   sub->add_option("--algo", opt->algo, "Learning algorithm (overrides learning.algo)")
-      ->check(CLI::IsMember({"sarsa", "q-learning", "optimized-sarsa", "td0"}));
+      ->check(CLI::IsMember(algo_choices()));
   sub->add_option("--episodes", opt->episodes, "Training episodes (overrides training.episodes)")
       ->check(kDecimal)
       ->check(CLI::Range(std::int64_t{1}, std::int64_t{100'000'000}));

@@ -6,6 +6,7 @@
 #include <sstream>
 
 #include "agents/confrontation.h"
+#include "learning/seed_streams.h"
 #include "tools/runs/experiment.h"
 #include "tools/runs/output_files.h"
 #include "tools/runs/trajectory_file.h"
@@ -13,8 +14,6 @@
 namespace pitch::runs {
 namespace {
 
-/// Seed stream of the greedy evaluation episodes (the same for every algorithm).
-constexpr std::uint64_t kEvalStream = 3'000'001;
 /// Physics steps between recorded snapshots of recorded episodes.
 constexpr int kRecordEvery = 3;
 
@@ -46,7 +45,8 @@ nlohmann::json evaluate(agents::ConfrontationEnv& env, learning::Trainer& traine
   for (int k = 0; k < trainer.num_entities(); ++k) tables.push_back(&trainer.q(k));
   double pos[2] = {0, 0}, steal[2] = {0, 0}, goals[2] = {0, 0};
   for (int i = 0; i < episodes; ++i) {
-    learning::Rng rng(learning::derive_seed(seed, static_cast<std::uint64_t>(i)));
+    learning::Rng rng(
+        learning::derive_seed(seed, learning::kFirstEpisodeStream + static_cast<std::uint64_t>(i)));
     const agents::TeamEvaluation r = agents::evaluate_team_greedy(env, tables, rng);
     pos[0] += r.possession_ratio_home;
     pos[1] += r.possession_ratio_away;
@@ -86,8 +86,7 @@ class ConfrontationExperiment : public Experiment {
   std::unique_ptr<learning::Trainer> make_trainer(const learning::LearnerConfig& config,
                                                   std::uint64_t seed) const override {
     learning::LearnerConfig c = config;
-    if (world_.confrontation.opponent_learns)
-      c.opponent_algo = learning::algorithm_from_string(world_.confrontation.opponent_algo);
+    if (world_.confrontation.opponent_learns) c.opponent_algo = world_.confrontation.opponent_algo;
     const sim::WorldDef sim = world_.sim;
     const agents::ConfrontationDef def = world_.confrontation;
     return std::make_unique<learning::Trainer>(c, learning::MultiAgentFactory([sim, def] {
@@ -120,8 +119,9 @@ class ConfrontationExperiment : public Experiment {
     const auto episodes = static_cast<std::uint64_t>(world_.training.episodes);
     if (e % every_ == 0 || e == episodes) {
       team.set_record_every(0);
-      nlohmann::json point = evaluate(team, trainer, world_.confrontation.eval_episodes,
-                                      learning::derive_seed(world_.seed, kEvalStream));
+      nlohmann::json point =
+          evaluate(team, trainer, world_.confrontation.eval_episodes,
+                   learning::derive_seed(world_.seed, learning::kConfrontationEvalStream));
       point["episode"] = e;
       curve_.push_back(point);
     }
@@ -145,7 +145,9 @@ class ConfrontationExperiment : public Experiment {
               const std::filesystem::path&) const override {
     const auto& def = world_.confrontation;
     agents::ConfrontationEnv& team = env(trainer);
-    summary["opponent"] = def.opponent_learns ? "learning-" + def.opponent_algo : "scripted";
+    summary["opponent"] = def.opponent_learns
+                              ? "learning-" + std::string(learning::to_string(def.opponent_algo))
+                              : "scripted";
     summary["team_size"] = def.team_size;
     summary["learners"] = learners_.size();
     summary["physics_steps"] = physics_steps_;

@@ -153,7 +153,7 @@ nlohmann::json train_world(const worlds::World& world, const TrainJob& job) {
 
   nlohmann::json summary = {
       {"world", world.name},
-      {"algo", world.learning.algo},
+      {"algo", learning::to_string(world.learning.algo)},
       {"seed", world.seed},
       {"episodes", episodes},
       {"entities", trainer->num_entities()},
