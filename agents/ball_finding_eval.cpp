@@ -3,6 +3,8 @@
 #include <stdexcept>
 #include <variant>
 
+#include "learning/seed_streams.h"
+
 namespace pitch::agents {
 
 GreedyEvaluation evaluate_greedy(BallFindingEnv& env, const learning::AnyQTable& q,
@@ -44,7 +46,8 @@ std::vector<GreedyEvaluation> evaluate_greedy_placements(const sim::WorldDef& wo
   BallFindingEnv env(world, random);
   std::vector<GreedyEvaluation> out;
   for (int i = 0; i < placements; ++i) {
-    learning::Rng rng(learning::derive_seed(seed, static_cast<std::uint64_t>(i)));
+    learning::Rng rng(
+        learning::derive_seed(seed, learning::kFirstEpisodeStream + static_cast<std::uint64_t>(i)));
     out.push_back(evaluate_greedy(env, q, rng, max_steps));
   }
   return out;

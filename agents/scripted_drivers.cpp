@@ -9,6 +9,7 @@
 
 #include "agents/drive_controller.h"
 #include "learning/rng.h"
+#include "learning/seed_streams.h"
 #include "sim/field.h"
 
 namespace pitch::agents {
@@ -50,7 +51,7 @@ class RandomDriver final : public Driver {
     rngs_.clear();
     // One stream per robot, so adding a robot does not change the others' drive.
     for (std::size_t i = 0; i < robots_.size(); ++i)
-      rngs_.emplace_back(learning::derive_seed(seed_, i));
+      rngs_.emplace_back(learning::derive_seed(seed_, learning::kFirstRobotStream + i));
     current_.assign(robots_.size(), {});
     drawn_ = false;
   }

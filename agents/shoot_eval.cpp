@@ -4,6 +4,7 @@
 #include <variant>
 
 #include "learning/policy.h"
+#include "learning/seed_streams.h"
 
 namespace pitch::agents {
 
@@ -15,9 +16,11 @@ ShootEvaluation evaluate_shooter(ShootEnv& env, ShooterPolicy policy, const lear
   out.episodes = episodes;
   double shots = 0, time = 0;
   for (int i = 0; i < episodes; ++i) {
-    learning::Rng place(learning::derive_seed(seed, static_cast<std::uint64_t>(i)));
+    learning::Rng place(
+        learning::derive_seed(seed, learning::kFirstEpisodeStream + static_cast<std::uint64_t>(i)));
     learning::Rng draws(learning::derive_seed(
-        seed, static_cast<std::uint64_t>(episodes) + static_cast<std::uint64_t>(i)));
+        seed, learning::shoot_draw_stream(static_cast<std::uint64_t>(episodes),
+                                          static_cast<std::uint64_t>(i))));
     std::uint32_t s = env.reset(place);
     for (;;) {
       std::uint32_t a = 0;

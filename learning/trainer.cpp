@@ -82,7 +82,7 @@ Trainer::Trainer(const LearnerConfig& config, const EnvironmentFactory& factory,
     }
     envs_.push_back(std::move(env));
     adapters_.push_back(std::make_unique<SingleAgentAdapter>(*envs_.back()));
-    rngs_.emplace_back(derive_seed(seed_, static_cast<std::uint64_t>(i)));
+    rngs_.emplace_back(derive_seed(seed_, kFirstActorStream + static_cast<std::uint64_t>(i)));
   }
   for (int i = 0; i < k; ++i) copies_.push_back({adapters_[i].get(), i, 1, &rngs_[i]});
   build_actors(std::vector<int>(static_cast<std::size_t>(k), 0));
@@ -102,7 +102,7 @@ Trainer::Trainer(const LearnerConfig& config, const MultiAgentFactory& factory, 
   std::vector<int> teams;
   for (int a = 0; a < n; ++a) {
     teams.push_back(multi_->team(a));
-    rngs_.emplace_back(derive_seed(seed_, static_cast<std::uint64_t>(a)));
+    rngs_.emplace_back(derive_seed(seed_, kFirstActorStream + static_cast<std::uint64_t>(a)));
   }
   env_rngs_.emplace_back(derive_seed(seed_, kEnvironmentStream));
   copies_.push_back({multi_.get(), 0, n, &env_rngs_[0]});

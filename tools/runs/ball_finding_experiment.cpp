@@ -5,14 +5,13 @@
 
 #include "agents/ball_finding.h"
 #include "agents/ball_finding_eval.h"
+#include "learning/seed_streams.h"
 #include "tools/runs/experiment.h"
 #include "tools/runs/trajectory_file.h"
 
 namespace pitch::runs {
 namespace {
 
-/// Seed stream of greedy evaluations (ties between equal Q values are broken at random).
-constexpr std::uint64_t kGreedyStream = 1'000'001;
 /// Physics steps between recorded trajectory points (and every decision end).
 constexpr int kRecordEvery = 2;
 
@@ -55,7 +54,7 @@ class BallFindingExperiment : public Experiment {
     if (fixed_placement()) {
       const int optimal = env.episode().optimal_steps;
       agents::BallFindingEnv probe(world_.sim, world_.ball_finding, 0);
-      learning::Rng rng(learning::derive_seed(trainer.seed(), kGreedyStream));
+      learning::Rng rng(learning::derive_seed(trainer.seed(), learning::kGreedyStream));
       const auto eval = agents::evaluate_greedy(probe, trainer.q(0), rng,
                                                 3 * static_cast<std::size_t>(optimal) + 3);
       greedy = eval.success ? eval.steps : -1;
@@ -102,7 +101,7 @@ class BallFindingExperiment : public Experiment {
 
     // The learned greedy policy from the fixed start (drawn as trajectories/greedy.csv) ...
     agents::BallFindingEnv env(world_.sim, world_.ball_finding, kRecordEvery);
-    learning::Rng rng(learning::derive_seed(trainer.seed(), kGreedyStream));
+    learning::Rng rng(learning::derive_seed(trainer.seed(), learning::kGreedyStream));
     const agents::GreedyEvaluation greedy = agents::evaluate_greedy(env, trainer.q(0), rng);
     Trajectory t;
     t.agent = greedy.agent_path;
@@ -123,7 +122,7 @@ class BallFindingExperiment : public Experiment {
     if (options_.placements > 0) {
       const auto runs = agents::evaluate_greedy_placements(
           world_.sim, world_.ball_finding, trainer.q(0), options_.placements,
-          learning::derive_seed(trainer.seed(), kGreedyStream + 1));
+          learning::derive_seed(trainer.seed(), learning::kPlacementStream));
       const agents::GreedySummary s = agents::summarize(runs);
       summary["placements"] = {{"runs", s.runs},
                                {"success_rate", s.success_rate},

@@ -4,6 +4,7 @@
 
 #include "agents/confrontation.h"
 #include "agents/shoot_eval.h"
+#include "learning/seed_streams.h"
 #include "learning/table_file.h"
 #include "tools/runs/errors.h"
 
@@ -56,7 +57,8 @@ nlohmann::json evaluate_confrontation_run(const RunFiles& run, int episodes, std
   for (const auto& t : tables) view.push_back(&t);
   double pos[2] = {0, 0}, steal[2] = {0, 0}, goals[2] = {0, 0};
   for (int i = 0; i < k; ++i) {
-    learning::Rng rng(learning::derive_seed(seed, static_cast<std::uint64_t>(i)));
+    learning::Rng rng(
+        learning::derive_seed(seed, learning::kFirstEpisodeStream + static_cast<std::uint64_t>(i)));
     const auto r = agents::evaluate_team_greedy(env, view, rng);
     pos[0] += r.possession_ratio_home / k;
     pos[1] += r.possession_ratio_away / k;

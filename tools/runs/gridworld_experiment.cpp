@@ -1,13 +1,11 @@
 // The textbook gridworlds under `pitch train`: greedy path of the learned table in summary.json.
 #include "learning/gridworld.h"
+#include "learning/seed_streams.h"
 #include "tools/runs/errors.h"
 #include "tools/runs/experiment.h"
 
 namespace pitch::runs {
 namespace {
-
-/// Seed stream of the greedy evaluation rollout (its ties are broken at random, but fixed).
-constexpr std::uint64_t kGreedyStream = 1'000'001;
 
 class GridworldExperiment : public Experiment {
  public:
@@ -21,7 +19,7 @@ class GridworldExperiment : public Experiment {
   void finish(learning::Trainer& trainer, nlohmann::json& summary,
               const std::filesystem::path&) const override {
     learning::Gridworld env(world_.gridworld);
-    learning::Rng rng(learning::derive_seed(trainer.seed(), kGreedyStream));
+    learning::Rng rng(learning::derive_seed(trainer.seed(), learning::kGreedyStream));
     const std::size_t limit =
         static_cast<std::size_t>(world_.gridworld.rows) * world_.gridworld.cols * 4;
     const learning::Rollout path = learning::greedy_rollout(env, trainer.q(0), limit, rng);

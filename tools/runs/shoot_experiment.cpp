@@ -6,6 +6,7 @@
 
 #include "agents/shoot.h"
 #include "agents/shoot_eval.h"
+#include "learning/seed_streams.h"
 #include "tools/runs/experiment.h"
 #include "tools/runs/output_files.h"
 #include "tools/runs/trajectory_file.h"
@@ -13,8 +14,6 @@
 namespace pitch::runs {
 namespace {
 
-/// Seed stream of the evaluation placements (shared by the three policies).
-constexpr std::uint64_t kEvalStream = 2'000'001;
 /// Physics steps between recorded trajectory points.
 constexpr int kRecordEvery = 2;
 
@@ -93,7 +92,7 @@ class ShootExperiment : public Experiment {
     summary["states"] = env.num_states();
     summary["possession_states"] = env.num_states() - env.possession_base();
     const int k = world_.shoot.eval_episodes;
-    const std::uint64_t seed = learning::derive_seed(trainer.seed(), kEvalStream);
+    const std::uint64_t seed = learning::derive_seed(trainer.seed(), learning::kShootEvalStream);
     const auto put = [&](const char* name, agents::ShooterPolicy p) {
       const auto e = agents::evaluate_shooter(env, p, &trainer.q(0), k, seed);
       summary[std::string("goal_rate_") + name] = e.goal_rate;

@@ -11,6 +11,7 @@
 
 #include "agents/scripted_drivers.h"
 #include "learning/rng.h"
+#include "learning/seed_streams.h"
 #include "sim/match.h"
 #include "tools/runs/errors.h"
 #include "tools/runs/output_files.h"
@@ -189,7 +190,8 @@ SimulateResult simulate_world(const worlds::World& world, const SimulateOptions&
     if (s.fault != sim::Fault::kNone) {
       ++result.faults;
       // Each episode after a fault draws its own noise (without noise: the same as reset()).
-      match.reset(learning::derive_seed(world.seed, static_cast<std::uint64_t>(result.faults)));
+      match.reset(learning::derive_seed(world.seed, learning::kFirstFaultResetStream +
+                                                        static_cast<std::uint64_t>(result.faults)));
     }
     if (opt.progress && t % kProgressEvery == 0) opt.progress(t + 1, steps);
   }
