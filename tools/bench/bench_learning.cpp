@@ -185,6 +185,7 @@ BENCHMARK(BM_TableLoad)->Unit(benchmark::kMillisecond);
 /// Whole training loop (Gridworld environment, virtual step, SARSA): decisions per second.
 void BM_TrainerWindyGridworld(benchmark::State& state) {
   LearnerConfig c;
+  c.gamma = 1.0;  // the book's undiscounted windy gridworld (LearnerConfig's default is 0.99)
   c.alpha = AlphaSchedule::constant(0.5);
   c.epsilon = EpsilonSchedule::constant(0.1);
   Trainer t(
