@@ -12,6 +12,8 @@ namespace pitch::agents {
 struct GridDef {
   int cols = 40;  ///< cells along x (field length)
   int rows = 40;  ///< cells along y (field width)
+
+  friend bool operator==(const GridDef&, const GridDef&) = default;
 };
 
 /// When a macro-action's decision epoch ends.
@@ -19,6 +21,8 @@ struct EpochDef {
   double tolerance = 0.3;  ///< reached when within this share of the cell size of the target centre
   double timeout = 1.5;    ///< seconds; the epoch ends here even if the target was not reached
   double stay = 0.1;       ///< seconds a stay (or a move into a wall) brakes in place
+
+  friend bool operator==(const EpochDef&, const EpochDef&) = default;
 };
 
 /// Ball finding: one robot (home robot 0) learns to reach the ball's area.
@@ -35,6 +39,8 @@ struct BallFindingDef {
                                  ///< farther (0: off, the paper's rewards)
   int max_decisions = 5000;      ///< the episode is truncated after this many decisions
   EpochDef epoch;
+
+  friend bool operator==(const BallFindingDef&, const BallFindingDef&) = default;
 };
 
 }  // namespace pitch::agents

@@ -42,6 +42,8 @@ struct ConfrontationRewards {
   double attacker_progress = 1.0;    ///< the attacker, per metre the ball moved toward its target
   double defender_goal_side = 0.05;  ///< the defender, per epoch it is between ball and own goal
   double step = -0.01;               ///< every learner, every epoch
+
+  friend bool operator==(const ConfrontationRewards&, const ConfrontationRewards&) = default;
 };
 
 /// The confrontation experiment.
@@ -60,6 +62,8 @@ struct ConfrontationDef {
   ConfrontationRewards rewards;
   int eval_episodes = 20;  ///< K greedy evaluation episodes after training (and at checkpoints)
   int checkpoints = 5;     ///< evaluation points spread evenly over training
+
+  friend bool operator==(const ConfrontationDef&, const ConfrontationDef&) = default;
 };
 
 /// Throws std::invalid_argument for a bad definition.

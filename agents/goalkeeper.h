@@ -16,6 +16,8 @@ struct GoalkeeperDef {
   double reaction_delay = 0.2;  ///< the keeper follows the ball's y of this long ago, s
   double line_offset = 0.05;    ///< distance of its centre in front of the goal line, m
   double gain = 8.0;            ///< speed per metre of y error, 1/s
+
+  friend bool operator==(const GoalkeeperDef&, const GoalkeeperDef&) = default;
 };
 
 /// Throws std::invalid_argument for a negative speed, delay or offset or a non-positive gain.

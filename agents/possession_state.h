@@ -17,6 +17,8 @@ namespace pitch::agents {
 struct PossessionBuckets {
   std::vector<double> angle_deg{15, 30, 45, 60, 75};  ///< s1 edges; >= 75 (also >= 90) -> 5
   std::vector<double> distance_cm{40, 80, 120, 160, 200, 240, 300, 400};  ///< s2 edges
+
+  friend bool operator==(const PossessionBuckets&, const PossessionBuckets&) = default;
 };
 
 /// The bucket of `value` over ascending `edges`: the number of edges <= value (0 .. size).

@@ -24,6 +24,8 @@ struct BallActionDef {
   double dribble_speed = 0.35;     ///< pushing speed of a dribble, m/s
   double dribble_distance = 0.25;  ///< how far a dribble takes the ball, m
   double timeout = 3.0;            ///< longest epoch of a possession action, s
+
+  friend bool operator==(const BallActionDef&, const BallActionDef&) = default;
 };
 
 /// Throws std::invalid_argument for a non-positive speed, distance or timeout.

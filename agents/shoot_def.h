@@ -17,6 +17,8 @@ struct ShootRewards {
   double lost = -1.0;     ///< the attacker had the ball at the start of a decision, not at its end
   double timeout = -2.0;  ///< max_decisions reached (truncated)
   double step = -0.1;     ///< every decision
+
+  friend bool operator==(const ShootRewards&, const ShootRewards&) = default;
 };
 
 /// Where episodes start: the ball uniformly in [x_min, x_max] x [y_min, y_max], the attacker
@@ -24,6 +26,8 @@ struct ShootRewards {
 struct ShootPlacement {
   double x_min = 0.3, x_max = 1.5;
   double y_min = -0.9, y_max = 0.9;
+
+  friend bool operator==(const ShootPlacement&, const ShootPlacement&) = default;
 };
 
 /// The shooting experiment.
@@ -38,6 +42,8 @@ struct ShootDef {
   int max_decisions = 30;
   double shot_aim = 0.06;  ///< shots aim this far inside a post (and 5 cm behind the line), m
   int eval_episodes = 50;  ///< K placements of the greedy / random / scripted evaluation
+
+  friend bool operator==(const ShootDef&, const ShootDef&) = default;
 };
 
 }  // namespace pitch::agents

@@ -31,6 +31,8 @@ struct GridworldSpec {
   double cliff_reward = -100.0;
   bool cliff_returns_to_start = true;  ///< else stepping on the cliff ends the episode
   int max_steps = 100000;              ///< the episode is truncated after this many steps
+
+  friend bool operator==(const GridworldSpec&, const GridworldSpec&) = default;
 };
 
 /// A spec that fails validation: field() is the spec field ("rows", "start", "wind", "cliff[2]",

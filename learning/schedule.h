@@ -19,6 +19,7 @@ Decay decay_from_string(std::string_view name);
 /// Epsilon per episode: constant, or "hybrid greedy" decay from eps0 to eps_min over N episodes.
 class EpsilonSchedule {
  public:
+  friend bool operator==(const EpsilonSchedule&, const EpsilonSchedule&) = default;
   /// Kind of schedule.
   enum class Kind { Constant, Decaying };
 
@@ -55,6 +56,7 @@ class EpsilonSchedule {
 /// Alpha per update: constant, 1/n(s,a) by visit count, or decaying per episode.
 class AlphaSchedule {
  public:
+  friend bool operator==(const AlphaSchedule&, const AlphaSchedule&) = default;
   /// Kind of schedule.
   enum class Kind { Constant, VisitCount, Decaying };
 

@@ -56,6 +56,8 @@ struct LearnerConfig {
   float initial_q = 0.0f;                                 ///< initial Q (and V) values
   std::uint64_t max_table_bytes = kDefaultMaxTableBytes;  ///< per table
   std::uint64_t max_steps_per_episode = 0;                ///< 0 = the environment decides
+
+  friend bool operator==(const LearnerConfig&, const LearnerConfig&) = default;
 };
 
 /// Throws std::invalid_argument naming the parameter and value (gamma outside [0,1], beta < 0

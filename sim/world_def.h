@@ -17,12 +17,16 @@ struct PhysicsDef {
   double dt = 1.0 / 60.0;       ///< step length in seconds
   int velocity_iterations = 8;  ///< Box2D velocity solver iterations
   int position_iterations = 3;  ///< Box2D position solver iterations
+
+  friend bool operator==(const PhysicsDef&, const PhysicsDef&) = default;
 };
 
 /// A goal pocket, centred on a short wall.
 struct GoalDef {
   double width = 0.40;  ///< mouth width (y extent), metres
   double depth = 0.15;  ///< pocket depth behind the goal line, metres
+
+  friend bool operator==(const GoalDef&, const GoalDef&) = default;
 };
 
 /// The playing field: a rectangle with walls and a goal in each short wall.
@@ -32,6 +36,8 @@ struct FieldDef {
   double wall_restitution = 0.5;  ///< ball-wall bounce speed ratio
   double wall_friction = 0.2;     ///< wall friction coefficient
   GoalDef goal;
+
+  friend bool operator==(const FieldDef&, const FieldDef&) = default;
 };
 
 /// The ball (a golf ball by default).
@@ -42,12 +48,16 @@ struct BallDef {
   double linear_damping = 0.05;       ///< extra velocity-proportional damping, 1/s
   double restitution = 0.5;           ///< ball-robot bounce
   Vec2 position{0.0, 0.0};            ///< kick-off position
+
+  friend bool operator==(const BallDef&, const BallDef&) = default;
 };
 
 /// The optional kicker on a robot's front face.
 struct KickerDef {
   bool enabled = false;
   double impulse = 0.05;  ///< impulse given to a touching ball, N*s
+
+  friend bool operator==(const KickerDef&, const KickerDef&) = default;
 };
 
 /// A differential-drive robot (a cube with two wheels).
@@ -60,11 +70,15 @@ struct RobotDef {
   double traction = 0.8;         ///< wheel-ground friction coefficient (limits drive force)
   KickerDef kicker;
   Pose start;  ///< kick-off pose
+
+  friend bool operator==(const RobotDef&, const RobotDef&) = default;
 };
 
 /// One team: its robots in order. Team 0 is "home" (attacks +x), team 1 "away".
 struct TeamDef {
   std::vector<RobotDef> robots;
+
+  friend bool operator==(const TeamDef&, const TeamDef&) = default;
 };
 
 /// Referee rules.
@@ -74,6 +88,8 @@ struct RefereeDef {
   double steal_max_free_time = 1.0;  ///< longest free-ball gap for a change to count as steal, s
   bool reset_on_goal = true;         ///< kick-off reset after a goal
   double max_speed = 20.0;           ///< any body faster than this (m/s) is a fault
+
+  friend bool operator==(const RefereeDef&, const RefereeDef&) = default;
 };
 
 /// Seeded physics noise (the `noise` section), drawn from a NoiseRng seeded by the world's
@@ -85,6 +101,8 @@ struct NoiseDef {
 
   /// True when any noise is on.
   bool any() const { return kickoff_jitter > 0.0 || wheel_jitter > 0.0; }
+
+  friend bool operator==(const NoiseDef&, const NoiseDef&) = default;
 };
 
 /// A whole world: what Match needs to build and run the physics.
@@ -97,6 +115,8 @@ struct WorldDef {
   std::array<TeamDef, 2> teams;  ///< [0] home, [1] away; 0-5 robots each
   RefereeDef referee;
   NoiseDef noise;
+
+  friend bool operator==(const WorldDef&, const WorldDef&) = default;
 };
 
 }  // namespace pitch::sim

@@ -8,6 +8,13 @@
 namespace pitch::worlds {
 namespace {
 
+/// The innermost live KeyPathRecorder of this thread, or nullptr.
+thread_local KeyPathRecorder* recorder = nullptr;
+
+void record_once(std::vector<std::string>& list, std::string path) {
+  if (std::find(list.begin(), list.end(), path) == list.end()) list.push_back(std::move(path));
+}
+
 std::string kind_name(const Value& v) {
   switch (v.kind) {
     case Value::Kind::kNull:
@@ -141,8 +148,21 @@ MapReader::MapReader(const Value* map, std::string path, Mark where)
     throw ConfigError(map_->mark, path_, "expected a map of keys, got " + kind_name(*map_));
 }
 
-void MapReader::know(std::string_view key) {
+KeyPathRecorder::KeyPathRecorder() : outer_(recorder) {
+  recorder = this;
+}
+
+KeyPathRecorder::~KeyPathRecorder() {
+  recorder = outer_;
+}
+
+void MapReader::know(std::string_view key, Use use) {
   if (std::find(known_.begin(), known_.end(), key) == known_.end()) known_.emplace_back(key);
+  if (!recorder) return;
+  record_once(use == Use::kValue   ? recorder->values
+              : use == Use::kProbe ? recorder->probes
+                                   : recorder->sections,
+              path_of(key));
 }
 
 std::string MapReader::path_of(std::string_view key) const {
@@ -156,7 +176,7 @@ Mark MapReader::mark_of(std::string_view key) const {
 }
 
 bool MapReader::has(std::string_view key) {
-  know(key);
+  know(key, Use::kProbe);
   return map_ && map_->find(key);
 }
 
@@ -233,7 +253,8 @@ std::vector<double> MapReader::numbers(std::string_view key, const std::vector<d
 }
 
 MapReader MapReader::child(std::string_view key) {
-  const Value* v = raw(key);
+  know(key, Use::kSection);
+  const Value* v = map_ ? map_->find(key) : nullptr;
   return MapReader(v, path_of(key), v ? v->mark : where_);
 }
 

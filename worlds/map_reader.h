@@ -32,6 +32,25 @@ inline constexpr Range kNonNegative{0.0, std::numeric_limits<double>::infinity()
 /// [0, 1]
 inline constexpr Range kUnit{0.0, 1.0, false, false};
 
+/// While one is alive, every key path a MapReader on this thread asks for (present or not) is
+/// recorded once, in reading order: `values` the keys whose value was read (number, choice,
+/// raw...), `probes` those only asked about (has), `sections` the nested maps (child). So the
+/// readers themselves say which keys a world may hold (key_use.h: accepted_key_paths).
+class KeyPathRecorder {
+ public:
+  KeyPathRecorder();
+  ~KeyPathRecorder();
+  KeyPathRecorder(const KeyPathRecorder&) = delete;
+  KeyPathRecorder& operator=(const KeyPathRecorder&) = delete;
+
+  std::vector<std::string> values;
+  std::vector<std::string> probes;
+  std::vector<std::string> sections;
+
+ private:
+  KeyPathRecorder* outer_;
+};
+
 /// Reads the keys of one map. Absent keys keep the caller's current value (the defaults).
 class MapReader {
  public:
@@ -75,7 +94,8 @@ class MapReader {
   const std::string& path() const { return path_; }
 
  private:
-  void know(std::string_view key);
+  enum class Use { kValue, kProbe, kSection };
+  void know(std::string_view key, Use use = Use::kValue);
 
   const Value* map_;
   std::string path_;
