@@ -1,10 +1,12 @@
 #include "worlds/key_use.h"
 
+#include <algorithm>
 #include <functional>
 #include <string>
 #include <vector>
 
 #include "worlds/config_error.h"
+#include "worlds/map_reader.h"
 
 namespace pitch::worlds {
 namespace {
@@ -54,6 +56,25 @@ const std::vector<Rule>& rules() {
        [](const World& w) -> std::string {
          return w.confrontation.opponent_learns ? "not used by a learning opponent" : "";
        }},
+      {"ball.position",
+       [](const World& w) -> std::string {
+         if (w.kind == ExperimentKind::kBallFinding)
+           return "not used by " + kind_text(w) +
+                  " (the ball starts at experiment.ball.position, and a goal does not reset it)";
+         if (w.kind == ExperimentKind::kShoot)
+           return "not used by " + kind_text(w) +
+                  " (every episode places the ball within experiment.placement, and a goal "
+                  "does not reset it)";
+         return "";
+       }},
+      {"referee.reset_on_goal",
+       [](const World& w) -> std::string {
+         if (w.kind == ExperimentKind::kBallFinding || w.kind == ExperimentKind::kShoot)
+           return "not used by " + kind_text(w) + " (a goal never resets the field there)";
+         if (w.kind == ExperimentKind::kConfrontation)
+           return "not used by " + kind_text(w) + " (a goal always resets the field there)";
+         return "";
+       }},
       {"experiment.opponent.keeper",
        [](const World& w) -> std::string {
          return w.confrontation.opponent_learns ? "not used by a learning opponent" : "";
@@ -98,6 +119,20 @@ void refuse_unused_keys(const Value& tree, const World& world) {
     const std::string why = rule.unused(world);
     if (!why.empty()) throw ConfigError(mark, rule.path, why);
   }
+}
+
+std::vector<std::string> accepted_key_paths(const std::string& path,
+                                            const std::vector<Override>& overrides) {
+  KeyPathRecorder recorder;
+  load_world_labelled(path, overrides);
+  auto in = [](const std::vector<std::string>& list, const std::string& p) {
+    return std::find(list.begin(), list.end(), p) != list.end();
+  };
+  // A key only asked about (`has`) is a key unless it is a section (`if has("experiment")`).
+  std::vector<std::string> keys = recorder.values;
+  for (const std::string& p : recorder.probes)
+    if (!in(keys, p) && !in(recorder.sections, p)) keys.push_back(p);
+  return keys;
 }
 
 }  // namespace pitch::worlds

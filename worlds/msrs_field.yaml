@@ -17,7 +17,7 @@ ball:
   rolling_deceleration: 0.3
   linear_damping: 0.05
   restitution: 0.5
-  position: [0.0, 0.0]
+  # position: [0.0, 0.0]   # kick-off spot; refused by the experiments, which place the ball
 robot:
   size: 0.075
   mass: 0.5
@@ -36,5 +36,5 @@ referee:
   possession_gap: 0.02
   possession_min_time: 0.1
   steal_max_free_time: 1.0
-  reset_on_goal: true
+  # reset_on_goal: true    # refused by the experiments, which fix it
   max_speed: 20.0
