@@ -58,6 +58,8 @@ struct LearnerConfig {
   float initial_q = static_cast<float>(LearnerDefaults::kInitialQ);  ///< initial Q (and V) values
   std::uint64_t max_table_bytes = LearnerDefaults::kMaxTableBytes;   ///< per table
   std::uint64_t max_steps_per_episode = 0;  ///< 0 = the environment decides
+
+  friend bool operator==(const LearnerConfig&, const LearnerConfig&) = default;
 };
 
 /// Throws std::invalid_argument naming the parameter and value (gamma outside [0,1], beta < 0
