@@ -307,7 +307,7 @@ RunInputs run_inputs(const World& w) {
   const bool team_play = w.kind == ExperimentKind::kConfrontation;
   const bool home_shares = in.learner.algo == learning::Algorithm::OptimizedSarsa;
   const bool away_shares = team_play && w.confrontation.opponent_learns &&
-                           w.confrontation.opponent_algo == "optimized-sarsa";
+                           w.confrontation.opponent_algo == learning::Algorithm::OptimizedSarsa;
   if (team_play || !home_shares) in.learner.entities = 0;
   if (!home_shares && !away_shares) in.learner.beta = 0.0;
   in.episodes = w.training.episodes;
