@@ -94,7 +94,7 @@ TEST_P(EveryKind, TrainsThroughTheOneLoopWithTypedFigures) {
     ++progress_calls;
     EXPECT_LE(done, total);
   };
-  const nlohmann::json summary = train_world(load(k), job);
+  const nlohmann::json summary = to_json(train_world(load(k), job));
   EXPECT_EQ(progress_calls, k.episodes);
   EXPECT_EQ(summary.at("episodes").get<int>(), k.episodes);
   for (const auto& f : k.figures) EXPECT_TRUE(summary.contains(f)) << f;
@@ -204,8 +204,8 @@ TEST(TeamPlay, EveryAlgorithmTrains) {
   for (const char* algo : {"sarsa", "optimized-sarsa", "q-learning", "td0"}) {
     TrainJob job;
     job.out = fresh(std::string("team_algo_") + algo);
-    const nlohmann::json s = train_world(load(kTeam, {std::string("learning.algo=") + algo}), job);
-    EXPECT_EQ(s.at("algo").get<std::string>(), algo);
+    const RunResult r = train_world(load(kTeam, {std::string("learning.algo=") + algo}), job);
+    EXPECT_EQ(r.algo, algo);
     EXPECT_TRUE(fs::exists(job.out / "q_robot1.qtable")) << algo;
   }
 }

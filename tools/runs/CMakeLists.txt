@@ -4,6 +4,7 @@
 add_library(pitch_runs STATIC
   output_files.cpp
   run_files.cpp
+  results.cpp
   run_reader.cpp
   trajectory_file.cpp
   experiment.cpp

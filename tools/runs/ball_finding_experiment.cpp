@@ -88,17 +88,17 @@ class BallFindingExperiment : public Experiment {
     }
   }
 
-  void finish(learning::Trainer& trainer, nlohmann::json& summary,
+  void finish(learning::Trainer& trainer, RunResult& result,
               const std::filesystem::path& run_dir) const override {
     const auto [physics_steps, faults] = totals(trainer);
-    summary["physics_steps"] = physics_steps;
-    summary["faults"] = faults;
-    summary["epoch_success_share"] =
+    result.physics_steps = physics_steps;
+    BallFindingResult r;
+    r.faults = faults;
+    r.epoch_success_share =
         moves_ ? static_cast<double>(moves_reached_) / static_cast<double>(moves_) : 1.0;
-    summary["converged_episode"] =
-        converged_episode_ ? nlohmann::json(converged_episode_) : nlohmann::json(nullptr);
+    if (converged_episode_) r.converged_episode = converged_episode_;
     const double dt = world_.sim.physics.dt;
-    summary["physics_seconds"] = static_cast<double>(physics_steps) * dt;
+    r.physics_seconds = static_cast<double>(physics_steps) * dt;
 
     // The learned greedy policy from the fixed start (drawn as trajectories/greedy.csv) ...
     agents::BallFindingEnv env(world_.sim, world_.ball_finding, kRecordEvery);
@@ -113,11 +113,11 @@ class BallFindingExperiment : public Experiment {
     std::copy_n(ticks.begin(), std::min(ticks.size(), t.ticks.size()), t.ticks.begin());
     std::filesystem::create_directories(run_dir / "trajectories");
     write_trajectory(run_dir / "trajectories" / "greedy.csv", t);
-    summary["greedy_steps"] = greedy.steps;
-    summary["greedy_success"] = greedy.success;
-    summary["greedy_optimal"] = greedy.optimal;
-    summary["optimal_steps"] = greedy.optimal_steps;
-    summary["greedy_area_path"] = greedy.area_path;
+    r.greedy_steps = greedy.steps;
+    r.greedy_success = greedy.success;
+    r.greedy_optimal = greedy.optimal;
+    r.optimal_steps = greedy.optimal_steps;
+    r.greedy_area_path.assign(greedy.area_path.begin(), greedy.area_path.end());
 
     // ... and, when asked, from K seeded random placements.
     if (options_.placements > 0) {
@@ -125,13 +125,14 @@ class BallFindingExperiment : public Experiment {
           world_.sim, world_.ball_finding, trainer.q(0), options_.placements,
           learning::derive_seed(trainer.seed(), kGreedyStream + 1));
       const agents::GreedySummary s = agents::summarize(runs);
-      summary["placements"] = {{"runs", s.runs},
-                               {"success_rate", s.success_rate},
-                               {"optimal_rate", s.optimal_rate},
-                               {"mean_steps", s.mean_steps},
-                               {"mean_optimal_steps", s.mean_optimal},
-                               {"mean_excess_steps", s.mean_excess}};
+      r.placements = PlacementsResult{static_cast<std::uint64_t>(s.runs),
+                                      s.success_rate,
+                                      s.optimal_rate,
+                                      s.mean_steps,
+                                      s.mean_optimal,
+                                      s.mean_excess};
     }
+    result.kind = r;
   }
 
  private:

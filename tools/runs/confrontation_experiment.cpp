@@ -40,8 +40,8 @@ std::string team_trajectory_csv(const std::vector<sim::MatchState>& states) {
 }
 
 /// Mean figures of `episodes` greedy evaluation episodes.
-nlohmann::json evaluate(agents::ConfrontationEnv& env, learning::Trainer& trainer, int episodes,
-                        std::uint64_t seed) {
+TeamFigures evaluate(agents::ConfrontationEnv& env, learning::Trainer& trainer, int episodes,
+                     std::uint64_t seed) {
   std::vector<const learning::AnyQTable*> tables;
   for (int k = 0; k < trainer.num_entities(); ++k) tables.push_back(&trainer.q(k));
   double pos[2] = {0, 0}, steal[2] = {0, 0}, goals[2] = {0, 0};
@@ -56,9 +56,7 @@ nlohmann::json evaluate(agents::ConfrontationEnv& env, learning::Trainer& traine
     goals[1] += r.goals_away;
   }
   const double n = episodes;
-  return {{"possession_ratio_home", pos[0] / n}, {"possession_ratio_away", pos[1] / n},
-          {"steal_ratio_home", steal[0] / n},    {"steal_ratio_away", steal[1] / n},
-          {"goals_home", goals[0] / n},          {"goals_away", goals[1] / n}};
+  return {pos[0] / n, pos[1] / n, steal[0] / n, steal[1] / n, goals[0] / n, goals[1] / n};
 }
 
 class ConfrontationExperiment : public Experiment {
@@ -120,44 +118,47 @@ class ConfrontationExperiment : public Experiment {
     const auto episodes = static_cast<std::uint64_t>(world_.training.episodes);
     if (e % every_ == 0 || e == episodes) {
       team.set_record_every(0);
-      nlohmann::json point = evaluate(team, trainer, world_.confrontation.eval_episodes,
-                                      learning::derive_seed(world_.seed, kEvalStream));
-      point["episode"] = e;
-      curve_.push_back(point);
+      curve_.push_back({e, evaluate(team, trainer, world_.confrontation.eval_episodes,
+                                    learning::derive_seed(world_.seed, kEvalStream))});
     }
   }
 
   nlohmann::json save_state(learning::Trainer&) const override {
-    return {{"physics_steps", physics_steps_}, {"curve", curve_}};
+    nlohmann::json curve = nlohmann::json::array();
+    for (const CurvePoint& p : curve_) curve.push_back(to_json(p));
+    return {{"physics_steps", physics_steps_}, {"curve", curve}};
   }
 
   void restore_state(const nlohmann::json& state) override {
     try {
       physics_steps_ = state.at("physics_steps").get<std::uint64_t>();
-      curve_ = state.at("curve");
-      if (!curve_.is_array()) throw InputError("team-play checkpoint state: curve is not a list");
+      const nlohmann::json& curve = state.at("curve");
+      if (!curve.is_array()) throw InputError("team-play checkpoint state: curve is not a list");
+      curve_.clear();
+      for (std::size_t i = 0; i < curve.size(); ++i)
+        curve_.push_back(curve_point_from_json(
+            curve[i], "team-play checkpoint state: curve point " + std::to_string(i)));
     } catch (const nlohmann::json::exception& e) {
       throw InputError(std::string("team-play checkpoint state: ") + e.what());
     }
   }
 
-  void finish(learning::Trainer& trainer, nlohmann::json& summary,
+  void finish(learning::Trainer& trainer, RunResult& result,
               const std::filesystem::path&) const override {
     const auto& def = world_.confrontation;
     agents::ConfrontationEnv& team = env(trainer);
-    summary["opponent"] = def.opponent_learns ? "learning-" + def.opponent_algo : "scripted";
-    summary["team_size"] = def.team_size;
-    summary["learners"] = learners_.size();
-    summary["physics_steps"] = physics_steps_;
-    summary["physics_steps_per_epoch"] = team.epoch_steps();
-    const double wall = summary.value("wall_seconds", 0.0);
-    summary["physics_steps_per_second"] =
-        wall > 0 ? static_cast<double>(physics_steps_) / wall : 0.0;
-    summary["eval_episodes"] = def.eval_episodes;
-    summary["curve"] = curve_;
-    if (!curve_.empty())
-      for (const auto& [k, v] : curve_.back().items())
-        if (k != "episode") summary[k] = v;
+    result.physics_steps = physics_steps_;
+    ConfrontationResult r;
+    r.opponent = def.opponent_learns ? "learning-" + def.opponent_algo : "scripted";
+    r.team_size = static_cast<std::uint64_t>(def.team_size);
+    r.learners = learners_.size();
+    r.physics_steps_per_epoch = static_cast<std::uint64_t>(team.epoch_steps());
+    const double wall = result.wall_seconds;
+    r.physics_steps_per_second = wall > 0 ? static_cast<double>(physics_steps_) / wall : 0.0;
+    r.eval_episodes = static_cast<std::uint64_t>(def.eval_episodes);
+    r.curve = curve_;
+    if (!curve_.empty()) r.final_figures = curve_.back().figures;
+    result.kind = r;
   }
 
  private:
@@ -170,7 +171,7 @@ class ConfrontationExperiment : public Experiment {
   std::vector<int> learners_;
   std::uint64_t every_ = 1;
   std::uint64_t physics_steps_ = 0;
-  nlohmann::json curve_ = nlohmann::json::array();
+  std::vector<CurvePoint> curve_;
 };
 
 }  // namespace

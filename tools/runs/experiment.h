@@ -1,5 +1,5 @@
 // pitch CLI experiments: what `pitch train` needs to know of a world's experiment kind —
-// how to build its environment, and what it adds to summary.json after training.
+// how to build its environment, and its typed final figures (tools/runs/results.h).
 #pragma once
 
 #include <filesystem>
@@ -9,6 +9,7 @@
 
 #include "learning/trainer.h"
 #include "tools/runs/errors.h"
+#include "tools/runs/results.h"
 #include "worlds/world.h"
 
 namespace pitch::runs {
@@ -35,9 +36,10 @@ class Experiment {
   /// `record.extra` and write files (recorded trajectories) into `run_dir`.
   virtual void on_episode(learning::Trainer&, learning::EpisodeRecord&,
                           const std::filesystem::path&) {}
-  /// Adds the experiment's own final figures to summary.json after training
-  /// (e.g. the greedy path); may write files into `run_dir`.
-  virtual void finish(learning::Trainer& trainer, nlohmann::json& summary,
+  /// After training: sets the experiment's own final figures (`result.kind`, e.g. the greedy
+  /// path) and `result.physics_steps` in a result whose common figures are filled in; may
+  /// write files into `run_dir`.
+  virtual void finish(learning::Trainer& trainer, RunResult& result,
                       const std::filesystem::path& run_dir) const = 0;
   /// The experiment's own state at an episode boundary, for a checkpoint (restore_state of it
   /// into a fresh experiment of the same world continues identically). The default throws

@@ -1,4 +1,4 @@
-// The textbook gridworlds under `pitch train`: greedy path of the learned table in summary.json.
+// The textbook gridworlds under `pitch train`: greedy path of the learned table (GridworldResult).
 #include "learning/gridworld.h"
 #include "tools/runs/errors.h"
 #include "tools/runs/experiment.h"
@@ -18,22 +18,22 @@ class GridworldExperiment : public Experiment {
     return [spec] { return std::make_unique<learning::Gridworld>(spec); };
   }
 
-  void finish(learning::Trainer& trainer, nlohmann::json& summary,
+  void finish(learning::Trainer& trainer, RunResult& result,
               const std::filesystem::path&) const override {
     learning::Gridworld env(world_.gridworld);
     learning::Rng rng(learning::derive_seed(trainer.seed(), kGreedyStream));
     const std::size_t limit =
         static_cast<std::size_t>(world_.gridworld.rows) * world_.gridworld.cols * 4;
     const learning::Rollout path = learning::greedy_rollout(env, trainer.q(0), limit, rng);
-    nlohmann::json cells = nlohmann::json::array();
+    GridworldResult r;
     for (std::uint32_t s : path.states) {
       const learning::Cell c = env.cell_of(s);
-      cells.push_back({c.row, c.col});
+      r.greedy_path.push_back({c.row, c.col});
     }
-    summary["greedy_steps"] = path.steps();
-    summary["greedy_success"] = path.success;
-    summary["greedy_return"] = path.total_reward;
-    summary["greedy_path"] = cells;
+    r.greedy_steps = path.steps();
+    r.greedy_success = path.success;
+    r.greedy_return = path.total_reward;
+    result.kind = r;
   }
 
   // Nothing carries over between episodes besides the trainer's own state.

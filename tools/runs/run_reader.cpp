@@ -245,6 +245,7 @@ RunFiles read_run(const fs::path& dir) {
   const fs::path summary_path = dir / "summary.json";
   run.summary = read_json(summary_path);
   check_summary(run.summary, summary_path);
+  run.result = result_from_json(run.summary, summary_path, run.world.kind);
   const auto episodes = run.summary["episodes"].get<std::uint64_t>();
   if (run.summary["world"] != run.world.name)
     refuse(summary_path, "/world", "is not config.yaml's name '" + run.world.name + "'");

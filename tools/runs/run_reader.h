@@ -12,6 +12,7 @@
 
 #include <nlohmann/json.hpp>
 
+#include "tools/runs/results.h"
 #include "worlds/world.h"
 
 namespace pitch::runs {
@@ -30,16 +31,18 @@ struct MetricsColumns {
 /// A run directory as written by `pitch train`, checked for consistency.
 struct RunFiles {
   std::filesystem::path dir;
-  worlds::World world;  ///< from config.yaml
-  nlohmann::json summary;
+  worlds::World world;     ///< from config.yaml
+  nlohmann::json summary;  ///< summary.json as read (the report picks figures by name)
+  RunResult result;        ///< summary.json's typed figures
   nlohmann::json manifest;
   MetricsColumns metrics;  ///< metrics.csv, one row per episode of summary.json
 };
 
 /// Reads and cross-checks a finished run: manifest.json (a valid pitch run manifest whose
-/// world hash is config.yaml's), config.yaml, summary.json (typed figures that agree with
-/// config.yaml), metrics.csv (one row per episode, episodes 1..N in order) and trajectories/
-/// (the recorded episodes the run's command line asked for, no others). InputError otherwise.
+/// world hash is config.yaml's), config.yaml, summary.json (every figure of the world's kind
+/// present and typed, result_from_json, and agreeing with config.yaml), metrics.csv (one row per
+/// episode, episodes 1..N in order) and trajectories/ (the recorded episodes the run's command line
+/// asked for, no others). InputError otherwise.
 RunFiles read_run(const std::filesystem::path& dir);
 
 /// Why `dir` is not a verifiably complete run ("" when read_run accepts it).

@@ -85,27 +85,33 @@ class ShootExperiment : public Experiment {
     }
   }
 
-  void finish(learning::Trainer& trainer, nlohmann::json& summary,
+  void finish(learning::Trainer& trainer, RunResult& result,
               const std::filesystem::path&) const override {
-    summary["physics_steps"] = physics_steps(trainer);
-    summary["training_goals"] = goals_;
+    result.physics_steps = physics_steps(trainer);
+    ShootResult r;
+    r.training_goals = goals_;
     agents::ShootEnv env(world_.sim, world_.shoot, 0);
-    summary["states"] = env.num_states();
-    summary["possession_states"] = env.num_states() - env.possession_base();
+    r.states = env.num_states();
+    r.possession_states = env.num_states() - env.possession_base();
     const int k = world_.shoot.eval_episodes;
     const std::uint64_t seed = learning::derive_seed(trainer.seed(), kEvalStream);
-    const auto put = [&](const char* name, agents::ShooterPolicy p) {
+    const auto eval = [&](agents::ShooterPolicy p) {
       const auto e = agents::evaluate_shooter(env, p, &trainer.q(0), k, seed);
-      summary[std::string("goal_rate_") + name] = e.goal_rate;
-      summary[std::string("eval_") + name] = {
-          {"episodes", e.episodes},     {"goals", e.goals},
-          {"saves", e.saves},           {"timeouts", e.timeouts},
-          {"mean_shots", e.mean_shots}, {"mean_time_to_goal", e.mean_time_to_goal}};
+      ShotEvaluation out;
+      out.episodes = static_cast<std::uint64_t>(e.episodes);
+      out.goals = static_cast<std::uint64_t>(e.goals);
+      out.saves = static_cast<std::uint64_t>(e.saves);
+      out.timeouts = static_cast<std::uint64_t>(e.timeouts);
+      out.goal_rate = e.goal_rate;
+      out.mean_shots = e.mean_shots;
+      out.mean_time_to_goal = e.mean_time_to_goal;
+      return out;
     };
-    put("greedy", agents::ShooterPolicy::kGreedy);
-    put("random", agents::ShooterPolicy::kRandom);
-    put("scripted", agents::ShooterPolicy::kScripted);
-    summary["eval_episodes"] = k;
+    r.greedy = eval(agents::ShooterPolicy::kGreedy);
+    r.random = eval(agents::ShooterPolicy::kRandom);
+    r.scripted = eval(agents::ShooterPolicy::kScripted);
+    r.eval_episodes = static_cast<std::uint64_t>(k);
+    result.kind = r;
   }
 
  private:

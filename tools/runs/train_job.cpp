@@ -47,7 +47,7 @@ std::string stop_name(int code) {
 
 }  // namespace
 
-nlohmann::json train_world(const worlds::World& world, const TrainJob& job) {
+RunResult train_world(const worlds::World& world, const TrainJob& job) {
   const std::filesystem::path& dir = job.out;
   TrainJob opt = job;
   Checkpoint resumed;
@@ -151,24 +151,23 @@ nlohmann::json train_world(const worlds::World& world, const TrainJob& job) {
     learning::save_table(dir / experiment->table_name(i), trainer->q(i), info);
   if (trainer->has_v()) learning::save_table(dir / "v.vtable", trainer->v(0), info);
 
-  nlohmann::json summary = {
-      {"world", world.name},
-      {"algo", world.learning.algo},
-      {"seed", world.seed},
-      {"episodes", episodes},
-      {"entities", trainer->num_entities()},
-      {"decisions", trainer->total_steps()},
-      {"physics_steps", 0},
-      {"successes", successes},
-      {"wall_seconds", wall},
-      {"decisions_per_second", wall > 0 ? static_cast<double>(trainer->total_steps()) / wall : 0.0},
-      {"states", trainer->num_states()},
-      {"actions", trainer->num_actions()},
-      {"table_bytes", std::visit([](const auto& q) { return q.memory_bytes(); }, trainer->q(0))}};
-  experiment->finish(*trainer, summary, dir);
-  write_json(dir / "summary.json", summary);
+  RunResult result;
+  result.world = world.name;
+  result.algo = world.learning.algo;
+  result.seed = world.seed;
+  result.episodes = episodes;
+  result.entities = static_cast<std::uint64_t>(trainer->num_entities());
+  result.decisions = trainer->total_steps();
+  result.successes = successes;
+  result.wall_seconds = wall;
+  result.decisions_per_second = wall > 0 ? static_cast<double>(trainer->total_steps()) / wall : 0.0;
+  result.states = trainer->num_states();
+  result.actions = trainer->num_actions();
+  result.table_bytes = std::visit([](const auto& q) { return q.memory_bytes(); }, trainer->q(0));
+  experiment->finish(*trainer, result, dir);
+  write_json(dir / "summary.json", to_json(result));
   remove_checkpoint_files(dir, false);  // the run is complete: summary.json is its mark
-  return summary;
+  return result;
 }
 
 }  // namespace pitch::runs

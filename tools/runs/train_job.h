@@ -11,6 +11,7 @@
 #include <nlohmann/json.hpp>
 
 #include "tools/runs/experiment.h"
+#include "tools/runs/results.h"
 #include "worlds/world.h"
 
 namespace pitch::runs {
@@ -40,10 +41,11 @@ struct TrainJob {
 };
 
 /// Trains `world` as its `learning` and `training` sections say and writes the run directory
-/// (docs/file_formats.md); returns summary.json. InputError for a bad configuration (before
+/// (docs/file_formats.md); returns the typed figures summary.json holds (to_json of them).
+/// InputError for a bad configuration (before
 /// anything is written), std::runtime_error for I/O failures, Interrupted after a stop signal.
 /// With checkpoints the finished run is byte-identical to an uninterrupted one (metrics.csv,
 /// tables, summary.json but wall_seconds and decisions_per_second).
-nlohmann::json train_world(const worlds::World& world, const TrainJob& job);
+RunResult train_world(const worlds::World& world, const TrainJob& job);
 
 }  // namespace pitch::runs

@@ -1,0 +1,148 @@
+// pitch run results as typed figures: what a finished training reports, one struct per
+// experiment kind beside the figures every run has. JSON only at the run-directory boundary:
+// to_json() is summary.json's content (docs/file_formats.md) and result_from_json() reads it
+// back strictly.
+#pragma once
+
+#include <array>
+#include <cstdint>
+#include <filesystem>
+#include <optional>
+#include <string>
+#include <variant>
+#include <vector>
+
+#include <nlohmann/json.hpp>
+
+#include "worlds/world.h"
+
+namespace pitch::runs {
+
+/// The greedy rollout of a textbook gridworld after training.
+struct GridworldResult {
+  std::uint64_t greedy_steps = 0;  ///< decisions (cut after rows x cols x 4: it loops)
+  bool greedy_success = false;     ///< the goal was reached
+  double greedy_return = 0.0;
+  std::vector<std::array<int, 2>> greedy_path;  ///< cells [row, col], the start first
+  bool operator==(const GridworldResult&) const = default;
+};
+
+/// The greedy policy from K seeded random placements (`--placements K`).
+struct PlacementsResult {
+  std::uint64_t runs = 0;
+  double success_rate = 0.0;
+  double optimal_rate = 0.0;
+  double mean_steps = 0.0;
+  double mean_optimal_steps = 0.0;
+  double mean_excess_steps = 0.0;
+  bool operator==(const PlacementsResult&) const = default;
+};
+
+/// Ball finding on the physics.
+struct BallFindingResult {
+  std::uint64_t faults = 0;
+  double epoch_success_share = 1.0;  ///< movement epochs that reached their target cell
+  std::optional<std::uint64_t> converged_episode;  ///< first episode with an optimal greedy path
+  double physics_seconds = 0.0;
+  std::int64_t greedy_steps = 0;  ///< of the greedy path from the fixed start
+  bool greedy_success = false;
+  bool greedy_optimal = false;
+  std::int64_t optimal_steps = 0;
+  std::vector<std::int64_t> greedy_area_path;
+  std::optional<PlacementsResult> placements;
+  bool operator==(const BallFindingResult&) const = default;
+};
+
+/// One policy's evaluation episodes of a shooting run.
+struct ShotEvaluation {
+  std::uint64_t episodes = 0;
+  std::uint64_t goals = 0;
+  std::uint64_t saves = 0;
+  std::uint64_t timeouts = 0;
+  double goal_rate = 0.0;  ///< summary.json's goal_rate_<policy>
+  double mean_shots = 0.0;
+  double mean_time_to_goal = 0.0;
+  bool operator==(const ShotEvaluation&) const = default;
+};
+
+/// Shooting against a scripted goalkeeper.
+struct ShootResult {
+  std::uint64_t training_goals = 0;
+  std::uint64_t states = 0;  ///< of the shooting environment
+  std::uint64_t possession_states = 0;
+  ShotEvaluation greedy, random, scripted;  ///< on the same placements
+  std::uint64_t eval_episodes = 0;
+  bool operator==(const ShootResult&) const = default;
+};
+
+/// Mean figures of the greedy evaluation episodes of team play.
+struct TeamFigures {
+  double possession_ratio_home = 0.0;
+  double possession_ratio_away = 0.0;
+  double steal_ratio_home = 0.0;
+  double steal_ratio_away = 0.0;
+  double goals_home = 0.0;
+  double goals_away = 0.0;
+  bool operator==(const TeamFigures&) const = default;
+};
+
+/// One point of the training curve of team play.
+struct CurvePoint {
+  std::uint64_t episode = 0;
+  TeamFigures figures;
+  bool operator==(const CurvePoint&) const = default;
+};
+
+/// Team play (2v2, 3v3).
+struct ConfrontationResult {
+  std::string opponent;  ///< "scripted" or "learning-<algo>"
+  std::uint64_t team_size = 0;
+  std::uint64_t learners = 0;
+  std::uint64_t physics_steps_per_epoch = 0;
+  double physics_steps_per_second = 0.0;  ///< a wall-clock figure
+  std::uint64_t eval_episodes = 0;
+  std::vector<CurvePoint> curve;
+  std::optional<TeamFigures> final_figures;  ///< the last curve point's (none without a curve)
+  bool operator==(const ConfrontationResult&) const = default;
+};
+
+/// The figures of one kind.
+using KindResult =
+    std::variant<GridworldResult, BallFindingResult, ShootResult, ConfrontationResult>;
+
+/// A finished training: what every run has, then its kind's figures.
+struct RunResult {
+  std::string world;
+  std::string algo;
+  std::uint64_t seed = 0;
+  std::uint64_t episodes = 0;
+  std::uint64_t entities = 0;
+  std::uint64_t decisions = 0;  ///< of all entities
+  std::uint64_t physics_steps = 0;
+  std::uint64_t successes = 0;  ///< successful training episodes (entity 0)
+  double wall_seconds = 0.0;
+  double decisions_per_second = 0.0;
+  std::uint64_t states = 0;
+  std::uint64_t actions = 0;
+  std::uint64_t table_bytes = 0;
+  KindResult kind;
+  bool operator==(const RunResult&) const = default;
+};
+
+/// The experiment kind of a result.
+worlds::ExperimentKind kind_of(const RunResult& result);
+
+/// summary.json's content.
+nlohmann::json to_json(const RunResult& result);
+
+/// Reads a summary.json of a run of `kind`; InputError "<path>: /<key>: <why>" for a missing or
+/// mistyped key (other keys are ignored).
+RunResult result_from_json(const nlohmann::json& summary, const std::filesystem::path& path,
+                           worlds::ExperimentKind kind);
+
+/// A curve point as summary.json and checkpoints hold it.
+nlohmann::json to_json(const CurvePoint& point);
+/// Reads a curve point; InputError "<where>: /<key>: <why>".
+CurvePoint curve_point_from_json(const nlohmann::json& point, const std::string& where);
+
+}  // namespace pitch::runs
