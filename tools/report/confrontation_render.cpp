@@ -80,7 +80,7 @@ std::vector<fs::path> render_confrontation(const RunFiles& run, const RenderRunO
         recorded.push_back(e);
     }
   std::sort(recorded.begin(), recorded.end());
-  const std::uint64_t total = run.summary.value("episodes", std::uint64_t{0});
+  const std::uint64_t total = run.result.episodes;
   const std::vector<std::uint64_t> wanted =
       o.episodes.empty() ? recorded : parse_episode_list(o.episodes, total);
   const int per_team = static_cast<int>(run.world.sim.teams[0].robots.size());

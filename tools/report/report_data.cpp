@@ -24,6 +24,11 @@ ReportRun read_one(const fs::path& dir, const std::string& id) {
   return r;
 }
 
+/// The ball-finding figures of a run, or null for another kind.
+const BallFindingResult* ball_finding(const ReportRun& run) {
+  return std::get_if<BallFindingResult>(&run.files.result.kind);
+}
+
 bool contains_any(const std::string& s, std::initializer_list<const char*> words) {
   for (const char* w : words)
     if (s.find(w) != std::string::npos) return true;
@@ -33,8 +38,8 @@ bool contains_any(const std::string& s, std::initializer_list<const char*> words
 }  // namespace
 
 bool converged(const ReportRun& run) {
-  return run.files.summary.contains("converged_episode") &&
-         run.files.summary["converged_episode"].is_number();
+  const BallFindingResult* b = ball_finding(run);
+  return b && b->converged_episode.has_value();
 }
 
 double final_mean(const std::vector<double>& column) {
@@ -46,22 +51,22 @@ double final_mean(const std::vector<double>& column) {
 }
 
 double figure_value(const ReportRun& run, const Figure& f) {
-  const auto& s = run.files.summary;
+  const RunResult& result = run.files.result;
+  const auto episodes = static_cast<double>(result.episodes);
   if (f.name == "seconds_to_convergence") {
-    const double episodes = s.value("episodes", 0.0);
-    if (episodes <= 0.0 || !s.contains("wall_seconds"))
-      return std::numeric_limits<double>::quiet_NaN();
-    const double until = converged(run) ? s["converged_episode"].get<double>() : episodes;
-    return s["wall_seconds"].get<double>() * std::min(until, episodes) / episodes;
+    if (episodes <= 0.0) return std::numeric_limits<double>::quiet_NaN();
+    const double until =
+        converged(run) ? static_cast<double>(*ball_finding(run)->converged_episode) : episodes;
+    return result.wall_seconds * std::min(until, episodes) / episodes;
   }
   if (!f.from_summary) {
     const std::string col = f.name.substr(std::string("final ").size());
     if (!run.metrics.columns.count(col)) return std::numeric_limits<double>::quiet_NaN();
     return final_mean(run.metrics.columns.at(col));
   }
-  if (f.name == "converged_episode" && s.contains("converged_episode") &&
-      s["converged_episode"].is_null())
-    return s.value("episodes", 0.0) + 1.0;
+  if (f.name == "converged_episode" && ball_finding(run) && !converged(run)) return episodes + 1.0;
+  // The other figures by their summary.json name, as the kind registry names them.
+  const auto& s = run.files.summary;
   if (!s.contains(f.name) || !s[f.name].is_number())
     return std::numeric_limits<double>::quiet_NaN();
   return s[f.name].get<double>();
@@ -99,7 +104,7 @@ std::vector<ReportRun> load_report_runs(const std::vector<fs::path>& inputs,
     } else if (fs::exists(in / "summary.json") || fs::exists(in / "manifest.json")) {
       // A run directory, or what is left of one: read_run says precisely what is wrong.
       ReportRun r = read_one(in, in.filename().string());
-      const std::string algo = r.files.summary.value("algo", std::string("?"));
+      const std::string algo = r.files.result.algo;
       r.values = {{"algo", algo}, {"world", r.files.world.name}};
       r.config = algo + "_" + r.files.world.name;
       runs.push_back(std::move(r));
@@ -166,7 +171,7 @@ std::vector<ReportExperiment> group_runs(const std::vector<ReportRun>& runs) {
       if (i == 0 || contains_any(e.curves[i], {"rate", "ratio", "goal", "return"}))
         if (const auto lower = runs::lower_is_better(kind, e.curves[i]))
           e.figures.push_back({"final " + e.curves[i], *lower, false});
-    e.has_convergence = any.files.summary.contains("converged_episode");
+    e.has_convergence = ball_finding(any) != nullptr;
     std::vector<Figure> summary_figures;
     if (e.has_convergence) summary_figures.push_back({"converged_episode", true, true});
     for (const char* k :
@@ -175,8 +180,7 @@ std::vector<ReportExperiment> group_runs(const std::vector<ReportRun>& runs) {
       if (any.files.summary.contains(k) && any.files.summary[k].is_number())
         if (const auto lower = runs::lower_is_better(kind, k))
           summary_figures.push_back({k, *lower, true});
-    if (e.has_convergence && any.files.summary.contains("wall_seconds"))
-      summary_figures.push_back({"seconds_to_convergence", true, false});
+    if (e.has_convergence) summary_figures.push_back({"seconds_to_convergence", true, false});
     e.figures.insert(e.figures.begin() + (e.figures.empty() ? 0 : 1), summary_figures.begin(),
                      summary_figures.end());
     // The goal rate of the learned greedy policy over evaluation episodes is the figure that

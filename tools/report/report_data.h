@@ -41,7 +41,7 @@ struct ReportExperiment {
   std::vector<ReportConfig> configs;
   std::vector<std::string> curves;  ///< metrics.csv columns drawn as learning curves
   std::vector<Figure> figures;      ///< compared figures; figures[0] is the primary one
-  bool has_convergence = false;     ///< summary.json has converged_episode
+  bool has_convergence = false;     ///< ball-finding runs (they have converged_episode)
 };
 
 /// Reads every input: a sweep directory (index.json; its finished jobs) or a run directory
@@ -58,7 +58,7 @@ std::vector<ReportExperiment> group_runs(const std::vector<ReportRun>& runs);
 /// counts as converging after its last episode (episodes + 1): censored, see `converged`.
 double figure_value(const ReportRun& run, const Figure& figure);
 
-/// True when the run's summary has a non-null converged_episode.
+/// True when the run is a ball-finding one whose greedy path became optimal (converged_episode).
 bool converged(const ReportRun& run);
 
 /// The last 10% of a metrics column (at least one episode), averaged.

@@ -284,7 +284,7 @@ std::string recommend(const ReportExperiment& e, const std::string& goal, const 
       if (missing > 0)
         text += " " + std::to_string(missing) + " of " + std::to_string(cfg->runs.size()) +
                 " runs of " + cfg->label + " did not converge within " +
-                num(cfg->runs.front()->files.summary.value("episodes", 0.0)) +
+                num(static_cast<double>(cfg->runs.front()->files.result.episodes)) +
                 " episodes (counted as episodes + 1): train longer.";
     }
   }
@@ -475,7 +475,7 @@ nlohmann::json write_report(const ReportOptions& o) {
   std::vector<std::vector<std::string>> rows;
   nlohmann::json rj = nlohmann::json::array();
   for (const ReportRun& r : runs) {
-    std::vector<std::string> row = {r.id, r.config, num(r.files.summary.value("seed", 0.0))};
+    std::vector<std::string> row = {r.id, r.config, num(static_cast<double>(r.files.result.seed))};
     nlohmann::json j = {{"id", r.id}, {"config", r.config}, {"dir", r.files.dir.string()}};
     for (const auto& k : keys) {
       const auto& s = r.files.summary;

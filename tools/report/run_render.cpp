@@ -101,7 +101,7 @@ std::vector<fs::path> render_ball_finding(const RunFiles& run, const RenderRunOp
   if (!fs::exists(greedy_file))  // written by every finished ball-finding run
     throw runs::InputError(greedy_file.string() + ": missing (summary.json says the run finished)");
   const auto recorded = recorded_episodes(run.dir);
-  const std::uint64_t total = run.summary.value("episodes", std::uint64_t{0});
+  const std::uint64_t total = run.result.episodes;
   std::vector<std::uint64_t> wanted =
       o.episodes.empty() ? recorded : parse_episode_list(o.episodes, total);
   for (auto e : wanted)
@@ -158,12 +158,11 @@ std::vector<fs::path> render_ball_finding(const RunFiles& run, const RenderRunOp
     style.color = render::rgb(0x56B4E9);
     render::add_trajectory(scene, t.agent, style);
     add_start_and_ball(scene, run.world, t);
-    const int steps = run.summary.value("greedy_steps", 0);
-    const int optimal = run.summary.value("optimal_steps", 0);
-    render::add_title(
-        scene, "greedy policy after " + std::to_string(total) + " episodes: " +
-                   std::to_string(steps) + " decisions (optimum " + std::to_string(optimal) + ")" +
-                   (run.summary.value("greedy_success", false) ? "" : ", ball not reached"));
+    const auto& figures = std::get<runs::BallFindingResult>(run.result.kind);
+    render::add_title(scene, "greedy policy after " + std::to_string(total) +
+                                 " episodes: " + std::to_string(figures.greedy_steps) +
+                                 " decisions (optimum " + std::to_string(figures.optimal_steps) +
+                                 ")" + (figures.greedy_success ? "" : ", ball not reached"));
     const fs::path file = out / "greedy.png";
     renderer.render_png(scene, file);
     written.push_back(file);
@@ -186,19 +185,17 @@ std::vector<fs::path> render_gridworld(const RunFiles& run, const RenderRunOptio
   render::add_cells(scene, layout, start, render::rgb(0x56B4E9));
   render::add_cells(scene, layout, goal, render::rgb(0x009E73));
   std::vector<sim::Vec2> path;
-  if (run.summary.contains("greedy_path"))
-    for (const auto& cell : run.summary["greedy_path"]) {
-      const int r = cell.at(0).get<int>(), c = cell.at(1).get<int>();
-      if (r < 0 || r >= g.rows || c < 0 || c >= g.cols)
-        throw runs::InputError((run.dir / "summary.json").string() +
-                               ": greedy_path leaves the grid");
-      path.push_back(layout.cell_centre(c, r));
-    }
+  const auto& figures = std::get<runs::GridworldResult>(run.result.kind);
+  for (const auto& [r, c] : figures.greedy_path) {
+    if (r < 0 || r >= g.rows || c < 0 || c >= g.cols)
+      throw runs::InputError((run.dir / "summary.json").string() + ": greedy_path leaves the grid");
+    path.push_back(layout.cell_centre(c, r));
+  }
   render::TrajectoryStyle style;
   style.width_px = 4.0;
   render::add_trajectory(scene, path, style);
-  render::add_title(scene, run.world.name + ": greedy path, " +
-                               std::to_string(run.summary.value("greedy_steps", 0)) + " steps");
+  render::add_title(
+      scene, run.world.name + ": greedy path, " + std::to_string(figures.greedy_steps) + " steps");
   const fs::path file = out / "greedy.png";
   render::Renderer renderer;
   renderer.render_png(scene, file);

@@ -5,6 +5,7 @@
 #include <chrono>
 #include <cmath>
 #include <mutex>
+#include <optional>
 #include <sstream>
 #include <thread>
 
@@ -160,15 +161,17 @@ nlohmann::json build_index(const worlds::Sweep& sweep, const fs::path& dir,
                           {"values", values},
                           {"seed", job.seed},
                           {"dir", "runs/" + job.id}};
-    const std::string problem = job_problem(dir, job);
-    if (problem.empty()) {
+    // The typed figures of a verifiably complete run (read_run), or why it is not one.
+    std::optional<RunResult> result;
+    std::string problem;
+    try {
+      result = read_run(run_dir(dir, job)).result;
+    } catch (const std::exception& e) {
+      problem = e.what();
+    }
+    if (result) {
       row["status"] = "done";
-      try {
-        row["summary"] = read_json(run_dir(dir, job) / "summary.json");
-      } catch (const std::exception& e) {
-        row["status"] = "failed";
-        row["error"] = e.what();
-      }
+      row["summary"] = to_json(*result);
     } else if (errors.count(job.id)) {
       row["status"] = "failed";
       row["error"] = errors.at(job.id);
