@@ -154,6 +154,15 @@ TEST(Results, BallFindingFiguresAreSaneAndRoundTrip) {
   EXPECT_EQ(std::get<BallFindingResult>(result_from_json(s, "s.json", t.world.kind).kind)
                 .converged_episode,
             std::optional<std::uint64_t>(3));
+  // ... but not outside the run's episodes.
+  for (int outside : {0, 5}) {
+    s["converged_episode"] = outside;
+    EXPECT_EQ(refusal(s, t.world.kind),
+              "run/summary.json: /converged_episode: must be between 1 and /episodes");
+  }
+  s = to_json(t.result);
+  s["successes"] = 5;
+  EXPECT_EQ(refusal(s, t.world.kind), "run/summary.json: /successes: more than /episodes");
 }
 
 TEST(Results, ShootFiguresAreSaneAndRoundTrip) {

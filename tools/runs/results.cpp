@@ -299,12 +299,16 @@ RunResult result_from_json(const nlohmann::json& summary, const std::filesystem:
   r.states = f.unsigned_("states");
   r.actions = f.unsigned_("actions");
   r.table_bytes = f.unsigned_("table_bytes");
+  if (r.successes > r.episodes) f.fail("successes", "more than /episodes");
   switch (kind) {
     case worlds::ExperimentKind::kGridworld:
       r.kind = gridworld_of(f);
       break;
     case worlds::ExperimentKind::kBallFinding:
       r.kind = ball_finding_of(f);
+      if (const auto c = std::get<BallFindingResult>(r.kind).converged_episode;
+          c && !(*c >= 1 && *c <= r.episodes))
+        f.fail("converged_episode", "must be between 1 and /episodes");
       break;
     case worlds::ExperimentKind::kShoot:
       r.kind = shoot_of(f);

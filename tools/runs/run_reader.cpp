@@ -14,90 +14,6 @@ namespace pitch::runs {
 namespace fs = std::filesystem;
 namespace {
 
-enum class Type { kUnsigned, kInteger, kNumber, kNumberOrNull, kBool, kString, kArray, kObject };
-
-/// The summary.json keys pitch writes that a reader relies on, with their types.
-const std::map<std::string, Type>& summary_types() {
-  static const std::map<std::string, Type> types = {
-      {"world", Type::kString},
-      {"algo", Type::kString},
-      {"opponent", Type::kString},
-      {"seed", Type::kUnsigned},
-      {"episodes", Type::kUnsigned},
-      {"entities", Type::kUnsigned},
-      {"learners", Type::kUnsigned},
-      {"team_size", Type::kUnsigned},
-      {"decisions", Type::kUnsigned},
-      {"physics_steps", Type::kUnsigned},
-      {"successes", Type::kUnsigned},
-      {"states", Type::kUnsigned},
-      {"actions", Type::kUnsigned},
-      {"table_bytes", Type::kUnsigned},
-      {"faults", Type::kUnsigned},
-      {"eval_episodes", Type::kUnsigned},
-      {"training_goals", Type::kUnsigned},
-      {"greedy_steps", Type::kInteger},
-      {"optimal_steps", Type::kInteger},
-      {"wall_seconds", Type::kNumber},
-      {"decisions_per_second", Type::kNumber},
-      {"physics_seconds", Type::kNumber},
-      {"physics_steps_per_second", Type::kNumber},
-      {"epoch_success_share", Type::kNumber},
-      {"greedy_return", Type::kNumber},
-      {"converged_episode", Type::kNumberOrNull},
-      {"greedy_success", Type::kBool},
-      {"greedy_optimal", Type::kBool},
-      {"greedy_path", Type::kArray},
-      {"greedy_area_path", Type::kArray},
-      {"placements", Type::kObject},
-  };
-  return types;
-}
-
-const char* type_name(Type t) {
-  switch (t) {
-    case Type::kUnsigned:
-      return "a non-negative integer";
-    case Type::kInteger:
-      return "an integer";
-    case Type::kNumber:
-      return "a number";
-    case Type::kNumberOrNull:
-      return "a number or null";
-    case Type::kBool:
-      return "true or false";
-    case Type::kString:
-      return "a string";
-    case Type::kArray:
-      return "a list";
-    case Type::kObject:
-      return "an object";
-  }
-  return "?";
-}
-
-bool has_type(const nlohmann::json& v, Type t) {
-  switch (t) {
-    case Type::kUnsigned:
-      return v.is_number_unsigned() || (v.is_number_integer() && v.get<std::int64_t>() >= 0);
-    case Type::kInteger:
-      return v.is_number_integer();
-    case Type::kNumber:
-      return v.is_number();
-    case Type::kNumberOrNull:
-      return v.is_number() || v.is_null();
-    case Type::kBool:
-      return v.is_boolean();
-    case Type::kString:
-      return v.is_string();
-    case Type::kArray:
-      return v.is_array();
-    case Type::kObject:
-      return v.is_object();
-  }
-  return false;
-}
-
 [[noreturn]] void refuse(const fs::path& path, const std::string& where, const std::string& why) {
   throw InputError(path.string() + (where.empty() ? "" : ": " + where) + ": " + why);
 }
@@ -191,32 +107,6 @@ nlohmann::json read_json(const fs::path& path, std::uint64_t max_bytes) {
   }
 }
 
-void check_summary(const nlohmann::json& s, const fs::path& path) {
-  if (!s.is_object()) refuse(path, "", "must be a JSON object");
-  for (const char* key : {"world", "episodes", "seed"})
-    if (!s.contains(key)) refuse(path, std::string("/") + key, "missing");
-  for (const auto& [key, type] : summary_types()) {
-    if (!s.contains(key)) continue;
-    if (!has_type(s[key], type)) refuse(path, "/" + key, std::string("must be ") + type_name(type));
-  }
-  for (const auto& [key, v] : s.items())
-    if (key.rfind("goal_rate_", 0) == 0 && !v.is_number())
-      refuse(path, "/" + key, "must be a number");
-  if (s.contains("greedy_path"))
-    for (std::size_t i = 0; i < s["greedy_path"].size(); ++i) {
-      const auto& c = s["greedy_path"][i];
-      if (!c.is_array() || c.size() != 2 || !c[0].is_number_integer() || !c[1].is_number_integer())
-        refuse(path, "/greedy_path/" + std::to_string(i), "must be a [row, col] pair of integers");
-    }
-  const auto episodes = s["episodes"].get<std::uint64_t>();
-  if (s.contains("converged_episode") && s["converged_episode"].is_number() &&
-      !(s["converged_episode"].get<double>() >= 1 &&
-        s["converged_episode"].get<double>() <= static_cast<double>(episodes)))
-    refuse(path, "/converged_episode", "must be between 1 and /episodes");
-  if (s.contains("successes") && s["successes"].get<std::uint64_t>() > episodes)
-    refuse(path, "/successes", "more than /episodes");
-}
-
 RunFiles read_run(const fs::path& dir) {
   std::error_code ec;
   if (!fs::is_directory(dir, ec)) throw InputError(dir.string() + ": not a run directory");
@@ -244,12 +134,11 @@ RunFiles read_run(const fs::path& dir) {
 
   const fs::path summary_path = dir / "summary.json";
   run.summary = read_json(summary_path);
-  check_summary(run.summary, summary_path);
   run.result = result_from_json(run.summary, summary_path, run.world.kind);
-  const auto episodes = run.summary["episodes"].get<std::uint64_t>();
-  if (run.summary["world"] != run.world.name)
+  const std::uint64_t episodes = run.result.episodes;
+  if (run.result.world != run.world.name)
     refuse(summary_path, "/world", "is not config.yaml's name '" + run.world.name + "'");
-  if (run.summary["seed"].get<std::uint64_t>() != run.world.seed)
+  if (run.result.seed != run.world.seed)
     refuse(summary_path, "/seed", "is not config.yaml's seed " + std::to_string(run.world.seed));
   if (episodes != static_cast<std::uint64_t>(run.world.training.episodes))
     refuse(summary_path, "/episodes",

@@ -56,8 +56,4 @@ MetricsColumns read_metrics(const std::filesystem::path& path);
 nlohmann::json read_json(const std::filesystem::path& path,
                          std::uint64_t max_bytes = std::uint64_t{64} << 20);
 
-/// Checks the figures of a summary.json (types and ranges of the keys pitch writes);
-/// InputError "<path>: /<key>: <why>".
-void check_summary(const nlohmann::json& summary, const std::filesystem::path& path);
-
 }  // namespace pitch::runs
