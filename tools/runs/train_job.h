@@ -8,8 +8,6 @@
 #include <functional>
 #include <string>
 
-#include <nlohmann/json.hpp>
-
 #include "tools/runs/experiment.h"
 #include "tools/runs/results.h"
 #include "worlds/world.h"
