@@ -3,6 +3,7 @@
 // the run reader hold exactly them, and a summary with a missing or mistyped key is refused
 // with the key named.
 #include <gtest/gtest.h>
+#include <unistd.h>
 
 #include <fstream>
 #include <sstream>
@@ -26,8 +27,21 @@ std::string slurp(const fs::path& p) {
   return s.str();
 }
 
+/// This process's directory under the test temp dir (other checkouts may run the same tests
+/// at once), removed when the process ends.
+const fs::path& process_dir() {
+  static const struct Dir {
+    fs::path path;
+    ~Dir() {
+      std::error_code ec;
+      fs::remove_all(path, ec);
+    }
+  } dir{fs::path(::testing::TempDir()) / ("pitch_results_tests_" + std::to_string(::getpid()))};
+  return dir.path;
+}
+
 fs::path fresh(const std::string& name) {
-  const fs::path d = fs::path(::testing::TempDir()) / "pitch_results_tests" / name;
+  const fs::path d = process_dir() / name;
   fs::remove_all(d);
   fs::create_directories(d.parent_path());
   return d;

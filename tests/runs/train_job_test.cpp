@@ -3,6 +3,7 @@
 // team play used to drop (alpha schedules, table kinds, checkpoints, resume of a finished run)
 // take effect or are refused.
 #include <gtest/gtest.h>
+#include <unistd.h>
 
 #include <csignal>
 #include <fstream>
@@ -27,9 +28,22 @@ std::string slurp(const fs::path& p) {
   return s.str();
 }
 
-/// A fresh directory under the test's temp dir.
+/// This process's directory under the test temp dir (other checkouts may run the same tests
+/// at once), removed when the process ends.
+const fs::path& process_dir() {
+  static const struct Dir {
+    fs::path path;
+    ~Dir() {
+      std::error_code ec;
+      fs::remove_all(path, ec);
+    }
+  } dir{fs::path(::testing::TempDir()) / ("pitch_runs_tests_" + std::to_string(::getpid()))};
+  return dir.path;
+}
+
+/// A fresh directory under process_dir().
 fs::path fresh(const std::string& name) {
-  const fs::path d = fs::path(::testing::TempDir()) / "pitch_runs_tests" / name;
+  const fs::path d = process_dir() / name;
   fs::remove_all(d);
   fs::create_directories(d.parent_path());
   return d;
