@@ -6,6 +6,7 @@
 #include <sstream>
 
 #include "agents/confrontation.h"
+#include "learning/seed_streams.h"
 #include "tools/runs/experiment.h"
 #include "tools/runs/output_files.h"
 #include "tools/runs/trajectory_file.h"
@@ -13,8 +14,6 @@
 namespace pitch::runs {
 namespace {
 
-/// Seed stream of the greedy evaluation episodes (the same for every algorithm).
-constexpr std::uint64_t kEvalStream = 3'000'001;
 /// Physics steps between recorded snapshots of recorded episodes.
 constexpr int kRecordEvery = 3;
 
@@ -46,7 +45,8 @@ TeamFigures evaluate(agents::ConfrontationEnv& env, learning::Trainer& trainer, 
   for (int k = 0; k < trainer.num_entities(); ++k) tables.push_back(&trainer.q(k));
   double pos[2] = {0, 0}, steal[2] = {0, 0}, goals[2] = {0, 0};
   for (int i = 0; i < episodes; ++i) {
-    learning::Rng rng(learning::derive_seed(seed, static_cast<std::uint64_t>(i)));
+    learning::Rng rng(
+        learning::derive_seed(seed, learning::kFirstEpisodeStream + static_cast<std::uint64_t>(i)));
     const agents::TeamEvaluation r = agents::evaluate_team_greedy(env, tables, rng);
     pos[0] += r.possession_ratio_home;
     pos[1] += r.possession_ratio_away;
@@ -84,8 +84,7 @@ class ConfrontationExperiment : public Experiment {
   std::unique_ptr<learning::Trainer> make_trainer(const learning::LearnerConfig& config,
                                                   std::uint64_t seed) const override {
     learning::LearnerConfig c = config;
-    if (world_.confrontation.opponent_learns)
-      c.opponent_algo = learning::algorithm_from_string(world_.confrontation.opponent_algo);
+    if (world_.confrontation.opponent_learns) c.opponent_algo = world_.confrontation.opponent_algo;
     const sim::WorldDef sim = world_.sim;
     const agents::ConfrontationDef def = world_.confrontation;
     return std::make_unique<learning::Trainer>(c, learning::MultiAgentFactory([sim, def] {
@@ -118,8 +117,9 @@ class ConfrontationExperiment : public Experiment {
     const auto episodes = static_cast<std::uint64_t>(world_.training.episodes);
     if (e % every_ == 0 || e == episodes) {
       team.set_record_every(0);
-      curve_.push_back({e, evaluate(team, trainer, world_.confrontation.eval_episodes,
-                                    learning::derive_seed(world_.seed, kEvalStream))});
+      curve_.push_back(
+          {e, evaluate(team, trainer, world_.confrontation.eval_episodes,
+                       learning::derive_seed(world_.seed, learning::kConfrontationEvalStream))});
     }
   }
 
@@ -149,7 +149,9 @@ class ConfrontationExperiment : public Experiment {
     agents::ConfrontationEnv& team = env(trainer);
     result.physics_steps = physics_steps_;
     ConfrontationResult r;
-    r.opponent = def.opponent_learns ? "learning-" + def.opponent_algo : "scripted";
+    r.opponent = def.opponent_learns
+                     ? "learning-" + std::string(learning::to_string(def.opponent_algo))
+                     : "scripted";
     r.team_size = static_cast<std::uint64_t>(def.team_size);
     r.learners = learners_.size();
     r.physics_steps_per_epoch = static_cast<std::uint64_t>(team.epoch_steps());

@@ -153,7 +153,7 @@ RunResult train_world(const worlds::World& world, const TrainJob& job) {
 
   RunResult result;
   result.world = world.name;
-  result.algo = world.learning.algo;
+  result.algo = learning::to_string(world.learning.algo);
   result.seed = world.seed;
   result.episodes = episodes;
   result.entities = static_cast<std::uint64_t>(trainer->num_entities());
