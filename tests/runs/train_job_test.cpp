@@ -3,6 +3,7 @@
 // team play used to drop (alpha schedules, table kinds, checkpoints, resume of a finished run)
 // take effect or are refused.
 #include <gtest/gtest.h>
+#include <unistd.h>
 
 #include <csignal>
 #include <fstream>
@@ -27,9 +28,22 @@ std::string slurp(const fs::path& p) {
   return s.str();
 }
 
-/// A fresh directory under the test's temp dir.
+/// This process's directory under the test temp dir (other checkouts may run the same tests
+/// at once), removed when the process ends.
+const fs::path& process_dir() {
+  static const struct Dir {
+    fs::path path;
+    ~Dir() {
+      std::error_code ec;
+      fs::remove_all(path, ec);
+    }
+  } dir{fs::path(::testing::TempDir()) / ("pitch_runs_tests_" + std::to_string(::getpid()))};
+  return dir.path;
+}
+
+/// A fresh directory under process_dir().
 fs::path fresh(const std::string& name) {
-  const fs::path d = fs::path(::testing::TempDir()) / "pitch_runs_tests" / name;
+  const fs::path d = process_dir() / name;
   fs::remove_all(d);
   fs::create_directories(d.parent_path());
   return d;
@@ -94,7 +108,7 @@ TEST_P(EveryKind, TrainsThroughTheOneLoopWithTypedFigures) {
     ++progress_calls;
     EXPECT_LE(done, total);
   };
-  const nlohmann::json summary = train_world(load(k), job);
+  const nlohmann::json summary = to_json(train_world(load(k), job));
   EXPECT_EQ(progress_calls, k.episodes);
   EXPECT_EQ(summary.at("episodes").get<int>(), k.episodes);
   for (const auto& f : k.figures) EXPECT_TRUE(summary.contains(f)) << f;
@@ -204,8 +218,8 @@ TEST(TeamPlay, EveryAlgorithmTrains) {
   for (const char* algo : {"sarsa", "optimized-sarsa", "q-learning", "td0"}) {
     TrainJob job;
     job.out = fresh(std::string("team_algo_") + algo);
-    const nlohmann::json s = train_world(load(kTeam, {std::string("learning.algo=") + algo}), job);
-    EXPECT_EQ(s.at("algo").get<std::string>(), algo);
+    const RunResult r = train_world(load(kTeam, {std::string("learning.algo=") + algo}), job);
+    EXPECT_EQ(r.algo, algo);
     EXPECT_TRUE(fs::exists(job.out / "q_robot1.qtable")) << algo;
   }
 }
