@@ -2,6 +2,8 @@
 # images of runs (trajectories, team renders, plots) drawn with pitch::render.
 add_library(pitch_report STATIC
   stats.cpp
+  bootstrap.cpp
+  survival.cpp
   report_data.cpp
   report_images.cpp
   report_document.cpp

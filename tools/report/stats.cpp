@@ -39,6 +39,58 @@ double median(std::span<const double> x) {
   return n % 2 ? v[n / 2] : 0.5 * (v[n / 2 - 1] + v[n / 2]);
 }
 
+double iqm(std::span<const double> x) {
+  if (x.empty()) return kNaN;
+  std::vector<double> v(x.begin(), x.end());
+  std::sort(v.begin(), v.end());
+  const std::size_t cut = v.size() / 4;
+  return mean(std::span<const double>(v).subspan(cut, v.size() - 2 * cut));
+}
+
+std::vector<double> holm_adjust(std::span<const double> p_values) {
+  const std::size_t m = p_values.size();
+  std::vector<std::size_t> order(m);
+  std::iota(order.begin(), order.end(), std::size_t{0});
+  std::stable_sort(order.begin(), order.end(),
+                   [&](std::size_t a, std::size_t b) { return p_values[a] < p_values[b]; });
+  std::vector<double> adjusted(m);
+  double running = 0.0;
+  for (std::size_t j = 0; j < m; ++j) {
+    running = std::max(running, std::min(1.0, static_cast<double>(m - j) * p_values[order[j]]));
+    adjusted[order[j]] = running;
+  }
+  return adjusted;
+}
+
+namespace {
+double power_factor(double alpha, double power) {
+  const boost::math::normal z;
+  return boost::math::quantile(z, 1.0 - alpha / 2.0) + boost::math::quantile(z, power);
+}
+}  // namespace
+
+double minimum_detectable_difference(double sd, double n, bool paired, double alpha, double power) {
+  if (!(n >= 1.0)) return std::numeric_limits<double>::infinity();
+  return power_factor(alpha, power) * sd * std::sqrt((paired ? 1.0 : 2.0) / n);
+}
+
+double seeds_for_difference(double difference, double sd, bool paired, double alpha, double power) {
+  if (!(std::fabs(difference) > 0.0)) return std::numeric_limits<double>::infinity();
+  const double r = power_factor(alpha, power) * sd / std::fabs(difference);
+  return std::max(2.0, std::ceil((paired ? 1.0 : 2.0) * r * r));
+}
+
+std::vector<double> performance_profile(std::span<const double> x,
+                                        std::span<const double> thresholds, bool lower_is_better) {
+  std::vector<double> out;
+  for (double tau : thresholds) {
+    std::size_t k = 0;
+    for (double v : x) k += lower_is_better ? v <= tau : v > tau;
+    out.push_back(x.empty() ? kNaN : static_cast<double>(k) / static_cast<double>(x.size()));
+  }
+  return out;
+}
+
 double t_critical(double df, double level) {
   boost::math::students_t dist(df);
   return boost::math::quantile(dist, 0.5 + level / 2.0);

@@ -19,6 +19,9 @@ double mean(std::span<const double> x);
 double sd(std::span<const double> x);
 /// The median; NaN for an empty sample.
 double median(std::span<const double> x);
+/// The interquartile mean: the mean of the middle half, floor(n/4) values cut from each end
+/// (scipy.stats.trim_mean(x, 0.25), as rliable); NaN for an empty sample.
+double iqm(std::span<const double> x);
 /// The t-based confidence interval of the mean at `level` (e.g. 0.95): mean +- t * sd/sqrt(n).
 /// For n < 2 both ends are the mean (NaN when empty).
 Interval mean_ci(std::span<const double> x, double level = 0.95);
@@ -50,6 +53,28 @@ double rank_biserial(std::span<const double> a, std::span<const double> b);
 
 /// The two-sided critical value of Student's t with `df` degrees of freedom at `level`.
 double t_critical(double df, double level = 0.95);
+
+/// Holm's step-down adjustment of a family of p-values (same order as given): the i-th
+/// smallest becomes max over j <= i of min(1, (m - j + 1) p_(j)). Rejecting where the adjusted
+/// p < alpha keeps the family-wise error rate at alpha.
+std::vector<double> holm_adjust(std::span<const double> p_values);
+
+/// The smallest difference of means a two-sided test at `alpha` detects with `power`, for
+/// `n` seeds per group and a spread `sd` (normal approximation:
+/// (z_{1-alpha/2} + z_power) sd sqrt(2 / n); `paired`: sd is that of the paired differences,
+/// and the factor is sqrt(1 / n)). +inf when n < 1.
+double minimum_detectable_difference(double sd, double n, bool paired = false, double alpha = 0.05,
+                                     double power = 0.8);
+/// The seeds per group a two-sided test at `alpha` needs to detect `difference` with `power`
+/// (the inverse of minimum_detectable_difference, rounded up; at least 2).
+double seeds_for_difference(double difference, double sd, bool paired = false, double alpha = 0.05,
+                            double power = 0.8);
+
+/// A performance profile: for each threshold tau, the fraction of `x` above tau (at or below
+/// it when `lower_is_better`), in [0, 1].
+std::vector<double> performance_profile(std::span<const double> x,
+                                        std::span<const double> thresholds,
+                                        bool lower_is_better = false);
 
 /// A word for the size of an effect |d| after Cohen: negligible, small, medium, large.
 const char* effect_size_word(double d);
