@@ -1,6 +1,5 @@
 #include "learning/learner.h"
 
-#include <span>
 #include <stdexcept>
 
 #include "learning/updates.h"
@@ -16,10 +15,12 @@ class Base : public Learner<Q> {
       : p_(p), q_(q), visits_(visits), per_visit_(p.alpha->needs_visits()) {}
 
  protected:
-  double alpha(const Transition& t, std::uint64_t episode) {
+  double alpha(const Transition& t, std::uint64_t episode) { return alpha(t, episode, visits_); }
+  /// The step size of (s, a) in the table whose counts are `visits` (counted as one update).
+  double alpha(const Transition& t, std::uint64_t episode, VisitCounts& visits) {
     if (!per_visit_) return p_.alpha->at(episode);
-    return p_.alpha->at(
-        episode, visits_.increment(static_cast<std::uint64_t>(t.s) * q_.num_actions() + t.a));
+    return p_.alpha->at(episode,
+                        visits.increment(static_cast<std::uint64_t>(t.s) * q_.num_actions() + t.a));
   }
   LearnerParams p_;
   Q& q_;
@@ -51,15 +52,21 @@ class QLearner final : public Base<Q> {
 template <class Q>
 class OptimizedSarsaLearner final : public Base<Q> {
  public:
-  OptimizedSarsaLearner(const LearnerParams& p, Q& q, VisitCounts& visits, std::vector<Q*> peers)
+  OptimizedSarsaLearner(const LearnerParams& p, Q& q, VisitCounts& visits,
+                        std::vector<Peer<Q>> peers)
       : Base<Q>(p, q, visits), peers_(std::move(peers)) {}
   void update(const Transition& t, std::uint64_t episode) override {
-    optimized_sarsa_update(this->q_, std::span<Q* const>(peers_), t.s, t.a, t.reward, t.s2, t.a2,
-                           this->alpha(t, episode), this->p_.beta, this->p_.gamma, t.terminal);
+    sarsa_update(this->q_, t.s, t.a, t.reward, t.s2, t.a2, this->alpha(t, episode), this->p_.gamma,
+                 t.terminal);
+    if (this->p_.beta <= 0.0) return;
+    for (const Peer<Q>& peer : peers_)
+      sarsa_update(*peer.table, t.s, t.a, t.reward, t.s2, t.a2,
+                   this->p_.beta * this->alpha(t, episode, *peer.visits), this->p_.gamma,
+                   t.terminal);
   }
 
  private:
-  std::vector<Q*> peers_;
+  std::vector<Peer<Q>> peers_;
 };
 
 /// TD(0) learns V of the behaviour policy; it acts on a Q table learned alongside by SARSA.
@@ -85,8 +92,8 @@ class Td0Learner final : public Base<Q> {
 
 template <class Q>
 std::unique_ptr<Learner<Q>> make_learner(Algorithm algo, const LearnerParams& params, Q& q,
-                                         VisitCounts& q_visits, std::vector<Q*> peers, VTable* v,
-                                         VisitCounts* v_visits) {
+                                         VisitCounts& q_visits, std::vector<Peer<Q>> peers,
+                                         VTable* v, VisitCounts* v_visits) {
   if (params.alpha == nullptr) throw std::invalid_argument("make_learner: no alpha schedule");
   switch (algo) {
     case Algorithm::Sarsa:
@@ -105,10 +112,10 @@ std::unique_ptr<Learner<Q>> make_learner(Algorithm algo, const LearnerParams& pa
 
 template std::unique_ptr<Learner<QTable>> make_learner<QTable>(Algorithm, const LearnerParams&,
                                                                QTable&, VisitCounts&,
-                                                               std::vector<QTable*>, VTable*,
+                                                               std::vector<Peer<QTable>>, VTable*,
                                                                VisitCounts*);
 template std::unique_ptr<Learner<SparseQTable>> make_learner<SparseQTable>(
-    Algorithm, const LearnerParams&, SparseQTable&, VisitCounts&, std::vector<SparseQTable*>,
+    Algorithm, const LearnerParams&, SparseQTable&, VisitCounts&, std::vector<Peer<SparseQTable>>,
     VTable*, VisitCounts*);
 
 }  // namespace pitch::learning

@@ -46,13 +46,21 @@ class Learner {
   virtual bool off_policy() const { return false; }
 };
 
+/// A table optimized SARSA shares its experience with, and that table's own visit counts.
+template <class Q>
+struct Peer {
+  Q* table = nullptr;
+  VisitCounts* visits = nullptr;  ///< empty unless alpha is 1/n
+};
+
 /// The learner of `algo` over `q` (with visit counts `q_visits`, empty unless alpha is 1/n);
-/// `peers` are the tables optimized SARSA shares with (others ignore them); `v` and `v_visits`
-/// are TD(0)'s value table and its counts (null otherwise). The referenced objects must outlive
-/// the learner.
+/// `peers` are the tables optimized SARSA shares with (others ignore them): each is updated with
+/// beta times its own step size, under 1/n the count of its own updates of (s, a). `v` and
+/// `v_visits` are TD(0)'s value table and its counts (null otherwise). The referenced objects
+/// must outlive the learner.
 template <class Q>
 std::unique_ptr<Learner<Q>> make_learner(Algorithm algo, const LearnerParams& params, Q& q,
-                                         VisitCounts& q_visits, std::vector<Q*> peers, VTable* v,
-                                         VisitCounts* v_visits);
+                                         VisitCounts& q_visits, std::vector<Peer<Q>> peers,
+                                         VTable* v, VisitCounts* v_visits);
 
 }  // namespace pitch::learning

@@ -109,13 +109,14 @@ Trainer::Trainer(const LearnerConfig& config, const MultiAgentFactory& factory, 
   build_actors(teams);
 }
 
+bool shares_one_table(const LearnerConfig& config, Algorithm algo, int team_size) {
+  return algo == Algorithm::OptimizedSarsa && config.beta == 1.0 && team_size > 1;
+}
+
 void Trainer::build_actors(const std::vector<int>& teams) {
   const std::size_t k = teams.size();
   const bool sparse = config_.table == TableKind::Sparse;
-  for (std::size_t i = 0; i < k; ++i) {
-    const Algorithm algo =
-        teams[i] == 0 ? config_.algo : config_.opponent_algo.value_or(config_.algo);
-    algos_.push_back(algo);
+  const auto add_table = [&] {
     if (!sparse)
       q_.emplace_back(std::in_place_type<QTable>, states_, actions_, config_.initial_q,
                       config_.max_table_bytes);
@@ -127,6 +128,28 @@ void Trainer::build_actors(const std::vector<int>& teams) {
                              config_.max_table_bytes);
     else
       q_visits_.emplace_back();
+    table_actors_.push_back(0);
+  };
+  std::vector<int> shared_table_of_team;  // team -> its one table (-1: none)
+  for (std::size_t i = 0; i < k; ++i) {
+    const int team = teams[i];
+    const Algorithm algo = team == 0 ? config_.algo : config_.opponent_algo.value_or(config_.algo);
+    algos_.push_back(algo);
+    const int team_size = static_cast<int>(std::count(teams.begin(), teams.end(), team));
+    if (shares_one_table(config_, algo, team_size)) {
+      if (shared_table_of_team.size() <= static_cast<std::size_t>(team))
+        shared_table_of_team.resize(static_cast<std::size_t>(team) + 1, -1);
+      int& t = shared_table_of_team[static_cast<std::size_t>(team)];
+      if (t < 0) {
+        t = static_cast<int>(q_.size());
+        add_table();
+      }
+      table_of_.push_back(t);
+    } else {
+      table_of_.push_back(static_cast<int>(q_.size()));
+      add_table();
+    }
+    ++table_actors_[static_cast<std::size_t>(table_of_.back())];
     if (algo == Algorithm::Td0 && config_.alpha.needs_visits())
       v_visits_.emplace_back(states_, sparse, config_.max_table_bytes);
     else
@@ -148,11 +171,16 @@ void Trainer::build_learners(const std::vector<int>& teams) {
   const LearnerParams params{&config_.alpha, config_.gamma, config_.beta};
   std::vector<std::unique_ptr<Learner<Q>>> out;
   for (std::size_t i = 0; i < k; ++i) {
-    std::vector<Q*> peers;
-    for (std::size_t j = 0; j < k; ++j)
-      if (j != i && teams[j] == teams[i]) peers.push_back(&std::get<Q>(q_[j]));
+    const auto own = static_cast<std::size_t>(table_of_[i]);
+    // Peers: the other tables of the team (none when the team shares one table).
+    std::vector<Peer<Q>> peers;
+    for (std::size_t j = 0; j < k; ++j) {
+      const auto t = static_cast<std::size_t>(table_of_[j]);
+      if (j != i && teams[j] == teams[i] && t != own)
+        peers.push_back({&std::get<Q>(q_[t]), &q_visits_[t]});
+    }
     const bool td0 = algos_[i] == Algorithm::Td0;
-    out.push_back(make_learner<Q>(algos_[i], params, std::get<Q>(q_[i]), q_visits_[i],
+    out.push_back(make_learner<Q>(algos_[i], params, std::get<Q>(q_[own]), q_visits_[own],
                                   std::move(peers), td0 ? &v_[i] : nullptr,
                                   td0 ? &v_visits_[i] : nullptr));
   }
@@ -222,7 +250,7 @@ void Trainer::train(std::uint64_t episodes, const EpisodeCallback& on_episode) {
 
 template <class Q>
 EpisodeRecord Trainer::run_episode_with() {
-  const std::size_t k = q_.size();
+  const std::size_t k = table_of_.size();
   const double epsilon = config_.epsilon.at(episode_);
   const std::uint64_t max_steps = config_.max_steps_per_episode;
   auto& learners = [this]() -> std::vector<std::unique_ptr<Learner<Q>>>& {
@@ -232,7 +260,8 @@ EpisodeRecord Trainer::run_episode_with() {
       return sparse_learners_;
   }();
   std::vector<EpsilonGreedyPolicy<Q>> policies;
-  for (std::size_t i = 0; i < k; ++i) policies.emplace_back(std::get<Q>(q_[i]), epsilon);
+  for (std::size_t i = 0; i < k; ++i)
+    policies.emplace_back(std::get<Q>(q(static_cast<int>(i))), epsilon);
 
   struct Live {
     std::uint32_t s = 0, a = 0, a2 = 0;

@@ -14,7 +14,9 @@
 // table. TD(0) learns V of that behaviour policy: it keeps a Q table learned alongside by plain
 // SARSA (same alpha, gamma) to act on. OptimizedSarsa applies every transition of an actor to its
 // own table as plain SARSA and to the tables of the other actors of its team with step
-// alpha * beta (the K copies of a single-agent world are one team).
+// beta * (the peer's own step size; under 1/n its own count) (the K copies of a single-agent
+// world are one team). With beta = 1 the team's tables would stay identical, so the team acts on
+// and updates one shared table instead (shares_one_table).
 //
 // Order: the copies step in lockstep (copy 0, 1, ..., then again); within a copy, after the
 // environment step, off-policy learners (Q-learning) update, then every actor draws its next
@@ -68,6 +70,12 @@ TableInfo make_table_info(const LearnerConfig& config, std::uint64_t world_hash)
 /// Number of environment copies the trainer runs for a single-agent environment under `config`
 /// (entities for OptimizedSarsa, else 1).
 int entity_count(const LearnerConfig& config);
+
+/// Whether the actors of one team (of `team_size` actors, all on `algo`) act on and update one
+/// shared Q table: optimized SARSA with beta = 1. Its K per-actor tables would receive the same
+/// updates in the same order and stay identical, so one table (K times less memory) gives the
+/// same result; under 1/n step sizes its visit counts count every actor's updates.
+bool shares_one_table(const LearnerConfig& config, Algorithm algo, int team_size);
 
 /// Seed stream of a multi-agent environment's own Rng (actors use streams 0 .. agents-1).
 inline constexpr std::uint64_t kEnvironmentStream = 1000;
@@ -128,7 +136,7 @@ class Trainer {
   /// The seed entity streams derive from.
   std::uint64_t seed() const { return seed_; }
   /// Number of actors (K for a single-agent environment, its agents for a multi-agent one).
-  int num_entities() const { return static_cast<int>(q_.size()); }
+  int num_entities() const { return static_cast<int>(table_of_.size()); }
   /// Whether the environment is a multi-agent one.
   bool multi_agent() const { return multi_ != nullptr; }
   /// States of the environment.
@@ -142,10 +150,23 @@ class Trainer {
   /// Epsilon of the next episode.
   double epsilon() const { return config_.epsilon.at(episode_); }
 
-  /// Entity i's Q table (the acting table; for Td0 the SARSA table learned alongside V).
-  AnyQTable& q(int entity) { return q_[entity]; }
+  /// Entity i's Q table (the acting table; for Td0 the SARSA table learned alongside V). Actors
+  /// that share one table (shares_one_table) return the same table.
+  AnyQTable& q(int entity) { return q_[table_of(entity)]; }
   /// Entity i's Q table.
-  const AnyQTable& q(int entity) const { return q_[entity]; }
+  const AnyQTable& q(int entity) const { return q_[table_of(entity)]; }
+  /// Number of distinct Q tables (num_entities(), less the sharing of shares_one_table).
+  int num_tables() const { return static_cast<int>(q_.size()); }
+  /// Q table t (0 <= t < num_tables()).
+  AnyQTable& table(int t) { return q_[static_cast<std::size_t>(t)]; }
+  /// Q table t.
+  const AnyQTable& table(int t) const { return q_[static_cast<std::size_t>(t)]; }
+  /// Q table t's visit counts.
+  VisitCounts& table_visits(int t) { return q_visits_[static_cast<std::size_t>(t)]; }
+  /// How many actors act on and update table t (1, or the team's size when it shares one).
+  int table_actors(int t) const { return table_actors_[static_cast<std::size_t>(t)]; }
+  /// The table actor i acts on and updates.
+  int table_of(int entity) const { return table_of_[static_cast<std::size_t>(entity)]; }
   /// Entity i's V table; only for Td0 (std::logic_error otherwise).
   VTable& v(int entity);
   /// Entity i's V table; only for Td0.
@@ -153,7 +174,7 @@ class Trainer {
   /// Whether there are V tables (Td0).
   bool has_v() const { return !v_.empty(); }
   /// Entity i's Q visit counts (key s * actions + a; empty unless alpha is 1/n).
-  VisitCounts& q_visits(int entity) { return q_visits_[entity]; }
+  VisitCounts& q_visits(int entity) { return q_visits_[table_of(entity)]; }
   /// Entity i's V visit counts (key s; empty unless Td0 with alpha 1/n).
   VisitCounts& v_visits(int entity) { return v_visits_[entity]; }
   /// Entity i's Rng (drives its environment and its policy).
@@ -199,7 +220,9 @@ class Trainer {
   std::vector<Rng> env_rngs_;
   std::vector<AnyQTable> q_;
   std::vector<VTable> v_;
-  std::vector<VisitCounts> q_visits_;
+  std::vector<VisitCounts> q_visits_;  ///< one per table
+  std::vector<int> table_of_;          ///< actor -> its table
+  std::vector<int> table_actors_;      ///< table -> actors on it
   std::vector<VisitCounts> v_visits_;
   std::vector<Rng> rngs_;
   std::uint64_t episode_ = 0;

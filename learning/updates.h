@@ -42,17 +42,4 @@ inline float sarsa_update(Q& q, std::uint32_t s, std::uint32_t a, double r, std:
   return static_cast<float>(delta);
 }
 
-/// Optimized SARSA: plain SARSA on `own`, and the same transition applied to every table in
-/// `peers` (each bootstrapping on its own values) with step alpha * beta. Returns own TD error.
-/// `peers` must not contain `own`.
-template <ActionValueTable Q>
-inline float optimized_sarsa_update(Q& own, std::span<Q* const> peers, std::uint32_t s,
-                                    std::uint32_t a, double r, std::uint32_t s2, std::uint32_t a2,
-                                    double alpha, double beta, double gamma, bool terminal) {
-  const float delta = sarsa_update(own, s, a, r, s2, a2, alpha, gamma, terminal);
-  if (beta > 0.0)
-    for (Q* peer : peers) sarsa_update(*peer, s, a, r, s2, a2, alpha * beta, gamma, terminal);
-  return delta;
-}
-
 }  // namespace pitch::learning

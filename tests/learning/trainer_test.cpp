@@ -140,6 +140,43 @@ TEST(Trainer, OptimizedSarsaSharingOnTheChainByHand) {
   }
 }
 
+TEST(Trainer, OptimizedSarsaWithBetaOneSharesOneTable) {
+  // K = 2, beta = 1 on the one-action chain (alpha 0.5, gamma 1, lockstep). K tables would get
+  // the same updates in the same order; the one shared table gets each transition once:
+  //   e0 0->1 r1: Q(0) = 0.5;  e1 0->1 r1: Q(0) = 0.5 + 0.5 (1 - 0.5) = 0.75
+  //   e0 1->T r2: Q(1) = 1;    e1 1->T r2: Q(1) = 1 + 0.5 (2 - 1) = 1.5
+  // (per-entity tables: Q0 and Q1 each 0.5, 0.75 and 1, 1.5 — the same values, twice.)
+  LearnerConfig c;
+  c.algo = Algorithm::OptimizedSarsa;
+  c.entities = 2;
+  c.beta = 1.0;
+  c.alpha = AlphaSchedule::constant(0.5);
+  c.gamma = 1.0;
+  c.epsilon = EpsilonSchedule::constant(0.0);
+  Trainer t(
+      c, [] { return std::make_unique<testing::TwoStateChain>(1); }, 1);
+  EXPECT_EQ(t.num_entities(), 2);
+  EXPECT_EQ(t.num_tables(), 1);
+  EXPECT_EQ(t.table_actors(0), 2);
+  EXPECT_EQ(&t.q(0), &t.q(1));
+  t.run_episode();
+  EXPECT_NEAR(dense(t, 0)(0, 0), 0.75, 1e-6);
+  EXPECT_NEAR(dense(t, 0)(1, 0), 1.5, 1e-6);
+  // Under 1/n the shared counts count both actors' updates: 1/1 then 1/2.
+  c.alpha = AlphaSchedule::visit_count(0.0);
+  Trainer n(
+      c, [] { return std::make_unique<testing::TwoStateChain>(1); }, 1);
+  n.run_episode();
+  EXPECT_EQ(n.q_visits(1).count(0), 2u);
+  EXPECT_NEAR(dense(n, 0)(0, 0), 1.0, 1e-6);  // 1 then 1 + 1/2 (1 - 1)
+  // beta < 1 keeps one table per entity.
+  c.beta = 0.5;
+  Trainer apart(
+      c, [] { return std::make_unique<testing::TwoStateChain>(1); }, 1);
+  EXPECT_EQ(apart.num_tables(), 2);
+  EXPECT_NE(&apart.q(0), &apart.q(1));
+}
+
 TEST(Trainer, GroupMeansAverageTheEntities) {
   LearnerConfig opt = book_config(Algorithm::OptimizedSarsa);
   opt.entities = 3;

@@ -5,6 +5,7 @@
 
 #include <vector>
 
+#include "learning/learner.h"
 #include "learning/q_table.h"
 #include "learning/sparse_q_table.h"
 
@@ -62,36 +63,55 @@ TEST(SarsaUpdate, TwoEpisodesOfTheChainByHand) {
   EXPECT_NEAR(q(1, 0), 1.5, 1e-6);
 }
 
-TEST(OptimizedSarsaUpdate, SharesWithPeersWithWeightBeta) {
+TEST(OptimizedSarsaLearner, SharesWithPeersWithWeightBeta) {
   QTable own(2, 2), peer_a(2, 2), peer_b(2, 2);
   own(1, 0) = 2.0f;
   peer_a(1, 0) = 4.0f;  // each peer bootstraps on its own values
   peer_b(0, 1) = 1.0f;
-  std::vector<QTable*> peers = {&peer_a, &peer_b};
+  VisitCounts none, none_a, none_b;
+  const AlphaSchedule alpha = AlphaSchedule::constant(0.1);
+  auto learner = make_learner<QTable>(Algorithm::OptimizedSarsa, {&alpha, 0.5, 0.5}, own, none,
+                                      {{&peer_a, &none_a}, {&peer_b, &none_b}}, nullptr, nullptr);
   // own: delta = 1 + 0.5*2 - 0 = 2, Q = 0.1*2 = 0.2 (plain SARSA, alpha 0.1)
   // peer_a: step 0.1*0.5 = 0.05, delta = 1 + 0.5*4 - 0 = 3, Q = 0.15
   // peer_b: delta = 1 + 0 - 1 = 0, Q stays 1
-  const float delta = optimized_sarsa_update(own, std::span<QTable* const>(peers), 0, 1, 1.0, 1, 0,
-                                             0.1, 0.5, 0.5, false);
-  EXPECT_NEAR(delta, 2.0, 1e-6);
+  learner->update({0, 1, 1.0, 1, 0, false}, 0);
   EXPECT_NEAR(own(0, 1), 0.2, 1e-6);
   EXPECT_NEAR(peer_a(0, 1), 0.15, 1e-6);
   EXPECT_NEAR(peer_b(0, 1), 1.0, 1e-6);
   // Terminal transition: bootstrap 0 for everyone. peer_a(1,1): 0.05 * (3 - 0) = 0.15.
-  optimized_sarsa_update(own, std::span<QTable* const>(peers), 1, 1, 3.0, 0, 0, 0.1, 0.5, 0.5,
-                         true);
+  learner->update({1, 1, 3.0, 0, 0, true}, 0);
   EXPECT_NEAR(own(1, 1), 0.3, 1e-6);
   EXPECT_NEAR(peer_a(1, 1), 0.15, 1e-6);
   EXPECT_NEAR(peer_b(1, 1), 0.15, 1e-6);
 }
 
-TEST(OptimizedSarsaUpdate, BetaZeroLeavesPeersAlone) {
+TEST(OptimizedSarsaLearner, BetaZeroLeavesPeersAlone) {
   QTable own(2, 2), peer(2, 2);
-  std::vector<QTable*> peers = {&peer};
-  optimized_sarsa_update(own, std::span<QTable* const>(peers), 0, 0, 5.0, 1, 0, 0.5, 0.0, 1.0,
-                         false);
+  VisitCounts none, none_peer;
+  const AlphaSchedule alpha = AlphaSchedule::constant(0.5);
+  auto learner = make_learner<QTable>(Algorithm::OptimizedSarsa, {&alpha, 1.0, 0.0}, own, none,
+                                      {{&peer, &none_peer}}, nullptr, nullptr);
+  learner->update({0, 0, 5.0, 1, 0, false}, 0);
   EXPECT_NEAR(own(0, 0), 2.5, 1e-6);
   EXPECT_FLOAT_EQ(peer(0, 0), 0.0f);
+}
+
+TEST(OptimizedSarsaLearner, APeerStepsWithItsOwnVisitCount) {
+  // 1/n step sizes, beta 0.5: the peer has seen (0, 0) three times already, the actor never.
+  // The actor's step is 1/1 (its first visit), the peer's beta * 1/4 (its fourth update), not
+  // beta * 1/1 from the actor's count.
+  QTable own(2, 2), peer(2, 2);
+  VisitCounts own_visits(4, false, 1 << 20), peer_visits(4, false, 1 << 20);
+  for (int i = 0; i < 3; ++i) peer_visits.increment(0);
+  const AlphaSchedule alpha = AlphaSchedule::visit_count(0.0);
+  auto learner = make_learner<QTable>(Algorithm::OptimizedSarsa, {&alpha, 1.0, 0.5}, own,
+                                      own_visits, {{&peer, &peer_visits}}, nullptr, nullptr);
+  learner->update({0, 0, 8.0, 1, 0, true}, 0);
+  EXPECT_NEAR(own(0, 0), 8.0, 1e-6);               // 1/1 * 8
+  EXPECT_NEAR(peer(0, 0), 0.5 * 8.0 / 4.0, 1e-6);  // 0.5 * 1/4 * 8 = 1
+  EXPECT_EQ(own_visits.count(0), 1u);
+  EXPECT_EQ(peer_visits.count(0), 4u);
 }
 
 TEST(Updates, SparseTableGivesTheSameValuesAsDense) {
