@@ -283,6 +283,7 @@ EpisodeRecord Trainer::run_episode_with() {
   }
 
   std::size_t running = copies_.size();
+  std::uint64_t env_steps = 0;
   while (running > 0) {
     for (std::size_t ci = 0; ci < copies_.size(); ++ci) {
       if (copy_done[ci]) continue;
@@ -292,6 +293,7 @@ EpisodeRecord Trainer::run_episode_with() {
       for (std::size_t i = first; i < first + n; ++i) actions[i] = live[i].a;
       c.env->step(std::span<const std::uint32_t>(actions.data() + first, n), *c.rng,
                   std::span<Step>(steps.data() + first, n));
+      ++env_steps;
       bool ended = false;
       for (std::size_t i = first; i < first + n; ++i) {
         const Step& st = steps[i];
@@ -331,6 +333,7 @@ EpisodeRecord Trainer::run_episode_with() {
   rec.ret = live[0].ret;
   rec.success = live[0].success;
   rec.truncated = live[0].truncated;
+  rec.env_steps = env_steps;
   for (std::size_t i = 0; i < k; ++i) {
     rec.mean_steps += static_cast<double>(live[i].steps);
     rec.mean_return += live[i].ret;

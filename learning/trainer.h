@@ -91,8 +91,12 @@ struct EpisodeRecord {
   double mean_steps = 0.0;    ///< mean over the actors (== steps when there is one)
   double mean_return = 0.0;   ///< mean over the actors
   double success_rate = 0.0;  ///< fraction of the actors that succeeded
-  Metrics extra;              ///< environment copy 0's episode_metrics
-  Metrics extra_mean;         ///< the same names, averaged over the copies
+  /// Environment steps over all copies: the data the episode cost (K copies of a single-agent
+  /// world each count their decisions; a multi-agent step, one decision epoch of every robot,
+  /// counts once).
+  std::uint64_t env_steps = 0;
+  Metrics extra;       ///< environment copy 0's episode_metrics
+  Metrics extra_mean;  ///< the same names, averaged over the copies
 };
 
 /// Builds one environment copy; called once per entity by the Trainer's constructor.

@@ -187,6 +187,7 @@ TEST(Trainer, GroupMeansAverageTheEntities) {
   EXPECT_GE(r.mean_steps * 3, double(r.steps));
   EXPECT_DOUBLE_EQ(r.mean_return, -r.mean_steps);  // windy: -1 per step
   EXPECT_DOUBLE_EQ(double(t.total_steps()), r.mean_steps * 3);
+  EXPECT_EQ(r.env_steps, t.total_steps());  // three copies: every decision is a step
 }
 
 TEST(Trainer, RestoredStateContinuesIdentically) {
@@ -323,6 +324,38 @@ TEST(GreedyRollout, FollowsTheTableToTheGoal) {
   EXPECT_EQ(r.states.size(), r.steps() + 1);
   EXPECT_EQ(r.states[1], g.state_of({3, 1}));
   EXPECT_LE(r.steps(), 50u);
+}
+
+TEST(GreedyRollout, StopsAtTheFirstReturnToAState) {
+  GridworldSpec spec;
+  spec.rows = 1;
+  spec.cols = 4;
+  spec.start = {0, 0};
+  spec.goal = {0, 3};
+  spec.wind.clear();
+  Gridworld g(spec);
+  QTable q(4, 4, -1.0f);
+  q(g.state_of({0, 0}), kRight) = 0.0f;  // 0 -> 1
+  q(g.state_of({0, 1}), kLeft) = 0.0f;   // 1 -> 0: a two-cycle
+  Rng rng(1);
+  const Rollout r = greedy_rollout(g, q, 50, rng);
+  EXPECT_TRUE(r.loop);
+  EXPECT_FALSE(r.success);
+  EXPECT_EQ(r.steps(), 2u);
+  EXPECT_EQ(r.loop_start, 0u);
+  EXPECT_EQ(r.loop_length(), 2u);
+  Rng again(1);
+  const Rollout capped = greedy_rollout(g, q, 50, again, false);
+  EXPECT_FALSE(capped.loop);
+  EXPECT_EQ(capped.steps(), 50u);
+  // A path that reaches the goal is no loop.
+  q(g.state_of({0, 1}), kRight) = 1.0f;
+  q(g.state_of({0, 2}), kRight) = 1.0f;
+  Rng third(1);
+  const Rollout found = greedy_rollout(g, q, 50, third);
+  EXPECT_TRUE(found.success);
+  EXPECT_FALSE(found.loop);
+  EXPECT_EQ(found.steps(), 3u);
 }
 
 }  // namespace

@@ -4,6 +4,7 @@ add_library(pitch_report STATIC
   stats.cpp
   bootstrap.cpp
   survival.cpp
+  comparisons.cpp
   report_data.cpp
   report_images.cpp
   report_document.cpp

@@ -123,10 +123,11 @@ double probability_of_improvement(std::span<const double> x, std::span<const dou
   return wins / (static_cast<double>(x.size()) * static_cast<double>(y.size()));
 }
 
-Estimate probability_of_improvement_ci(std::span<const double> x, std::span<const double> y,
-                                       bool lower_is_better, const BootstrapOptions& options) {
-  const double value = probability_of_improvement(x, y, lower_is_better);
-  if (std::isnan(value)) return {kNaN, {kNaN, kNaN}};
+Estimate bootstrap_two_sample(std::span<const double> x, std::span<const double> y,
+                              const TwoSampleStatistic& statistic,
+                              const BootstrapOptions& options) {
+  if (x.empty() || y.empty()) return {kNaN, {kNaN, kNaN}};
+  const double value = statistic(x, y);
   learning::Rng rng(options.seed);
   std::vector<double> replicates, xs, ys;
   for (int r = 0; r < std::max(options.resamples, 1); ++r) {
@@ -134,22 +135,32 @@ Estimate probability_of_improvement_ci(std::span<const double> x, std::span<cons
     ys.clear();
     resample_into(x, rng, xs);
     resample_into(y, rng, ys);
-    replicates.push_back(probability_of_improvement(xs, ys, lower_is_better));
+    replicates.push_back(statistic(xs, ys));
   }
   std::vector<double> jackknife;
   if (options.method == BootstrapMethod::kBCa) {
     for (std::size_t i = 0; x.size() > 1 && i < x.size(); ++i) {
       xs.assign(x.begin(), x.end());
       xs.erase(xs.begin() + static_cast<std::ptrdiff_t>(i));
-      jackknife.push_back(probability_of_improvement(xs, y, lower_is_better));
+      jackknife.push_back(statistic(xs, y));
     }
     for (std::size_t i = 0; y.size() > 1 && i < y.size(); ++i) {
       ys.assign(y.begin(), y.end());
       ys.erase(ys.begin() + static_cast<std::ptrdiff_t>(i));
-      jackknife.push_back(probability_of_improvement(x, ys, lower_is_better));
+      jackknife.push_back(statistic(x, ys));
     }
   }
   return {value, interval_of(std::move(replicates), value, jackknife, options)};
+}
+
+Estimate probability_of_improvement_ci(std::span<const double> x, std::span<const double> y,
+                                       bool lower_is_better, const BootstrapOptions& options) {
+  return bootstrap_two_sample(
+      x, y,
+      [lower_is_better](std::span<const double> a, std::span<const double> b) {
+        return probability_of_improvement(a, b, lower_is_better);
+      },
+      options);
 }
 
 }  // namespace pitch::report

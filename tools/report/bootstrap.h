@@ -51,6 +51,15 @@ Estimate bootstrap(const std::vector<std::vector<double>>& strata, const Statist
 Estimate bootstrap(std::span<const double> sample, const Statistic& statistic,
                    const BootstrapOptions& options = {});
 
+/// A statistic of two samples, e.g. a difference of their means.
+using TwoSampleStatistic = std::function<double(std::span<const double>, std::span<const double>)>;
+
+/// The bootstrap of a two-sample statistic: x and y resampled independently (each its own
+/// stratum); NaN when either is empty.
+Estimate bootstrap_two_sample(std::span<const double> x, std::span<const double> y,
+                              const TwoSampleStatistic& statistic,
+                              const BootstrapOptions& options = {});
+
 /// The probability of improvement P(X > Y) + P(X = Y) / 2 of a draw X of `x` over a draw Y of
 /// `y` (the Mann-Whitney U of x divided by n_x n_y), in [0, 1]; NaN when either is empty.
 /// `lower_is_better` counts X < Y as the improvement instead.
