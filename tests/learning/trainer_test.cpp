@@ -140,6 +140,43 @@ TEST(Trainer, OptimizedSarsaSharingOnTheChainByHand) {
   }
 }
 
+TEST(Trainer, OptimizedSarsaWithBetaOneSharesOneTable) {
+  // K = 2, beta = 1 on the one-action chain (alpha 0.5, gamma 1, lockstep). K tables would get
+  // the same updates in the same order; the one shared table gets each transition once:
+  //   e0 0->1 r1: Q(0) = 0.5;  e1 0->1 r1: Q(0) = 0.5 + 0.5 (1 - 0.5) = 0.75
+  //   e0 1->T r2: Q(1) = 1;    e1 1->T r2: Q(1) = 1 + 0.5 (2 - 1) = 1.5
+  // (per-entity tables: Q0 and Q1 each 0.5, 0.75 and 1, 1.5 — the same values, twice.)
+  LearnerConfig c;
+  c.algo = Algorithm::OptimizedSarsa;
+  c.entities = 2;
+  c.beta = 1.0;
+  c.alpha = AlphaSchedule::constant(0.5);
+  c.gamma = 1.0;
+  c.epsilon = EpsilonSchedule::constant(0.0);
+  Trainer t(
+      c, [] { return std::make_unique<testing::TwoStateChain>(1); }, 1);
+  EXPECT_EQ(t.num_entities(), 2);
+  EXPECT_EQ(t.num_tables(), 1);
+  EXPECT_EQ(t.table_actors(0), 2);
+  EXPECT_EQ(&t.q(0), &t.q(1));
+  t.run_episode();
+  EXPECT_NEAR(dense(t, 0)(0, 0), 0.75, 1e-6);
+  EXPECT_NEAR(dense(t, 0)(1, 0), 1.5, 1e-6);
+  // Under 1/n the shared counts count both actors' updates: 1/1 then 1/2.
+  c.alpha = AlphaSchedule::visit_count(0.0);
+  Trainer n(
+      c, [] { return std::make_unique<testing::TwoStateChain>(1); }, 1);
+  n.run_episode();
+  EXPECT_EQ(n.q_visits(1).count(0), 2u);
+  EXPECT_NEAR(dense(n, 0)(0, 0), 1.0, 1e-6);  // 1 then 1 + 1/2 (1 - 1)
+  // beta < 1 keeps one table per entity.
+  c.beta = 0.5;
+  Trainer apart(
+      c, [] { return std::make_unique<testing::TwoStateChain>(1); }, 1);
+  EXPECT_EQ(apart.num_tables(), 2);
+  EXPECT_NE(&apart.q(0), &apart.q(1));
+}
+
 TEST(Trainer, GroupMeansAverageTheEntities) {
   LearnerConfig opt = book_config(Algorithm::OptimizedSarsa);
   opt.entities = 3;
@@ -150,6 +187,7 @@ TEST(Trainer, GroupMeansAverageTheEntities) {
   EXPECT_GE(r.mean_steps * 3, double(r.steps));
   EXPECT_DOUBLE_EQ(r.mean_return, -r.mean_steps);  // windy: -1 per step
   EXPECT_DOUBLE_EQ(double(t.total_steps()), r.mean_steps * 3);
+  EXPECT_EQ(r.env_steps, t.total_steps());  // three copies: every decision is a step
 }
 
 TEST(Trainer, RestoredStateContinuesIdentically) {
@@ -286,6 +324,38 @@ TEST(GreedyRollout, FollowsTheTableToTheGoal) {
   EXPECT_EQ(r.states.size(), r.steps() + 1);
   EXPECT_EQ(r.states[1], g.state_of({3, 1}));
   EXPECT_LE(r.steps(), 50u);
+}
+
+TEST(GreedyRollout, StopsAtTheFirstReturnToAState) {
+  GridworldSpec spec;
+  spec.rows = 1;
+  spec.cols = 4;
+  spec.start = {0, 0};
+  spec.goal = {0, 3};
+  spec.wind.clear();
+  Gridworld g(spec);
+  QTable q(4, 4, -1.0f);
+  q(g.state_of({0, 0}), kRight) = 0.0f;  // 0 -> 1
+  q(g.state_of({0, 1}), kLeft) = 0.0f;   // 1 -> 0: a two-cycle
+  Rng rng(1);
+  const Rollout r = greedy_rollout(g, q, 50, rng);
+  EXPECT_TRUE(r.loop);
+  EXPECT_FALSE(r.success);
+  EXPECT_EQ(r.steps(), 2u);
+  EXPECT_EQ(r.loop_start, 0u);
+  EXPECT_EQ(r.loop_length(), 2u);
+  Rng again(1);
+  const Rollout capped = greedy_rollout(g, q, 50, again, false);
+  EXPECT_FALSE(capped.loop);
+  EXPECT_EQ(capped.steps(), 50u);
+  // A path that reaches the goal is no loop.
+  q(g.state_of({0, 1}), kRight) = 1.0f;
+  q(g.state_of({0, 2}), kRight) = 1.0f;
+  Rng third(1);
+  const Rollout found = greedy_rollout(g, q, 50, third);
+  EXPECT_TRUE(found.success);
+  EXPECT_FALSE(found.loop);
+  EXPECT_EQ(found.steps(), 3u);
 }
 
 }  // namespace

@@ -2,6 +2,9 @@
 # images of runs (trajectories, team renders, plots) drawn with pitch::render.
 add_library(pitch_report STATIC
   stats.cpp
+  bootstrap.cpp
+  survival.cpp
+  comparisons.cpp
   report_data.cpp
   png_file.cpp
   report_images.cpp
