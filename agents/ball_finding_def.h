@@ -26,6 +26,15 @@ struct EpochDef {
 };
 
 /// Ball finding: one robot (home robot 0) learns to reach the ball's area.
+/// When a ball-finding run counts as converged (`experiment.convergence`): the greedy path from
+/// the fixed start, evaluated after every episode, needs at most optimal + tolerance decisions
+/// for `window` consecutive evaluations; converged_episode is the first of them.
+struct ConvergenceDef {
+  int window = 5;     ///< consecutive evaluations (>= 1)
+  int tolerance = 0;  ///< decisions above the optimum still counted as converged
+  friend bool operator==(const ConvergenceDef&, const ConvergenceDef&) = default;
+};
+
 struct BallFindingDef {
   GridDef grid;
   bool agent_random = false;  ///< `agent.start: random`: a random cell centre per episode
@@ -38,6 +47,7 @@ struct BallFindingDef {
   double progress_reward = 0.0;  ///< shaping: + this per cell closer to the ball, - per cell
                                  ///< farther (0: off, the paper's rewards)
   int max_decisions = 5000;      ///< the episode is truncated after this many decisions
+  ConvergenceDef convergence;    ///< when the run counts as converged (evaluation only)
   EpochDef epoch;
 
   friend bool operator==(const BallFindingDef&, const BallFindingDef&) = default;

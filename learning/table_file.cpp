@@ -1,5 +1,7 @@
 #include "learning/table_file.h"
 
+#include <algorithm>
+
 #include <fcntl.h>
 #include <sys/stat.h>
 #include <unistd.h>
@@ -36,6 +38,7 @@ enum : std::size_t {
   kOffActions = 24,
   kOffRows = 32,
   kOffAlgorithm = 40,
+  kOffActors = 44,
   kOffAlpha = 48,
   kOffGamma = 56,
   kOffEpsilon = 64,
@@ -123,6 +126,7 @@ void make_header(unsigned char* h, TableFileKind kind, std::uint64_t states, std
   put<std::uint64_t>(h, kOffActions, actions);
   put<std::uint64_t>(h, kOffRows, rows);
   put<std::uint32_t>(h, kOffAlgorithm, static_cast<std::uint32_t>(info.algorithm));
+  put<std::uint32_t>(h, kOffActors, info.actors);
   put<double>(h, kOffAlpha, info.alpha);
   put<double>(h, kOffGamma, info.gamma);
   put<double>(h, kOffEpsilon, info.epsilon);
@@ -234,6 +238,8 @@ TableHeader parse_header(Reader& r) {
   if (algo > static_cast<std::uint32_t>(Algorithm::Td0))
     r.fail("corrupt header: unknown algorithm " + std::to_string(algo));
   th.info.algorithm = static_cast<Algorithm>(algo);
+  // Files from before this field held 0 here (reserved): one actor.
+  th.info.actors = std::max<std::uint32_t>(1, get<std::uint32_t>(h, kOffActors));
   th.info.alpha = get<double>(h, kOffAlpha);
   th.info.gamma = get<double>(h, kOffGamma);
   th.info.epsilon = get<double>(h, kOffEpsilon);

@@ -2,7 +2,7 @@
 //
 // Layout, little-endian: a 96-byte header
 //   magic "PITCHTAB" | u32 version | u32 kind | u64 states | u64 actions | u64 rows |
-//   u32 algorithm | u32 reserved | f64 alpha | f64 gamma | f64 epsilon | f64 beta |
+//   u32 algorithm | u32 actors | f64 alpha | f64 gamma | f64 epsilon | f64 beta |
 //   f64 initial value | u64 world hash
 // then the payload (dense Q: states*actions f32 row-major; V: states f32; sparse Q: `rows`
 // records of u32 state + actions f32) and a u64 FNV-1a 64 checksum of header + payload.
@@ -40,6 +40,9 @@ struct TableInfo {
   double epsilon = 0.0;  ///< initial epsilon
   double beta = 0.0;
   std::uint64_t world_hash = 0;  ///< the world's content hash, given by the caller
+  /// Actors that acted on and updated this table: 1, or K when optimized SARSA with beta = 1
+  /// shares one table (learning::shares_one_table). Older files (a reserved 0 there) read as 1.
+  std::uint32_t actors = 1;
 };
 
 /// A file's header, as read by read_table_header.

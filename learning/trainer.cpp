@@ -202,6 +202,12 @@ MultiAgentEnvironment& Trainer::multi_environment() {
   return *multi_;
 }
 
+int Trainer::table_owner(int t) const {
+  for (std::size_t i = 0; i < table_of_.size(); ++i)
+    if (table_of_[i] == t) return static_cast<int>(i);
+  throw std::out_of_range("Trainer::table_owner: no table " + std::to_string(t));
+}
+
 Algorithm Trainer::algorithm(int entity) const {
   return algos_[static_cast<std::size_t>(entity)];
 }

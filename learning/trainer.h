@@ -170,6 +170,8 @@ class Trainer {
   VisitCounts& table_visits(int t) { return q_visits_[static_cast<std::size_t>(t)]; }
   /// How many actors act on and update table t (1, or the team's size when it shares one).
   int table_actors(int t) const { return table_actors_[static_cast<std::size_t>(t)]; }
+  /// The first actor on table t (its files are named after it).
+  int table_owner(int t) const;
   /// The table actor i acts on and updates.
   int table_of(int entity) const { return table_of_[static_cast<std::size_t>(entity)]; }
   /// Entity i's V table; only for Td0 (std::logic_error otherwise).

@@ -62,6 +62,13 @@ void read_ball_finding(MapReader& e, const sim::WorldDef& sim, agents::BallFindi
   rewards.finish();
   d.max_decisions = static_cast<int>(e.integer("max_decisions", d.max_decisions, 1, 10'000'000));
 
+  MapReader convergence = e.child("convergence");
+  d.convergence.window =
+      static_cast<int>(convergence.integer("window", d.convergence.window, 1, 1'000'000));
+  d.convergence.tolerance =
+      static_cast<int>(convergence.integer("tolerance", d.convergence.tolerance, 0, 1'000'000));
+  convergence.finish();
+
   MapReader epoch = e.child("epoch");
   d.epoch.tolerance = epoch.number("tolerance", d.epoch.tolerance, {0.0, 0.5, true, false});
   d.epoch.timeout = epoch.number("timeout", d.epoch.timeout, {0.0, 60.0, true, false});

@@ -9,8 +9,11 @@
 #include <fstream>
 #include <sstream>
 
+#include "learning/table_file.h"
+#include "tools/runs/confrontation_eval.h"
 #include "tools/runs/errors.h"
 #include "tools/runs/kinds.h"
+#include "tools/runs/run_reader.h"
 #include "tools/runs/train_job.h"
 #include "worlds/config_error.h"
 #include "worlds/world_loader.h"
@@ -220,8 +223,24 @@ TEST(TeamPlay, EveryAlgorithmTrains) {
     job.out = fresh(std::string("team_algo_") + algo);
     const RunResult r = train_world(load(kTeam, {std::string("learning.algo=") + algo}), job);
     EXPECT_EQ(r.algo, algo);
-    EXPECT_TRUE(fs::exists(job.out / "q_robot1.qtable")) << algo;
+    const bool shared = std::string(algo) == "optimized-sarsa";  // beta = 1: one team table
+    EXPECT_EQ(fs::exists(job.out / "q_robot1.qtable"), !shared) << algo;
+    EXPECT_EQ(learning::read_table_header(job.out / "q_robot0.qtable").info.actors,
+              shared ? 2u : 1u)
+        << algo;
+    // The evaluation of the run's files finds the team's one table for both robots.
+    std::string report;
+    const nlohmann::json eval = evaluate_confrontation_run(read_run(job.out), 2, 7, report);
+    EXPECT_EQ(eval.at("episodes"), 2) << algo;
   }
+}
+
+TEST(TeamPlay, OptimizedSarsaBelowBetaOneKeepsATablePerRobot) {
+  TrainJob job;
+  job.out = fresh("team_beta_half");
+  train_world(load(kTeam, {"learning.algo=optimized-sarsa", "learning.beta=0.5"}), job);
+  EXPECT_TRUE(fs::exists(job.out / "q_robot1.qtable"));
+  EXPECT_NE(slurp(job.out / "q_robot0.qtable"), slurp(job.out / "q_robot1.qtable"));
 }
 
 TEST(TeamPlay, SameSeedRepeatsDifferentSeedsDiffer) {

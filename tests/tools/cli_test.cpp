@@ -98,7 +98,7 @@ TEST(Cli, TrainWritesTheRunDirectory) {
     EXPECT_TRUE(std::filesystem::exists(run / f)) << f;
   const std::string metrics = slurp(run / "metrics.csv");
   EXPECT_EQ(metrics.substr(0, metrics.find('\n')),
-            "episode,steps,return,success,epsilon,cliff_falls");
+            "episode,steps,return,success,epsilon,env_steps,cliff_falls");
   EXPECT_EQ(lines(metrics), 1501);
   EXPECT_EQ(metrics.substr(metrics.find('\n') + 1, 2), "1,");  // episodes count from 1
   const auto summary = nlohmann::json::parse(slurp(run / "summary.json"));
@@ -215,7 +215,7 @@ TEST(CliBallFinding, TrainIsByteIdenticalPerSeedAndDiffersAcrossSeeds) {
   const std::string a = train("a", 4);
   ASSERT_FALSE(a.empty());
   EXPECT_EQ(a.substr(0, a.find('\n')),
-            "episode,steps,return,success,epsilon,optimal_steps,physics_steps,physics_time,"
+            "episode,steps,return,success,epsilon,env_steps,optimal_steps,physics_steps,physics_time,"
             "epoch_success_share,ball_area_changes,faults,greedy_steps");
   EXPECT_EQ(a, train("b", 4));
   EXPECT_NE(a, train("c", 5));

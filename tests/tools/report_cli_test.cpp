@@ -3,6 +3,7 @@
 
 #include <cmath>
 #include <fstream>
+#include <map>
 #include <set>
 
 #include <nlohmann/json.hpp>
@@ -45,14 +46,19 @@ TEST_F(ReportCli, HasEverySection) {
   const std::string html = slurp(dir() / "report.html");
   for (const char* s :
        {"# pitch decision report", "## Experiment: ball_finding", "### Learning curves",
-        "### Comparison", "### Pairwise tests", "### Trajectories, policy maps",
-        "### Recommendation", "## Runs", "Welch p", "Cohen's d", "Mann-Whitney p", "rank-biserial",
-        "fastest convergence", "best final figure", "best per wall-second", "Evidence:"})
+        "### Comparison", "### Comparisons, one factor at a time", "### Trajectories, policy maps",
+        "### Recommendation", "## Runs", "P(A better)", "Mann-Whitney p", "Holm p",
+        "min. detectable diff.", "IQM", "bootstrap", "Kaplan-Meier",
+        "fastest convergence, per episode", "fastest convergence, per environment step",
+        "best final figure", "Evidence:"})
     EXPECT_NE(md.find(s), std::string::npos) << s;
   for (const char* s : {"<h3>Recommendation</h3>", "data:image/png;base64,", "<table>"})
     EXPECT_NE(html.find(s), std::string::npos) << s;
   EXPECT_EQ(html.find("src=\"images/"), std::string::npos) << "images are embedded";
-  for (const char* s : {"curve_steps.png", "policy_map.png", "_visits.png", "episodes_overlay.png"})
+  // Optimized SARSA spends K = 4 copies of every episode: the curves are drawn per environment
+  // step too.
+  for (const char* s : {"curve_steps.png", "curve_steps_per_env_step.png", "policy_map.png",
+                        "_visits.png", "episodes_overlay.png"})
     EXPECT_NE(md.find(s), std::string::npos) << s;
 }
 
@@ -103,6 +109,44 @@ TEST_F(ReportCli, NumbersEqualTheRunsSummaries) {
       }
     ASSERT_EQ(n, 3);
     EXPECT_DOUBLE_EQ(c["figures"]["greedy_steps"]["mean"].get<double>(), sum / n);
+  }
+}
+
+TEST_F(ReportCli, ComparesOnlyConfigurationsThatDifferInOneFactor) {
+  ASSERT_EQ(report_.exit_code, 0) << report_.err;
+  const auto report = nlohmann::json::parse(slurp(dir() / "report.json"));
+  const auto& e = report["experiments"][0];
+  std::map<std::string, nlohmann::json> values;
+  for (const auto& c : e["configs"]) values[c["label"]] = c["values"];
+  ASSERT_EQ(values.size(), 4u);  // 2 algorithms x 2 grids
+  ASSERT_FALSE(e["comparisons"].empty());
+  std::set<std::string> factors;
+  for (const auto& cmp : e["comparisons"]) {
+    const auto& a = values.at(cmp["a"]);
+    const auto& b = values.at(cmp["b"]);
+    int differ = 0;
+    for (const auto& [k, v] : a.items()) differ += b.at(k) != v;
+    EXPECT_EQ(differ, 1) << cmp.dump();
+    EXPECT_NE(a.at(cmp["factor"].get<std::string>()), b.at(cmp["factor"].get<std::string>()));
+    factors.insert(cmp["factor"]);
+    const double lo = cmp["p_improvement_ci"][0], hi = cmp["p_improvement_ci"][1];
+    EXPECT_GE(lo, 0.0);
+    EXPECT_LE(hi, 1.0);
+    EXPECT_GE(cmp["holm_p"].get<double>(), cmp["mann_whitney_p"].get<double>() - 1e-12);
+  }
+  EXPECT_EQ(factors, (std::set<std::string>{"algo", "areas"}));
+  for (const auto& r : e["recommendations"]) {
+    if (r.contains("a")) {
+      EXPECT_NE(values.at(r["a"]), values.at(r["b"]));
+    }
+  }
+  // Counts stay counts: no interval of a figure reaches below zero.
+  for (const auto& c : e["configs"]) {
+    for (const auto& [name, f] : c["figures"].items()) {
+      if (f.contains("ci_low") && name != "final return") {
+        EXPECT_GE(f["ci_low"].get<double>(), 0.0) << name;
+      }
+    }
   }
 }
 

@@ -97,6 +97,8 @@ const std::map<std::string, Row>& rows() {
       {"experiment.epoch.timeout", values({"2.0"})},
       {"experiment.epoch.stay", values({"0.2"})},
       {"experiment.max_decisions", values({"100"})},
+      {"experiment.convergence.window", values({"2"})},
+      {"experiment.convergence.tolerance", values({"3"})},
       {"experiment.eval_episodes", values({"7"})},
       {"experiment.rewards.step", values({"-2"})},
       {"experiment.rewards.goal", values({"5"})},

@@ -64,6 +64,7 @@ std::vector<FactorComparison> compare_by_factor(const std::vector<ConfigSample>&
       c.n_a = a.x.size();
       c.n_b = b.x.size();
       c.constant = all_equal(a.x, b.x);
+      c.constant_value = a.x.front();
       // Each comparison draws from its own stream of the report's seed, so adding a
       // configuration does not move the intervals of the others.
       BootstrapOptions o = options;

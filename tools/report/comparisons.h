@@ -32,14 +32,15 @@ struct FactorComparison {
   std::map<std::string, std::string> fixed;  ///< the other factors, held equal
   std::string label_a, label_b;
   std::size_t n_a = 0, n_b = 0;
-  Estimate improvement;       ///< P(a better than b) + ties / 2, in [0, 1]
-  Estimate iqm_difference;    ///< IQM(a) - IQM(b), stratified bootstrap interval
-  double p_value = 1.0;       ///< Mann-Whitney U, two-sided
-  double p_holm = 1.0;        ///< Holm-adjusted over the family (set by holm_family)
-  double spread = 0.0;        ///< pooled sample SD
-  double mdd = 0.0;           ///< minimum detectable difference (80% power, 5%) at these seeds
-  double seeds_needed = 0.0;  ///< per configuration to detect the observed difference
-  bool constant = false;      ///< every value of both is the same number: nothing to test
+  Estimate improvement;         ///< P(a better than b) + ties / 2, in [0, 1]
+  Estimate iqm_difference;      ///< IQM(a) - IQM(b), stratified bootstrap interval
+  double p_value = 1.0;         ///< Mann-Whitney U, two-sided
+  double p_holm = 1.0;          ///< Holm-adjusted over the family (set by holm_family)
+  double spread = 0.0;          ///< pooled sample SD
+  double mdd = 0.0;             ///< minimum detectable difference (80% power, 5%) at these seeds
+  double seeds_needed = 0.0;    ///< per configuration to detect the observed difference
+  bool constant = false;        ///< every value of both is the same number: nothing to test
+  double constant_value = 0.0;  ///< that number
 };
 
 /// The labels and values of the two configurations that differ in exactly one factor, or ""

@@ -3,7 +3,6 @@
 #include <algorithm>
 #include <cmath>
 #include <limits>
-#include <set>
 
 #include "tools/runs/errors.h"
 #include "tools/runs/kinds.h"
@@ -29,12 +28,6 @@ const BallFindingResult* ball_finding(const ReportRun& run) {
   return std::get_if<BallFindingResult>(&run.files.result.kind);
 }
 
-bool contains_any(const std::string& s, std::initializer_list<const char*> words) {
-  for (const char* w : words)
-    if (s.find(w) != std::string::npos) return true;
-  return false;
-}
-
 }  // namespace
 
 bool converged(const ReportRun& run) {
@@ -58,6 +51,16 @@ double figure_value(const ReportRun& run, const Figure& f) {
     const double until =
         converged(run) ? static_cast<double>(*ball_finding(run)->converged_episode) : episodes;
     return result.wall_seconds * std::min(until, episodes) / episodes;
+  }
+  if (f.name == "decisions_to_convergence") {
+    if (!run.metrics.columns.count("env_steps")) return std::numeric_limits<double>::quiet_NaN();
+    const std::vector<double>& spent = run.metrics.columns.at("env_steps");
+    const std::size_t until =
+        converged(run) ? std::min<std::size_t>(spent.size(), *ball_finding(run)->converged_episode)
+                       : spent.size();
+    double total = 0.0;
+    for (std::size_t i = 0; i < until; ++i) total += spent[i];
+    return converged(run) ? total : total + 1.0;  // censored: beyond everything spent
   }
   if (!f.from_summary) {
     const std::string col = f.name.substr(std::string("final ").size());
@@ -133,61 +136,38 @@ std::vector<ReportExperiment> group_runs(const std::vector<ReportRun>& runs) {
         e->factors.push_back(k);
   }
   for (ReportExperiment& e : out) {
-    // Curves: the metrics columns every run has, in a preferred order, then any rate/ratio.
-    std::set<std::string> common;
-    bool first = true;
-    for (const auto& c : e.configs)
-      for (const ReportRun* r : c.runs) {
-        std::set<std::string> names(r->metrics.names.begin(), r->metrics.names.end());
-        if (first) common = names;
-        std::set<std::string> keep;
-        for (const auto& n : common)
-          if (names.count(n)) keep.insert(n);
-        common = keep;
-        first = false;
-      }
-    const std::vector<std::string> preferred = {"goal_rate",
-                                                "goal",
-                                                "goals",
-                                                "possession_ratio_home",
-                                                "possession_ratio_away",
-                                                "steal_ratio_home",
-                                                "steal_ratio_away",
-                                                "steps",
-                                                "greedy_steps",
-                                                "return",
-                                                "success"};
-    for (const auto& p : preferred)
-      if (common.count(p)) e.curves.push_back(p);
-    for (const auto& n : common)
-      if (contains_any(n, {"rate", "ratio", "goal"}) &&
-          std::find(e.curves.begin(), e.curves.end(), n) == e.curves.end())
-        e.curves.push_back(n);
-    // Figures: the primary curve's final value first, then convergence, then the others; which
-    // way is better comes from the kind's descriptor (tools/runs/kinds.h), never from the name.
+    // Which curves and figures, and which way each is better, come from the kind's descriptor
+    // (tools/runs/kinds.h); a curve or figure the runs do not all have is left out.
     const ReportRun& any = *e.configs.front().runs.front();
     const worlds::ExperimentKind kind = any.files.world.kind;
-    for (std::size_t i = 0; i < e.curves.size(); ++i)
-      if (i == 0 || contains_any(e.curves[i], {"rate", "ratio", "goal", "return"}))
-        if (const auto lower = runs::lower_is_better(kind, e.curves[i]))
-          e.figures.push_back({"final " + e.curves[i], *lower, false});
+    const KindSpec& spec = kind_spec(kind);
+    const auto every_run_has_column = [&](const std::string& col) {
+      for (const auto& c : e.configs)
+        for (const ReportRun* r : c.runs)
+          if (!r->metrics.columns.count(col)) return false;
+      return true;
+    };
+    for (const std::string& col : spec.curves)
+      if (every_run_has_column(col)) e.curves.push_back(col);
     e.has_convergence = ball_finding(any) != nullptr;
-    std::vector<Figure> summary_figures;
-    if (e.has_convergence) summary_figures.push_back({"converged_episode", true, true});
-    for (const char* k :
-         {"greedy_steps", "goal_rate_greedy", "goal_rate_random", "goal_rate_scripted",
-          "epoch_success_share", "wall_seconds", "decisions_per_second"})
-      if (any.files.summary.contains(k) && any.files.summary[k].is_number())
-        if (const auto lower = runs::lower_is_better(kind, k))
-          summary_figures.push_back({k, *lower, true});
-    if (e.has_convergence) summary_figures.push_back({"seconds_to_convergence", true, false});
-    e.figures.insert(e.figures.begin() + (e.figures.empty() ? 0 : 1), summary_figures.begin(),
-                     summary_figures.end());
-    // The goal rate of the learned greedy policy over evaluation episodes is the figure that
-    // matters for the shooter (training episodes explore): make it the primary one.
-    const auto greedy = std::find_if(e.figures.begin(), e.figures.end(),
-                                     [](const Figure& f) { return f.name == "goal_rate_greedy"; });
-    if (greedy != e.figures.end()) std::rotate(e.figures.begin(), greedy, greedy + 1);
+    const std::string final_prefix = "final ";
+    for (const std::string& name : spec.compared) {
+      const bool from_metrics = name.rfind(final_prefix, 0) == 0;
+      const std::string base = from_metrics ? name.substr(final_prefix.size()) : name;
+      if (from_metrics && !every_run_has_column(base)) continue;
+      const bool derived = name == "seconds_to_convergence" || name == "decisions_to_convergence";
+      if (name == "decisions_to_convergence" && !every_run_has_column("env_steps")) continue;
+      if (!from_metrics && !derived &&
+          !(any.files.summary.contains(name) &&
+            (any.files.summary[name].is_number() || any.files.summary[name].is_null())))
+        continue;
+      const auto lower = lower_is_better(kind, base);
+      if (!lower) throw std::logic_error("kinds.cpp: compared figure without a direction: " + name);
+      e.figures.push_back({name, *lower, !from_metrics && !derived});
+    }
+    if (e.figures.empty())
+      throw runs::InputError(any.files.dir.string() + ": no figure of kind '" + spec.name +
+                             "' to compare");
   }
   return out;
 }

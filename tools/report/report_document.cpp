@@ -6,12 +6,13 @@
 #include <iostream>
 #include <sstream>
 
-#include <boost/math/distributions/normal.hpp>
-
 #include "render/render.h"
+#include "tools/report/bootstrap.h"
+#include "tools/report/comparisons.h"
 #include "tools/report/report_data.h"
 #include "tools/report/report_images.h"
 #include "tools/report/stats.h"
+#include "tools/report/survival.h"
 #include "tools/runs/errors.h"
 #include "tools/runs/output_files.h"
 #include "tools/runs/run_files.h"
@@ -176,163 +177,199 @@ std::string figure_title(const Figure& f) {
   return s + (f.lower_is_better ? " (lower is better)" : " (higher is better)");
 }
 
-/// The factor two configurations differ in, when they differ in exactly one; else "".
-std::string single_difference(const ReportConfig& a, const ReportConfig& b) {
-  std::string diff;
-  int n = 0;
-  for (const auto& [k, v] : a.values) {
-    const auto it = b.values.find(k);
-    if (it == b.values.end() || it->second != v) {
-      diff = k;
-      ++n;
-    }
-  }
-  return n == 1 ? diff : "";
-}
-
-struct Comparison {
-  double welch_p, mwu_p, d, r;
-  report::Interval ci_a, ci_b;
-  bool overlap;
-};
-
-Comparison compare(const std::vector<double>& a, const std::vector<double>& b) {
-  Comparison c{};
-  c.welch_p = report::welch_t_test(a, b).p_value;
-  c.mwu_p = report::mann_whitney_u(a, b).p_value;
-  c.d = report::cohens_d(a, b);
-  c.r = report::rank_biserial(a, b);
-  c.ci_a = report::mean_ci(a);
-  c.ci_b = report::mean_ci(b);
-  c.overlap = !(c.ci_a.hi < c.ci_b.lo || c.ci_b.hi < c.ci_a.lo);
-  if (a.size() < 2 || b.size() < 2) c.welch_p = std::nan("");
-  return c;
-}
-
-/// Seeds per configuration for 80% power at two-sided 5% for effect size d (normal approx.).
-double seeds_for_power(double d) {
-  boost::math::normal n;
-  const double z = boost::math::quantile(n, 0.975) + boost::math::quantile(n, 0.8);
-  return std::ceil(2.0 * (z / d) * (z / d));
-}
-
 std::string ci_text(const report::Interval& ci) {
   return "[" + num(ci.lo) + ", " + num(ci.hi) + "]";
 }
 
-/// One recommendation bullet for a goal, from the numbers.
-std::string recommend(const ReportExperiment& e, const std::string& goal, const Figure& f,
-                      nlohmann::json& out) {
-  std::vector<std::pair<double, const ReportConfig*>> ranked;
-  for (const auto& c : e.configs) {
-    const auto v = values_of(c, f);
-    if (!v.empty()) ranked.push_back({report::mean(v), &c});
-  }
-  if (ranked.empty()) return "For " + goal + ": no run has " + f.name + ".";
-  std::stable_sort(ranked.begin(), ranked.end(), [&](const auto& a, const auto& b) {
-    return f.lower_is_better ? a.first < b.first : a.first > b.first;
-  });
-  const ReportConfig& best = *ranked[0].second;
-  const auto va = values_of(best, f);
-  std::string text = "For **" + goal + "** (" + f.name + ") the data favour **" + best.label +
-                     "** (mean " + num(ranked[0].first) + ", 95% CI " +
-                     ci_text(report::mean_ci(va)) + ", n = " + std::to_string(va.size()) + ")";
-  out = {{"goal", goal}, {"figure", f.name}, {"best", best.label}, {"mean", ranked[0].first}};
-  if (ranked.size() == 1) return text + "; it is the only configuration.";
-  const ReportConfig& second = *ranked[1].second;
-  const auto vb = values_of(second, f);
-  const Comparison c = compare(va, vb);
-  text += " over the runner-up " + second.label + " (mean " + num(ranked[1].first) + ", CI " +
-          ci_text(c.ci_b) + ", n = " + std::to_string(vb.size()) +
-          "): Welch p = " + pval(c.welch_p) + ", Mann-Whitney p = " + pval(c.mwu_p) +
-          ", Cohen's d = " + num(c.d) + " (" + report::effect_size_word(c.d) + "), the CIs " +
-          (c.overlap ? "overlap" : "do not overlap") + ". ";
-  std::string strength;
-  if (va.size() < 3 || vb.size() < 3)
-    strength = "too few seeds to judge";
-  else if (c.welch_p < 0.01 && !c.overlap)
-    strength = "strong";
-  else if (c.welch_p < 0.05 || c.mwu_p < 0.05)
-    strength = "moderate";
-  else
-    strength = "weak";
-  out["runner_up"] = second.label;
-  out["welch_p"] = c.welch_p;
-  out["mann_whitney_p"] = c.mwu_p;
-  out["cohens_d"] = c.d;
-  out["strength"] = strength;
-  text += "Evidence: **" + strength + "**.";
-  if (strength != "strong") {
-    if (std::isfinite(c.d) && std::fabs(c.d) >= 0.05) {
-      const double n = seeds_for_power(std::fabs(c.d));
-      text += " Next: about " + num(n) +
-              " seeds per configuration would detect a difference of "
-              "this size (d = " +
-              num(std::fabs(c.d)) + ") with 80% power at the 5% level (now " +
-              std::to_string(std::min(va.size(), vb.size())) + ").";
-      out["seeds_needed"] = n;
-    } else {
-      text +=
-          " The two are practically equal on this figure (|d| < 0.05): more seeds will not "
-          "separate them; choose by another goal.";
+/// The report's bootstrap: percentile intervals, 2,000 resamples, a fixed seed (the same
+/// inputs give the same report).
+constexpr int kResamples = 2000;
+report::BootstrapOptions bootstrap_options() {
+  report::BootstrapOptions o;
+  o.resamples = kResamples;
+  o.seed = 20261215;
+  return o;
+}
+
+/// Whether a figure is a "time to" figure whose runs may never get there (censored).
+bool censored_figure(const Figure& f) {
+  return f.name == "converged_episode" || f.name == "decisions_to_convergence" ||
+         f.name == "seconds_to_convergence";
+}
+
+/// IQM [CI] of a configuration's values of one figure (or, for a censored figure, how many
+/// got there and the Kaplan-Meier median with its interval).
+std::string summary_cell(const ReportConfig& c, const Figure& f, nlohmann::json& out) {
+  const auto v = values_of(c, f);
+  if (censored_figure(f)) {
+    std::vector<report::TimeToEvent> data;
+    for (const ReportRun* r : c.runs) {
+      const double x = figure_value(*r, f);
+      if (!std::isnan(x)) data.push_back({x, converged(*r)});
     }
+    const report::KaplanMeier km = report::kaplan_meier(data);
+    out = {{"converged", km.events},        {"n", km.n},
+           {"km_median", km.median},        {"km_ci_low", km.median_ci.lo},
+           {"km_ci_high", km.median_ci.hi}, {"values", v}};
+    return std::to_string(km.events) + "/" + std::to_string(km.n) + " converged; median " +
+           num(km.median) + " " + ci_text(km.median_ci);
   }
-  if (f.name == "converged_episode" || f.name == "seconds_to_convergence") {
-    for (const ReportConfig* cfg : {&best, &second}) {
-      int missing = 0;
-      for (const ReportRun* r : cfg->runs) missing += converged(*r) ? 0 : 1;
-      if (missing > 0)
-        text += " " + std::to_string(missing) + " of " + std::to_string(cfg->runs.size()) +
-                " runs of " + cfg->label + " did not converge within " +
-                num(static_cast<double>(cfg->runs.front()->files.result.episodes)) +
-                " episodes (counted as episodes + 1): train longer.";
-    }
+  const report::Estimate e = report::bootstrap(
+      v, [](std::span<const double> x) { return report::iqm(x); }, bootstrap_options());
+  out = {{"iqm", e.value},
+         {"ci_low", e.ci.lo},
+         {"ci_high", e.ci.hi},
+         {"median", report::median(v)},
+         {"mean", report::mean(v)},
+         {"sd", report::sd(v)},
+         {"values", v}};
+  return num(e.value) + " " + ci_text(e.ci);
+}
+
+std::string fixed_text(const std::map<std::string, std::string>& fixed) {
+  std::string t;
+  for (const auto& [k, v] : fixed) t += (t.empty() ? "" : ", ") + k + " = " + v;
+  return t.empty() ? "-" : t;
+}
+
+/// The comparisons of one experiment on one figure.
+struct FigureComparisons {
+  const Figure* figure = nullptr;
+  std::vector<report::FactorComparison> list;
+};
+
+/// Every single-factor comparison of an experiment, per figure (wall-clock figures left out:
+/// they measure the machine as much as the method).
+std::vector<FigureComparisons> comparisons_of(const ReportExperiment& e) {
+  std::vector<FigureComparisons> out;
+  for (const Figure& f : e.figures) {
+    if (f.name == "wall_seconds" || f.name == "decisions_per_second") continue;
+    std::vector<report::ConfigSample> samples;
+    for (const ReportConfig& c : e.configs) samples.push_back({c.label, c.values, values_of(c, f)});
+    out.push_back({&f, report::compare_by_factor(samples, f.lower_is_better, bootstrap_options())});
   }
-  return text;
+  return out;
+}
+
+std::string strength_of(const report::FactorComparison& c) {
+  if (c.constant) return "equal";
+  if (std::min(c.n_a, c.n_b) < 3) return "too few seeds";
+  if (c.p_holm < 0.01) return "strong";
+  if (c.p_holm < 0.05) return "moderate";
+  return "none";
+}
+
+/// One sentence on one comparison of a goal's figure.
+std::string comparison_sentence(const Figure& f, const report::FactorComparison& c,
+                                nlohmann::json& out) {
+  const std::string strength = strength_of(c);
+  out = {{"figure", f.name},
+         {"factor", c.factor},
+         {"fixed", c.fixed},
+         {"a", c.label_a},
+         {"b", c.label_b},
+         {"p_improvement", c.improvement.value},
+         {"p_improvement_ci", {c.improvement.ci.lo, c.improvement.ci.hi}},
+         {"iqm_difference", c.iqm_difference.value},
+         {"iqm_difference_ci", {c.iqm_difference.ci.lo, c.iqm_difference.ci.hi}},
+         {"mann_whitney_p", c.p_value},
+         {"holm_p", c.p_holm},
+         {"minimum_detectable_difference", c.mdd},
+         {"seeds_needed", c.seeds_needed},
+         {"evidence", strength}};
+  std::string t =
+      c.factor + " " + c.level_a + " vs " + c.level_b + " (" + fixed_text(c.fixed) + "): ";
+  if (c.constant) {
+    return t + "every run of both gives " + num(c.constant_value) +
+           ": they are equal on this figure.";
+  }
+  const bool a_better = c.improvement.value > 0.5;
+  t += "P(" + c.level_a + " better) = " + num(c.improvement.value) + " " +
+       ci_text(c.improvement.ci) + ", IQM difference " + num(c.iqm_difference.value) + " " +
+       ci_text(c.iqm_difference.ci) + ", Mann-Whitney p = " + pval(c.p_value) +
+       ", Holm p = " + pval(c.p_holm) + " (n = " + std::to_string(c.n_a) + ", " +
+       std::to_string(c.n_b) + "). ";
+  if (strength == "strong" || strength == "moderate") {
+    t += "Evidence: **" + strength + "** for **" + (a_better ? c.level_a : c.level_b) + "**.";
+  } else {
+    t += "Evidence: **" + strength + "**";
+    t += std::isfinite(c.mdd) ? "; at these seeds only a difference of about " + num(c.mdd) +
+                                    " would be detected with 80% power"
+                              : "";
+    if (std::isfinite(c.seeds_needed))
+      t +=
+          "; the observed one would need about " + num(c.seeds_needed) + " seeds per configuration";
+    t += ".";
+  }
+  return t;
 }
 
 void experiment_section(Doc& doc, render::Renderer& renderer, const ReportExperiment& e,
-                        const fs::path& images, nlohmann::json& out, bool quiet) {
+                        const std::vector<FigureComparisons>& comparisons, const fs::path& images,
+                        nlohmann::json& out, bool quiet) {
   doc.heading(2, "Experiment: " + e.kind);
   std::size_t runs = 0;
   for (const auto& c : e.configs) runs += c.runs.size();
   std::string factors;
   for (const auto& f : e.factors) factors += (factors.empty() ? "" : ", ") + f;
   doc.paragraph(std::to_string(e.configs.size()) + " configurations (varying " + factors + "), " +
-                std::to_string(runs) + " runs. Means over seeds with 95% t confidence intervals.");
+                std::to_string(runs) +
+                " runs. Summaries over seeds: the interquartile mean (IQM) with a 95% percentile "
+                "bootstrap interval (" +
+                std::to_string(kResamples) +
+                " seeded resamples), so no interval leaves what the figure can take; \"time to\" "
+                "figures count runs that never got there as censored (Kaplan-Meier median with "
+                "its interval) instead of averaging them in.");
+
+  // Environment data per episode: configurations that spend different amounts are compared
+  // per environment step too.
+  std::vector<double> per_episode;
+  for (const auto& c : e.configs) {
+    double steps = 0.0, episodes = 0.0;
+    for (const ReportRun* r : c.runs)
+      if (r->metrics.columns.count("env_steps"))
+        for (double v : r->metrics.columns.at("env_steps")) {
+          steps += v;
+          episodes += 1.0;
+        }
+    if (episodes > 0.0) per_episode.push_back(steps / episodes);
+  }
+  const bool unequal_data =
+      per_episode.size() > 1 && *std::max_element(per_episode.begin(), per_episode.end()) >
+                                    1.2 * *std::min_element(per_episode.begin(), per_episode.end());
 
   doc.heading(3, "Learning curves");
+  if (unequal_data)
+    doc.paragraph(
+        "The configurations spend different amounts of environment data per episode (e.g. "
+        "optimized SARSA runs K copies of every episode): each curve is drawn per episode (what "
+        "the paper plots) and per environment step spent (what a user pays).");
   for (const auto& col : e.curves) {
     const fs::path png = images / (e.kind + "_curve_" + col + ".png");
     draw_curve(renderer, e, col, png);
-    doc.image(png, e.kind + ": " + col + " per episode, mean and 95% CI over seeds");
+    doc.image(png, e.kind + ": " + col + " per episode, mean and 95% bootstrap CI over seeds");
     if (!quiet) std::cout << "  " << png.string() << "\n";
+    if (unequal_data) {
+      const fs::path data = images / (e.kind + "_curve_" + col + "_per_env_step.png");
+      draw_curve(renderer, e, col, data, CurveAxis::kEnvironmentSteps);
+      doc.image(data, e.kind + ": " + col + " per environment step spent");
+      if (!quiet) std::cout << "  " << data.string() << "\n";
+    }
   }
 
   doc.heading(3, "Comparison");
   std::vector<std::string> header = {"configuration", "n"};
-  for (const auto& f : e.figures) header.push_back(f.name + " mean [95% CI]");
-  if (e.has_convergence) header.push_back("converged");
+  for (const auto& f : e.figures)
+    header.push_back(f.name + (censored_figure(f) ? "" : " IQM [95% CI]"));
   std::vector<std::vector<std::string>> rows;
   nlohmann::json configs = nlohmann::json::array();
   for (const auto& c : e.configs) {
     std::vector<std::string> row = {c.label, std::to_string(c.runs.size())};
     nlohmann::json cj = {{"label", c.label}, {"values", c.values}, {"n", c.runs.size()}};
     for (const auto& f : e.figures) {
-      const auto v = values_of(c, f);
-      const report::Interval ci = report::mean_ci(v);
-      row.push_back(num(report::mean(v)) + " " + ci_text(ci));
-      cj["figures"][f.name] = {{"mean", report::mean(v)},
-                               {"ci_low", ci.lo},
-                               {"ci_high", ci.hi},
-                               {"sd", report::sd(v)},
-                               {"values", v}};
-    }
-    if (e.has_convergence) {
-      int k = 0;
-      for (const ReportRun* r : c.runs) k += converged(*r) ? 1 : 0;
-      row.push_back(std::to_string(k) + "/" + std::to_string(c.runs.size()));
-      cj["converged_runs"] = k;
+      nlohmann::json fj;
+      row.push_back(summary_cell(c, f, fj));
+      cj["figures"][f.name] = fj;
     }
     rows.push_back(row);
     configs.push_back(cj);
@@ -343,42 +380,34 @@ void experiment_section(Doc& doc, render::Renderer& renderer, const ReportExperi
   doc.bullets(notes);
   out["configs"] = configs;
 
-  doc.heading(3, "Pairwise tests");
+  doc.heading(3, "Comparisons, one factor at a time");
   std::vector<std::vector<std::string>> tests;
   nlohmann::json pairs = nlohmann::json::array();
-  for (std::size_t i = 0; i < e.configs.size(); ++i)
-    for (std::size_t j = i + 1; j < e.configs.size(); ++j) {
-      const std::string factor = single_difference(e.configs[i], e.configs[j]);
-      if (factor.empty() && e.configs.size() > 2) continue;
-      for (const auto& f : e.figures) {
-        if (f.name == "epoch_success_share" || f.name == "decisions_per_second") continue;
-        const auto a = values_of(e.configs[i], f), b = values_of(e.configs[j], f);
-        if (a.empty() || b.empty()) continue;
-        const Comparison c = compare(a, b);
-        tests.push_back({e.configs[i].label + " vs " + e.configs[j].label,
-                         factor.empty() ? "several" : factor, f.name, num(report::mean(a)),
-                         num(report::mean(b)), pval(c.welch_p), num(c.d), pval(c.mwu_p), num(c.r)});
-        pairs.push_back({{"a", e.configs[i].label},
-                         {"b", e.configs[j].label},
-                         {"factor", factor},
-                         {"figure", f.name},
-                         {"welch_p", c.welch_p},
-                         {"cohens_d", c.d},
-                         {"mann_whitney_p", c.mwu_p},
-                         {"rank_biserial", c.r}});
-      }
+  for (const FigureComparisons& fc : comparisons)
+    for (const report::FactorComparison& c : fc.list) {
+      tests.push_back(
+          {fc.figure->name, c.factor, c.level_a + " vs " + c.level_b, fixed_text(c.fixed),
+           c.constant ? "equal" : num(c.improvement.value) + " " + ci_text(c.improvement.ci),
+           num(c.iqm_difference.value) + " " + ci_text(c.iqm_difference.ci), pval(c.p_value),
+           pval(c.p_holm), num(c.mdd)});
+      nlohmann::json j;
+      comparison_sentence(*fc.figure, c, j);
+      pairs.push_back(j);
     }
   if (tests.empty())
-    doc.paragraph("No two configurations differ in exactly one factor: nothing to test.");
+    doc.paragraph("No two configurations differ in exactly one factor: nothing to compare.");
   else
-    doc.table({"pair", "differs in", "figure", "mean A", "mean B", "Welch p", "Cohen's d",
-               "Mann-Whitney p", "rank-biserial"},
+    doc.table({"figure", "factor", "A vs B", "held equal", "P(A better) [95% CI]",
+               "IQM A - B [95% CI]", "Mann-Whitney p", "Holm p", "min. detectable diff."},
               tests);
   doc.paragraph(
-      "Welch's t-test (unequal variances) and the Mann-Whitney U test (normal "
-      "approximation, tie and continuity corrections), both two-sided; Cohen's d with "
-      "the pooled SD and the rank-biserial correlation, positive when A is larger.");
-  out["pairs"] = pairs;
+      "Only configurations that differ in one factor alone are compared, inside this "
+      "experiment. P(A better) is the probability that a run of A beats a run of B (ties count "
+      "half; Agarwal et al. 2021), with a bootstrap interval; the Mann-Whitney U test is "
+      "two-sided (normal approximation, tie and continuity corrections); Holm's correction runs "
+      "over every comparison of the report. The minimum detectable difference is the "
+      "difference of means a two-sided 5% test would find with 80% power at these seeds.");
+  out["comparisons"] = pairs;
 
   doc.heading(3, "Trajectories, policy maps and state visits");
   const Figure& primary = e.figures.front();
@@ -410,30 +439,34 @@ void experiment_section(Doc& doc, render::Renderer& renderer, const ReportExperi
   doc.heading(3, "Recommendation");
   std::vector<std::string> rec;
   nlohmann::json recs = nlohmann::json::array();
-  auto find = [&](const std::string& name) -> const Figure* {
-    for (const auto& f : e.figures)
-      if (f.name == name) return &f;
+  const auto find = [&](const std::string& name) -> const FigureComparisons* {
+    for (const auto& fc : comparisons)
+      if (fc.figure->name == name) return &fc;
     return nullptr;
   };
-  std::vector<std::pair<std::string, const Figure*>> goals;
-  if (const Figure* f = find("converged_episode")) goals.push_back({"fastest convergence", f});
-  goals.push_back({"best final figure", &e.figures.front()});
-  if (const Figure* f = find("seconds_to_convergence"))
-    goals.push_back({"best per wall-second", f});
-  else if (const Figure* g = find("decisions_per_second"))
-    goals.push_back({"best per wall-second", g});
-  std::vector<std::string> winners;
-  for (const auto& [goal, f] : goals) {
-    nlohmann::json j;
-    rec.push_back(recommend(e, goal, *f, j));
-    recs.push_back(j);
-    if (j.contains("best")) winners.push_back(j["best"]);
+  std::vector<std::pair<std::string, const FigureComparisons*>> goals;
+  if (const auto* f = find("converged_episode"))
+    goals.push_back({"fastest convergence, per episode", f});
+  if (const auto* f = find("decisions_to_convergence"))
+    goals.push_back({"fastest convergence, per environment step", f});
+  if (const auto* f = find(primary.name); f && primary.name != "converged_episode")
+    goals.push_back({"best final figure", f});
+  for (const auto& [goal, fc] : goals) {
+    if (fc->list.empty()) {
+      rec.push_back("For **" + goal + "** (" + fc->figure->name +
+                    "): no two configurations differ in one factor alone, so none is compared.");
+      recs.push_back({{"goal", goal}, {"figure", fc->figure->name}, {"comparisons", 0}});
+      continue;
+    }
+    for (const report::FactorComparison& c : fc->list) {
+      nlohmann::json j;
+      rec.push_back("For **" + goal + "** (" + fc->figure->name + "), " +
+                    comparison_sentence(*fc->figure, c, j));
+      j["goal"] = goal;
+      recs.push_back(j);
+    }
   }
-  if (!winners.empty() &&
-      std::all_of(winners.begin(), winners.end(), [&](const auto& w) { return w == winners[0]; }))
-    rec.push_back("One configuration, **" + winners[0] + "**, leads on every goal above.");
-  else if (!winners.empty())
-    rec.push_back("No configuration leads on every goal: pick by the goal that matters.");
+  if (rec.empty()) rec.push_back("This experiment has no figure to recommend by.");
   doc.bullets(rec);
   out["recommendations"] = recs;
 }
@@ -463,9 +496,23 @@ nlohmann::json write_report(const ReportOptions& o) {
       (warnings.empty() ? "" : ", " + std::to_string(warnings.size()) + " unfinished left out") +
       ").");
   nlohmann::json report = {{"inputs", inputs}, {"warnings", warnings}};
-  for (const ReportExperiment& e : experiments) {
-    nlohmann::json ej = {{"kind", e.kind}};
-    experiment_section(doc, renderer, e, o.out / "images", ej, o.quiet);
+  // Every comparison of the report first: Holm's correction runs over the whole family.
+  std::vector<std::vector<FigureComparisons>> comparisons;
+  std::vector<report::FactorComparison*> family;
+  for (const ReportExperiment& e : experiments) comparisons.push_back(comparisons_of(e));
+  for (auto& per_experiment : comparisons)
+    for (auto& fc : per_experiment)
+      for (auto& c : fc.list)
+        if (!c.constant) family.push_back(&c);
+  report::holm_family(family);
+  doc.paragraph("The report makes " + std::to_string(family.size()) +
+                " comparisons (configurations that differ in one factor alone, per figure); "
+                "their p-values are Holm-corrected as one family.");
+  report["comparisons_in_family"] = family.size();
+  for (std::size_t i = 0; i < experiments.size(); ++i) {
+    nlohmann::json ej = {{"kind", experiments[i].kind}};
+    experiment_section(doc, renderer, experiments[i], comparisons[i], o.out / "images", ej,
+                       o.quiet);
     report["experiments"].push_back(ej);
   }
 

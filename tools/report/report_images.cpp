@@ -5,8 +5,10 @@
 #include <limits>
 
 #include "agents/area_grid.h"
+#include "learning/rng.h"
 #include "learning/table_file.h"
 #include "render/render.h"
+#include "tools/report/bootstrap.h"
 #include "tools/report/png_file.h"
 #include "tools/report/run_render.h"
 #include "tools/report/stats.h"
@@ -41,15 +43,29 @@ std::vector<CurveBand> curve_bands(const ReportExperiment& e, const std::string&
     CurveBand b;
     b.config = c.label;
     std::size_t n = std::numeric_limits<std::size_t>::max();
-    for (const ReportRun* r : c.runs) n = std::min(n, r->metrics.at(column).size());
+    bool budget = true;
+    for (const ReportRun* r : c.runs) {
+      n = std::min(n, r->metrics.at(column).size());
+      budget = budget && r->metrics.columns.count("env_steps");
+    }
+    std::vector<double> spent(c.runs.size(), 0.0);
     for (std::size_t i = 0; i < n; ++i) {
       std::vector<double> xs;
       for (const ReportRun* r : c.runs) xs.push_back(r->metrics.at(column)[i]);
-      const report::Interval ci = report::mean_ci(xs);
+      report::BootstrapOptions o;
+      o.resamples = 200;
+      o.seed = learning::derive_seed(0x5EED, i);
+      const report::Estimate m = report::bootstrap(
+          xs, [](std::span<const double> v) { return report::mean(v); }, o);
       b.episode.push_back(static_cast<double>(i + 1));
-      b.mean.push_back(report::mean(xs));
-      b.lower.push_back(ci.lo);
-      b.upper.push_back(ci.hi);
+      b.mean.push_back(m.value);
+      b.lower.push_back(m.ci.lo);
+      b.upper.push_back(m.ci.hi);
+      if (budget) {
+        for (std::size_t k = 0; k < c.runs.size(); ++k)
+          spent[k] += c.runs[k]->metrics.at("env_steps")[i];
+        b.env_steps.push_back(report::mean(spent));
+      }
     }
     out.push_back(std::move(b));
   }
@@ -57,10 +73,10 @@ std::vector<CurveBand> curve_bands(const ReportExperiment& e, const std::string&
 }
 
 void draw_curve(render::Renderer& r, const ReportExperiment& e, const std::string& column,
-                const fs::path& path) {
+                const fs::path& path, CurveAxis axis) {
   render::LinePlot plot;
-  plot.title = e.kind + ": " + axis_title(column) + " (mean and 95% CI over seeds)";
-  plot.x.title = "episode";
+  plot.title = e.kind + ": " + axis_title(column) + " (mean and 95% bootstrap CI over seeds)";
+  plot.x.title = axis == CurveAxis::kEpisodes ? "episode" : "environment steps spent (all copies)";
   plot.y.title = axis_title(column);
   double lo = std::numeric_limits<double>::infinity(), hi = 0.0;
   for (const CurveBand& b : curve_bands(e, column)) {
@@ -70,7 +86,8 @@ void draw_curve(render::Renderer& r, const ReportExperiment& e, const std::strin
                                           [&](const auto& c) { return c.label == b.config; })
                                  ->runs.size()) +
               ")";
-    s.x = b.episode;
+    s.x = axis == CurveAxis::kEpisodes ? b.episode : b.env_steps;
+    if (s.x.size() != b.mean.size()) continue;  // no env_steps column
     s.y = b.mean;
     s.lower = b.lower;
     s.upper = b.upper;

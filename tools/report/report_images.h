@@ -15,16 +15,23 @@ namespace pitch::report {
 struct CurveBand {
   std::string config;
   std::vector<double> episode, mean, lower, upper;
+  /// Mean over seeds of the environment steps spent up to and including each episode (empty
+  /// when the runs have no env_steps column).
+  std::vector<double> env_steps;
 };
 
 /// The per-episode mean and 95% band of `column` for every configuration (episodes up to the
-/// shortest run of each configuration).
+/// shortest run of each configuration). The band is a seeded percentile bootstrap of the mean
+/// (200 resamples per episode), so it stays inside what the column can take.
 std::vector<CurveBand> curve_bands(const ReportExperiment& e, const std::string& column);
 
+/// The budget axis a curve is drawn against.
+enum class CurveAxis { kEpisodes, kEnvironmentSteps };
+
 /// Draws the learning curve of `column` (one colour per configuration, log y for step counts
-/// spanning over a decade) to `path`.
+/// spanning over a decade) against `axis` to `path`.
 void draw_curve(render::Renderer& r, const ReportExperiment& e, const std::string& column,
-                const std::filesystem::path& path);
+                const std::filesystem::path& path, CurveAxis axis = CurveAxis::kEpisodes);
 
 /// Draws the greedy action of every cell for the ball's area from the run's q.qtable; false
 /// (nothing drawn) when the run is not ball finding.

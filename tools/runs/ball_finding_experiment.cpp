@@ -58,7 +58,17 @@ class BallFindingExperiment : public Experiment {
       const auto eval = agents::evaluate_greedy(probe, trainer.q(0), rng,
                                                 3 * static_cast<std::size_t>(optimal) + 3);
       greedy = eval.success ? eval.steps : -1;
-      if (eval.optimal && converged_episode_ == 0) converged_episode_ = episode;
+      // Converged: within the tolerance of the optimum for `window` evaluations in a row;
+      // converged_episode is the first of them.
+      const agents::ConvergenceDef& c = world_.ball_finding.convergence;
+      if (eval.success && eval.steps <= optimal + c.tolerance) {
+        if (streak_ == 0) streak_start_ = episode;
+        ++streak_;
+        if (converged_episode_ == 0 && streak_ >= static_cast<std::uint64_t>(c.window))
+          converged_episode_ = streak_start_;
+      } else {
+        streak_ = 0;
+      }
     }
     record.extra.emplace_back("greedy_steps", greedy);
     moves_ += env.episode().moves;  // entity 0, like every per-episode figure
@@ -68,6 +78,8 @@ class BallFindingExperiment : public Experiment {
   nlohmann::json save_state(learning::Trainer& trainer) const override {
     const auto [physics_steps, faults] = totals(trainer);
     return {{"converged_episode", converged_episode_},
+            {"streak", streak_},
+            {"streak_start", streak_start_},
             {"moves", moves_},
             {"moves_reached", moves_reached_},
             {"physics_steps", physics_steps},
@@ -77,6 +89,8 @@ class BallFindingExperiment : public Experiment {
   void restore_state(const nlohmann::json& state) override {
     try {
       converged_episode_ = state.at("converged_episode").get<std::uint64_t>();
+      streak_ = state.at("streak").get<std::uint64_t>();
+      streak_start_ = state.at("streak_start").get<std::uint64_t>();
       moves_ = state.at("moves").get<std::uint64_t>();
       moves_reached_ = state.at("moves_reached").get<std::uint64_t>();
       // The environments restart their totals at 0: these are added in finish().
@@ -154,6 +168,8 @@ class BallFindingExperiment : public Experiment {
   ExperimentOptions options_;
   std::vector<std::uint64_t> recorded_;
   std::uint64_t converged_episode_ = 0;
+  std::uint64_t streak_ = 0;        ///< evaluations in a row within the tolerance, up to now
+  std::uint64_t streak_start_ = 0;  ///< the episode that streak began
   std::uint64_t moves_ = 0;
   std::uint64_t moves_reached_ = 0;
   std::uint64_t base_physics_steps_ = 0;  ///< before the checkpoint this run resumed from

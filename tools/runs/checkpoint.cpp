@@ -201,9 +201,13 @@ void write_checkpoint(const fs::path& dir, learning::Trainer& trainer,
                      {"fnv1a64", hex64(hash_of(bytes))}});
   };
   try {
-    for (int i = 0; i < trainer.num_entities(); ++i) {
+    // One file per table, named after its first actor (a shared table is saved once).
+    for (int t = 0; t < trainer.num_tables(); ++t) {
+      const int i = trainer.table_owner(t);
+      learning::TableInfo table_info = info;
+      table_info.actors = static_cast<std::uint32_t>(trainer.table_actors(t));
       written.push_back(q_name(prefix, i));
-      learning::save_table(dir / written.back(), trainer.q(i), info);
+      learning::save_table(dir / written.back(), trainer.table(t), table_info);
       written.pop_back();
       record(q_name(prefix, i), "q" + std::to_string(i));
       if (trainer.has_v()) {
@@ -216,10 +220,11 @@ void write_checkpoint(const fs::path& dir, learning::Trainer& trainer,
     }
     std::string visits(kVisitsMagic, sizeof kVisitsMagic);
     put<std::uint32_t>(visits, 1);
-    put<std::uint32_t>(visits, static_cast<std::uint32_t>(trainer.num_entities()));
-    for (int i = 0; i < trainer.num_entities(); ++i) {
-      put_visits(visits, trainer.q_visits(i), trainer.q(i), true);
-      put_visits(visits, trainer.v_visits(i), trainer.q(i), false);
+    put<std::uint32_t>(visits, static_cast<std::uint32_t>(trainer.num_tables()));
+    for (int t = 0; t < trainer.num_tables(); ++t) {
+      const int i = trainer.table_owner(t);
+      put_visits(visits, trainer.table_visits(t), trainer.table(t), true);
+      put_visits(visits, trainer.v_visits(i), trainer.table(t), false);
     }
     write_file_atomic(dir / (prefix + ".visits"), visits);
     record(prefix + ".visits", "visits");
@@ -390,12 +395,11 @@ void restore_checkpoint(const fs::path& dir, const Checkpoint& checkpoint,
     throw InputError(visits_name + ": not a visit counts file");
   at = sizeof kVisitsMagic;
   if (take<std::uint32_t>(in, at, visits_name) != 1 ||
-      take<std::uint32_t>(in, at, visits_name) !=
-          static_cast<std::uint32_t>(trainer.num_entities()))
-    throw InputError(visits_name + ": visit counts of another version or entity count");
-  for (int i = 0; i < trainer.num_entities(); ++i) {
-    take_visits(in, at, trainer.q_visits(i), max_total, visits_name);
-    take_visits(in, at, trainer.v_visits(i), max_total, visits_name);
+      take<std::uint32_t>(in, at, visits_name) != static_cast<std::uint32_t>(trainer.num_tables()))
+    throw InputError(visits_name + ": visit counts of another version or table count");
+  for (int t = 0; t < trainer.num_tables(); ++t) {
+    take_visits(in, at, trainer.table_visits(t), max_total, visits_name);
+    take_visits(in, at, trainer.v_visits(trainer.table_owner(t)), max_total, visits_name);
   }
   trainer.set_state(checkpoint.trainer);
 }

@@ -1,6 +1,7 @@
 #include "tools/runs/confrontation_eval.h"
 
 #include <cstdio>
+#include <filesystem>
 
 #include "agents/confrontation.h"
 #include "agents/shoot_eval.h"
@@ -12,9 +13,10 @@ namespace pitch::runs {
 namespace {
 
 learning::AnyQTable load(const RunFiles& run, const std::string& name, std::uint32_t states,
-                         std::uint32_t actions) {
+                         std::uint32_t actions, learning::TableInfo* info_out = nullptr) {
   learning::TableInfo info;
   auto q = learning::load_any_q_table(run.dir / name, states, actions, &info);
+  if (info_out) *info_out = info;
   if (info.world_hash != run.world.content_hash)
     throw InputError((run.dir / name).string() + ": the table was trained on another world");
   return q;
@@ -49,12 +51,25 @@ nlohmann::json evaluate_confrontation_run(const RunFiles& run, int episodes, std
   const auto& def = run.world.confrontation;
   const int k = episodes > 0 ? episodes : def.eval_episodes;
   agents::ConfrontationEnv env(run.world.sim, def);
+  // One table per learner, except that a team sharing one table (optimized SARSA, beta = 1)
+  // wrote it once, under its first learner's name, with the number of actors in its header.
   std::vector<learning::AnyQTable> tables;
-  for (std::size_t i = 0; i < env.learners().size(); ++i)
-    tables.push_back(load(run, "q_robot" + std::to_string(env.learners()[i]) + ".qtable",
-                          env.num_states(), env.num_actions()));
+  std::vector<std::size_t> table_of;
+  std::uint32_t shared_left = 0;
+  for (std::size_t i = 0; i < env.learners().size(); ++i) {
+    const std::string name = "q_robot" + std::to_string(env.learners()[i]) + ".qtable";
+    if (shared_left > 0 && !std::filesystem::exists(run.dir / name)) {
+      --shared_left;
+      table_of.push_back(tables.size() - 1);
+      continue;
+    }
+    learning::TableInfo info;
+    tables.push_back(load(run, name, env.num_states(), env.num_actions(), &info));
+    table_of.push_back(tables.size() - 1);
+    shared_left = info.actors - 1;
+  }
   std::vector<const learning::AnyQTable*> view;
-  for (const auto& t : tables) view.push_back(&t);
+  for (std::size_t t : table_of) view.push_back(&tables[t]);
   double pos[2] = {0, 0}, steal[2] = {0, 0}, goals[2] = {0, 0};
   for (int i = 0; i < k; ++i) {
     learning::Rng rng(

@@ -16,11 +16,13 @@ const std::vector<FigureSpec>& common_figures() {
                                             {"mean_return", false},
                                             {"success_rate", false},
                                             {"decisions", true},
+                                            {"env_steps", true},
                                             {"physics_steps", true},
                                             {"wall_seconds", true},
                                             {"decisions_per_second", false},
                                             {"physics_steps_per_second", false},
-                                            {"seconds_to_convergence", true}};
+                                            {"seconds_to_convergence", true},
+                                            {"decisions_to_convergence", true}};
   return f;
 }
 
@@ -36,14 +38,16 @@ std::unique_ptr<Experiment> make_gridworld(const worlds::World& w, const Experim
 
 const std::vector<KindSpec>& experiment_kinds() {
   static const std::vector<KindSpec> kinds = {
-      {ExperimentKind::kNone, "none", make_none, {}},
+      {ExperimentKind::kNone, "none", make_none, {}, {}, {}},
       {ExperimentKind::kGridworld,
        "gridworld",
        make_gridworld,
        {{"greedy_steps", true},
         {"greedy_return", false},
         {"greedy_success", false},
-        {"cliff_falls", true}}},
+        {"cliff_falls", true}},
+       {"steps", "greedy_steps", "return", "success"},
+       {"final steps", "greedy_steps", "wall_seconds", "decisions_per_second", "final return"}},
       {ExperimentKind::kBallFinding,
        "ball_finding",
        make_ball_finding_experiment,
@@ -56,7 +60,11 @@ const std::vector<KindSpec>& experiment_kinds() {
         {"physics_seconds", true},
         {"epoch_success_share", false},
         {"ball_area_changes", true},
-        {"faults", true}}},
+        {"faults", true}},
+       {"steps", "greedy_steps", "return", "success"},
+       {"final steps", "converged_episode", "decisions_to_convergence", "greedy_steps",
+        "epoch_success_share", "wall_seconds", "decisions_per_second", "seconds_to_convergence",
+        "final return"}},
       {ExperimentKind::kShoot,
        "shoot",
        make_shoot_experiment,
@@ -78,7 +86,10 @@ const std::vector<KindSpec>& experiment_kinds() {
         {"reward_save", false},
         {"reward_lost", false},
         {"reward_timeout", false},
-        {"reward_step", false}}},
+        {"reward_step", false}},
+       {"goal", "steps", "return", "success"},
+       {"goal_rate_greedy", "final goal", "goal_rate_random", "goal_rate_scripted", "wall_seconds",
+        "decisions_per_second", "final return"}},
       {ExperimentKind::kConfrontation,
        "confrontation",
        make_confrontation_experiment,
@@ -96,7 +107,12 @@ const std::vector<KindSpec>& experiment_kinds() {
         {"reward_lost", false},
         {"reward_attacker_progress", false},
         {"reward_defender_goal_side", false},
-        {"reward_step", false}}},
+        {"reward_step", false}},
+       {"possession_ratio_home", "possession_ratio_away", "steal_ratio_home", "steal_ratio_away",
+        "goals_home", "goals_away", "steps", "return"},
+       {"final possession_ratio_home", "final steal_ratio_home", "final goals_home",
+        "final possession_ratio_away", "final steal_ratio_away", "final goals_away", "wall_seconds",
+        "decisions_per_second", "final return"}},
   };
   return kinds;
 }

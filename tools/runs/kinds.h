@@ -26,6 +26,13 @@ struct KindSpec {
   /// Makes the kind's experiment; null for a kind that cannot be trained.
   std::unique_ptr<Experiment> (*make)(const worlds::World&, const ExperimentOptions&) = nullptr;
   std::vector<FigureSpec> figures;  ///< every figure it reports (common ones included)
+  /// The report's learning curves: metrics.csv columns, in order (those every run has).
+  std::vector<std::string> curves;
+  /// The figures the report compares, in order; the first present is the primary one.
+  /// "final X" is the mean of the last 10% of episodes of column X; other names are
+  /// summary.json figures, or derived: seconds_to_convergence (wall seconds up to
+  /// converged_episode) and decisions_to_convergence (env_steps spent up to it).
+  std::vector<std::string> compared;
 };
 
 /// Every kind, in the order of worlds::ExperimentKind.

@@ -29,7 +29,7 @@ nlohmann::json make_manifest(const worlds::World& world, const std::string& comm
 
 void MetricsTable::add(const learning::EpisodeRecord& r) {
   if (rows_ == 0) {
-    header_ = "episode,steps,return,success,epsilon";
+    header_ = "episode,steps,return,success,epsilon,env_steps";
     for (const auto& [name, value] : r.extra) header_ += "," + name;
     if (group_columns_) {
       header_ += ",mean_steps,mean_return,success_rate";
@@ -39,7 +39,7 @@ void MetricsTable::add(const learning::EpisodeRecord& r) {
   }
   std::string line = std::to_string(r.episode + 1) + "," + std::to_string(r.steps) + "," +
                      format_double(r.ret) + "," + (r.success ? "1" : "0") + "," +
-                     format_double(r.epsilon);
+                     format_double(r.epsilon) + "," + std::to_string(r.env_steps);
   for (const auto& [name, value] : r.extra) line += "," + format_double(value);
   if (group_columns_) {
     line += "," + format_double(r.mean_steps) + "," + format_double(r.mean_return) + "," +

@@ -147,8 +147,14 @@ RunResult train_world(const worlds::World& world, const TrainJob& job) {
       std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
 
   write_file_atomic(dir / "metrics.csv", joined_metrics(resumed.metrics_csv, metrics));
-  for (int i = 0; i < trainer->num_entities(); ++i)
-    learning::save_table(dir / experiment->table_name(i), trainer->q(i), info);
+  // One file per table, named after its first actor: a table shared by K actors (optimized
+  // SARSA with beta = 1) is written once, its header saying how many acted on it.
+  for (int t = 0; t < trainer->num_tables(); ++t) {
+    learning::TableInfo table_info = info;
+    table_info.actors = static_cast<std::uint32_t>(trainer->table_actors(t));
+    learning::save_table(dir / experiment->table_name(trainer->table_owner(t)), trainer->table(t),
+                         table_info);
+  }
   if (trainer->has_v()) learning::save_table(dir / "v.vtable", trainer->v(0), info);
 
   RunResult result;
