@@ -149,6 +149,11 @@ TEST_P(EveryKind, StopRequestCheckpointsAndResumeIsByteIdentical) {
   }
   EXPECT_TRUE(fs::exists(stopped.out / "checkpoint.json"));
   EXPECT_FALSE(fs::exists(stopped.out / "summary.json"));
+  // What a kill during a write leaves (a temporary beside its target, in a subdirectory too)
+  // is cleaned up by the resume: the finished directory equals the uninterrupted one.
+  fs::create_directories(stopped.out / "trajectories");
+  std::ofstream(stopped.out / "trajectories" / "episode_0001.csv.tmp.4242.0") << "half";
+  std::ofstream(stopped.out / "metrics.csv.tmp.4242.1") << "half";
 
   TrainJob resume;
   resume.out = stopped.out;

@@ -284,11 +284,15 @@ std::string comparison_sentence(const Figure& f, const report::FactorComparison&
            ": they are equal on this figure.";
   }
   const bool a_better = c.improvement.value > 0.5;
+  // A censored figure has no IQM to subtract (runs that never got there hold a placeholder):
+  // its comparison is by rank only.
   t += "P(" + c.level_a + " better) = " + num(c.improvement.value) + " " +
-       ci_text(c.improvement.ci) + ", IQM difference " + num(c.iqm_difference.value) + " " +
-       ci_text(c.iqm_difference.ci) + ", Mann-Whitney p = " + pval(c.p_value) +
-       ", Holm p = " + pval(c.p_holm) + " (n = " + std::to_string(c.n_a) + ", " +
-       std::to_string(c.n_b) + "). ";
+       ci_text(c.improvement.ci) +
+       (censored_figure(f) ? std::string()
+                           : ", IQM difference " + num(c.iqm_difference.value) + " " +
+                                 ci_text(c.iqm_difference.ci)) +
+       ", Mann-Whitney p = " + pval(c.p_value) + ", Holm p = " + pval(c.p_holm) +
+       " (n = " + std::to_string(c.n_a) + ", " + std::to_string(c.n_b) + "). ";
   if (strength == "strong" || strength == "moderate") {
     t += "Evidence: **" + strength + "** for **" + (a_better ? c.level_a : c.level_b) + "**.";
   } else {
@@ -388,8 +392,10 @@ void experiment_section(Doc& doc, render::Renderer& renderer, const ReportExperi
       tests.push_back(
           {fc.figure->name, c.factor, c.level_a + " vs " + c.level_b, fixed_text(c.fixed),
            c.constant ? "equal" : num(c.improvement.value) + " " + ci_text(c.improvement.ci),
-           num(c.iqm_difference.value) + " " + ci_text(c.iqm_difference.ci), pval(c.p_value),
-           pval(c.p_holm), num(c.mdd)});
+           censored_figure(*fc.figure)
+               ? std::string("- (censored: by rank)")
+               : num(c.iqm_difference.value) + " " + ci_text(c.iqm_difference.ci),
+           pval(c.p_value), pval(c.p_holm), num(c.mdd)});
       nlohmann::json j;
       comparison_sentence(*fc.figure, c, j);
       pairs.push_back(j);

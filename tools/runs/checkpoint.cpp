@@ -421,6 +421,11 @@ void remove_checkpoint_files(const fs::path& dir, bool keep_current) {
     const std::string name = entry.path().filename().string();
     const bool ours = name.rfind("checkpoint", 0) == 0 || name.find(".tmp.") != std::string::npos;
     if (ours && !keep.count(name)) fs::remove(entry.path(), ec);
+    // A kill during a write in a subdirectory (trajectories/) leaves its temporary there.
+    if (entry.is_directory(ec))
+      for (const auto& sub : fs::directory_iterator(entry.path(), ec))
+        if (learning::is_atomic_temporary(sub.path().filename().string()))
+          fs::remove(sub.path(), ec);
   }
   learning::sync_directory(dir);  // the removals too
 }
