@@ -44,6 +44,12 @@ std::string pval(double p) {
   return buf;
 }
 
+/// "= 0.012" or "< 0.001", to follow a "p".
+std::string p_relation(double p) {
+  const std::string v = pval(p);
+  return v.rfind("<", 0) == 0 ? v : "= " + v;
+}
+
 std::string html_escape(const std::string& s) {
   std::string o;
   for (char c : s) {
@@ -291,16 +297,17 @@ std::string comparison_sentence(const Figure& f, const report::FactorComparison&
        (censored_figure(f) ? std::string()
                            : ", IQM difference " + num(c.iqm_difference.value) + " " +
                                  ci_text(c.iqm_difference.ci)) +
-       ", Mann-Whitney p = " + pval(c.p_value) + ", Holm p = " + pval(c.p_holm) +
+       ", Mann-Whitney p " + p_relation(c.p_value) + ", Holm p " + p_relation(c.p_holm) +
        " (n = " + std::to_string(c.n_a) + ", " + std::to_string(c.n_b) + "). ";
   if (strength == "strong" || strength == "moderate") {
     t += "Evidence: **" + strength + "** for **" + (a_better ? c.level_a : c.level_b) + "**.";
   } else {
     t += "Evidence: **" + strength + "**";
-    t += std::isfinite(c.mdd) ? "; at these seeds only a difference of about " + num(c.mdd) +
-                                    " would be detected with 80% power"
-                              : "";
-    if (std::isfinite(c.seeds_needed))
+    // Power figures are about means, which the placeholders of censored runs would distort.
+    if (!censored_figure(f) && std::isfinite(c.mdd))
+      t += "; at these seeds only a difference of about " + num(c.mdd) +
+           " would be detected with 80% power";
+    if (!censored_figure(f) && std::isfinite(c.seeds_needed))
       t +=
           "; the observed one would need about " + num(c.seeds_needed) + " seeds per configuration";
     t += ".";

@@ -13,6 +13,7 @@
 #include "tools/report/run_render.h"
 #include "tools/report/stats.h"
 #include "tools/runs/errors.h"
+#include "tools/runs/kinds.h"
 #include "tools/runs/trajectory_file.h"
 
 namespace pitch::report {
@@ -49,9 +50,21 @@ std::vector<CurveBand> curve_bands(const ReportExperiment& e, const std::string&
       budget = budget && r->metrics.columns.count("env_steps");
     }
     std::vector<double> spent(c.runs.size(), 0.0);
+    // A "no measurement" value (greedy_steps -1: no path found) is left out of the mean; an
+    // episode where no run measured anything has no point.
+    const double missing = c.runs.empty()
+                               ? std::numeric_limits<double>::quiet_NaN()
+                               : runs::missing_value(c.runs.front()->files.world.kind, column);
     for (std::size_t i = 0; i < n; ++i) {
       std::vector<double> xs;
-      for (const ReportRun* r : c.runs) xs.push_back(r->metrics.at(column)[i]);
+      for (const ReportRun* r : c.runs) {
+        const double v = r->metrics.at(column)[i];
+        if (!(v == missing)) xs.push_back(v);
+      }
+      if (budget)
+        for (std::size_t k = 0; k < c.runs.size(); ++k)
+          spent[k] += c.runs[k]->metrics.at("env_steps")[i];
+      if (xs.empty()) continue;
       report::BootstrapOptions o;
       o.resamples = 200;
       o.seed = learning::derive_seed(0x5EED, i);
@@ -61,11 +74,7 @@ std::vector<CurveBand> curve_bands(const ReportExperiment& e, const std::string&
       b.mean.push_back(m.value);
       b.lower.push_back(m.ci.lo);
       b.upper.push_back(m.ci.hi);
-      if (budget) {
-        for (std::size_t k = 0; k < c.runs.size(); ++k)
-          spent[k] += c.runs[k]->metrics.at("env_steps")[i];
-        b.env_steps.push_back(report::mean(spent));
-      }
+      if (budget) b.env_steps.push_back(report::mean(spent));
     }
     out.push_back(std::move(b));
   }

@@ -51,7 +51,7 @@ const std::vector<KindSpec>& experiment_kinds() {
       {ExperimentKind::kBallFinding,
        "ball_finding",
        make_ball_finding_experiment,
-       {{"greedy_steps", true},
+       {{"greedy_steps", true, -1.0},
         {"greedy_success", false},
         {"greedy_optimal", false},
         {"converged_episode", true},
@@ -129,6 +129,12 @@ std::optional<bool> lower_is_better(worlds::ExperimentKind kind, const std::stri
   for (const FigureSpec& f : common_figures())
     if (f.name == name) return f.lower_is_better;
   return std::nullopt;
+}
+
+double missing_value(worlds::ExperimentKind kind, const std::string& name) {
+  for (const FigureSpec& f : kind_spec(kind).figures)
+    if (f.name == name) return f.missing;
+  return std::numeric_limits<double>::quiet_NaN();
 }
 
 }  // namespace pitch::runs

@@ -3,6 +3,7 @@
 // report look a kind up here instead of switching on it or guessing from figure names.
 #pragma once
 
+#include <limits>
 #include <memory>
 #include <optional>
 #include <string>
@@ -17,6 +18,9 @@ namespace pitch::runs {
 struct FigureSpec {
   std::string name;
   bool lower_is_better = true;
+  /// A value that means "no measurement" (ball finding's greedy_steps is -1 when the greedy
+  /// path did not reach the ball); NaN: none.
+  double missing = std::numeric_limits<double>::quiet_NaN();
 };
 
 /// One experiment kind.
@@ -45,5 +49,8 @@ const KindSpec& kind_spec(worlds::ExperimentKind kind);
 /// then the figures every run has; nullopt for a figure the kind does not report (the report
 /// then does not rank by it).
 std::optional<bool> lower_is_better(worlds::ExperimentKind kind, const std::string& name);
+
+/// The "no measurement" value of figure `name` in runs of `kind` (NaN: none).
+double missing_value(worlds::ExperimentKind kind, const std::string& name);
 
 }  // namespace pitch::runs
