@@ -11,6 +11,7 @@
 #include <string>
 #include <vector>
 
+#include "tests/runs/run_test_files.h"
 #include "tools/runs/train_job.h"
 #include "worlds/world_loader.h"
 
@@ -18,14 +19,9 @@ namespace pitch::runs {
 namespace {
 
 namespace fs = std::filesystem;
-const std::string kWorlds = std::string(PITCH_SOURCE_DIR) + "/worlds/";
-
-std::string slurp(const fs::path& p) {
-  std::ifstream in(p, std::ios::binary);
-  std::ostringstream s;
-  s << in.rdbuf();
-  return s.str();
-}
+using testing::fresh;
+using testing::kWorlds;
+using testing::slurp;
 
 /// metrics.csv and the table files of a run (what a key must change).
 std::map<std::string, std::string> outputs_of(const fs::path& dir) {
@@ -49,9 +45,7 @@ std::map<std::string, std::string> train(const Sample& s, const std::string& nam
   std::vector<std::string> o = s.base;
   o.insert(o.end(), extra.begin(), extra.end());
   TrainJob job;
-  job.out = fs::path(::testing::TempDir()) / "pitch_key_effect" / (std::string(s.label) + name);
-  fs::remove_all(job.out);
-  fs::create_directories(job.out.parent_path());
+  job.out = fresh("key_effect/" + std::string(s.label) + name);
   train_world(worlds::load_world(kWorlds + s.world, o), job);
   return outputs_of(job.out);
 }

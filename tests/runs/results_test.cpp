@@ -8,6 +8,7 @@
 #include <fstream>
 #include <sstream>
 
+#include "tests/runs/run_test_files.h"
 #include "tools/runs/errors.h"
 #include "tools/runs/results.h"
 #include "tools/runs/run_reader.h"
@@ -18,34 +19,9 @@ namespace pitch::runs {
 namespace {
 
 namespace fs = std::filesystem;
-const std::string kWorlds = std::string(PITCH_SOURCE_DIR) + "/worlds/";
-
-std::string slurp(const fs::path& p) {
-  std::ifstream in(p, std::ios::binary);
-  std::ostringstream s;
-  s << in.rdbuf();
-  return s.str();
-}
-
-/// This process's directory under the test temp dir (other checkouts may run the same tests
-/// at once), removed when the process ends.
-const fs::path& process_dir() {
-  static const struct Dir {
-    fs::path path;
-    ~Dir() {
-      std::error_code ec;
-      fs::remove_all(path, ec);
-    }
-  } dir{fs::path(::testing::TempDir()) / ("pitch_results_tests_" + std::to_string(::getpid()))};
-  return dir.path;
-}
-
-fs::path fresh(const std::string& name) {
-  const fs::path d = process_dir() / name;
-  fs::remove_all(d);
-  fs::create_directories(d.parent_path());
-  return d;
-}
+using testing::fresh;
+using testing::kWorlds;
+using testing::slurp;
 
 struct Trained {
   worlds::World world;

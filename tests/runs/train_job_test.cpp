@@ -10,6 +10,7 @@
 #include <sstream>
 
 #include "learning/table_file.h"
+#include "tests/runs/run_test_files.h"
 #include "tools/runs/confrontation_eval.h"
 #include "tools/runs/errors.h"
 #include "tools/runs/kinds.h"
@@ -22,35 +23,9 @@ namespace pitch::runs {
 namespace {
 
 namespace fs = std::filesystem;
-const std::string kWorlds = std::string(PITCH_SOURCE_DIR) + "/worlds/";
-
-std::string slurp(const fs::path& p) {
-  std::ifstream in(p, std::ios::binary);
-  std::ostringstream s;
-  s << in.rdbuf();
-  return s.str();
-}
-
-/// This process's directory under the test temp dir (other checkouts may run the same tests
-/// at once), removed when the process ends.
-const fs::path& process_dir() {
-  static const struct Dir {
-    fs::path path;
-    ~Dir() {
-      std::error_code ec;
-      fs::remove_all(path, ec);
-    }
-  } dir{fs::path(::testing::TempDir()) / ("pitch_runs_tests_" + std::to_string(::getpid()))};
-  return dir.path;
-}
-
-/// A fresh directory under process_dir().
-fs::path fresh(const std::string& name) {
-  const fs::path d = process_dir() / name;
-  fs::remove_all(d);
-  fs::create_directories(d.parent_path());
-  return d;
-}
+using testing::fresh;
+using testing::kWorlds;
+using testing::slurp;
 
 struct Kind {
   const char* name;
