@@ -214,9 +214,10 @@ TEST(CliBallFinding, TrainIsByteIdenticalPerSeedAndDiffersAcrossSeeds) {
   };
   const std::string a = train("a", 4);
   ASSERT_FALSE(a.empty());
-  EXPECT_EQ(a.substr(0, a.find('\n')),
-            "episode,steps,return,success,epsilon,env_steps,optimal_steps,physics_steps,physics_time,"
-            "epoch_success_share,ball_area_changes,faults,greedy_steps");
+  EXPECT_EQ(
+      a.substr(0, a.find('\n')),
+      "episode,steps,return,success,epsilon,env_steps,optimal_steps,physics_steps,physics_time,"
+      "epoch_success_share,ball_area_changes,faults,greedy_steps");
   EXPECT_EQ(a, train("b", 4));
   EXPECT_NE(a, train("c", 5));
 }
