@@ -44,13 +44,26 @@ TEST_F(ReportCli, HasEverySection) {
   ASSERT_EQ(report_.exit_code, 0) << report_.err;
   const std::string md = slurp(dir() / "report.md");
   const std::string html = slurp(dir() / "report.html");
-  for (const char* s :
-       {"# pitch decision report", "## Experiment: ball_finding", "### Learning curves",
-        "### Comparison", "### Comparisons, one factor at a time", "### Trajectories, policy maps",
-        "### Recommendation", "## Runs", "P(A better)", "Mann-Whitney p", "Holm p",
-        "min. detectable diff.", "IQM", "bootstrap", "Kaplan-Meier",
-        "fastest convergence, per episode", "fastest convergence, per environment step",
-        "best final figure", "Evidence:"})
+  for (const char* s : {"# pitch decision report",
+                        "## Experiment: ball_finding",
+                        "### Learning curves",
+                        "### Comparison",
+                        "### Comparisons, one factor at a time",
+                        "### Trajectories, policy maps",
+                        "### Recommendation",
+                        "## Runs",
+                        "P(A better)",
+                        "Mann-Whitney p",
+                        "Holm p",
+                        "min. detectable diff.",
+                        "IQM",
+                        "bootstrap",
+                        "Kaplan-Meier",
+                        "fastest convergence, per episode",
+                        "fastest convergence, per environment step",
+                        "best final figure, after equal episodes (not equal data)",
+                        "Budgets differ",
+                        "Evidence:"})
     EXPECT_NE(md.find(s), std::string::npos) << s;
   for (const char* s : {"<h3>Recommendation</h3>", "data:image/png;base64,", "<table>"})
     EXPECT_NE(html.find(s), std::string::npos) << s;

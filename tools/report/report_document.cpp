@@ -335,6 +335,7 @@ void experiment_section(Doc& doc, render::Renderer& renderer, const ReportExperi
   // Environment data per episode: configurations that spend different amounts are compared
   // per environment step too.
   std::vector<double> per_episode;
+  std::vector<std::string> spent;  // "label: N" per configuration
   for (const auto& c : e.configs) {
     double steps = 0.0, episodes = 0.0;
     for (const ReportRun* r : c.runs)
@@ -343,7 +344,10 @@ void experiment_section(Doc& doc, render::Renderer& renderer, const ReportExperi
           steps += v;
           episodes += 1.0;
         }
-    if (episodes > 0.0) per_episode.push_back(steps / episodes);
+    if (episodes > 0.0) {
+      per_episode.push_back(steps / episodes);
+      spent.push_back(c.label + " " + num(std::round(steps / episodes)));
+    }
   }
   const bool unequal_data =
       per_episode.size() > 1 && *std::max_element(per_episode.begin(), per_episode.end()) >
@@ -369,6 +373,14 @@ void experiment_section(Doc& doc, render::Renderer& renderer, const ReportExperi
   }
 
   doc.heading(3, "Comparison");
+  if (unequal_data) {
+    std::string list;
+    for (const auto& x : spent) list += (list.empty() ? "" : ", ") + x;
+    doc.paragraph("Budgets differ: mean environment steps per episode " + list +
+                  ". Figures taken per episode (final values, converged_episode) compare equal "
+                  "episodes, not equal data; decisions_to_convergence compares per environment "
+                  "step.");
+  }
   std::vector<std::string> header = {"configuration", "n"};
   for (const auto& f : e.figures)
     header.push_back(f.name + (censored_figure(f) ? "" : " IQM [95% CI]"));
@@ -463,7 +475,9 @@ void experiment_section(Doc& doc, render::Renderer& renderer, const ReportExperi
   if (const auto* f = find("decisions_to_convergence"))
     goals.push_back({"fastest convergence, per environment step", f});
   if (const auto* f = find(primary.name); f && primary.name != "converged_episode")
-    goals.push_back({"best final figure", f});
+    goals.push_back({unequal_data ? "best final figure, after equal episodes (not equal data)"
+                                  : "best final figure",
+                     f});
   for (const auto& [goal, fc] : goals) {
     if (fc->list.empty()) {
       rec.push_back("For **" + goal + "** (" + fc->figure->name +
