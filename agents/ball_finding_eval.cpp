@@ -25,8 +25,6 @@ GreedyEvaluation evaluate_greedy(BallFindingEnv& env, const learning::AnyQTable&
   out.steps = static_cast<int>(out.rollout.steps());
   out.success = out.rollout.success;
   out.optimal = out.success && out.steps == out.optimal_steps;
-  out.loop = out.rollout.loop;
-  out.loop_length = static_cast<int>(out.rollout.loop_length());
   out.physics_steps = ep.physics_steps;
   out.epoch_success_share =
       ep.moves == 0 ? 1.0 : static_cast<double>(ep.moves_reached) / static_cast<double>(ep.moves);
@@ -59,7 +57,7 @@ GreedySummary summarize(const std::vector<GreedyEvaluation>& runs) {
   GreedySummary s;
   s.runs = static_cast<int>(runs.size());
   if (runs.empty()) return s;
-  int found = 0, optimal = 0, loops = 0;
+  int found = 0, optimal = 0;
   double excess = 0.0;
   for (const GreedyEvaluation& r : runs) {
     s.mean_steps += r.steps;
@@ -69,12 +67,10 @@ GreedySummary summarize(const std::vector<GreedyEvaluation>& runs) {
       excess += r.steps - r.optimal_steps;
     }
     if (r.optimal) ++optimal;
-    if (r.loop) ++loops;
   }
   const double n = static_cast<double>(runs.size());
   s.success_rate = found / n;
   s.optimal_rate = optimal / n;
-  s.loop_rate = loops / n;
   s.mean_steps /= n;
   s.mean_optimal /= n;
   s.mean_excess = found > 0 ? excess / found : 0.0;

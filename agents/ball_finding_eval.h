@@ -18,8 +18,6 @@ struct GreedyEvaluation {
   int steps = 0;              ///< decisions taken
   bool success = false;       ///< the ball's area was reached
   bool optimal = false;       ///< success in exactly optimal_steps decisions
-  bool loop = false;          ///< stopped on returning to a state (learning::Rollout::loop)
-  int loop_length = 0;        ///< decisions in that loop
   std::uint64_t physics_steps = 0;
   double epoch_success_share = 1.0;  ///< movement epochs that reached their target
   std::vector<int> area_path;        ///< agent area at the start and after every decision
@@ -37,7 +35,6 @@ struct GreedySummary {
   double mean_steps = 0.0;    ///< mean decisions
   double mean_optimal = 0.0;  ///< mean optimal_steps
   double mean_excess = 0.0;   ///< mean (steps - optimal_steps) over successful runs (0 if none)
-  double loop_rate = 0.0;     ///< share of runs stopped in a loop
 };
 
 /// Resets env with rng and follows q's greedy policy (ties broken by rng) for at most

@@ -56,13 +56,15 @@ class OptimizedSarsaLearner final : public Base<Q> {
                         std::vector<Peer<Q>> peers)
       : Base<Q>(p, q, visits), peers_(std::move(peers)) {}
   void update(const Transition& t, std::uint64_t episode) override {
-    sarsa_update(this->q_, t.s, t.a, t.reward, t.s2, t.a2, this->alpha(t, episode), this->p_.gamma,
-                 t.terminal);
+    const double own = this->alpha(t, episode);
+    sarsa_update(this->q_, t.s, t.a, t.reward, t.s2, t.a2, own, this->p_.gamma, t.terminal);
     if (this->p_.beta <= 0.0) return;
-    for (const Peer<Q>& peer : peers_)
-      sarsa_update(*peer.table, t.s, t.a, t.reward, t.s2, t.a2,
-                   this->p_.beta * this->alpha(t, episode, *peer.visits), this->p_.gamma,
-                   t.terminal);
+    for (const Peer<Q>& peer : peers_) {
+      // Per episode the step is the same for every table; per visit it is the peer's own.
+      const double step = this->per_visit_ ? this->alpha(t, episode, *peer.visits) : own;
+      sarsa_update(*peer.table, t.s, t.a, t.reward, t.s2, t.a2, this->p_.beta * step,
+                   this->p_.gamma, t.terminal);
+    }
   }
 
  private:

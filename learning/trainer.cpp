@@ -3,6 +3,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <map>
 #include <sstream>
 #include <stdexcept>
 #include <type_traits>
@@ -128,28 +129,21 @@ void Trainer::build_actors(const std::vector<int>& teams) {
                              config_.max_table_bytes);
     else
       q_visits_.emplace_back();
-    table_actors_.push_back(0);
   };
-  std::vector<int> shared_table_of_team;  // team -> its one table (-1: none)
+  std::map<int, int> shared_table_of_team;  // team -> its one table
   for (std::size_t i = 0; i < k; ++i) {
     const int team = teams[i];
     const Algorithm algo = team == 0 ? config_.algo : config_.opponent_algo.value_or(config_.algo);
     algos_.push_back(algo);
     const int team_size = static_cast<int>(std::count(teams.begin(), teams.end(), team));
     if (shares_one_table(config_, algo, team_size)) {
-      if (shared_table_of_team.size() <= static_cast<std::size_t>(team))
-        shared_table_of_team.resize(static_cast<std::size_t>(team) + 1, -1);
-      int& t = shared_table_of_team[static_cast<std::size_t>(team)];
-      if (t < 0) {
-        t = static_cast<int>(q_.size());
-        add_table();
-      }
-      table_of_.push_back(t);
+      const auto [it, first] = shared_table_of_team.try_emplace(team, static_cast<int>(q_.size()));
+      if (first) add_table();
+      table_of_.push_back(it->second);
     } else {
       table_of_.push_back(static_cast<int>(q_.size()));
       add_table();
     }
-    ++table_actors_[static_cast<std::size_t>(table_of_.back())];
     if (algo == Algorithm::Td0 && config_.alpha.needs_visits())
       v_visits_.emplace_back(states_, sparse, config_.max_table_bytes);
     else
@@ -200,6 +194,10 @@ Environment& Trainer::environment(int entity) {
 MultiAgentEnvironment& Trainer::multi_environment() {
   if (!multi_) throw std::logic_error("Trainer::multi_environment: a single-agent trainer");
   return *multi_;
+}
+
+int Trainer::table_actors(int t) const {
+  return static_cast<int>(std::count(table_of_.begin(), table_of_.end(), t));
 }
 
 int Trainer::table_owner(int t) const {

@@ -169,7 +169,7 @@ class Trainer {
   /// Q table t's visit counts.
   VisitCounts& table_visits(int t) { return q_visits_[static_cast<std::size_t>(t)]; }
   /// How many actors act on and update table t (1, or the team's size when it shares one).
-  int table_actors(int t) const { return table_actors_[static_cast<std::size_t>(t)]; }
+  int table_actors(int t) const;
   /// The first actor on table t (its files are named after it).
   int table_owner(int t) const;
   /// The table actor i acts on and updates.
@@ -229,7 +229,6 @@ class Trainer {
   std::vector<VTable> v_;
   std::vector<VisitCounts> q_visits_;  ///< one per table
   std::vector<int> table_of_;          ///< actor -> its table
-  std::vector<int> table_actors_;      ///< table -> actors on it
   std::vector<VisitCounts> v_visits_;
   std::vector<Rng> rngs_;
   std::uint64_t episode_ = 0;

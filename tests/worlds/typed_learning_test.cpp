@@ -123,20 +123,10 @@ TEST(TypedLearning, BadSpellingsAreLocatedErrors) {
 
 TEST(TypedLearning, DefaultsAreLearnerConfigs) {
   const learning::LearnerConfig want;
-  const learning::LearnerConfig got = to_learner_config(LearningDef{});
-  EXPECT_EQ(got.algo, want.algo);
-  EXPECT_EQ(got.alpha.describe(), want.alpha.describe());
-  EXPECT_EQ(got.gamma, want.gamma);
-  EXPECT_EQ(got.epsilon.describe(), want.epsilon.describe());
-  EXPECT_EQ(got.entities, want.entities);
-  EXPECT_EQ(got.beta, want.beta);
-  EXPECT_EQ(got.table, want.table);
-  EXPECT_EQ(got.initial_q, want.initial_q);
-  EXPECT_EQ(got.max_table_bytes, want.max_table_bytes);
+  // Every field (LearnerConfig's defaulted ==), so a setting added later cannot be missed.
+  EXPECT_TRUE(to_learner_config(LearningDef{}) == want);
   // A world without a learning section has them too.
-  const learning::LearnerConfig empty = to_learner_config(load("name: w\n").learning);
-  EXPECT_EQ(empty.gamma, want.gamma);
-  EXPECT_EQ(empty.epsilon.describe(), want.epsilon.describe());
+  EXPECT_TRUE(to_learner_config(load("name: w\n").learning) == want);
 }
 
 }  // namespace

@@ -3,6 +3,8 @@
 #include <algorithm>
 #include <cmath>
 
+#include "learning/rng.h"
+#include "learning/table_file.h"
 #include "tools/report/stats.h"
 
 namespace pitch::report {
@@ -65,10 +67,11 @@ std::vector<FactorComparison> compare_by_factor(const std::vector<ConfigSample>&
       c.n_b = b.x.size();
       c.constant = all_equal(a.x, b.x);
       c.constant_value = a.x.front();
-      // Each comparison draws from its own stream of the report's seed, so adding a
-      // configuration does not move the intervals of the others.
+      // Each comparison draws from its own stream of the report's seed, named by what it
+      // compares, so adding a configuration does not move the intervals of the others.
       BootstrapOptions o = options;
-      o.seed = options.seed ^ (0x9E3779B97F4A7C15ULL * (out.size() + 1));
+      const std::string name = factor + "\n" + a.label + "\n" + b.label;
+      o.seed = learning::derive_seed(options.seed, learning::fnv1a64(name.data(), name.size()));
       c.improvement = probability_of_improvement_ci(a.x, b.x, lower_is_better, o);
       c.iqm_difference = bootstrap_two_sample(
           a.x, b.x,

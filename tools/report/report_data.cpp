@@ -126,7 +126,7 @@ std::vector<ReportExperiment> group_runs(const std::vector<ReportRun>& runs) {
   for (const ReportRun& r : runs) {
     const std::string kind = worlds::kind_name(r.files.world.kind);
     auto e = std::find_if(out.begin(), out.end(), [&](const auto& x) { return x.kind == kind; });
-    if (e == out.end()) e = out.insert(out.end(), ReportExperiment{kind, {}, {}, {}, {}, false});
+    if (e == out.end()) e = out.insert(out.end(), ReportExperiment{kind, {}, {}, {}, {}});
     auto c = std::find_if(e->configs.begin(), e->configs.end(),
                           [&](const auto& x) { return x.label == r.config; });
     if (c == e->configs.end()) c = e->configs.insert(e->configs.end(), {r.config, r.values, {}});
@@ -149,21 +149,20 @@ std::vector<ReportExperiment> group_runs(const std::vector<ReportRun>& runs) {
     };
     for (const std::string& col : spec.curves)
       if (every_run_has_column(col)) e.curves.push_back(col);
-    e.has_convergence = ball_finding(any) != nullptr;
     const std::string final_prefix = "final ";
     for (const std::string& name : spec.compared) {
       const bool from_metrics = name.rfind(final_prefix, 0) == 0;
       const std::string base = from_metrics ? name.substr(final_prefix.size()) : name;
       if (from_metrics && !every_run_has_column(base)) continue;
-      const bool derived = name == "seconds_to_convergence" || name == "decisions_to_convergence";
+      const FigureSpec* f = figure_spec(kind, base);
+      if (!f) throw std::logic_error("kinds.cpp: compared figure without a descriptor: " + name);
       if (name == "decisions_to_convergence" && !every_run_has_column("env_steps")) continue;
-      if (!from_metrics && !derived &&
+      if (!from_metrics && !f->derived &&
           !(any.files.summary.contains(name) &&
             (any.files.summary[name].is_number() || any.files.summary[name].is_null())))
         continue;
-      const auto lower = lower_is_better(kind, base);
-      if (!lower) throw std::logic_error("kinds.cpp: compared figure without a direction: " + name);
-      e.figures.push_back({name, *lower, !from_metrics && !derived});
+      e.figures.push_back(
+          {name, f->lower_is_better, !from_metrics && !f->derived, f->censored, f->wall_clock});
     }
     if (e.figures.empty())
       throw runs::InputError(any.files.dir.string() + ": no figure of kind '" + spec.name +

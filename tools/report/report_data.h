@@ -25,6 +25,8 @@ struct Figure {
   std::string name;  ///< e.g. "converged_episode", "final steps"
   bool lower_is_better = true;
   bool from_summary = true;  ///< a summary.json key (else computed from metrics.csv)
+  bool censored = false;     ///< a "time to" figure (runs::FigureSpec::censored)
+  bool wall_clock = false;   ///< a wall-clock figure, not compared (runs::FigureSpec)
 };
 
 /// One configuration: its runs (one per seed).
@@ -41,7 +43,6 @@ struct ReportExperiment {
   std::vector<ReportConfig> configs;
   std::vector<std::string> curves;  ///< metrics.csv columns drawn as learning curves
   std::vector<Figure> figures;      ///< compared figures; figures[0] is the primary one
-  bool has_convergence = false;     ///< ball-finding runs (they have converged_episode)
 };
 
 /// Reads every input: a sweep directory (index.json; its finished jobs) or a run directory

@@ -4,6 +4,7 @@
 #include <cmath>
 #include <cstdio>
 #include <iostream>
+#include <map>
 #include <sstream>
 
 #include "render/render.h"
@@ -197,17 +198,11 @@ report::BootstrapOptions bootstrap_options() {
   return o;
 }
 
-/// Whether a figure is a "time to" figure whose runs may never get there (censored).
-bool censored_figure(const Figure& f) {
-  return f.name == "converged_episode" || f.name == "decisions_to_convergence" ||
-         f.name == "seconds_to_convergence";
-}
-
 /// IQM [CI] of a configuration's values of one figure (or, for a censored figure, how many
 /// got there and the Kaplan-Meier median with its interval).
 std::string summary_cell(const ReportConfig& c, const Figure& f, nlohmann::json& out) {
   const auto v = values_of(c, f);
-  if (censored_figure(f)) {
+  if (f.censored) {
     std::vector<report::TimeToEvent> data;
     for (const ReportRun* r : c.runs) {
       const double x = figure_value(*r, f);
@@ -249,7 +244,7 @@ struct FigureComparisons {
 std::vector<FigureComparisons> comparisons_of(const ReportExperiment& e) {
   std::vector<FigureComparisons> out;
   for (const Figure& f : e.figures) {
-    if (f.name == "wall_seconds" || f.name == "decisions_per_second") continue;
+    if (f.wall_clock) continue;
     std::vector<report::ConfigSample> samples;
     for (const ReportConfig& c : e.configs) samples.push_back({c.label, c.values, values_of(c, f)});
     out.push_back({&f, report::compare_by_factor(samples, f.lower_is_better, bootstrap_options())});
@@ -294,9 +289,9 @@ std::string comparison_sentence(const Figure& f, const report::FactorComparison&
   // its comparison is by rank only.
   t += "P(" + c.level_a + " better) = " + num(c.improvement.value) + " " +
        ci_text(c.improvement.ci) +
-       (censored_figure(f) ? std::string()
-                           : ", IQM difference " + num(c.iqm_difference.value) + " " +
-                                 ci_text(c.iqm_difference.ci)) +
+       (f.censored ? std::string()
+                   : ", IQM difference " + num(c.iqm_difference.value) + " " +
+                         ci_text(c.iqm_difference.ci)) +
        ", Mann-Whitney p " + p_relation(c.p_value) + ", Holm p " + p_relation(c.p_holm) +
        " (n = " + std::to_string(c.n_a) + ", " + std::to_string(c.n_b) + "). ";
   if (strength == "strong" || strength == "moderate") {
@@ -304,10 +299,10 @@ std::string comparison_sentence(const Figure& f, const report::FactorComparison&
   } else {
     t += "Evidence: **" + strength + "**";
     // Power figures are about means, which the placeholders of censored runs would distort.
-    if (!censored_figure(f) && std::isfinite(c.mdd))
+    if (!f.censored && std::isfinite(c.mdd))
       t += "; at these seeds only a difference of about " + num(c.mdd) +
            " would be detected with 80% power";
-    if (!censored_figure(f) && std::isfinite(c.seeds_needed))
+    if (!f.censored && std::isfinite(c.seeds_needed))
       t +=
           "; the observed one would need about " + num(c.seeds_needed) + " seeds per configuration";
     t += ".";
@@ -334,8 +329,7 @@ void experiment_section(Doc& doc, render::Renderer& renderer, const ReportExperi
 
   // Environment data per episode: configurations that spend different amounts are compared
   // per environment step too.
-  std::vector<double> per_episode;
-  std::vector<std::string> spent;  // "label: N" per configuration
+  std::vector<std::pair<std::string, double>> per_episode;  // label, mean env steps
   for (const auto& c : e.configs) {
     double steps = 0.0, episodes = 0.0;
     for (const ReportRun* r : c.runs)
@@ -344,14 +338,12 @@ void experiment_section(Doc& doc, render::Renderer& renderer, const ReportExperi
           steps += v;
           episodes += 1.0;
         }
-    if (episodes > 0.0) {
-      per_episode.push_back(steps / episodes);
-      spent.push_back(c.label + " " + num(std::round(steps / episodes)));
-    }
+    if (episodes > 0.0) per_episode.push_back({c.label, steps / episodes});
   }
-  const bool unequal_data =
-      per_episode.size() > 1 && *std::max_element(per_episode.begin(), per_episode.end()) >
-                                    1.2 * *std::min_element(per_episode.begin(), per_episode.end());
+  const auto [fewest, most] =
+      std::minmax_element(per_episode.begin(), per_episode.end(),
+                          [](const auto& a, const auto& b) { return a.second < b.second; });
+  const bool unequal_data = per_episode.size() > 1 && most->second > 1.2 * fewest->second;
 
   doc.heading(3, "Learning curves");
   if (unequal_data)
@@ -375,15 +367,15 @@ void experiment_section(Doc& doc, render::Renderer& renderer, const ReportExperi
   doc.heading(3, "Comparison");
   if (unequal_data) {
     std::string list;
-    for (const auto& x : spent) list += (list.empty() ? "" : ", ") + x;
+    for (const auto& [label, steps] : per_episode)
+      list += (list.empty() ? "" : ", ") + label + " " + num(std::round(steps));
     doc.paragraph("Budgets differ: mean environment steps per episode " + list +
                   ". Figures taken per episode (final values, converged_episode) compare equal "
                   "episodes, not equal data; decisions_to_convergence compares per environment "
                   "step.");
   }
   std::vector<std::string> header = {"configuration", "n"};
-  for (const auto& f : e.figures)
-    header.push_back(f.name + (censored_figure(f) ? "" : " IQM [95% CI]"));
+  for (const auto& f : e.figures) header.push_back(f.name + (f.censored ? "" : " IQM [95% CI]"));
   std::vector<std::vector<std::string>> rows;
   nlohmann::json configs = nlohmann::json::array();
   for (const auto& c : e.configs) {
@@ -406,18 +398,21 @@ void experiment_section(Doc& doc, render::Renderer& renderer, const ReportExperi
   doc.heading(3, "Comparisons, one factor at a time");
   std::vector<std::vector<std::string>> tests;
   nlohmann::json pairs = nlohmann::json::array();
+  // Each comparison's sentence and numbers, made once: the recommendation reuses them.
+  std::map<const report::FactorComparison*, std::string> sentences;
+  std::map<const report::FactorComparison*, nlohmann::json> sentence_json;
   for (const FigureComparisons& fc : comparisons)
     for (const report::FactorComparison& c : fc.list) {
       tests.push_back(
           {fc.figure->name, c.factor, c.level_a + " vs " + c.level_b, fixed_text(c.fixed),
            c.constant ? "equal" : num(c.improvement.value) + " " + ci_text(c.improvement.ci),
-           censored_figure(*fc.figure)
-               ? std::string("- (censored: by rank)")
-               : num(c.iqm_difference.value) + " " + ci_text(c.iqm_difference.ci),
+           fc.figure->censored ? std::string("- (censored: by rank)")
+                               : num(c.iqm_difference.value) + " " + ci_text(c.iqm_difference.ci),
            pval(c.p_value), pval(c.p_holm), num(c.mdd)});
       nlohmann::json j;
-      comparison_sentence(*fc.figure, c, j);
+      sentences[&c] = comparison_sentence(*fc.figure, c, j);
       pairs.push_back(j);
+      sentence_json[&c] = std::move(j);
     }
   if (tests.empty())
     doc.paragraph("No two configurations differ in exactly one factor: nothing to compare.");
@@ -486,9 +481,8 @@ void experiment_section(Doc& doc, render::Renderer& renderer, const ReportExperi
       continue;
     }
     for (const report::FactorComparison& c : fc->list) {
-      nlohmann::json j;
-      rec.push_back("For **" + goal + "** (" + fc->figure->name + "), " +
-                    comparison_sentence(*fc->figure, c, j));
+      rec.push_back("For **" + goal + "** (" + fc->figure->name + "), " + sentences.at(&c));
+      nlohmann::json j = sentence_json.at(&c);
       j["goal"] = goal;
       recs.push_back(j);
     }

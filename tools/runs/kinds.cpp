@@ -9,20 +9,21 @@ using worlds::ExperimentKind;
 
 /// Figures of every trained run (metrics.csv and summary.json).
 const std::vector<FigureSpec>& common_figures() {
-  static const std::vector<FigureSpec> f = {{"steps", true},
-                                            {"return", false},
-                                            {"success", false},
-                                            {"mean_steps", true},
-                                            {"mean_return", false},
-                                            {"success_rate", false},
-                                            {"decisions", true},
-                                            {"env_steps", true},
-                                            {"physics_steps", true},
-                                            {"wall_seconds", true},
-                                            {"decisions_per_second", false},
-                                            {"physics_steps_per_second", false},
-                                            {"seconds_to_convergence", true},
-                                            {"decisions_to_convergence", true}};
+  static const std::vector<FigureSpec> f = {
+      {"steps", true},
+      {"return", false},
+      {"success", false},
+      {"mean_steps", true},
+      {"mean_return", false},
+      {"success_rate", false},
+      {"decisions", true},
+      {"env_steps", true},
+      {"physics_steps", true},
+      {.name = "wall_seconds", .wall_clock = true},
+      {.name = "decisions_per_second", .lower_is_better = false, .wall_clock = true},
+      {.name = "physics_steps_per_second", .lower_is_better = false, .wall_clock = true},
+      {.name = "seconds_to_convergence", .censored = true, .derived = true},
+      {.name = "decisions_to_convergence", .censored = true, .derived = true}};
   return f;
 }
 
@@ -54,7 +55,7 @@ const std::vector<KindSpec>& experiment_kinds() {
        {{"greedy_steps", true, -1.0},
         {"greedy_success", false},
         {"greedy_optimal", false},
-        {"converged_episode", true},
+        {.name = "converged_episode", .censored = true},
         {"optimal_steps", true},
         {"physics_time", true},
         {"physics_seconds", true},
@@ -123,18 +124,22 @@ const KindSpec& kind_spec(worlds::ExperimentKind kind) {
   throw std::logic_error("kind_spec: an experiment kind without a descriptor");
 }
 
-std::optional<bool> lower_is_better(worlds::ExperimentKind kind, const std::string& name) {
+const FigureSpec* figure_spec(worlds::ExperimentKind kind, const std::string& name) {
   for (const FigureSpec& f : kind_spec(kind).figures)
-    if (f.name == name) return f.lower_is_better;
+    if (f.name == name) return &f;
   for (const FigureSpec& f : common_figures())
-    if (f.name == name) return f.lower_is_better;
-  return std::nullopt;
+    if (f.name == name) return &f;
+  return nullptr;
+}
+
+std::optional<bool> lower_is_better(worlds::ExperimentKind kind, const std::string& name) {
+  const FigureSpec* f = figure_spec(kind, name);
+  return f ? std::optional<bool>(f->lower_is_better) : std::nullopt;
 }
 
 double missing_value(worlds::ExperimentKind kind, const std::string& name) {
-  for (const FigureSpec& f : kind_spec(kind).figures)
-    if (f.name == name) return f.missing;
-  return std::numeric_limits<double>::quiet_NaN();
+  const FigureSpec* f = figure_spec(kind, name);
+  return f ? f->missing : std::numeric_limits<double>::quiet_NaN();
 }
 
 }  // namespace pitch::runs

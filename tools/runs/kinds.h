@@ -21,6 +21,13 @@ struct FigureSpec {
   /// A value that means "no measurement" (ball finding's greedy_steps is -1 when the greedy
   /// path did not reach the ball); NaN: none.
   double missing = std::numeric_limits<double>::quiet_NaN();
+  /// A "time to" figure: a run that never got there is censored (placeholder value), so it is
+  /// summarised by Kaplan-Meier and compared by rank only.
+  bool censored = false;
+  /// Measures the machine as much as the method (wall-clock rates): not compared.
+  bool wall_clock = false;
+  /// Computed by the report from other figures (not a summary.json key).
+  bool derived = false;
 };
 
 /// One experiment kind.
@@ -49,6 +56,10 @@ const KindSpec& kind_spec(worlds::ExperimentKind kind);
 /// then the figures every run has; nullopt for a figure the kind does not report (the report
 /// then does not rank by it).
 std::optional<bool> lower_is_better(worlds::ExperimentKind kind, const std::string& name);
+
+/// The descriptor of figure `name` in runs of `kind`: the kind's own list, then the figures
+/// every run has; null for a figure the kind does not report.
+const FigureSpec* figure_spec(worlds::ExperimentKind kind, const std::string& name);
 
 /// The "no measurement" value of figure `name` in runs of `kind` (NaN: none).
 double missing_value(worlds::ExperimentKind kind, const std::string& name);
