@@ -181,11 +181,12 @@ learning::Step BallFindingEnv::step(std::uint32_t action, learning::Rng& rng) {
   }
   st.reward = st.success ? def_.found_reward : def_.step_reward;
   if (def_.progress_reward != 0.0) {
-    // Shaping by progress: +c per cell closer to the ball, -c per cell farther (potential-based
-    // with potential -c * distance for gamma = 1, so the optimal policy is unchanged).
+    // Potential-based shaping, F = gamma Phi(s') - Phi(s) with Phi = -c * distance to the ball
+    // (Phi = 0 in the terminal state, where the distance is 0 too).
     const int before = manhattan_distance(grid_, area_path_[area_path_.size() - 2], ball_before);
-    const int after = manhattan_distance(grid_, agent_area_, ball_area_);
-    if (before >= 0 && after >= 0) st.reward += def_.progress_reward * (before - after);
+    const int after = st.terminal ? 0 : manhattan_distance(grid_, agent_area_, ball_area_);
+    if (before >= 0 && after >= 0)
+      st.reward += def_.progress_reward * (before - def_.shaping_gamma * after);
   }
   episode_.done = st.terminal || st.truncated;
   episode_.success = st.success;

@@ -41,13 +41,18 @@ struct BallFindingDef {
   sim::Pose agent_start{-1.0, -0.5, 0.0};
   bool ball_random = false;  ///< `ball.position: random`
   sim::Vec2 ball_position{1.0, 0.5};
-  double step_reward = -1.0;     ///< reward of every decision
-  double found_reward = 10.0;    ///< reward (instead of step_reward) of the decision that
-                                 ///< reaches the ball's area
-  double progress_reward = 0.0;  ///< shaping: + this per cell closer to the ball, - per cell
-                                 ///< farther (0: off, the paper's rewards)
-  int max_decisions = 5000;      ///< the episode is truncated after this many decisions
-  ConvergenceDef convergence;    ///< when the run counts as converged (evaluation only)
+  double step_reward = -1.0;   ///< reward of every decision
+  double found_reward = 10.0;  ///< reward (instead of step_reward) of the decision that
+                               ///< reaches the ball's area
+  /// Potential-based shaping (Ng, Harada and Russell 1999): with the potential
+  /// Phi(s) = -progress_reward * (cells from the agent's area to the ball's), every decision adds
+  /// F = shaping_gamma * Phi(s') - Phi(s), with Phi = 0 once the ball is found (0: off, the
+  /// paper's rewards). The optimal policy is unchanged for any gamma.
+  double progress_reward = 0.0;
+  /// The discount of the shaping term: the learner's `learning.gamma` (set by the world loader).
+  double shaping_gamma = 1.0;
+  int max_decisions = 5000;    ///< the episode is truncated after this many decisions
+  ConvergenceDef convergence;  ///< when the run counts as converged (evaluation only)
   EpochDef epoch;
 
   friend bool operator==(const BallFindingDef&, const BallFindingDef&) = default;

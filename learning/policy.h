@@ -5,7 +5,7 @@
 #include <cstdint>
 
 #include "learning/rng.h"
-#include "learning/schedule.h"
+#include "learning/schedule.h"  // check_range
 #include "learning/table_concepts.h"
 
 namespace pitch::learning {
@@ -100,36 +100,6 @@ class EpsilonGreedyPolicy {
  private:
   const Q* q_;
   double epsilon_ = 0.0;
-};
-
-/// "Hybrid greedy" (the paper's wording): epsilon-greedy whose epsilon follows an
-/// EpsilonSchedule per episode (e.g. decaying from eps0 to eps_min over N episodes).
-template <ActionValueTable Q>
-class HybridGreedyPolicy {
- public:
-  /// Over `q`, following `schedule`, starting at episode `episode`.
-  HybridGreedyPolicy(const Q& q, EpsilonSchedule schedule, std::uint64_t episode = 0)
-      : inner_(q, schedule.at(episode)), schedule_(schedule), episode_(episode) {}
-  /// Moves to 0-based episode `episode` (sets epsilon = schedule.at(episode)).
-  void set_episode(std::uint64_t episode) {
-    episode_ = episode;
-    inner_.set_epsilon(schedule_.at(episode));
-  }
-  /// Moves to the next episode.
-  void next_episode() { set_episode(episode_ + 1); }
-  /// Current episode.
-  std::uint64_t episode() const { return episode_; }
-  /// Current epsilon.
-  double epsilon() const { return inner_.epsilon(); }
-  /// The schedule.
-  const EpsilonSchedule& schedule() const { return schedule_; }
-  /// An action in state s.
-  std::uint32_t action(std::uint32_t s, Rng& rng) const { return inner_.action(s, rng); }
-
- private:
-  EpsilonGreedyPolicy<Q> inner_;
-  EpsilonSchedule schedule_;
-  std::uint64_t episode_;
 };
 
 }  // namespace pitch::learning

@@ -150,6 +150,8 @@ World read_world(Value tree, const std::string& path, const std::vector<Override
   MapReader learning = root.child("learning");
   read_learning(learning, w.learning);
   learning.finish();
+  // The shaping term's discount is the learner's (F = gamma Phi(s') - Phi(s)).
+  w.ball_finding.shaping_gamma = w.learning.gamma;
   MapReader training = root.child("training");
   read_training(training, w.training);
   training.finish();

@@ -157,6 +157,28 @@ TEST(BallFinding, FindingTheBallEndsTheEpisodeWithTheFoundReward) {
   EXPECT_EQ(env.episode().moves_reached, 2u);
 }
 
+TEST(BallFinding, ShapingIsGammaPhiNextMinusPhi) {
+  // Phi(s) = -c * (cells to the ball): two cells away, a move closer earns
+  // step + c (2 - gamma * 1), a stay step + c (2 - gamma * 2) < step, finding the ball
+  // found + c (1 - 0) (Phi = 0 in the terminal state).
+  BallFindingDef d = fixed(40);
+  const AreaGrid g = make_area_grid(sim::FieldDef{}, d.grid);
+  const sim::Vec2 ball = area_centre(g, cell_area(g, 10, 20));
+  const sim::Vec2 start = area_centre(g, cell_area(g, 8, 20));
+  d.agent_start = {start.x, start.y, 0.0};
+  d.ball_position = ball;
+  d.progress_reward = 0.5;
+  d.shaping_gamma = 0.9;
+  BallFindingEnv env(platform(), d);
+  learning::Rng rng(1);
+  env.reset(rng);
+  EXPECT_DOUBLE_EQ(env.step(0, rng).reward, -1.0 + 0.5 * (2 - 0.9 * 2));  // stay
+  EXPECT_DOUBLE_EQ(env.step(4, rng).reward, -1.0 + 0.5 * (2 - 0.9 * 1));  // closer
+  const learning::Step found = env.step(4, rng);
+  ASSERT_TRUE(found.terminal);
+  EXPECT_DOUBLE_EQ(found.reward, 10.0 + 0.5 * 1);
+}
+
 TEST(BallFinding, PushingTheBallMovesItToAnotherArea) {
   // Drive past the ball: the robot pushes it along, and the state follows the physics.
   BallFindingDef d = fixed(40);

@@ -86,18 +86,5 @@ TEST(EpsilonGreedyPolicy, RefusesEpsilonOutOfRange) {
   EXPECT_DOUBLE_EQ(p.epsilon(), 0.5);
 }
 
-TEST(HybridGreedyPolicy, FollowsItsScheduleEpisodeByEpisode) {
-  QTable q(1, 2);
-  HybridGreedyPolicy policy(q, EpsilonSchedule::decaying(0.5, 0.1, 4, Decay::Linear));
-  EXPECT_DOUBLE_EQ(policy.epsilon(), 0.5);
-  policy.next_episode();
-  EXPECT_NEAR(policy.epsilon(), 0.4, 1e-12);
-  policy.set_episode(4);
-  EXPECT_DOUBLE_EQ(policy.epsilon(), 0.1);
-  policy.set_episode(400);
-  EXPECT_DOUBLE_EQ(policy.epsilon(), 0.1);
-  EXPECT_EQ(policy.episode(), 400u);
-}
-
 }  // namespace
 }  // namespace pitch::learning

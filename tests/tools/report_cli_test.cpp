@@ -53,7 +53,8 @@ TEST_F(ReportCli, HasEverySection) {
                         "### Recommendation",
                         "## Runs",
                         "P(A better)",
-                        "Mann-Whitney p",
+                        "p (test)",
+                        "Wilcoxon signed-rank",
                         "Holm p",
                         "min. detectable diff.",
                         "IQM",
@@ -145,7 +146,17 @@ TEST_F(ReportCli, ComparesOnlyConfigurationsThatDifferInOneFactor) {
     const double lo = cmp["p_improvement_ci"][0], hi = cmp["p_improvement_ci"][1];
     EXPECT_GE(lo, 0.0);
     EXPECT_LE(hi, 1.0);
-    EXPECT_GE(cmp["holm_p"].get<double>(), cmp["mann_whitney_p"].get<double>() - 1e-12);
+    EXPECT_GE(cmp["holm_p"].get<double>(), cmp["p_value"].get<double>() - 1e-12);
+    // The sweep gives every configuration the same seeds: uncensored figures pair by seed.
+    const bool censored = cmp["figure"] == "converged_episode" ||
+                          cmp["figure"] == "decisions_to_convergence" ||
+                          cmp["figure"] == "seconds_to_convergence";
+    EXPECT_EQ(cmp["paired"].get<bool>(), !censored) << cmp.dump();
+    if (cmp["paired"].get<bool>()) {
+      EXPECT_EQ(cmp["test"], "wilcoxon_signed_rank");
+      EXPECT_LE(cmp["mean_difference_ci"][0].get<double>(), cmp["mean_difference"].get<double>());
+      EXPECT_GE(cmp["mean_difference_ci"][1].get<double>(), cmp["mean_difference"].get<double>());
+    }
   }
   EXPECT_EQ(factors, (std::set<std::string>{"algo", "areas"}));
   for (const auto& r : e["recommendations"]) {

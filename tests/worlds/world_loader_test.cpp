@@ -69,6 +69,11 @@ TEST(WorldLoader, BallFindingWorldsLoad) {
   EXPECT_FALSE(w.ball_finding.agent_random);
   EXPECT_DOUBLE_EQ(w.ball_finding.ball_position.x, 1.0);
   EXPECT_EQ(w.learning.epsilon.decay, learning::ScheduleDecay::Exponential);
+  // The shaping term's discount is the learner's.
+  EXPECT_DOUBLE_EQ(w.ball_finding.shaping_gamma, 0.99);
+  EXPECT_DOUBLE_EQ(load_world(kSource + "/worlds/ball_finding_1602.yaml", {"learning.gamma=0.5"})
+                       .ball_finding.shaping_gamma,
+                   0.5);
   const World w402 =
       load_world(kSource + "/worlds/ball_finding_402.yaml",
                  {"experiment.agent.start=random", "experiment.ball.position=random"});

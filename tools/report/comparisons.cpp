@@ -26,6 +26,23 @@ double pooled_sd(const std::vector<double>& a, const std::vector<double>& b) {
 
 }  // namespace
 
+std::vector<double> paired_differences(const ConfigSample& a, const ConfigSample& b) {
+  if (a.seeds.size() != a.x.size() || b.seeds.size() != b.x.size() || a.x.size() != b.x.size() ||
+      a.x.empty())
+    return {};
+  std::map<std::uint64_t, double> by_seed;
+  for (std::size_t i = 0; i < b.x.size(); ++i)
+    if (!by_seed.emplace(b.seeds[i], b.x[i]).second) return {};  // a seed twice: not a pairing
+  std::vector<double> d;
+  for (std::size_t i = 0; i < a.x.size(); ++i) {
+    const auto it = by_seed.find(a.seeds[i]);
+    if (it == by_seed.end()) return {};
+    d.push_back(a.x[i] - it->second);
+    by_seed.erase(it);  // a seed twice in a is caught here
+  }
+  return d;
+}
+
 std::string single_difference(const std::map<std::string, std::string>& a,
                               const std::map<std::string, std::string>& b) {
   std::string diff;
@@ -47,7 +64,8 @@ std::string single_difference(const std::map<std::string, std::string>& a,
 
 std::vector<FactorComparison> compare_by_factor(const std::vector<ConfigSample>& configs,
                                                 bool lower_is_better,
-                                                const BootstrapOptions& options) {
+                                                const BootstrapOptions& options,
+                                                bool allow_pairing) {
   std::vector<FactorComparison> out;
   for (std::size_t i = 0; i < configs.size(); ++i)
     for (std::size_t j = i + 1; j < configs.size(); ++j) {
@@ -76,12 +94,25 @@ std::vector<FactorComparison> compare_by_factor(const std::vector<ConfigSample>&
       c.iqm_difference = bootstrap_two_sample(
           a.x, b.x,
           [](std::span<const double> x, std::span<const double> y) { return iqm(x) - iqm(y); }, o);
-      c.p_value = c.constant ? 1.0 : mann_whitney_u(a.x, b.x).p_value;
+      const std::vector<double> d =
+          allow_pairing ? paired_differences(a, b) : std::vector<double>{};
+      if (!d.empty()) {
+        c.paired = true;
+        c.pairs = d.size();
+        c.mean_difference = bootstrap(
+            d, [](std::span<const double> x) { return mean(x); }, o);
+        c.p_value = c.constant ? 1.0 : wilcoxon_signed_rank(d).p_value;
+        c.spread = d.size() > 1 ? sd(d) : 0.0;
+        c.mdd = minimum_detectable_difference(c.spread, static_cast<double>(d.size()), true);
+        c.seeds_needed = seeds_for_difference(mean(d), c.spread, true);
+      } else {
+        c.p_value = c.constant ? 1.0 : mann_whitney_u(a.x, b.x).p_value;
+        c.spread = pooled_sd(a.x, b.x);
+        const double n = static_cast<double>(std::min(c.n_a, c.n_b));
+        c.mdd = minimum_detectable_difference(c.spread, n);
+        c.seeds_needed = seeds_for_difference(mean(a.x) - mean(b.x), c.spread);
+      }
       c.p_holm = c.p_value;
-      c.spread = pooled_sd(a.x, b.x);
-      const double n = static_cast<double>(std::min(c.n_a, c.n_b));
-      c.mdd = minimum_detectable_difference(c.spread, n);
-      c.seeds_needed = seeds_for_difference(mean(a.x) - mean(b.x), c.spread);
       out.push_back(std::move(c));
     }
   return out;

@@ -246,8 +246,20 @@ std::vector<FigureComparisons> comparisons_of(const ReportExperiment& e) {
   for (const Figure& f : e.figures) {
     if (f.wall_clock) continue;
     std::vector<report::ConfigSample> samples;
-    for (const ReportConfig& c : e.configs) samples.push_back({c.label, c.values, values_of(c, f)});
-    out.push_back({&f, report::compare_by_factor(samples, f.lower_is_better, bootstrap_options())});
+    for (const ReportConfig& c : e.configs) {
+      report::ConfigSample sample{c.label, c.values, {}, {}};
+      for (const ReportRun* r : c.runs) {
+        const double x = figure_value(*r, f);
+        if (std::isnan(x)) continue;
+        sample.x.push_back(x);
+        sample.seeds.push_back(r->files.result.seed);
+      }
+      samples.push_back(std::move(sample));
+    }
+    // A censored figure is compared by rank only: the placeholders of runs that never got
+    // there make per-seed differences meaningless.
+    out.push_back({&f, report::compare_by_factor(samples, f.lower_is_better, bootstrap_options(),
+                                                 !f.censored)});
   }
   return out;
 }
@@ -273,7 +285,12 @@ std::string comparison_sentence(const Figure& f, const report::FactorComparison&
          {"p_improvement_ci", {c.improvement.ci.lo, c.improvement.ci.hi}},
          {"iqm_difference", c.iqm_difference.value},
          {"iqm_difference_ci", {c.iqm_difference.ci.lo, c.iqm_difference.ci.hi}},
-         {"mann_whitney_p", c.p_value},
+         {"paired", c.paired},
+         {"pairs", c.pairs},
+         {"mean_difference", c.mean_difference.value},
+         {"mean_difference_ci", {c.mean_difference.ci.lo, c.mean_difference.ci.hi}},
+         {"test", c.paired ? "wilcoxon_signed_rank" : "mann_whitney_u"},
+         {"p_value", c.p_value},
          {"holm_p", c.p_holm},
          {"minimum_detectable_difference", c.mdd},
          {"seeds_needed", c.seeds_needed},
@@ -291,9 +308,15 @@ std::string comparison_sentence(const Figure& f, const report::FactorComparison&
        ci_text(c.improvement.ci) +
        (f.censored ? std::string()
                    : ", IQM difference " + num(c.iqm_difference.value) + " " +
-                         ci_text(c.iqm_difference.ci)) +
-       ", Mann-Whitney p " + p_relation(c.p_value) + ", Holm p " + p_relation(c.p_holm) +
-       " (n = " + std::to_string(c.n_a) + ", " + std::to_string(c.n_b) + "). ";
+                         ci_text(c.iqm_difference.ci));
+  if (c.paired)
+    t += "; paired by seed (" + std::to_string(c.pairs) + " seeds): mean difference " +
+         num(c.mean_difference.value) + " " + ci_text(c.mean_difference.ci) +
+         ", Wilcoxon signed-rank p " + p_relation(c.p_value) + ", Holm p " + p_relation(c.p_holm) +
+         ". ";
+  else
+    t += ", Mann-Whitney p " + p_relation(c.p_value) + ", Holm p " + p_relation(c.p_holm) +
+         " (n = " + std::to_string(c.n_a) + ", " + std::to_string(c.n_b) + "). ";
   if (strength == "strong" || strength == "moderate") {
     t += "Evidence: **" + strength + "** for **" + (a_better ? c.level_a : c.level_b) + "**.";
   } else {
@@ -408,7 +431,11 @@ void experiment_section(Doc& doc, render::Renderer& renderer, const ReportExperi
            c.constant ? "equal" : num(c.improvement.value) + " " + ci_text(c.improvement.ci),
            fc.figure->censored ? std::string("- (censored: by rank)")
                                : num(c.iqm_difference.value) + " " + ci_text(c.iqm_difference.ci),
-           pval(c.p_value), pval(c.p_holm), num(c.mdd)});
+           c.paired ? "paired, " + std::to_string(c.pairs) + " seeds: " +
+                          num(c.mean_difference.value) + " " + ci_text(c.mean_difference.ci)
+                    : std::string("- (unpaired)"),
+           std::string(c.paired ? "signed-rank " : "U ") + pval(c.p_value), pval(c.p_holm),
+           num(c.mdd)});
       nlohmann::json j;
       sentences[&c] = comparison_sentence(*fc.figure, c, j);
       pairs.push_back(j);
@@ -417,16 +444,22 @@ void experiment_section(Doc& doc, render::Renderer& renderer, const ReportExperi
   if (tests.empty())
     doc.paragraph("No two configurations differ in exactly one factor: nothing to compare.");
   else
-    doc.table({"figure", "factor", "A vs B", "held equal", "P(A better) [95% CI]",
-               "IQM A - B [95% CI]", "Mann-Whitney p", "Holm p", "min. detectable diff."},
-              tests);
+    doc.table(
+        {"figure", "factor", "A vs B", "held equal", "P(A better) [95% CI]", "IQM A - B [95% CI]",
+         "mean paired A - B [95% CI]", "p (test)", "Holm p", "min. detectable diff."},
+        tests);
   doc.paragraph(
       "Only configurations that differ in one factor alone are compared, inside this "
       "experiment. P(A better) is the probability that a run of A beats a run of B (ties count "
-      "half; Agarwal et al. 2021), with a bootstrap interval; the Mann-Whitney U test is "
-      "two-sided (normal approximation, tie and continuity corrections); Holm's correction runs "
-      "over every comparison of the report. The minimum detectable difference is the "
-      "difference of means a two-sided 5% test would find with 80% power at these seeds.");
+      "half; Agarwal et al. 2021), with a bootstrap interval. When A and B ran the same seeds "
+      "(a seed fixes the kick-offs, placements and evaluation episodes of both) the design is "
+      "paired: the test is Wilcoxon's signed-rank test of the per-seed differences (exact), the "
+      "interval a bootstrap over seeds of their mean, and the power figure uses the spread of "
+      "the differences; otherwise the Mann-Whitney U test (two-sided, normal approximation, "
+      "tie and continuity corrections). Censored figures are compared by rank, unpaired. "
+      "Holm's correction runs over every comparison of the report. The minimum detectable "
+      "difference is the difference of means a two-sided 5% test would find with 80% power at "
+      "these seeds.");
   out["comparisons"] = pairs;
 
   doc.heading(3, "Trajectories, policy maps and state visits");

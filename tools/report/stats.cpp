@@ -161,6 +161,66 @@ TestResult mann_whitney_u(std::span<const double> a, std::span<const double> b) 
   return r;
 }
 
+TestResult wilcoxon_signed_rank(std::span<const double> d) {
+  TestResult r;
+  // Zero differences are dropped (Wilcoxon's convention, as R's wilcox.test).
+  std::vector<double> x;
+  for (double v : d)
+    if (v != 0.0) x.push_back(v);
+  const std::size_t n = x.size();
+  if (n == 0) return r;
+  std::vector<std::size_t> order(n);
+  for (std::size_t i = 0; i < n; ++i) order[i] = i;
+  std::sort(order.begin(), order.end(),
+            [&](std::size_t i, std::size_t j) { return std::fabs(x[i]) < std::fabs(x[j]); });
+  // Doubled midranks are integers, so the exact distribution is a count over integer sums.
+  std::vector<int> rank2(n);
+  double ties = 0.0;
+  for (std::size_t i = 0; i < n;) {
+    std::size_t j = i;
+    while (j < n && std::fabs(x[order[j]]) == std::fabs(x[order[i]])) ++j;
+    const double t = static_cast<double>(j - i);
+    for (std::size_t k = i; k < j; ++k) rank2[order[k]] = static_cast<int>(i + 1 + j);
+    ties += t * t * t - t;
+    i = j;
+  }
+  long v2 = 0, total2 = 0;
+  for (std::size_t i = 0; i < n; ++i) {
+    total2 += rank2[i];
+    if (x[i] > 0) v2 += rank2[i];
+  }
+  r.statistic = static_cast<double>(v2) / 2.0;
+  const double nn = static_cast<double>(n);
+  const double mu = nn * (nn + 1.0) / 4.0;
+  const double var = nn * (nn + 1.0) * (2.0 * nn + 1.0) / 24.0 - ties / 48.0;
+  const double dev = r.statistic - mu;
+  r.z = var > 0.0 ? dev / std::sqrt(var) : 0.0;
+  if (n <= kExactSignedRankLimit) {
+    // Every sign pattern is equally likely under H0: count the sums of the positive ranks.
+    std::vector<double> count(static_cast<std::size_t>(total2) + 1, 0.0);
+    count[0] = 1.0;
+    long reach = 0;
+    for (std::size_t i = 0; i < n; ++i) {
+      reach += rank2[i];
+      for (long s = reach; s >= rank2[i]; --s) count[s] += count[s - rank2[i]];
+    }
+    double below = 0.0, above = 0.0, all = 0.0;
+    for (long s = 0; s <= total2; ++s) {
+      all += count[s];
+      if (s <= v2) below += count[s];
+      if (s >= v2) above += count[s];
+    }
+    r.p_value = std::min(1.0, 2.0 * std::min(below, above) / all);
+    return r;
+  }
+  if (var <= 0.0) return r;
+  const double corrected = std::fabs(dev) > 0.5 ? std::fabs(dev) - 0.5 : 0.0;
+  boost::math::normal normal;
+  r.p_value = std::min(
+      1.0, 2.0 * boost::math::cdf(boost::math::complement(normal, corrected / std::sqrt(var))));
+  return r;
+}
+
 double cohens_d(std::span<const double> a, std::span<const double> b) {
   if (a.size() < 2 || b.size() < 2) return kNaN;
   const double na = static_cast<double>(a.size());

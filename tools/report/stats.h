@@ -2,6 +2,7 @@
 // Distributions and quantiles come from Boost.Math (students_t, normal); nothing hand-rolled.
 #pragma once
 
+#include <cstddef>
 #include <span>
 #include <vector>
 
@@ -42,6 +43,15 @@ TestResult welch_t_test(std::span<const double> a, std::span<const double> b);
 /// continuity correction of 0.5 (as R's wilcox.test(exact = FALSE)). statistic = U of `a`
 /// (the number of pairs a > b, ties counted one half). p = 1 when every value is tied.
 TestResult mann_whitney_u(std::span<const double> a, std::span<const double> b);
+
+/// Wilcoxon's signed-rank test of paired differences `d` (a - b per pair), two-sided. Zero
+/// differences are dropped, tied |d| get midranks; statistic = V, the sum of the ranks of the
+/// positive differences (R's V). Exact (the permutation distribution of V given the ranks, ties
+/// included) for up to kExactSignedRankLimit nonzero differences, else the normal approximation
+/// with tie and continuity corrections. Without ties the exact p equals R's
+/// wilcox.test(paired = TRUE, exact = TRUE). p = 1 when every difference is 0.
+inline constexpr std::size_t kExactSignedRankLimit = 200;
+TestResult wilcoxon_signed_rank(std::span<const double> d);
 
 /// Cohen's d: (mean(a) - mean(b)) / pooled sd; 0 when both samples are constant and equal,
 /// +-inf when constant and different.
