@@ -119,7 +119,13 @@ TEST(Results, BallFindingFiguresAreSaneAndRoundTrip) {
     EXPECT_GE(b.greedy_steps, b.optimal_steps);
   }
   EXPECT_EQ(b.greedy_optimal, b.greedy_success && b.greedy_steps == b.optimal_steps);
-  EXPECT_EQ(b.greedy_area_path.size(), static_cast<std::size_t>(b.greedy_steps) + 1);
+  if (b.greedy_success) {
+    EXPECT_EQ(b.greedy_area_path.size(), static_cast<std::size_t>(b.greedy_steps) + 1);
+    EXPECT_FALSE(b.greedy_loop);
+  } else {
+    EXPECT_EQ(b.greedy_steps, -1);  // no measurement: the path never reaches the ball
+  }
+  EXPECT_EQ(b.greedy_loop_length > 0, b.greedy_loop);
   EXPECT_TRUE(b.epoch_success_share >= 0.0 && b.epoch_success_share <= 1.0);
   if (b.converged_episode) {
     EXPECT_GE(*b.converged_episode, 1u);

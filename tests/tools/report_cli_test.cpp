@@ -112,16 +112,20 @@ TEST_F(ReportCli, NumbersEqualTheRunsSummaries) {
     EXPECT_TRUE(found) << job["id"];
     EXPECT_NE(md.find("| " + job["id"].get<std::string>() + " |"), std::string::npos);
   }
-  // Each configuration's mean greedy_steps is the mean of its runs' summary values.
+  // Each configuration's mean greedy_steps is the mean of its runs' summary values (a run
+  // whose greedy path never reaches the ball, -1, has no value to average).
   for (const auto& c : report["experiments"][0]["configs"]) {
     double sum = 0;
-    int n = 0;
+    int n = 0, jobs = 0;
     for (const auto& job : index["jobs"])
       if (job["config"] == c["label"]) {
+        ++jobs;
+        if (job["summary"]["greedy_steps"].get<double>() < 0) continue;
         sum += job["summary"]["greedy_steps"].get<double>();
         ++n;
       }
-    ASSERT_EQ(n, 3);
+    ASSERT_EQ(jobs, 3);
+    if (n == 0) continue;
     EXPECT_DOUBLE_EQ(c["figures"]["greedy_steps"]["mean"].get<double>(), sum / n);
   }
 }
@@ -172,6 +176,35 @@ TEST_F(ReportCli, ComparesOnlyConfigurationsThatDifferInOneFactor) {
       }
     }
   }
+}
+
+TEST(ReportCliTd0, PredictionIsNotComparedWithControl) {
+  // A gridworld sweep over sarsa, q-learning and td0: sarsa vs q-learning is an algorithm
+  // comparison; td0 (state-value prediction) is compared with neither and the report says why.
+  TempDir tmp("report_td0");
+  std::ofstream(tmp.path() / "s.yaml")
+      << "name: t\nworld: " PITCH_SOURCE_DIR
+         "/worlds/gridworld/cliff.yaml\n"
+         "set: {training.episodes: 30}\n"
+         "vary:\n  algo:\n    key: learning.algo\n    values: [sarsa, q-learning, td0]\n"
+         "seeds: [1, 2, 3]\n";
+  const CommandResult sweep = run_pitch("sweep " + (tmp.path() / "s.yaml").string() +
+                                        " --quiet --out " + (tmp.path() / "sweep").string());
+  ASSERT_EQ(sweep.exit_code, 0) << sweep.err;
+  const CommandResult report = run_pitch("report " + (tmp.path() / "sweep").string() +
+                                         " --quiet --out " + (tmp.path() / "report").string());
+  ASSERT_EQ(report.exit_code, 0) << report.err;
+  const auto j = nlohmann::json::parse(slurp(tmp.path() / "report" / "report.json"));
+  std::size_t compared = 0;
+  for (const auto& e : j["experiments"])
+    for (const auto& cmp : e["comparisons"]) {
+      ++compared;
+      EXPECT_EQ(cmp["a"].get<std::string>().find("td0"), std::string::npos) << cmp.dump();
+      EXPECT_EQ(cmp["b"].get<std::string>().find("td0"), std::string::npos) << cmp.dump();
+    }
+  EXPECT_GT(compared, 0u);  // sarsa vs q-learning still compared
+  EXPECT_NE(slurp(tmp.path() / "report" / "report.md").find("TD(0) (td0) learns state values"),
+            std::string::npos);
 }
 
 TEST(ReportCliErrors, BadInputsAreOneLineExitTwo) {

@@ -20,9 +20,10 @@ namespace fs = std::filesystem;
 /// The paper's experiments: one sweep file each (worlds/sweeps/), in report order. A sweep
 /// whose file is missing (an experiment not yet written) is skipped with a note.
 const char* const kReproduceSweeps[] = {
-    "ball_finding.yaml",       // section 4.1: 402 vs 1602 areas, SARSA vs optimized SARSA
-    "shoot_vs_keeper.yaml",    // section 4.2: single-agent confrontation
-    "confrontation_2v2.yaml",  // section 4.3: SARSA vs optimized SARSA in team play
+    "ball_finding.yaml",           // section 4.1: 402 vs 1602 areas, SARSA vs optimized SARSA
+    "ball_finding_unshaped.yaml",  // section 4.1 with the paper's rewards alone (SARSA)
+    "shoot_vs_keeper.yaml",        // section 4.2: single-agent confrontation
+    "confrontation_2v2.yaml",      // section 4.3: SARSA vs optimized SARSA in team play
 };
 
 struct ReproduceOptions {

@@ -223,8 +223,16 @@ std::string summary_cell(const ReportConfig& c, const Figure& f, nlohmann::json&
          {"median", report::median(v)},
          {"mean", report::mean(v)},
          {"sd", report::sd(v)},
-         {"values", v}};
-  return num(e.value) + " " + ci_text(e.ci);
+         {"values", v},
+         {"measured", v.size()}};
+  // A run with the figure's "no measurement" value (greedy_steps -1: the greedy path never
+  // reaches the ball) has nothing to average: say how many had one.
+  const std::string measured = v.size() < c.runs.size()
+                                   ? " (" + std::to_string(v.size()) + " of " +
+                                         std::to_string(c.runs.size()) + " runs measured)"
+                                   : "";
+  if (v.empty()) return "no run measured";
+  return num(e.value) + " " + ci_text(e.ci) + measured;
 }
 
 std::string fixed_text(const std::map<std::string, std::string>& fixed) {
@@ -238,6 +246,11 @@ struct FigureComparisons {
   const Figure* figure = nullptr;
   std::vector<report::FactorComparison> list;
 };
+
+/// True when the configuration's runs learn with TD(0).
+bool is_td0(const ReportConfig& c) {
+  return !c.runs.empty() && c.runs.front()->files.world.learning.algo == learning::Algorithm::Td0;
+}
 
 /// Every single-factor comparison of an experiment, per figure (wall-clock figures left out:
 /// they measure the machine as much as the method).
@@ -258,8 +271,15 @@ std::vector<FigureComparisons> comparisons_of(const ReportExperiment& e) {
     }
     // A censored figure is compared by rank only: the placeholders of runs that never got
     // there make per-seed differences meaningless.
-    out.push_back({&f, report::compare_by_factor(samples, f.lower_is_better, bootstrap_options(),
-                                                 !f.censored)});
+    std::vector<report::FactorComparison> list =
+        report::compare_by_factor(samples, f.lower_is_better, bootstrap_options(), !f.censored);
+    // TD(0) learns state values (prediction) and acts by the SARSA table it learns alongside:
+    // it is no control method to recommend, so it is never compared with one.
+    std::map<std::string, bool> td0;
+    for (const ReportConfig& c : e.configs) td0[c.label] = is_td0(c);
+    std::erase_if(
+        list, [&](const report::FactorComparison& c) { return td0[c.label_a] != td0[c.label_b]; });
+    out.push_back({&f, std::move(list)});
   }
   return out;
 }
@@ -461,6 +481,14 @@ void experiment_section(Doc& doc, render::Renderer& renderer, const ReportExperi
       "difference is the difference of means a two-sided 5% test would find with 80% power at "
       "these seeds.");
   out["comparisons"] = pairs;
+  std::string td0_labels;
+  for (const ReportConfig& c : e.configs)
+    if (is_td0(c)) td0_labels += (td0_labels.empty() ? "" : ", ") + c.label;
+  if (!td0_labels.empty())
+    doc.paragraph("TD(0) (" + td0_labels +
+                  ") learns state values: it is a prediction method and acts by the SARSA table "
+                  "it learns alongside, so it is not compared with the control methods here "
+                  "and never recommended over them.");
 
   doc.heading(3, "Trajectories, policy maps and state visits");
   const Figure& primary = e.figures.front();

@@ -160,10 +160,18 @@ std::vector<fs::path> render_ball_finding(const RunFiles& run, const RenderRunOp
     render::add_trajectory(scene, t.agent, style);
     add_start_and_ball(scene, run.world, t);
     const auto& figures = std::get<runs::BallFindingResult>(run.result.kind);
-    render::add_title(scene, "greedy policy after " + std::to_string(total) +
-                                 " episodes: " + std::to_string(figures.greedy_steps) +
-                                 " decisions (optimum " + std::to_string(figures.optimal_steps) +
-                                 ")" + (figures.greedy_success ? "" : ", ball not reached"));
+    const std::string outcome =
+        figures.greedy_success ? std::to_string(figures.greedy_steps) + " decisions (optimum " +
+                                     std::to_string(figures.optimal_steps) + ")"
+        : figures.greedy_loop
+            ? "ball not reached: a " + std::to_string(figures.greedy_loop_length) +
+                  "-decision loop after " +
+                  std::to_string(figures.greedy_area_path.size() - 1 -
+                                 static_cast<std::size_t>(figures.greedy_loop_length)) +
+                  " decisions"
+            : "ball not reached within the decision cap";
+    render::add_title(scene,
+                      "greedy policy after " + std::to_string(total) + " episodes: " + outcome);
     const fs::path file = out / "greedy.png";
     render_png(renderer, scene, file);
     written.push_back(file);

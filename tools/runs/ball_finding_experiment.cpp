@@ -126,9 +126,11 @@ class BallFindingExperiment : public Experiment {
     std::copy_n(ticks.begin(), std::min(ticks.size(), t.ticks.size()), t.ticks.begin());
     std::filesystem::create_directories(run_dir / "trajectories");
     write_trajectory(run_dir / "trajectories" / "greedy.csv", t);
-    r.greedy_steps = greedy.steps;
+    r.greedy_steps = greedy.success ? greedy.steps : -1;
     r.greedy_success = greedy.success;
     r.greedy_optimal = greedy.optimal;
+    r.greedy_loop = greedy.rollout.loop;
+    r.greedy_loop_length = static_cast<std::int64_t>(greedy.rollout.loop_length());
     r.optimal_steps = greedy.optimal_steps;
     r.greedy_area_path.assign(greedy.area_path.begin(), greedy.area_path.end());
 

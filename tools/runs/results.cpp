@@ -117,6 +117,8 @@ void put(json& s, const BallFindingResult& r) {
   s["greedy_steps"] = r.greedy_steps;
   s["greedy_success"] = r.greedy_success;
   s["greedy_optimal"] = r.greedy_optimal;
+  s["greedy_loop"] = r.greedy_loop;
+  s["greedy_loop_length"] = r.greedy_loop_length;
   s["optimal_steps"] = r.optimal_steps;
   s["greedy_area_path"] = r.greedy_area_path;
   if (r.placements) {
@@ -188,6 +190,8 @@ BallFindingResult ball_finding_of(const Fields& f) {
   r.greedy_steps = f.integer("greedy_steps");
   r.greedy_success = f.boolean("greedy_success");
   r.greedy_optimal = f.boolean("greedy_optimal");
+  r.greedy_loop = f.boolean("greedy_loop");
+  r.greedy_loop_length = f.integer("greedy_loop_length");
   r.optimal_steps = f.integer("optimal_steps");
   const json& path = f.array("greedy_area_path");
   for (std::size_t i = 0; i < path.size(); ++i) {

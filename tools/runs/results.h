@@ -44,9 +44,15 @@ struct BallFindingResult {
   double epoch_success_share = 1.0;  ///< movement epochs that reached their target cell
   std::optional<std::uint64_t> converged_episode;  ///< first episode with an optimal greedy path
   double physics_seconds = 0.0;
-  std::int64_t greedy_steps = 0;  ///< of the greedy path from the fixed start
+  /// Decisions of the greedy path from the fixed start to the ball; -1 when it does not get
+  /// there (a loop, or the decision cap).
+  std::int64_t greedy_steps = 0;
   bool greedy_success = false;
   bool greedy_optimal = false;
+  /// The greedy path came back to a state it had visited: it would cycle for ever (values of
+  /// barely tried actions still near their initial value). greedy_area_path ends at the revisit.
+  bool greedy_loop = false;
+  std::int64_t greedy_loop_length = 0;  ///< decisions in that cycle (0 without a loop)
   std::int64_t optimal_steps = 0;
   std::vector<std::int64_t> greedy_area_path;
   std::optional<PlacementsResult> placements;

@@ -1,0 +1,18 @@
+# Ball finding with the paper's rewards alone (step -1, found +10; no progress shaping, Q
+# starting at 0): SARSA on 402 and 1602 areas, 10 seeds. The shipped worlds shape with the
+# distance to the ball and start pessimistic (ball_finding.yaml); this sweep is the unshaped
+# task the paper's figures 4-6 draw. Run by `pitch reproduce`.
+name: ball_finding_unshaped
+world: ../ball_finding_402.yaml
+set:
+  experiment.rewards.progress: 0
+  learning.initial_q: 0
+  learning.alpha: 0.5
+  learning.table: sparse
+vary:
+  areas:
+    values:
+      "402": {name: ball_finding_402_unshaped, experiment.grid.cols: 20, experiment.grid.rows: 20, training.episodes: 300}
+      "1602": {name: ball_finding_1602_unshaped, experiment.grid.cols: 40, experiment.grid.rows: 40, training.episodes: 1000}
+seeds: {first: 1, count: 10}
+quick: {seeds: [1, 2], set: {training.episodes: 30}}
