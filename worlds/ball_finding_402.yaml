@@ -7,9 +7,10 @@ experiment:
   grid: {cols: 20, rows: 20}
   agent: {start: [-1.0, -0.5, 0.0]}   # or: random (a random cell centre per episode)
   ball: {position: [1.0, 0.5]}       # or: random
-  # step and found are the paper's; progress (+1 per cell closer, -1 per cell farther) is
-  # potential-based shaping that leaves the optimal policy unchanged. Set it to 0 for the
-  # unshaped task (docs/experiments.md: on 1602 areas it then needs hundreds of episodes).
+  # step and found are the paper's; progress c is potential-based shaping, Phi(s) = -c x (cells
+  # to the ball), F = gamma Phi(s') - Phi(s) with learning.gamma: the optimal policy is
+  # unchanged. Set it to 0 (and initial_q to 0) for the paper's unshaped task
+  # (worlds/sweeps/ball_finding_unshaped.yaml; docs/experiments.md).
   rewards: {step: -1.0, found: 10.0, progress: 1.0}
   max_decisions: 5000
   epoch: {tolerance: 0.3, timeout: 1.5, stay: 0.1}   # tolerance as a share of the cell size
