@@ -22,4 +22,8 @@ struct LearnerDefaults {
   static constexpr std::uint64_t kMaxTableBytes = kDefaultMaxTableBytes;  ///< per table
 };
 
+/// The most episodes a run may train (the world's training.episodes, `pitch train --episodes`,
+/// training.checkpoint_every and a checkpoint's counters are all checked against it).
+inline constexpr std::int64_t kMaxEpisodes = 100'000'000;
+
 }  // namespace pitch::learning

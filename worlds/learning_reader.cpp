@@ -1,6 +1,8 @@
 // Reads and checks the `learning` and `training` sections.
 #include "worlds/section_readers.h"
 
+#include "learning/learner_defaults.h"
+
 namespace pitch::worlds {
 namespace {
 
@@ -50,8 +52,9 @@ void read_learning(MapReader& r, LearningDef& def) {
 }
 
 void read_training(MapReader& r, TrainingDef& def) {
-  def.episodes = r.integer("episodes", def.episodes, 1, 100'000'000);
-  def.checkpoint_every = r.integer("checkpoint_every", def.checkpoint_every, 0, 100'000'000);
+  def.episodes = r.integer("episodes", def.episodes, 1, learning::kMaxEpisodes);
+  def.checkpoint_every =
+      r.integer("checkpoint_every", def.checkpoint_every, 0, learning::kMaxEpisodes);
 }
 
 }  // namespace pitch::worlds

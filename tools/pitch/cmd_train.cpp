@@ -4,6 +4,7 @@
 #include <iostream>
 
 #include "learning/algorithm.h"
+#include "learning/learner_defaults.h"
 #include "tools/pitch/cli_error.h"
 #include "tools/pitch/commands.h"
 #include "tools/pitch/progress.h"
@@ -119,7 +120,7 @@ void add_train(CLI::App& app, CliContext& ctx) {
       ->check(CLI::IsMember(algo_choices()));
   sub->add_option("--episodes", opt->episodes, "Training episodes (overrides training.episodes)")
       ->check(kDecimal)
-      ->check(CLI::Range(std::int64_t{1}, std::int64_t{100'000'000}));
+      ->check(CLI::Range(std::int64_t{1}, learning::kMaxEpisodes));
   sub->add_option("--seed", opt->seed, "Seed (overrides seed)")
       ->check(kDecimal)
       ->check(CLI::Range(std::int64_t{0}, INT64_MAX));
@@ -134,7 +135,7 @@ void add_train(CLI::App& app, CliContext& ctx) {
   sub->add_option("--checkpoint-every", opt->checkpoint_every,
                   "Checkpoint every K episodes (overrides training.checkpoint_every; 0: none)")
       ->check(kDecimal)
-      ->check(CLI::Range(std::int64_t{0}, std::int64_t{100'000'000}));
+      ->check(CLI::Range(std::int64_t{0}, learning::kMaxEpisodes));
   sub->add_option("--resume", opt->resume,
                   "Continue the run directory RUN from its last checkpoint (no world, no options "
                   "but --checkpoint-every, --quiet, --render)");

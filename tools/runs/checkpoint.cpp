@@ -6,6 +6,7 @@
 #include <set>
 
 #include "learning/atomic_file.h"
+#include "learning/learner_defaults.h"
 #include "tools/runs/errors.h"
 #include "tools/runs/output_files.h"
 #include "tools/runs/run_files.h"
@@ -19,8 +20,8 @@ constexpr int kVersion = 2;  // 2: the /checksum field
 /// Stated limits, checked before anything is allocated for them.
 constexpr std::uint64_t kMaxCheckpointJsonBytes = 64ull << 20;
 constexpr std::uint64_t kMaxEntities = 4096;
-constexpr std::uint64_t kMaxEpisodes = 100'000'000;  // pitch train --episodes
-constexpr std::int64_t kMaxPlacements = 100'000;     // pitch train --placements
+constexpr auto kMaxEpisodes = static_cast<std::uint64_t>(learning::kMaxEpisodes);
+constexpr std::int64_t kMaxPlacements = 100'000;  // pitch train --placements
 constexpr std::size_t kMaxEpisodeList = 4096;
 constexpr char kVisitsMagic[8] = {'P', 'I', 'T', 'C', 'H', 'V', 'I', 'S'};
 
