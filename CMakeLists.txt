@@ -15,8 +15,13 @@ endif()
 option(PITCH_BUILD_TESTS "Build the GoogleTest suite" ON)
 option(PITCH_BUILD_BENCH "Build the pitch-bench benchmark program" ON)
 option(PITCH_FUZZ "Build the libFuzzer targets (clang only; tools/fuzz/run.sh)" OFF)
+option(PITCH_BUILD_PYTHON "Build the Python module `pitch` (tools/python, docs/python.md)" ON)
 
 add_compile_options(-Wall -Wextra)
+# The Python extension module links the static module libraries into a shared object.
+if(PITCH_BUILD_PYTHON)
+  set(CMAKE_POSITION_INDEPENDENT_CODE ON)
+endif()
 # GCC 12's -Wrestrict misfires inside libstdc++ on `"literal" + std::string` at -O2
 # (GCC bug 105329, fixed in 13); it flags no code of ours.
 if(CMAKE_CXX_COMPILER_ID STREQUAL "GNU" AND CMAKE_CXX_COMPILER_VERSION VERSION_LESS 13)

@@ -8,3 +8,12 @@ foreach(module learning sim render agents worlds runs tools)
 endforeach()
 # The hostile-input corpus runs the pitch binary (tests/hostile/README.md).
 add_subdirectory(hostile)
+# The Python module's pytest suite (tests/python), with Debian's interpreter (docs/python.md).
+if(PITCH_BUILD_PYTHON)
+  add_test(NAME python_module
+           COMMAND ${Python3_EXECUTABLE} -m pytest -q -p no:cacheprovider
+                   ${CMAKE_SOURCE_DIR}/tests/python
+           WORKING_DIRECTORY ${CMAKE_BINARY_DIR})
+  set_tests_properties(python_module PROPERTIES ENVIRONMENT
+    "PYTHONPATH=${CMAKE_BINARY_DIR}/tools/python;PITCH_BIN=$<TARGET_FILE:pitch>;PYTHONDONTWRITEBYTECODE=1")
+endif()

@@ -1,0 +1,18 @@
+// pitch Python module: the parts of the extension module `pitch._pitch`, one registration
+// function per file (module.cpp calls them in order).
+#pragma once
+
+#include <pybind11/pybind11.h>
+
+namespace pitch::python {
+
+/// pitch.ConfigError and the error translation (world_args.cpp).
+void bind_errors(pybind11::module_& m);
+/// _pitch.Env, the single-agent environment (single_env.cpp).
+void bind_single_env(pybind11::module_& m);
+/// _pitch.VectorEnv, many environments stepped on a thread pool (vector_env.cpp).
+void bind_vector_env(pybind11::module_& m);
+/// train, load_run, render_run and Run (runs.cpp).
+void bind_runs(pybind11::module_& m);
+
+}  // namespace pitch::python

@@ -1,0 +1,66 @@
+// pitch Python module: drawing an environment's current state (render_state.h).
+#include "tools/python/render_state.h"
+
+#include <vector>
+
+#include "agents/ball_finding.h"
+#include "agents/shoot.h"
+#include "learning/gridworld.h"
+#include "render/scene_builders.h"
+
+namespace pitch::python {
+namespace {
+
+render::Scene match_scene(const sim::Match& match, int grid_cols, int grid_rows) {
+  render::FieldStyle style;
+  style.width_px = kRenderWidth;
+  style.height_px = kRenderHeight;
+  style.grid_cols = grid_cols;
+  style.grid_rows = grid_rows;
+  render::Scene scene = render::field_scene(match.def(), style);
+  const sim::MatchState& s = match.state();
+  const auto robots = s.robot_span();
+  int index[2] = {0, 0};
+  for (const auto& r : robots) {
+    const auto& team = match.def().teams[static_cast<std::size_t>(r.team)];
+    const int i = index[r.team]++;
+    const double size = i < static_cast<int>(team.robots.size())
+                            ? team.robots[static_cast<std::size_t>(i)].size
+                            : sim::RobotDef{}.size;
+    render::add_robot(scene, r.pose, size, r.team == 0 ? style.home_goal : style.away_goal);
+  }
+  render::add_ball(scene, s.ball.position, match.def().ball.radius);
+  return scene;
+}
+
+render::Scene gridworld_scene(const learning::Gridworld& g) {
+  const auto& spec = g.spec();
+  render::Scene scene = render::grid_world_scene(spec.cols, spec.rows);
+  const render::GridLayout layout = render::grid_world_layout(spec.cols, spec.rows);
+  std::vector<int> cliff;
+  for (const auto& c : spec.cliff) cliff.push_back(static_cast<int>(g.state_of(c)));
+  render::add_cells(scene, layout, cliff, render::rgb(0x7a2e2e));
+  const int goal[] = {static_cast<int>(g.state_of(spec.goal))};
+  render::add_cells(scene, layout, goal, render::rgb(0x2f6f3e));
+  const learning::Cell p = g.position();
+  render::add_marker(scene, layout.cell_centre(p.col, p.row), render::MarkerShape::kDisc,
+                     render::rgb(0xE69F00), 30.0);
+  return scene;
+}
+
+}  // namespace
+
+void render_state(const EnvCore& core, render::Renderer& renderer, render::Image& out) {
+  const learning::Environment& env = core.env();
+  if (const auto* b = dynamic_cast<const agents::BallFindingEnv*>(&env)) {
+    renderer.render(match_scene(b->match(), b->grid().cols, b->grid().rows), out);
+  } else if (const auto* s = dynamic_cast<const agents::ShootEnv*>(&env)) {
+    renderer.render(match_scene(s->match(), s->grid().cols, s->grid().rows), out);
+  } else if (const auto* g = dynamic_cast<const learning::Gridworld*>(&env)) {
+    renderer.render(gridworld_scene(*g), out);
+  } else {
+    throw std::logic_error("render(): no drawing for this environment");
+  }
+}
+
+}  // namespace pitch::python

@@ -1,0 +1,82 @@
+// pitch Python module: the VectorEnv thread pool (thread_pool.h).
+#include "tools/python/thread_pool.h"
+
+#include <stdexcept>
+
+namespace pitch::python {
+
+ThreadPool::ThreadPool(int threads) {
+  if (threads < 1) throw std::invalid_argument("num_threads must be at least 1");
+  for (int i = 1; i < threads; ++i) workers_.emplace_back([this, i] { work(i); });
+}
+
+ThreadPool::~ThreadPool() {
+  {
+    std::lock_guard<std::mutex> lock(mutex_);
+    stop_ = true;
+  }
+  start_.notify_all();
+  for (auto& t : workers_) t.join();
+}
+
+void ThreadPool::chunk(int index, int n, const std::function<void(int, int)>& fn) {
+  const int t = threads();
+  const int begin = static_cast<int>(static_cast<long long>(n) * index / t);
+  const int end = static_cast<int>(static_cast<long long>(n) * (index + 1) / t);
+  if (begin < end) fn(begin, end);
+}
+
+void ThreadPool::work(int index) {
+  std::uint64_t seen = 0;
+  for (;;) {
+    const std::function<void(int, int)>* fn = nullptr;
+    int n = 0;
+    {
+      std::unique_lock<std::mutex> lock(mutex_);
+      start_.wait(lock, [&] { return stop_ || generation_ != seen; });
+      if (stop_) return;
+      seen = generation_;
+      fn = fn_;
+      n = n_;
+    }
+    std::exception_ptr error;
+    try {
+      chunk(index, n, *fn);
+    } catch (...) {
+      error = std::current_exception();
+    }
+    {
+      std::lock_guard<std::mutex> lock(mutex_);
+      if (error && !error_) error_ = error;
+      if (--pending_ == 0) done_.notify_one();
+    }
+  }
+}
+
+void ThreadPool::run(int n, const std::function<void(int, int)>& fn) {
+  if (workers_.empty()) {
+    if (n > 0) fn(0, n);
+    return;
+  }
+  {
+    std::lock_guard<std::mutex> lock(mutex_);
+    fn_ = &fn;
+    n_ = n;
+    pending_ = static_cast<int>(workers_.size());
+    error_ = nullptr;
+    ++generation_;
+  }
+  start_.notify_all();
+  std::exception_ptr error;
+  try {
+    chunk(0, n, fn);
+  } catch (...) {
+    error = std::current_exception();
+  }
+  std::unique_lock<std::mutex> lock(mutex_);
+  done_.wait(lock, [&] { return pending_ == 0; });
+  if (!error) error = error_;
+  if (error) std::rethrow_exception(error);
+}
+
+}  // namespace pitch::python

@@ -1,0 +1,60 @@
+// pitch Python module: the vectorised environment core (vector_core.h).
+#include "tools/python/vector_core.h"
+
+#include <stdexcept>
+
+namespace pitch::python {
+namespace {
+
+int checked_envs(int num_envs) {
+  if (num_envs < 1) throw std::invalid_argument("num_envs must be at least 1");
+  return num_envs;
+}
+
+}  // namespace
+
+VectorCore::VectorCore(const worlds::World& world, int num_envs, int num_threads,
+                       std::uint64_t seed)
+    : autoreset_(static_cast<std::size_t>(checked_envs(num_envs)), 0), pool_(num_threads) {
+  envs_.reserve(static_cast<std::size_t>(num_envs));
+  for (int i = 0; i < num_envs; ++i)
+    envs_.emplace_back(world, seed + static_cast<std::uint64_t>(i));
+}
+
+void VectorCore::reset(std::optional<std::uint64_t> seed, std::uint32_t* obs) {
+  pool_.run(num_envs(), [&](int begin, int end) {
+    for (int i = begin; i < end; ++i) {
+      std::optional<std::uint64_t> s;
+      if (seed) s = *seed + static_cast<std::uint64_t>(i);
+      obs[i] = envs_[static_cast<std::size_t>(i)].reset(s);
+      autoreset_[static_cast<std::size_t>(i)] = 0;
+    }
+  });
+  started_ = true;
+}
+
+void VectorCore::step(const std::int64_t* actions, const BatchOut& out) {
+  if (!started_) throw std::logic_error("step() before reset()");
+  pool_.run(num_envs(), [&](int begin, int end) {
+    for (int i = begin; i < end; ++i) {
+      const auto u = static_cast<std::size_t>(i);
+      EnvCore& env = envs_[u];
+      if (autoreset_[u]) {
+        out.obs[i] = env.reset(std::nullopt);
+        out.reward[i] = 0.0;
+        out.terminated[i] = out.truncated[i] = out.success[i] = false;
+        autoreset_[u] = 0;
+        continue;
+      }
+      const StepResult r = env.step(actions[i]);
+      out.obs[i] = r.obs;
+      out.reward[i] = r.reward;
+      out.terminated[i] = r.terminated;
+      out.truncated[i] = r.truncated;
+      out.success[i] = r.success;
+      autoreset_[u] = (r.terminated || r.truncated) ? 1 : 0;
+    }
+  });
+}
+
+}  // namespace pitch::python
