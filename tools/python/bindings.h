@@ -12,6 +12,8 @@ void bind_errors(pybind11::module_& m);
 void bind_single_env(pybind11::module_& m);
 /// _pitch.VectorEnv, many environments stepped on a thread pool (vector_env.cpp).
 void bind_vector_env(pybind11::module_& m);
+/// _pitch.ParallelCore, team play's agents (parallel_env.cpp).
+void bind_parallel_env(pybind11::module_& m);
 /// train, load_run, render_run and Run (runs.cpp).
 void bind_runs(pybind11::module_& m);
 

@@ -9,5 +9,6 @@ PYBIND11_MODULE(_pitch, m) {
   pitch::python::bind_errors(m);
   pitch::python::bind_single_env(m);
   pitch::python::bind_vector_env(m);
+  pitch::python::bind_parallel_env(m);
   pitch::python::bind_runs(m);
 }

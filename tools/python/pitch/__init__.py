@@ -9,11 +9,12 @@ See docs/python.md."""
 
 from ._pitch import ConfigError, Run, load_run, render_run, train
 from .envs import WORLDS, Env, VectorEnv, make, world_path
+from .parallel import ParallelEnv, parallel_env
 from .registration import register
 from .spaces import Box, Discrete, MultiDiscrete
 
 GYMNASIUM_IDS = register()
 
 __all__ = ["ConfigError", "Run", "load_run", "render_run", "train", "WORLDS", "Env",
-           "VectorEnv", "make", "world_path", "Box", "Discrete", "MultiDiscrete",
-           "GYMNASIUM_IDS"]
+           "VectorEnv", "make", "world_path", "ParallelEnv", "parallel_env", "Box", "Discrete",
+           "MultiDiscrete", "GYMNASIUM_IDS"]
