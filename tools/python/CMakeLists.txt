@@ -19,7 +19,8 @@ pybind11_add_module(pitch_python MODULE NO_EXTRAS
   vector_env.cpp
   multi_env_core.cpp
   parallel_env.cpp
-  runs.cpp)
+  runs.cpp
+  bench_loop.cpp)
 set_target_properties(pitch_python PROPERTIES
   OUTPUT_NAME _pitch
   LIBRARY_OUTPUT_DIRECTORY ${CMAKE_CURRENT_BINARY_DIR}/pitch

@@ -7,13 +7,22 @@
 
 See docs/python.md."""
 
-from ._pitch import ConfigError, Run, load_run, render_run, train
+from . import _pitch
+from ._pitch import ConfigError, Run, load_run, render_run
 from .envs import WORLDS, Env, VectorEnv, make, world_path
 from .parallel import ParallelEnv, parallel_env
 from .registration import register
 from .spaces import Box, Discrete, MultiDiscrete
 
 GYMNASIUM_IDS = register()
+
+
+def train(world, **kwargs):
+    """Trains like `pitch train` (world: a file or a name of pitch.WORLDS) and returns the Run:
+    train(world, *, algo=None, episodes=None, seed=None, out=None, progress=True,
+    checkpoint_every=None, record_episodes=None, placements=0, overrides=None, **overrides).
+    Ctrl-C stops at the next episode boundary with a checkpoint (KeyboardInterrupt)."""
+    return _pitch.train(world_path(world), **kwargs)
 
 __all__ = ["ConfigError", "Run", "load_run", "render_run", "train", "WORLDS", "Env",
            "VectorEnv", "make", "world_path", "ParallelEnv", "parallel_env", "Box", "Discrete",

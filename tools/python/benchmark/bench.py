@@ -1,0 +1,97 @@
+#!/usr/bin/env python3
+"""pitch Python benchmark: prints, side by side in one run,
+  1. a single env's step() from Python against the plain C++ loop over the same env and actions
+     (ball finding on 402 areas and cliff walking, whose C++ step is tiny: the binding's own
+     overhead shows there), in microseconds per step;
+  2. VectorEnv with 64 ball-finding envs on 1 and 2 threads against the plain C++ loop over the
+     same 64 envs on one thread, in decisions per second.
+Wall-clock figures: the best of `--repeats` runs (a shared machine is noisy; the best run is the
+least disturbed). Usage: PYTHONPATH=build/release/tools/python /usr/bin/python3 tools/python/benchmark/bench.py
+"""
+
+import argparse
+import os
+import time
+
+import numpy as np
+
+import pitch
+from pitch import _pitch
+
+
+def best(fn, repeats):
+    return min(fn() for _ in range(repeats))
+
+
+def python_single(path, actions, seed, overrides):
+    env = pitch.make(path, seed=seed, **overrides)
+    acts = [int(a) for a in actions]
+
+    def run():
+        env.reset(seed=seed)
+        done = False
+        step, reset = env.step, env.reset
+        t0 = time.perf_counter()
+        for a in acts:
+            if done:
+                reset()
+                done = False
+                continue
+            _, _, term, trunc, _ = step(a)
+            done = term or trunc
+        return time.perf_counter() - t0
+
+    return run
+
+
+def vector(path, actions, threads, seed):
+    venv = pitch.VectorEnv(path, num_envs=actions.shape[1], num_threads=threads, seed=seed)
+
+    def run():
+        t0 = time.perf_counter()
+        venv.reset(seed=seed)
+        for row in actions:
+            venv.step(row)
+        return time.perf_counter() - t0
+
+    return run
+
+
+def main():
+    ap = argparse.ArgumentParser(description=__doc__.splitlines()[0])
+    ap.add_argument("--steps", type=int, default=20000, help="single-env steps (ball finding)")
+    ap.add_argument("--vector-steps", type=int, default=300, help="VectorEnv steps of 64 envs")
+    ap.add_argument("--repeats", type=int, default=5)
+    ap.add_argument("--seed", type=int, default=1)
+    args = ap.parse_args()
+    rng = np.random.default_rng(args.seed)
+    src = pitch.envs.SOURCE_DIR
+    print(f"pitch benchmark: best of {args.repeats} runs, {os.cpu_count()} CPUs (shared machine: "
+          "figures vary from run to run)")
+
+    print("\n1. single env, microseconds per step (same env, same actions)")
+    print(f"{'env':<22}{'C++ loop':>12}{'Python step()':>16}{'overhead':>12}")
+    for name, rel, steps in (("BallFinding402", "worlds/ball_finding_402.yaml", args.steps),
+                             ("CliffWalking", "worlds/gridworld/cliff.yaml", args.steps * 20)):
+        path = os.path.join(src, rel)
+        actions = rng.integers(0, pitch.make(path).num_actions, size=steps)
+        cpp = best(lambda: _pitch.cpp_loop_seconds(path, actions.reshape(-1, 1), args.seed),
+                   args.repeats)
+        py = best(python_single(path, actions, args.seed, {}), args.repeats)
+        c_us, p_us = cpp / steps * 1e6, py / steps * 1e6
+        print(f"{name:<22}{c_us:>12.3f}{p_us:>16.3f}{p_us - c_us:>12.3f}")
+
+    print("\n2. 64 BallFinding402 envs, decisions per second")
+    path = os.path.join(src, "worlds/ball_finding_402.yaml")
+    actions = rng.integers(0, 5, size=(args.vector_steps, 64))
+    decisions = actions.size
+    cpp = decisions / best(lambda: _pitch.cpp_loop_seconds(path, actions, args.seed), args.repeats)
+    print(f"{'C++ loop, 1 thread':<26}{cpp:>12,.0f}{'1.00x':>8}")
+    for threads in (1, 2):
+        rate = decisions / best(vector(path, actions, threads, args.seed), args.repeats)
+        print(f"{f'VectorEnv, {threads} thread' + ('s' if threads > 1 else ''):<26}"
+              f"{rate:>12,.0f}{rate / cpp:>7.2f}x")
+
+
+if __name__ == "__main__":
+    main()
