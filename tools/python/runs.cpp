@@ -173,8 +173,14 @@ std::unique_ptr<Run> train(const std::string& path, const std::optional<std::str
     return pending ? SIGINT : 0;
   };
   try {
-    py::gil_scoped_release release;
-    runs::train_world(world, job);
+    {
+      py::gil_scoped_release release;
+      runs::train_world(world, job);
+    }
+    if (pending) {  // raised during the last episode: the run is complete, still re-raise it
+      pending->restore();
+      throw py::error_already_set();
+    }
   } catch (const runs::Interrupted& e) {
     if (pending) {
       if (pending->matches(PyExc_KeyboardInterrupt)) {
