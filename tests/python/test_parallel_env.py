@@ -72,3 +72,13 @@ def test_head_to_head_3v3():
 def test_single_agent_world_is_refused():
     with pytest.raises(pitch.ConfigError, match="pitch.make"):
         pitch.parallel_env("BallFinding402")
+
+
+def test_render_team_play():
+    env = pitch.parallel_env(world("confrontation_2v2.yaml"))
+    env.reset(seed=2)
+    first = env.render()
+    assert first.shape == (560, 800, 3) and first.dtype == np.uint8 and first.std() > 0
+    for _ in range(3):
+        env.step({a: 4 for a in env.agents})
+    assert np.any(env.render() != first)

@@ -4,11 +4,15 @@
 #include <optional>
 #include <string>
 
+#include <pybind11/numpy.h>
 #include <pybind11/pybind11.h>
 #include <pybind11/stl.h>
 
+#include "render/renderer.h"
+
 #include "tools/python/bindings.h"
 #include "tools/python/multi_env_core.h"
+#include "tools/python/render_state.h"
 #include "tools/python/world_args.h"
 
 namespace py = pybind11;
@@ -50,6 +54,20 @@ void bind_parallel_env(py::module_& m) {
             return py::make_tuple(obs, rewards, terminated, truncated);
           },
           py::arg("actions"), "-> (observations, rewards, terminated, truncated) in agent order")
+      .def(
+          "render",
+          [](const MultiEnvCore& c) {
+            render::Image frame;
+            {
+              py::gil_scoped_release release;
+              render::Renderer renderer;
+              render_state(c, renderer, frame);
+            }
+            py::array_t<std::uint8_t> rgb({frame.height, frame.width, 3});
+            copy_rgb(frame, rgb.mutable_data());
+            return rgb;
+          },
+          "The match as an RGB array (height, width, 3).")
       .def("episode_metrics",
            [](const MultiEnvCore& c) {
              py::dict d;

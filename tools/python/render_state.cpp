@@ -4,6 +4,7 @@
 #include <vector>
 
 #include "agents/ball_finding.h"
+#include "agents/confrontation.h"
 #include "agents/shoot.h"
 #include "learning/gridworld.h"
 #include "render/scene_builders.h"
@@ -60,6 +61,22 @@ void render_state(const EnvCore& core, render::Renderer& renderer, render::Image
     renderer.render(gridworld_scene(*g), out);
   } else {
     throw std::logic_error("render(): no drawing for this environment");
+  }
+}
+
+void render_state(const MultiEnvCore& core, render::Renderer& renderer, render::Image& out) {
+  const auto* c = dynamic_cast<const agents::ConfrontationEnv*>(&core.env());
+  if (!c) throw std::logic_error("render(): no drawing for this environment");
+  renderer.render(match_scene(c->match(), 0, 0), out);
+}
+
+void copy_rgb(const render::Image& image, std::uint8_t* rgb) {
+  const std::uint8_t* p = image.rgba.data();
+  const std::size_t pixels = static_cast<std::size_t>(image.width) * image.height;
+  for (std::size_t i = 0; i < pixels; ++i, p += 4, rgb += 3) {
+    rgb[0] = p[0];
+    rgb[1] = p[1];
+    rgb[2] = p[2];
   }
 }
 

@@ -67,11 +67,7 @@ class PyEnv {
       render_state(core_, *renderer_, frame_);
     }
     py::array_t<std::uint8_t> rgb({frame_.height, frame_.width, 3});
-    auto out = rgb.mutable_unchecked<3>();
-    const std::uint8_t* p = frame_.rgba.data();
-    for (int y = 0; y < frame_.height; ++y)
-      for (int x = 0; x < frame_.width; ++x, p += 4)
-        for (int c = 0; c < 3; ++c) out(y, x, c) = p[c];
+    copy_rgb(frame_, rgb.mutable_data());
     return rgb;
   }
 

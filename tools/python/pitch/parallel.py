@@ -18,7 +18,7 @@ except ImportError:
 class ParallelEnv(_Base):
     """PettingZoo's ParallelEnv over one team-play match."""
 
-    metadata = {"name": "pitch_team_play_v0", "render_modes": [], "is_parallelizable": True}
+    metadata = {"name": "pitch_team_play_v0", "render_modes": ["rgb_array"], "is_parallelizable": True}
 
     def __init__(self, world, seed=None, overrides=None, **kwargs):
         self._core = _pitch.ParallelCore(world_path(world), seed=seed, overrides=overrides,
@@ -74,7 +74,8 @@ class ParallelEnv(_Base):
                 dict(zip(agents, trunc)), infos)
 
     def render(self):
-        raise NotImplementedError("render() of team play: not yet (pitch.render_run draws runs)")
+        """The match as an RGB array (560, 800, 3): field, robots (home blue, away orange), ball."""
+        return self._core.render()
 
     def close(self):
         pass
