@@ -4,7 +4,8 @@
      (ball finding on 402 areas and cliff walking, whose C++ step is tiny: the binding's own
      overhead shows there), in microseconds per step;
   2. VectorEnv with 64 ball-finding envs on 1 and 2 threads against the plain C++ loop over the
-     same 64 envs on one thread, in decisions per second.
+     same 64 envs on one thread, in decisions per second, with the cores the process got
+     (CPU seconds / wall seconds).
 Wall-clock figures: the best of `--repeats` runs (a shared machine is noisy; the best run is the
 least disturbed). Usage: PYTHONPATH=build/release/tools/python /usr/bin/python3 tools/python/benchmark/bench.py
 """
@@ -21,6 +22,17 @@ from pitch import _pitch
 
 def best(fn, repeats):
     return min(fn() for _ in range(repeats))
+
+
+def best_with_cpu(fn, repeats):
+    """(best wall seconds, CPU seconds / wall seconds of that run): how many cores the process
+    actually got, which a loaded machine caps below the threads asked for."""
+    runs = []
+    for _ in range(repeats):
+        c0, w0 = time.process_time(), time.perf_counter()
+        wall = fn()
+        runs.append((wall, (time.process_time() - c0) / (time.perf_counter() - w0)))
+    return min(runs)
 
 
 def python_single(path, actions, seed, overrides):
@@ -85,12 +97,16 @@ def main():
     path = os.path.join(src, "worlds/ball_finding_402.yaml")
     actions = rng.integers(0, 5, size=(args.vector_steps, 64))
     decisions = actions.size
-    cpp = decisions / best(lambda: _pitch.cpp_loop_seconds(path, actions, args.seed), args.repeats)
-    print(f"{'C++ loop, 1 thread':<26}{cpp:>12,.0f}{'1.00x':>8}")
+    wall, cores = best_with_cpu(lambda: _pitch.cpp_loop_seconds(path, actions, args.seed),
+                                args.repeats)
+    cpp = decisions / wall
+    print(f"{'':<26}{'decisions/s':>12}{'ratio':>8}{'cores used':>12}")
+    print(f"{'C++ loop, 1 thread':<26}{cpp:>12,.0f}{'1.00x':>8}{cores:>12.2f}")
     for threads in (1, 2):
-        rate = decisions / best(vector(path, actions, threads, args.seed), args.repeats)
+        wall, cores = best_with_cpu(vector(path, actions, threads, args.seed), args.repeats)
+        rate = decisions / wall
         print(f"{f'VectorEnv, {threads} thread' + ('s' if threads > 1 else ''):<26}"
-              f"{rate:>12,.0f}{rate / cpp:>7.2f}x")
+              f"{rate:>12,.0f}{rate / cpp:>7.2f}x{cores:>12.2f}")
 
 
 if __name__ == "__main__":
