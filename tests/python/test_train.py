@@ -114,7 +114,9 @@ def test_train_errors(tmp_path):
         pitch.train(world("gridworld/windy.yaml"), episodes=0, out=str(tmp_path / "a"))
     with pytest.raises(pitch.ConfigError, match="^--set:1:1: learning.alpah: unknown key"):
         pitch.train(world("gridworld/windy.yaml"), learning__alpah=1, out=str(tmp_path / "b"))
-    assert not (tmp_path / "a").exists() and not (tmp_path / "b").exists()
+    with pytest.raises(TypeError, match="progress"):
+        pitch.train(world("gridworld/windy.yaml"), progress="yes", out=str(tmp_path / "c"))
+    assert not any((tmp_path / d).exists() for d in "abc")
 
 
 def test_render_run(tmp_path):

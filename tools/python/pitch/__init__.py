@@ -22,6 +22,9 @@ def train(world, **kwargs):
     train(world, *, algo=None, episodes=None, seed=None, out=None, progress=True,
     checkpoint_every=None, record_episodes=None, placements=0, overrides=None, **overrides).
     Ctrl-C stops at the next episode boundary with a checkpoint (KeyboardInterrupt)."""
+    progress = kwargs.get("progress", True)
+    if not (progress is None or isinstance(progress, bool) or callable(progress)):
+        raise TypeError(f"progress: expected a bool or a callable, got {progress!r}")
     return _pitch.train(world_path(world), **kwargs)
 
 __all__ = ["ConfigError", "Run", "load_run", "render_run", "train", "WORLDS", "Env",
