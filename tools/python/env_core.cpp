@@ -21,7 +21,7 @@ EnvCore::EnvCore(const worlds::World& world, std::uint64_t seed)
 
 std::uint32_t EnvCore::reset(std::optional<std::uint64_t> seed) {
   if (seed || !seeded_) {
-    rng_.seed(learning::derive_seed(seed.value_or(default_seed_), kEnvSeedStream));
+    rng_.seed(seed.value_or(default_seed_));
     seeded_ = true;
   }
   obs_ = env_->reset(rng_);

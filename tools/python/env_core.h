@@ -15,10 +15,6 @@
 
 namespace pitch::python {
 
-/// Stream of an environment's Rng under reset(seed): derive_seed(seed, kEnvSeedStream). Not a
-/// stream of a run's seed (learning/seed_streams.h): a Python seed seeds nothing else.
-inline constexpr std::uint64_t kEnvSeedStream = 0x5059;  // "PY"
-
 /// Result of one step as Gymnasium sees it.
 struct StepResult {
   std::uint32_t obs = 0;
@@ -36,8 +32,9 @@ class EnvCore {
   /// a seed of its own.
   EnvCore(const worlds::World& world, std::uint64_t seed);
 
-  /// Starts an episode; with a seed, the Rng restarts from it (the same seed repeats the
-  /// episode exactly). Returns the initial observation.
+  /// Starts an episode; with a seed, the Rng restarts from it (Rng(seed) itself: no derived
+  /// stream, a Python seed seeds nothing else; the same seed repeats the episode exactly).
+  /// Returns the initial observation.
   std::uint32_t reset(std::optional<std::uint64_t> seed);
   /// One decision; std::invalid_argument for an action out of range, std::logic_error before
   /// the first reset or after the episode ended.

@@ -4,7 +4,6 @@
 #include <stdexcept>
 
 #include "agents/confrontation.h"
-#include "tools/python/env_core.h"
 #include "tools/runs/errors.h"
 
 namespace pitch::python {
@@ -26,7 +25,7 @@ MultiEnvCore::MultiEnvCore(const worlds::World& world, std::uint64_t seed) : def
 
 const std::vector<std::uint32_t>& MultiEnvCore::reset(std::optional<std::uint64_t> seed) {
   if (seed || !seeded_) {
-    rng_.seed(learning::derive_seed(seed.value_or(default_seed_), kEnvSeedStream));
+    rng_.seed(seed.value_or(default_seed_));
     seeded_ = true;
   }
   env_->reset(rng_, states_);
