@@ -1,0 +1,32 @@
+"""pitch: Box2D robot-soccer reinforcement-learning environments, trainers and runs.
+
+    import pitch
+    env = pitch.make("BallFinding402")          # or a world file path; overrides as --set
+    obs, info = env.reset(seed=3)
+    obs, reward, terminated, truncated, info = env.step(env.action_space.sample())
+
+See docs/python.md."""
+
+from . import _pitch
+from ._pitch import ConfigError, Run, load_run, render_run
+from .envs import WORLDS, Env, VectorEnv, make, world_path
+from .parallel import ParallelEnv, parallel_env
+from .registration import register
+from .spaces import Box, Discrete, MultiDiscrete
+
+GYMNASIUM_IDS = register()
+
+
+def train(world, **kwargs):
+    """Trains like `pitch train` (world: a file or a name of pitch.WORLDS) and returns the Run:
+    train(world, *, algo=None, episodes=None, seed=None, out=None, progress=True,
+    checkpoint_every=None, record_episodes=None, placements=0, overrides=None, **overrides).
+    Ctrl-C stops at the next episode boundary with a checkpoint (KeyboardInterrupt)."""
+    progress = kwargs.get("progress", True)
+    if not (progress is None or isinstance(progress, bool) or callable(progress)):
+        raise TypeError(f"progress: expected a bool or a callable, got {progress!r}")
+    return _pitch.train(world_path(world), **kwargs)
+
+__all__ = ["ConfigError", "Run", "load_run", "render_run", "train", "WORLDS", "Env",
+           "VectorEnv", "make", "world_path", "ParallelEnv", "parallel_env", "Box", "Discrete",
+           "MultiDiscrete", "GYMNASIUM_IDS"]
