@@ -82,7 +82,9 @@ def test_overrides_dict_and_keywords_agree():
     assert a.resolved_yaml == b.resolved_yaml
     assert "step: -2" in a.resolved_yaml
     a.reset()
-    assert a.step(0)[1] == -2.0  # a stay: the step reward, no progress
+    # A stay 17 cells from the ball: the step reward plus the shaping term
+    # gamma Phi(s') - Phi(s) = progress * (17 - gamma * 17), progress 1, gamma 0.99.
+    assert a.step(0)[1] == pytest.approx(-2.0 + 17 * (1 - 0.99))
 
 
 def test_team_play_is_not_a_single_agent_env():
