@@ -43,18 +43,31 @@ void validate(const ConfrontationDef& d) {
   validate(d.actions);
 }
 
-std::uint32_t confrontation_states(const AreaGrid& grid) {
-  const auto a = static_cast<std::uint32_t>(grid.num_areas());
-  return a * a * 4u * 3u;
+int confrontation_roles(int team_size) {
+  return std::clamp(team_size, 1, 3);
 }
 
-std::uint32_t confrontation_state(const AreaGrid& grid, int own_area, int ball_area,
+std::uint32_t confrontation_states(const AreaGrid& grid, int team_size) {
+  const auto a = static_cast<std::uint32_t>(grid.num_areas());
+  return a * a * 4u * static_cast<std::uint32_t>(confrontation_roles(team_size));
+}
+
+std::uint32_t confrontation_state(const AreaGrid& grid, int team_size, int own_area, int ball_area,
                                   PossessionFlag flag, Role role) {
   const auto a = static_cast<std::uint32_t>(grid.num_areas());
+  const int roles = confrontation_roles(team_size);
+  // Roles a team of this size has, numbered 0..roles-1: attacker first, defender last.
+  int slot = 0;
+  if (roles == 3)
+    slot = static_cast<int>(role);
+  else if (role == Role::kDefender && roles == 2)
+    slot = 1;
+  else if (role != Role::kAttacker)
+    throw std::invalid_argument("confrontation_state: a role this team size cannot have");
   return ((static_cast<std::uint32_t>(own_area) * a + static_cast<std::uint32_t>(ball_area)) * 4u +
           static_cast<std::uint32_t>(flag)) *
-             3u +
-         static_cast<std::uint32_t>(role);
+             static_cast<std::uint32_t>(roles) +
+         static_cast<std::uint32_t>(slot);
 }
 
 std::vector<Role> assign_roles(const sim::MatchState& s, const std::vector<int>& robots,
@@ -82,16 +95,18 @@ ConfrontationEnv::ConfrontationEnv(const sim::WorldDef& world, const Confrontati
     : def_((validate(def), def)),
       match_(prepared(world, def)),
       grid_(make_area_grid(world.field, def.grid)),
-      states_(confrontation_states(grid_)),
+      states_(confrontation_states(grid_, def.team_size)),
       n_(def.team_size),
       record_every_(record_every) {
   epoch_steps_ = std::max(1, static_cast<int>(std::lround(def.epoch_time / world.physics.dt)));
   for (int i = 0; i < n_; ++i) learners_.push_back(i);
   if (def.opponent_learns)
     for (int i = 0; i < n_; ++i) learners_.push_back(n_ + i);
-  roles_.assign(2 * static_cast<std::size_t>(n_), Role::kSupporter);
-  chase_ = make_driver("chase", match_.def(), world.seed);
+  roles_.assign(2 * static_cast<std::size_t>(n_), Role::kAttacker);
+  chase_ = make_chase_driver(match_.def(), ChaseStyle::kPush);
+  learner_chase_ = make_chase_driver(match_.def(), def.chase);
   if (!def.opponent_learns && n_ > 1) keeper_.emplace(match_.def(), 2 * n_ - 1, 1, def.keeper);
+  if (n_ > 1) home_keeper_.emplace(match_.def(), n_ - 1, 0, def.keeper);
 }
 
 sim::Vec2 ConfrontationEnv::target_goal(int team) const {
@@ -120,6 +135,7 @@ void ConfrontationEnv::reset(learning::Rng& rng) {
   match_.reset();
   if (chase_) chase_->reset();
   if (keeper_) keeper_->reset();
+  if (home_keeper_) home_keeper_->reset();
   episode_ = {};
   recorded_.clear();
   for (int r = 0; r < 2 * n_; ++r) {
@@ -150,7 +166,7 @@ std::uint32_t ConfrontationEnv::state(int robot) const {
     me = {-me.x, -me.y};
     ball = {-ball.x, -ball.y};
   }
-  return confrontation_state(grid_, area_of(grid_, me), area_of(grid_, ball), flag,
+  return confrontation_state(grid_, n_, area_of(grid_, me), area_of(grid_, ball), flag,
                              roles_[static_cast<std::size_t>(robot)]);
 }
 
@@ -168,6 +184,10 @@ bool ConfrontationEnv::step(const std::vector<std::uint32_t>& actions,
     const int r = learners_[k];
     const int team = r < n_ ? 0 : 1;
     const auto a = actions[k];
+    ++episode_.learner_decisions[static_cast<std::size_t>(team)];
+    if (s0.possession.robot == r)
+      ++episode_.with_ball_decisions[static_cast<std::size_t>(team)];
+    if (team == 0 && home_scripted_) continue;  // driven by the scripted behaviour below
     if (s0.possession.robot == r) {
       const sim::Vec2 goal = target_goal(team);
       const sim::Vec2 b = s0.ball.position;
@@ -205,8 +225,10 @@ bool ConfrontationEnv::step(const std::vector<std::uint32_t>& actions,
       }
       // A move into the ball's area goes for the ball itself (gets behind it and pushes it
       // toward the attacked goal); other moves drive to the neighbouring area's centre.
+      // With chase: collect, stay is "go for the ball" wherever it is.
       const int from = area_of(grid_, s0.robots[static_cast<std::size_t>(r)].pose.position());
-      if (neighbour_area(grid_, from, g) == area_of(grid_, s0.ball.position))
+      if ((def_.chase == ChaseStyle::kCollect && g == GridAction::kStay) ||
+          neighbour_area(grid_, from, g) == area_of(grid_, s0.ball.position))
         chasing[static_cast<std::size_t>(r)] = true;
       else
         moves[static_cast<std::size_t>(r)].emplace(match_.def(), grid_, def_.epoch, r, g, s0);
@@ -214,10 +236,12 @@ bool ConfrontationEnv::step(const std::vector<std::uint32_t>& actions,
   }
 
   std::vector<sim::WheelCommand> cmd(static_cast<std::size_t>(robots));
+  learner_cmd_.resize(static_cast<std::size_t>(robots));
   std::array<int, 2> steals{}, goals{};
   for (int k = 0; k < epoch_steps_; ++k) {
     const sim::MatchState& s = match_.state();
     chase_->commands(s, cmd);
+    learner_chase_->commands(s, learner_cmd_);
     if (!def_.opponent_learns) {
       for (int r = n_; r < robots; ++r) {
         auto& c = cmd[static_cast<std::size_t>(r)];
@@ -226,14 +250,24 @@ bool ConfrontationEnv::step(const std::vector<std::uint32_t>& actions,
       }
       if (keeper_) cmd[static_cast<std::size_t>(keeper_->robot())] = keeper_->command(s);
     }
+    if (home_scripted_) {
+      for (int r = 0; r < n_; ++r) {
+        auto& c = cmd[static_cast<std::size_t>(r)];
+        c.left *= def_.opponent_skill;
+        c.right *= def_.opponent_skill;
+      }
+      if (home_keeper_)
+        cmd[static_cast<std::size_t>(home_keeper_->robot())] = home_keeper_->command(s);
+    }
     for (int r : learners_) {
+      if (home_scripted_ && r < n_) continue;
       auto& c = cmd[static_cast<std::size_t>(r)];
       auto& shot = shots[static_cast<std::size_t>(r)];
       auto& move = moves[static_cast<std::size_t>(r)];
       if (shot && !shot->done())
         c = shot->command(s);
       else if (chasing[static_cast<std::size_t>(r)])
-        continue;  // the chase command computed above
+        c = learner_cmd_[static_cast<std::size_t>(r)];
       else if (move && !move->done())
         c = move->command(s);
       else
@@ -255,7 +289,7 @@ bool ConfrontationEnv::step(const std::vector<std::uint32_t>& actions,
     episode_.reward_terms = {
         {"reward_goal", 0}, {"reward_conceded", 0},          {"reward_steal", 0},
         {"reward_lost", 0}, {"reward_attacker_progress", 0}, {"reward_defender_goal_side", 0},
-        {"reward_step", 0}};
+        {"reward_step", 0}, {"reward_possession", 0}};
   rewards.assign(learners_.size(), 0.0);
   for (std::size_t k = 0; k < learners_.size(); ++k) {
     const int r = learners_[k];
@@ -274,9 +308,10 @@ bool ConfrontationEnv::step(const std::vector<std::uint32_t>& actions,
             ? w.attacker_progress * progress
             : 0.0,
         role == Role::kDefender && goal_side ? w.defender_goal_side : 0.0,
-        w.step};
+        w.step,
+        s.possession.team == team ? w.possession : 0.0};
     double sum = 0;
-    for (std::size_t t = 0; t < 7; ++t) {
+    for (std::size_t t = 0; t < std::size(terms); ++t) {
       sum += terms[t];
       if (team == 0) episode_.reward_terms[t].second += terms[t];
     }
@@ -331,13 +366,16 @@ std::vector<std::string> ConfrontationEnv::metric_names() const {
           "role_switches_home",
           "return_home",
           "physics_steps",
+          "with_ball_decisions",
+          "with_ball_share",
           "reward_goal",
           "reward_conceded",
           "reward_steal",
           "reward_lost",
           "reward_attacker_progress",
           "reward_defender_goal_side",
-          "reward_step"};
+          "reward_step",
+          "reward_possession"};
 }
 
 void ConfrontationEnv::episode_metrics(learning::Metrics& out) const {
@@ -350,8 +388,13 @@ void ConfrontationEnv::episode_metrics(learning::Metrics& out) const {
   out.emplace_back("role_switches_home", episode_.role_switches[0]);
   out.emplace_back("return_home", episode_.reward[0]);
   out.emplace_back("physics_steps", static_cast<double>(episode_.physics_steps));
+  const auto with_ball = episode_.with_ball_decisions[0];
+  const auto decisions = episode_.learner_decisions[0];
+  out.emplace_back("with_ball_decisions", static_cast<double>(with_ball));
+  out.emplace_back("with_ball_share",
+                   decisions > 0 ? static_cast<double>(with_ball) / decisions : 0.0);
   const std::vector<std::string> names = metric_names();
-  for (std::size_t i = 9; i < names.size(); ++i) {
+  for (std::size_t i = 11; i < names.size(); ++i) {
     double v = 0.0;
     for (const auto& [name, value] : episode_.reward_terms)
       if (name == names[i]) v = value;
@@ -362,15 +405,30 @@ void ConfrontationEnv::episode_metrics(learning::Metrics& out) const {
 TeamEvaluation evaluate_team_greedy(ConfrontationEnv& env,
                                     const std::vector<const learning::AnyQTable*>& tables,
                                     learning::Rng& rng) {
+  return evaluate_team(env, TeamPolicy::kGreedy, tables, rng);
+}
+
+TeamEvaluation evaluate_team(ConfrontationEnv& env, TeamPolicy policy,
+                             const std::vector<const learning::AnyQTable*>& tables,
+                             learning::Rng& rng) {
   const std::size_t n = env.learners().size();
-  if (tables.size() != n)
-    throw std::invalid_argument("evaluate_team_greedy: one table per learner");
+  if (tables.size() != n) throw std::invalid_argument("evaluate_team: one table per learner");
   env.reset(rng);
+  env.set_home_scripted(policy == TeamPolicy::kScripted);
   std::vector<std::uint32_t> a(n);
   std::vector<double> rewards;
   bool done = false;
   while (!done) {
     for (std::size_t k = 0; k < n; ++k) {
+      const bool home = env.team(static_cast<int>(k)) == 0;
+      if (home && policy == TeamPolicy::kScripted) {
+        a[k] = 0;
+        continue;
+      }
+      if (home && policy == TeamPolicy::kRandom) {
+        a[k] = rng.below(env.num_actions());
+        continue;
+      }
       const std::uint32_t s = env.state(env.learners()[k]);
       a[k] = std::visit(
           [&](const auto& q) {
@@ -380,6 +438,7 @@ TeamEvaluation evaluate_team_greedy(ConfrontationEnv& env,
     }
     done = env.step(a, rewards);
   }
+  env.set_home_scripted(false);
   TeamEvaluation out;
   out.possession_ratio_home = env.possession_ratio(0);
   out.possession_ratio_away = env.possession_ratio(1);
@@ -387,6 +446,10 @@ TeamEvaluation evaluate_team_greedy(ConfrontationEnv& env,
   out.steal_ratio_away = env.steal_ratio(1);
   out.goals_home = env.episode().goals[0];
   out.goals_away = env.episode().goals[1];
+  const auto& e = env.episode();
+  out.with_ball_share = e.learner_decisions[0] > 0 ? static_cast<double>(e.with_ball_decisions[0]) /
+                                                         e.learner_decisions[0]
+                                                   : 0.0;
   return out;
 }
 

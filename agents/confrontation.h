@@ -4,8 +4,9 @@
 // learns too (head to head). Every decision epoch lasts `epoch_time` for all robots at once.
 //
 // Learner state (per robot): own area x ball area on a coarse grid (cols x rows + 2 goals),
-// possession flag {me, teammate, opponent, free}, role {attacker, supporter, defender}:
-// areas^2 * 4 * 3 states (4 x 3 grid: 14^2 * 12 = 2,352). Actions: the five grid moves; when the
+// possession flag {me, teammate, opponent, free}, role (only those the team size has: attacker
+// alone for 1 robot, attacker and defender for 2, attacker, supporter, defender for 3 or more):
+// areas^2 * 4 * roles states (6 x 4 grid, 2v2: 26^2 * 4 * 2 = 5,408). Actions: the five grid moves; when the
 // robot itself holds the ball, the five possession actions of shoot.h instead.
 // Roles: each epoch the team's robot nearest the ball is attacker, the farthest defender, the
 // rest supporters; the current attacker keeps its role unless another is nearer by more than
@@ -43,6 +44,7 @@ struct ConfrontationRewards {
   double attacker_progress = 1.0;    ///< the attacker, per metre the ball moved toward its target
   double defender_goal_side = 0.05;  ///< the defender, per epoch it is between ball and own goal
   double step = -0.01;               ///< every learner, every epoch
+  double possession = 0.0;  ///< every learner of the team holding the ball at the epoch's end
 
   friend bool operator==(const ConfrontationRewards&, const ConfrontationRewards&) = default;
 };
@@ -54,6 +56,9 @@ struct ConfrontationDef {
   EpochDef epoch{0.3, 1.0, 0.1};  ///< grid-move tolerance (timeout capped by epoch_time)
   double epoch_time = 0.4;        ///< length of every decision epoch, s
   double role_hysteresis = 0.1;   ///< m
+  /// What a learner's move into the ball's area does once behind the ball: collect it (stop
+  /// touching it, so it gets the ball and its with-ball actions) or push it on toward the goal.
+  ChaseStyle chase = ChaseStyle::kCollect;
   int max_decisions = 150;        ///< epochs per episode
   bool opponent_learns = false;   ///< head to head: the away team learns too
   /// Head to head: the away team's algorithm.
@@ -74,11 +79,16 @@ void validate(const ConfrontationDef& def);
 /// The possession flag of a robot's state.
 enum class PossessionFlag : std::uint8_t { kMe = 0, kTeammate = 1, kOpponent = 2, kFree = 3 };
 
-/// The state index of (own area, ball area, flag, role) on `grid`.
-std::uint32_t confrontation_state(const AreaGrid& grid, int own_area, int ball_area,
+/// Number of roles a team of `team_size` robots can have: 1 (attacker) for one robot, 2
+/// (attacker, defender) for two, 3 (attacker, supporter, defender) for three or more.
+int confrontation_roles(int team_size);
+/// The state index of (own area, ball area, flag, role) on `grid` for a team of `team_size`
+/// (only the roles that team size can have are numbered). Throws std::invalid_argument for a
+/// role the team size cannot have.
+std::uint32_t confrontation_state(const AreaGrid& grid, int team_size, int own_area, int ball_area,
                                   PossessionFlag flag, Role role);
-/// Number of learner states on `grid`.
-std::uint32_t confrontation_states(const AreaGrid& grid);
+/// Number of learner states on `grid` for a team of `team_size`: areas^2 x 4 x roles.
+std::uint32_t confrontation_states(const AreaGrid& grid, int team_size);
 /// Roles of one team's robots (indices `robots` into state.robots) by distance to the ball,
 /// keeping `previous` attacker unless another is nearer by more than `hysteresis`.
 std::vector<Role> assign_roles(const sim::MatchState& state, const std::vector<int>& robots,
@@ -90,6 +100,8 @@ struct ConfrontationEpisode {
   std::uint64_t physics_steps = 0;
   std::array<int, 2> goals{};
   std::array<int, 2> role_switches{};
+  std::array<std::uint64_t, 2> learner_decisions{};  ///< per team: decisions of its learners
+  std::array<std::uint64_t, 2> with_ball_decisions{};  ///< of those, taken holding the ball
   std::array<double, 2> reward{};                            ///< summed over each team's learners
   std::vector<std::pair<std::string, double>> reward_terms;  ///< home team, per term
   bool done = false;
@@ -119,7 +131,9 @@ class ConfrontationEnv : public learning::MultiAgentEnvironment {
   void step(std::span<const std::uint32_t> actions, learning::Rng& rng,
             std::span<learning::Step> steps) override;
   /// possession_ratio_home/away, steal_ratio_home/away, goals_home/away, role_switches_home,
-  /// return_home, physics_steps, then the home team's reward terms.
+  /// return_home, physics_steps, with_ball_decisions (home learners' decisions taken in a
+  /// with-ball state, possession flag "me"), with_ball_share (their share of the home learners'
+  /// decisions), then the home team's reward terms.
   void episode_metrics(learning::Metrics& out) const override;
   /// The names episode_metrics() appends.
   std::vector<std::string> metric_names() const override;
@@ -146,6 +160,10 @@ class ConfrontationEnv : public learning::MultiAgentEnvironment {
   int epoch_steps() const { return epoch_steps_; }
   /// Records a snapshot every `every` physics steps from the next reset (0: none).
   void set_record_every(int every) { record_every_ = every; }
+  /// Drives the home team by the scripted team's behaviour (chasers pushing the ball toward the
+  /// away goal with wheel speeds scaled by opponent_skill, the last home robot a keeper), the
+  /// home learners' actions being ignored: the scripted baseline of the evaluation.
+  void set_home_scripted(bool on) { home_scripted_ = on; }
   /// Recorded robot poses (flattened, robot-major per instant) every record_every steps.
   const std::vector<sim::MatchState>& recorded() const { return recorded_; }
 
@@ -162,23 +180,42 @@ class ConfrontationEnv : public learning::MultiAgentEnvironment {
   int record_every_ = 0;
   std::vector<int> learners_;
   std::vector<Role> roles_;
-  std::unique_ptr<Driver> chase_;
+  std::unique_ptr<Driver> chase_;          ///< the scripted players' (pushing) chase
+  std::unique_ptr<Driver> learner_chase_;  ///< a learner's move into the ball's area
+  std::vector<sim::WheelCommand> learner_cmd_;
   std::optional<Goalkeeper> keeper_;
+  std::optional<Goalkeeper> home_keeper_;  ///< the scripted home team's keeper
+  bool home_scripted_ = false;
   ConfrontationEpisode episode_;
   std::vector<sim::MatchState> recorded_;
   std::vector<std::uint32_t> action_buffer_;
   std::vector<double> reward_buffer_;
 };
 
-/// Figures of one greedy evaluation episode.
+/// Figures of one evaluation episode.
 struct TeamEvaluation {
   double possession_ratio_home = 0, possession_ratio_away = 0;
   double steal_ratio_home = 0, steal_ratio_away = 0;
   int goals_home = 0, goals_away = 0;
+  double with_ball_share = 0;  ///< of the home learners' decisions
 };
 
-/// Runs one episode of `env` with every learner acting greedily on its table (tables[k] for
-/// learners()[k]; ties broken at random from `rng`), without learning.
+/// Who plays the home team in an evaluation episode.
+enum class TeamPolicy : std::uint8_t {
+  kGreedy,    ///< the learners, greedy on their tables (ties broken at random)
+  kRandom,    ///< the learners, a uniformly random action at every decision (= an untrained
+              ///< team whose table holds one value everywhere, ties broken at random)
+  kScripted,  ///< the scripted team's behaviour on the home side (set_home_scripted)
+};
+
+/// Runs one episode of `env` (reset from `rng`, so the same rng seed gives the same kick-off for
+/// every policy) with the home team played by `policy`, without learning. Away learners (head
+/// to head) act greedily on their tables; tables[k] is learners()[k]'s (home entries are unused
+/// for kRandom and kScripted).
+TeamEvaluation evaluate_team(ConfrontationEnv& env, TeamPolicy policy,
+                             const std::vector<const learning::AnyQTable*>& tables,
+                             learning::Rng& rng);
+/// evaluate_team with TeamPolicy::kGreedy.
 TeamEvaluation evaluate_team_greedy(ConfrontationEnv& env,
                                     const std::vector<const learning::AnyQTable*>& tables,
                                     learning::Rng& rng);

@@ -78,8 +78,8 @@ class RandomDriver final : public Driver {
 
 class ChaseDriver final : public Driver {
  public:
-  explicit ChaseDriver(const sim::WorldDef& def)
-      : field_(def.field), ball_radius_(def.ball.radius), robots_(flatten(def)) {}
+  ChaseDriver(const sim::WorldDef& def, ChaseStyle style)
+      : field_(def.field), ball_radius_(def.ball.radius), robots_(flatten(def)), style_(style) {}
 
   void commands(const MatchState& state, std::span<WheelCommand> out) override {
     for (std::size_t i = 0; i < robots_.size() && i < out.size(); ++i)
@@ -103,6 +103,14 @@ class ChaseDriver final : public Driver {
     DriveParams params;
     params.stop_radius = 0.0;
     if (along < 0.0 && along > -(touch + 0.1) && std::abs(across) < robot.size * 0.3) {
+      if (style_ == ChaseStyle::kCollect) {
+        // Behind the ball and lined up: close in slowly and stop with the front touching it.
+        const Vec2 contact = ball - (touch + kCollectGap) * u;
+        if ((me.pose.position() - contact).norm() < 0.01) return {};
+        params.allow_reverse = false;
+        params.max_speed = kCollectSpeed;
+        return drive_to(me.pose, contact, robot, params);
+      }
       // Behind the ball and lined up: push through it toward the goal.
       params.allow_reverse = false;
       params.max_speed = 0.8;
@@ -121,9 +129,13 @@ class ChaseDriver final : public Driver {
     return drive_to(me.pose, target, robot, params);
   }
 
+  static constexpr double kCollectGap = 0.004;   // gap left between front and ball, m
+  static constexpr double kCollectSpeed = 0.3;   // closing speed when collecting, m/s
+
   sim::FieldDef field_;
   double ball_radius_;
   std::vector<sim::RobotDef> robots_;
+  ChaseStyle style_;
 };
 
 }  // namespace
@@ -136,9 +148,13 @@ std::unique_ptr<Driver> make_driver(std::string_view name, const sim::WorldDef& 
                                     std::uint64_t seed) {
   if (name == "idle") return std::make_unique<IdleDriver>();
   if (name == "random") return std::make_unique<RandomDriver>(def, seed);
-  if (name == "chase") return std::make_unique<ChaseDriver>(def);
+  if (name == "chase") return std::make_unique<ChaseDriver>(def, ChaseStyle::kPush);
   throw std::invalid_argument("unknown driver '" + std::string(name) +
                               "' (expected idle, random or chase)");
+}
+
+std::unique_ptr<Driver> make_chase_driver(const sim::WorldDef& def, ChaseStyle style) {
+  return std::make_unique<ChaseDriver>(def, style);
 }
 
 }  // namespace pitch::agents

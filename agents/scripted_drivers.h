@@ -34,4 +34,13 @@ std::span<const std::string_view> driver_names();
 std::unique_ptr<Driver> make_driver(std::string_view name, const sim::WorldDef& def,
                                     std::uint64_t seed);
 
+/// What a chaser does once it is behind the ball (seen from the goal it attacks).
+enum class ChaseStyle {
+  kPush,     ///< drive through the ball toward the goal, kicker armed (the "chase" driver)
+  kCollect,  ///< drive up to the ball gently and stop touching it, so the referee gives control
+};
+
+/// The chase driver with `style` for every robot of def.
+std::unique_ptr<Driver> make_chase_driver(const sim::WorldDef& def, ChaseStyle style);
+
 }  // namespace pitch::agents

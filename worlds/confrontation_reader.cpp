@@ -15,6 +15,10 @@ void read_confrontation(MapReader& e, agents::ConfrontationDef& d) {
   read_epoch(epoch, d.epoch);
   d.epoch_time = e.number("epoch_time", d.epoch_time, {0.0, 10.0, true, false});
   d.role_hysteresis = e.number("role_hysteresis", d.role_hysteresis, kNonNegative);
+  d.chase = e.choice("chase", d.chase == agents::ChaseStyle::kPush ? "push" : "collect",
+                     {"collect", "push"}) == "push"
+                ? agents::ChaseStyle::kPush
+                : agents::ChaseStyle::kCollect;
   d.max_decisions = static_cast<int>(e.integer("max_decisions", d.max_decisions, 1, 1'000'000));
 
   MapReader opponent = e.child("opponent");
@@ -44,6 +48,7 @@ void read_confrontation(MapReader& e, agents::ConfrontationDef& d) {
   w.attacker_progress = r.number("attacker_progress", w.attacker_progress);
   w.defender_goal_side = r.number("defender_goal_side", w.defender_goal_side);
   w.step = r.number("step", w.step);
+  w.possession = r.number("possession", w.possession);
   r.finish();
   d.eval_episodes = static_cast<int>(e.integer("eval_episodes", d.eval_episodes, 1, 100'000));
   d.checkpoints = static_cast<int>(e.integer("checkpoints", d.checkpoints, 1, 1000));

@@ -101,7 +101,9 @@ TableShape table_shape(const World& w) {
     }
     case ExperimentKind::kConfrontation: {
       const std::uint64_t a = areas_of(w.confrontation.grid);
-      t.states = a * a * 4 * 3;  // agents::confrontation_states
+      t.states = a * a * 4 *
+                 static_cast<std::uint64_t>(
+                     agents::confrontation_roles(w.confrontation.team_size));  // as the env's
       t.actions = agents::kNumGridActions;
       t.grid = grid_text(w.confrontation.grid);
       break;

@@ -86,6 +86,34 @@ TEST(ConfrontationEnv, RatiosAndStealRewardsFollowTheReferee) {
   EXPECT_GT(steals_seen, 0);
 }
 
+/// Epochs until home robot 0 holds the ball when every home learner always takes `action`
+/// (the scripted team barely moving), or -1 within `limit` epochs.
+int epochs_to_possession(ChaseStyle chase, std::uint32_t action, int team_size, int limit) {
+  ConfrontationDef d;
+  d.team_size = team_size;
+  d.chase = chase;
+  d.opponent_skill = 0.01;
+  d.max_decisions = limit;
+  ConfrontationEnv env(team_world(), d);
+  learning::Rng rng(5);
+  env.reset(rng);
+  std::vector<std::uint32_t> a(env.learners().size(), action);
+  std::vector<double> rewards;
+  for (int e = 0; e < limit; ++e) {
+    if (env.match().state().possession.robot == 0) return e;
+    env.step(a, rewards);
+  }
+  return -1;
+}
+
+TEST(ConfrontationEnv, CollectingGivesTheLearnerTheBallThroughThePhysics) {
+  // Stay is "go for the ball" under chase: collect: the robot gets behind the ball and stops
+  // touching it, and the referee gives it control, so with-ball states are reachable.
+  const int e = epochs_to_possession(ChaseStyle::kCollect, 0, 2, 40);
+  ASSERT_GE(e, 0);
+  std::printf("with-ball after %d epochs\n", e);
+}
+
 TEST(Roles, NearestIsAttackerWithHysteresis) {
   sim::MatchState s;
   s.robot_count = 2;

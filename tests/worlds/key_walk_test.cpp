@@ -144,6 +144,7 @@ const std::map<std::string, Row>& rows() {
       {"experiment.team_size", values({"3", "1"})},
       {"experiment.epoch_time", values({"0.5"})},
       {"experiment.role_hysteresis", values({"0.2"})},
+      {"experiment.chase", values({"push", "collect"})},
       {"experiment.opponent.kind", values({"learning", "scripted"})},
       {"experiment.opponent.algo", values({"q-learning"})},
       {"experiment.opponent.skill", values({"0.7"})},
@@ -155,6 +156,7 @@ const std::map<std::string, Row>& rows() {
       {"experiment.rewards.steal", values({"1"})},
       {"experiment.rewards.attacker_progress", values({"0.5"})},
       {"experiment.rewards.defender_goal_side", values({"0.1"})},
+      {"experiment.rewards.possession", values({"0.3"})},
       {"experiment.checkpoints", values({"3"})},
       // learning
       {"learning.algo", values({"q-learning", "optimized-sarsa", "sarsa"})},

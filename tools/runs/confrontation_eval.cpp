@@ -1,6 +1,8 @@
 #include "tools/runs/confrontation_eval.h"
 
+#include <algorithm>
 #include <cstdio>
+#include <initializer_list>
 #include <filesystem>
 
 #include "agents/confrontation.h"
@@ -23,6 +25,30 @@ learning::AnyQTable load(const RunFiles& run, const std::string& name, std::uint
 }
 
 }  // namespace
+
+TeamFigures evaluate_team_figures(agents::ConfrontationEnv& env, agents::TeamPolicy policy,
+                                  const std::vector<const learning::AnyQTable*>& tables,
+                                  int episodes, std::uint64_t seed) {
+  TeamFigures f;
+  for (int i = 0; i < episodes; ++i) {
+    learning::Rng rng(
+        learning::derive_seed(seed, learning::kFirstEpisodeStream + static_cast<std::uint64_t>(i)));
+    const agents::TeamEvaluation r = agents::evaluate_team(env, policy, tables, rng);
+    f.possession_ratio_home += r.possession_ratio_home;
+    f.possession_ratio_away += r.possession_ratio_away;
+    f.steal_ratio_home += r.steal_ratio_home;
+    f.steal_ratio_away += r.steal_ratio_away;
+    f.goals_home += r.goals_home;
+    f.goals_away += r.goals_away;
+    f.with_ball_share += r.with_ball_share;
+  }
+  const double n = std::max(1, episodes);
+  for (double* v : {&f.possession_ratio_home, &f.possession_ratio_away, &f.steal_ratio_home,
+                    &f.steal_ratio_away, &f.goals_home, &f.goals_away, &f.with_ball_share})
+    *v /= n;
+  f.goal_difference = f.goals_home - f.goals_away;
+  return f;
+}
 
 nlohmann::json evaluate_confrontation_run(const RunFiles& run, int episodes, std::uint64_t seed,
                                           std::string& report) {
@@ -70,29 +96,38 @@ nlohmann::json evaluate_confrontation_run(const RunFiles& run, int episodes, std
   }
   std::vector<const learning::AnyQTable*> view;
   for (std::size_t t : table_of) view.push_back(&tables[t]);
-  double pos[2] = {0, 0}, steal[2] = {0, 0}, goals[2] = {0, 0};
-  for (int i = 0; i < k; ++i) {
-    learning::Rng rng(
-        learning::derive_seed(seed, learning::kFirstEpisodeStream + static_cast<std::uint64_t>(i)));
-    const auto r = agents::evaluate_team_greedy(env, view, rng);
-    pos[0] += r.possession_ratio_home / k;
-    pos[1] += r.possession_ratio_away / k;
-    steal[0] += r.steal_ratio_home / k;
-    steal[1] += r.steal_ratio_away / k;
-    goals[0] += static_cast<double>(r.goals_home) / k;
-    goals[1] += static_cast<double>(r.goals_away) / k;
+  const agents::TeamPolicy policies[3] = {agents::TeamPolicy::kGreedy, agents::TeamPolicy::kRandom,
+                                          agents::TeamPolicy::kScripted};
+  const char* suffix[3] = {"", "_random", "_scripted"};
+  out = {{"episodes", k}};
+  TeamFigures f[3];
+  for (int p = 0; p < 3; ++p) {
+    f[p] = evaluate_team_figures(env, policies[p], view, k, seed);
+    const TeamFigures& g = f[p];
+    for (const auto& [name, v] :
+         std::initializer_list<std::pair<const char*, double>>{
+             {"possession_ratio_home", g.possession_ratio_home},
+             {"possession_ratio_away", g.possession_ratio_away},
+             {"steal_ratio_home", g.steal_ratio_home},
+             {"steal_ratio_away", g.steal_ratio_away},
+             {"goals_home", g.goals_home},
+             {"goals_away", g.goals_away},
+             {"goal_difference", g.goal_difference},
+             {"with_ball_share", g.with_ball_share}})
+      out[std::string(name) + suffix[p]] = v;
   }
-  out = {{"episodes", k},
-         {"possession_ratio_home", pos[0]},
-         {"possession_ratio_away", pos[1]},
-         {"steal_ratio_home", steal[0]},
-         {"steal_ratio_away", steal[1]},
-         {"goals_home", goals[0]},
-         {"goals_away", goals[1]}};
   std::snprintf(line, sizeof line,
                 "%d episodes: possession home %.3f away %.3f, steals home %.3f away %.3f, goals "
                 "%.2f : %.2f\n",
-                k, pos[0], pos[1], steal[0], steal[1], goals[0], goals[1]);
+                k, f[0].possession_ratio_home, f[0].possession_ratio_away, f[0].steal_ratio_home,
+                f[0].steal_ratio_away, f[0].goals_home, f[0].goals_away);
+  report += line;
+  std::snprintf(line, sizeof line,
+                "goal difference per episode: greedy %+.2f, random %+.2f, scripted %+.2f; "
+                "possession home greedy %.3f, random %.3f, scripted %.3f\n",
+                f[0].goal_difference, f[1].goal_difference, f[2].goal_difference,
+                f[0].possession_ratio_home, f[1].possession_ratio_home,
+                f[2].possession_ratio_home);
   report += line;
   return out;
 }

@@ -1,5 +1,6 @@
 // pitch eval for the confrontation experiments: the greedy policy of a trained shooter (against
-// random and scripted shooters) or of a trained team, over K seeded episodes.
+// random and scripted shooters) or of a trained team (against a random-action and a scripted
+// home team on the same kick-offs), over K seeded episodes.
 #pragma once
 
 #include <cstdint>
@@ -7,9 +8,18 @@
 
 #include <nlohmann/json.hpp>
 
+#include "agents/confrontation.h"
+#include "tools/runs/results.h"
 #include "tools/runs/run_reader.h"
 
 namespace pitch::runs {
+
+/// Mean figures of `episodes` team-play evaluation episodes of `env` with the home team played
+/// by `policy`; episode i kicks off from derive_seed(seed, kFirstEpisodeStream + i), whatever
+/// the policy, so every policy meets the same kick-offs.
+TeamFigures evaluate_team_figures(agents::ConfrontationEnv& env, agents::TeamPolicy policy,
+                                  const std::vector<const learning::AnyQTable*>& tables,
+                                  int episodes, std::uint64_t seed);
 
 /// Evaluates a shoot or confrontation run over `episodes` episodes (0: the world's
 /// eval_episodes) from `seed`; returns the figures for eval.json and appends a one-line report.

@@ -7,6 +7,7 @@
 
 #include "agents/confrontation.h"
 #include "learning/seed_streams.h"
+#include "tools/runs/confrontation_eval.h"
 #include "tools/runs/experiment.h"
 #include "tools/runs/output_files.h"
 #include "tools/runs/trajectory_file.h"
@@ -38,25 +39,12 @@ std::string team_trajectory_csv(const std::vector<sim::MatchState>& states) {
   return o.str();
 }
 
-/// Mean figures of `episodes` greedy evaluation episodes.
+/// Mean figures of `episodes` evaluation episodes with the home team played by `policy`.
 TeamFigures evaluate(agents::ConfrontationEnv& env, learning::Trainer& trainer, int episodes,
-                     std::uint64_t seed) {
+                     std::uint64_t seed, agents::TeamPolicy policy) {
   std::vector<const learning::AnyQTable*> tables;
   for (int k = 0; k < trainer.num_entities(); ++k) tables.push_back(&trainer.q(k));
-  double pos[2] = {0, 0}, steal[2] = {0, 0}, goals[2] = {0, 0};
-  for (int i = 0; i < episodes; ++i) {
-    learning::Rng rng(
-        learning::derive_seed(seed, learning::kFirstEpisodeStream + static_cast<std::uint64_t>(i)));
-    const agents::TeamEvaluation r = agents::evaluate_team_greedy(env, tables, rng);
-    pos[0] += r.possession_ratio_home;
-    pos[1] += r.possession_ratio_away;
-    steal[0] += r.steal_ratio_home;
-    steal[1] += r.steal_ratio_away;
-    goals[0] += r.goals_home;
-    goals[1] += r.goals_away;
-  }
-  const double n = episodes;
-  return {pos[0] / n, pos[1] / n, steal[0] / n, steal[1] / n, goals[0] / n, goals[1] / n};
+  return evaluate_team_figures(env, policy, tables, episodes, seed);
 }
 
 class ConfrontationExperiment : public Experiment {
@@ -118,8 +106,8 @@ class ConfrontationExperiment : public Experiment {
     if (e % every_ == 0 || e == episodes) {
       team.set_record_every(0);
       curve_.push_back(
-          {e, evaluate(team, trainer, world_.confrontation.eval_episodes,
-                       learning::derive_seed(world_.seed, learning::kConfrontationEvalStream))});
+          {e, evaluate(team, trainer, world_.confrontation.eval_episodes, eval_seed(),
+                       agents::TeamPolicy::kGreedy)});
     }
   }
 
@@ -159,11 +147,21 @@ class ConfrontationExperiment : public Experiment {
     r.physics_steps_per_second = wall > 0 ? static_cast<double>(physics_steps_) / wall : 0.0;
     r.eval_episodes = static_cast<std::uint64_t>(def.eval_episodes);
     r.curve = curve_;
-    if (!curve_.empty()) r.final_figures = curve_.back().figures;
+    if (!curve_.empty()) {
+      r.final_figures = curve_.back().figures;
+      // The baselines do not learn: evaluated once, on the same kick-offs as every curve point.
+      r.random_figures =
+          evaluate(team, trainer, def.eval_episodes, eval_seed(), agents::TeamPolicy::kRandom);
+      r.scripted_figures =
+          evaluate(team, trainer, def.eval_episodes, eval_seed(), agents::TeamPolicy::kScripted);
+    }
     result.kind = r;
   }
 
  private:
+  std::uint64_t eval_seed() const {
+    return learning::derive_seed(world_.seed, learning::kConfrontationEvalStream);
+  }
   static agents::ConfrontationEnv& env(learning::Trainer& trainer) {
     return static_cast<agents::ConfrontationEnv&>(trainer.multi_environment());
   }

@@ -82,17 +82,21 @@ json figures_json(const TeamFigures& f) {
           {"steal_ratio_home", f.steal_ratio_home},
           {"steal_ratio_away", f.steal_ratio_away},
           {"goals_home", f.goals_home},
-          {"goals_away", f.goals_away}};
+          {"goals_away", f.goals_away},
+          {"goal_difference", f.goal_difference},
+          {"with_ball_share", f.with_ball_share}};
 }
 
-TeamFigures figures_of(const Fields& f) {
+TeamFigures figures_of(const Fields& f, const std::string& suffix = "") {
   TeamFigures t;
-  t.possession_ratio_home = f.number("possession_ratio_home");
-  t.possession_ratio_away = f.number("possession_ratio_away");
-  t.steal_ratio_home = f.number("steal_ratio_home");
-  t.steal_ratio_away = f.number("steal_ratio_away");
-  t.goals_home = f.number("goals_home");
-  t.goals_away = f.number("goals_away");
+  t.possession_ratio_home = f.number("possession_ratio_home" + suffix);
+  t.possession_ratio_away = f.number("possession_ratio_away" + suffix);
+  t.steal_ratio_home = f.number("steal_ratio_home" + suffix);
+  t.steal_ratio_away = f.number("steal_ratio_away" + suffix);
+  t.goals_home = f.number("goals_home" + suffix);
+  t.goals_away = f.number("goals_away" + suffix);
+  t.goal_difference = f.number("goal_difference" + suffix);
+  t.with_ball_share = f.number("with_ball_share" + suffix);
   return t;
 }
 
@@ -161,6 +165,13 @@ void put(json& s, const ConfrontationResult& r) {
     const json finals = figures_json(*r.final_figures);
     for (const auto& [k, v] : finals.items()) s[k] = v;
   }
+  const auto baseline = [&](const std::optional<TeamFigures>& b, const std::string& suffix) {
+    if (!b) return;
+    const json figures = figures_json(*b);
+    for (const auto& [k, v] : figures.items()) s[k + suffix] = v;
+  };
+  baseline(r.random_figures, "_random");
+  baseline(r.scripted_figures, "_scripted");
 }
 
 GridworldResult gridworld_of(const Fields& f) {
@@ -244,7 +255,11 @@ ConfrontationResult confrontation_of(const Fields& f, const std::string& where) 
   const json& curve = f.array("curve");
   for (std::size_t i = 0; i < curve.size(); ++i)
     r.curve.push_back(point_of(Fields(curve[i], where, "/curve/" + std::to_string(i))));
-  if (!r.curve.empty()) r.final_figures = figures_of(f);
+  if (!r.curve.empty()) {
+    r.final_figures = figures_of(f);
+    r.random_figures = figures_of(f, "_random");
+    r.scripted_figures = figures_of(f, "_scripted");
+  }
   return r;
 }
 

@@ -75,7 +75,7 @@ struct ShootResult {
   bool operator==(const ShootResult&) const = default;
 };
 
-/// Mean figures of the greedy evaluation episodes of team play.
+/// Mean figures of the evaluation episodes of team play (one home policy).
 struct TeamFigures {
   double possession_ratio_home = 0.0;
   double possession_ratio_away = 0.0;
@@ -83,6 +83,8 @@ struct TeamFigures {
   double steal_ratio_away = 0.0;
   double goals_home = 0.0;
   double goals_away = 0.0;
+  double goal_difference = 0.0;  ///< goals_home - goals_away per episode
+  double with_ball_share = 0.0;  ///< of the home learners' decisions
   bool operator==(const TeamFigures&) const = default;
 };
 
@@ -103,6 +105,10 @@ struct ConfrontationResult {
   std::uint64_t eval_episodes = 0;
   std::vector<CurvePoint> curve;
   std::optional<TeamFigures> final_figures;  ///< the last curve point's (none without a curve)
+  /// The baselines on the same evaluation kick-offs, written as <figure>_random and
+  /// <figure>_scripted (present with final_figures): a random-action home team and the scripted
+  /// team's behaviour on the home side.
+  std::optional<TeamFigures> random_figures, scripted_figures;
   bool operator==(const ConfrontationResult&) const = default;
 };
 

@@ -6,5 +6,5 @@ vary:
   algo:
     key: learning.algo
     values: [sarsa, optimized-sarsa]
-seeds: {first: 1, count: 10}
+seeds: {first: 1, count: 20}
 quick: {seeds: [1, 2], set: {training.episodes: 30, experiment.eval_episodes: 4}}
