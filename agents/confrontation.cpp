@@ -185,8 +185,7 @@ bool ConfrontationEnv::step(const std::vector<std::uint32_t>& actions,
     const int team = r < n_ ? 0 : 1;
     const auto a = actions[k];
     ++episode_.learner_decisions[static_cast<std::size_t>(team)];
-    if (s0.possession.robot == r)
-      ++episode_.with_ball_decisions[static_cast<std::size_t>(team)];
+    if (s0.possession.robot == r) ++episode_.with_ball_decisions[static_cast<std::size_t>(team)];
     if (team == 0 && home_scripted_) continue;  // driven by the scripted behaviour below
     if (s0.possession.robot == r) {
       const sim::Vec2 goal = target_goal(team);
@@ -447,9 +446,9 @@ TeamEvaluation evaluate_team(ConfrontationEnv& env, TeamPolicy policy,
   out.goals_home = env.episode().goals[0];
   out.goals_away = env.episode().goals[1];
   const auto& e = env.episode();
-  out.with_ball_share = e.learner_decisions[0] > 0 ? static_cast<double>(e.with_ball_decisions[0]) /
-                                                         e.learner_decisions[0]
-                                                   : 0.0;
+  out.with_ball_share = e.learner_decisions[0] > 0
+                            ? static_cast<double>(e.with_ball_decisions[0]) / e.learner_decisions[0]
+                            : 0.0;
   return out;
 }
 

@@ -6,11 +6,11 @@
 // Learner state (per robot): own area x ball area on a coarse grid (cols x rows + 2 goals),
 // possession flag {me, teammate, opponent, free}, role (only those the team size has: attacker
 // alone for 1 robot, attacker and defender for 2, attacker, supporter, defender for 3 or more):
-// areas^2 * 4 * roles states (6 x 4 grid, 2v2: 26^2 * 4 * 2 = 5,408). Actions: the five grid moves; when the
-// robot itself holds the ball, the five possession actions of shoot.h instead.
-// Roles: each epoch the team's robot nearest the ball is attacker, the farthest defender, the
-// rest supporters; the current attacker keeps its role unless another is nearer by more than
-// `role_hysteresis` metres.
+// areas^2 * 4 * roles states (6 x 4 grid, 2v2: 26^2 * 4 * 2 = 5,408). Actions: the five grid moves;
+// when the robot itself holds the ball, the five possession actions of shoot.h instead. Roles: each
+// epoch the team's robot nearest the ball is attacker, the farthest defender, the rest supporters;
+// the current attacker keeps its role unless another is nearer by more than `role_hysteresis`
+// metres.
 #pragma once
 
 #include <array>
@@ -59,8 +59,8 @@ struct ConfrontationDef {
   /// What a learner's move into the ball's area does once behind the ball: collect it (stop
   /// touching it, so it gets the ball and its with-ball actions) or push it on toward the goal.
   ChaseStyle chase = ChaseStyle::kCollect;
-  int max_decisions = 150;        ///< epochs per episode
-  bool opponent_learns = false;   ///< head to head: the away team learns too
+  int max_decisions = 150;       ///< epochs per episode
+  bool opponent_learns = false;  ///< head to head: the away team learns too
   /// Head to head: the away team's algorithm.
   learning::Algorithm opponent_algo = learning::Algorithm::Sarsa;
   double opponent_skill = 0.5;                ///< scripted opponents' wheel-speed scale, (0, 1]
@@ -100,9 +100,9 @@ struct ConfrontationEpisode {
   std::uint64_t physics_steps = 0;
   std::array<int, 2> goals{};
   std::array<int, 2> role_switches{};
-  std::array<std::uint64_t, 2> learner_decisions{};  ///< per team: decisions of its learners
+  std::array<std::uint64_t, 2> learner_decisions{};    ///< per team: decisions of its learners
   std::array<std::uint64_t, 2> with_ball_decisions{};  ///< of those, taken holding the ball
-  std::array<double, 2> reward{};                            ///< summed over each team's learners
+  std::array<double, 2> reward{};                      ///< summed over each team's learners
   std::vector<std::pair<std::string, double>> reward_terms;  ///< home team, per term
   bool done = false;
 };

@@ -129,8 +129,8 @@ class ChaseDriver final : public Driver {
     return drive_to(me.pose, target, robot, params);
   }
 
-  static constexpr double kCollectGap = 0.004;   // gap left between front and ball, m
-  static constexpr double kCollectSpeed = 0.3;   // closing speed when collecting, m/s
+  static constexpr double kCollectGap = 0.004;  // gap left between front and ball, m
+  static constexpr double kCollectSpeed = 0.3;  // closing speed when collecting, m/s
 
   sim::FieldDef field_;
   double ball_radius_;

@@ -1,7 +1,10 @@
 # Two against two (DESIGN.md sections 3 and 5): the home team learns (learning.algo: sarsa or
 # optimized-sarsa, teammates sharing experience with weight beta); the away team is scripted
 # (chasers pushing the ball toward the home goal, the last robot a keeper) or learns too
-# (opponent.kind: learning). Every key is documented in docs/confrontation.md.
+# (opponent.kind: learning). Roles by team size: 2v2 has attacker and defender only (26^2 x 4 x 2
+# = 5,408 states). summary.json holds the greedy team's figures and, on the same kick-offs, a
+# random-action team's (_random) and the scripted team's on the home side (_scripted).
+# Every key is documented in docs/confrontation.md.
 extends: msrs_field.yaml
 name: confrontation_2v2
 ball: {restitution: 0.1}
@@ -17,6 +20,8 @@ experiment:
   epoch: {tolerance: 0.3, timeout: 1.0, stay: 0.1}
   epoch_time: 0.4                   # every decision epoch, all robots at once
   role_hysteresis: 0.1
+  chase: collect                    # action 0 goes for the ball and stops touching it (the referee
+                                    # then gives control: with-ball actions); push: the old chase
   max_decisions: 150                # 60 s of play per episode
   opponent:
     kind: scripted                  # or learning (head to head)
@@ -26,7 +31,7 @@ experiment:
     # (the scripted-opponent keys are refused with kind: learning, so the defaults stay unset)
   actions: {approach_speed: 0.8, shot_speed: 1.2, dribble_speed: 0.35, dribble_distance: 0.25, timeout: 3.0}
   rewards: {goal: 10.0, conceded: -10.0, steal: 2.0, lost: -2.0, attacker_progress: 1.0,
-            defender_goal_side: 0.05, step: -0.01}
+            defender_goal_side: 0.05, step: -0.01, possession: 0.0}
   eval_episodes: 10
   checkpoints: 6
 learning:

@@ -1,7 +1,8 @@
 # Three against three (DESIGN.md sections 3 and 5): the home team learns (learning.algo: sarsa or
 # optimized-sarsa, teammates sharing experience with weight beta); the away team is scripted
 # (chasers pushing the ball toward the home goal, the last robot a keeper) or learns too
-# (opponent.kind: learning). Every key is documented in docs/confrontation.md.
+# (opponent.kind: learning). 3v3 has all three roles (26^2 x 4 x 3 = 8,112 states). Every key
+# is documented in docs/confrontation.md.
 extends: msrs_field.yaml
 name: confrontation_3v3
 ball: {restitution: 0.1}
@@ -17,6 +18,7 @@ experiment:
   epoch: {tolerance: 0.3, timeout: 1.0, stay: 0.1}
   epoch_time: 0.4                   # every decision epoch, all robots at once
   role_hysteresis: 0.1
+  chase: collect                    # action 0 goes for the ball and stops touching it
   max_decisions: 150                # 60 s of play per episode
   opponent:
     kind: scripted                  # or learning (head to head)

@@ -1,5 +1,8 @@
-// Team play: role assignment with hysteresis and determinism of multi-agent training.
+// Team play: roles by team size and with hysteresis, the with-ball path through the physics,
+// the baselines' kick-offs and determinism of multi-agent training.
 #include <gtest/gtest.h>
+
+#include <set>
 
 #include "agents/confrontation.h"
 #include "learning/trainer.h"
@@ -86,32 +89,122 @@ TEST(ConfrontationEnv, RatiosAndStealRewardsFollowTheReferee) {
   EXPECT_GT(steals_seen, 0);
 }
 
-/// Epochs until home robot 0 holds the ball when every home learner always takes `action`
-/// (the scripted team barely moving), or -1 within `limit` epochs.
-int epochs_to_possession(ChaseStyle chase, std::uint32_t action, int team_size, int limit) {
-  ConfrontationDef d;
-  d.team_size = team_size;
-  d.chase = chase;
-  d.opponent_skill = 0.01;
-  d.max_decisions = limit;
-  ConfrontationEnv env(team_world(), d);
-  learning::Rng rng(5);
-  env.reset(rng);
-  std::vector<std::uint32_t> a(env.learners().size(), action);
-  std::vector<double> rewards;
-  for (int e = 0; e < limit; ++e) {
-    if (env.match().state().possession.robot == 0) return e;
-    env.step(a, rewards);
-  }
-  return -1;
-}
-
 TEST(ConfrontationEnv, CollectingGivesTheLearnerTheBallThroughThePhysics) {
   // Stay is "go for the ball" under chase: collect: the robot gets behind the ball and stops
-  // touching it, and the referee gives it control, so with-ball states are reachable.
-  const int e = epochs_to_possession(ChaseStyle::kCollect, 0, 2, 40);
-  ASSERT_GE(e, 0);
-  std::printf("with-ball after %d epochs\n", e);
+  // touching it, and the referee gives it control, so with-ball states are reachable (1v1 and
+  // 2v2); the with-ball decision it then takes is counted.
+  for (int team_size : {1, 2}) {
+    ConfrontationDef d;
+    d.team_size = team_size;
+    d.opponent_skill = 0.01;
+    d.max_decisions = 40;
+    ConfrontationEnv env(team_world(), d);
+    learning::Rng rng(5);
+    env.reset(rng);
+    std::vector<std::uint32_t> a(env.learners().size(), 0);
+    std::vector<double> rewards;
+    int e = 0;
+    while (e < 30 && env.match().state().possession.robot != 0) {
+      env.step(a, rewards);
+      ++e;
+    }
+    ASSERT_EQ(env.match().state().possession.robot, 0) << "team size " << team_size;
+    // Its state now carries the flag "me".
+    const AreaGrid grid = make_area_grid(team_world().field, d.grid);
+    const sim::Vec2 me = env.match().state().robots[0].pose.position();
+    EXPECT_EQ(env.state(0), confrontation_state(grid, team_size, area_of(grid, me),
+                                                area_of(grid, env.match().state().ball.position),
+                                                PossessionFlag::kMe, env.role(0)));
+    EXPECT_EQ(env.episode().with_ball_decisions[0], 0u);
+    a[0] = 2;  // dribble toward the goal
+    env.step(a, rewards);
+    EXPECT_EQ(env.episode().with_ball_decisions[0], 1u);
+    EXPECT_EQ(env.episode().learner_decisions[0], static_cast<std::uint64_t>(team_size * (e + 1)));
+  }
+}
+
+TEST(ConfrontationEnv, RolesFollowTheTeamSize) {
+  const AreaGrid grid = make_area_grid(team_world().field, GridDef{6, 4});
+  const std::uint32_t a = static_cast<std::uint32_t>(grid.num_areas());
+  EXPECT_EQ(confrontation_roles(1), 1);
+  EXPECT_EQ(confrontation_roles(2), 2);
+  EXPECT_EQ(confrontation_roles(3), 3);
+  EXPECT_EQ(confrontation_roles(5), 3);
+  for (int n = 1; n <= 4; ++n) {
+    ConfrontationDef d;
+    d.team_size = n;
+    ConfrontationEnv env(team_world(), d);
+    EXPECT_EQ(env.num_states(), a * a * 4u * static_cast<std::uint32_t>(confrontation_roles(n)));
+  }
+  // 2v2: attacker and defender only, numbered densely; a supporter cannot occur.
+  EXPECT_THROW(confrontation_state(grid, 2, 0, 0, PossessionFlag::kFree, Role::kSupporter),
+               std::invalid_argument);
+  EXPECT_THROW(confrontation_state(grid, 1, 0, 0, PossessionFlag::kFree, Role::kDefender),
+               std::invalid_argument);
+  std::set<std::uint32_t> seen;
+  for (int own = 0; own < grid.num_areas(); ++own)
+    for (int ball = 0; ball < grid.num_areas(); ++ball)
+      for (int f = 0; f < 4; ++f)
+        for (Role r : {Role::kAttacker, Role::kDefender})
+          seen.insert(confrontation_state(grid, 2, own, ball, static_cast<PossessionFlag>(f), r));
+  EXPECT_EQ(seen.size(), a * a * 8u);
+  EXPECT_EQ(*seen.rbegin(), a * a * 8u - 1);
+  // Every state a 2v2 episode visits is inside the table.
+  ConfrontationDef d;
+  d.max_decisions = 60;
+  auto t = team_trainer(d, 11, false, 1.0);
+  auto& env = static_cast<ConfrontationEnv&>(t->multi_environment());
+  learning::Rng rng(2);
+  env.reset(rng);
+  std::vector<std::uint32_t> acts(2);
+  std::vector<double> rewards;
+  std::set<Role> roles;
+  for (int e = 0; e < 60; ++e) {
+    for (int r : {0, 1}) {
+      EXPECT_LT(env.state(r), env.num_states());
+      roles.insert(env.role(r));
+    }
+    acts = {rng.below(5), rng.below(5)};
+    env.step(acts, rewards);
+  }
+  EXPECT_EQ(roles, (std::set<Role>{Role::kAttacker, Role::kDefender}));
+}
+
+TEST(TeamEvaluation, BaselinesMeetTheSameKickOffs) {
+  ConfrontationDef d;
+  d.max_decisions = 30;
+  ConfrontationEnv env(team_world(), d);
+  learning::QTable q(env.num_states(), env.num_actions(), 0.0f);
+  const learning::AnyQTable any = q;
+  const std::vector<const learning::AnyQTable*> tables = {&any, &any};
+  std::vector<sim::MatchState> kickoff;
+  std::vector<TeamEvaluation> out;
+  for (TeamPolicy p : {TeamPolicy::kGreedy, TeamPolicy::kRandom, TeamPolicy::kScripted}) {
+    env.set_record_every(1);
+    learning::Rng rng(42);
+    out.push_back(evaluate_team(env, p, tables, rng));
+    ASSERT_FALSE(env.recorded().empty());
+    kickoff.push_back(env.recorded().front());
+  }
+  for (std::size_t i = 1; i < kickoff.size(); ++i) {
+    EXPECT_EQ(kickoff[i].ball.position.x, kickoff[0].ball.position.x);
+    EXPECT_EQ(kickoff[i].ball.position.y, kickoff[0].ball.position.y);
+    for (int r = 0; r < 4; ++r) {
+      EXPECT_EQ(kickoff[i].robots[r].pose.x, kickoff[0].robots[r].pose.x);
+      EXPECT_EQ(kickoff[i].robots[r].pose.y, kickoff[0].robots[r].pose.y);
+    }
+  }
+  // The scripted home team really plays: its robots end elsewhere than the learners'.
+  const sim::MatchState end_scripted = env.match().state();
+  learning::Rng rng(42);
+  evaluate_team(env, TeamPolicy::kGreedy, tables, rng);
+  EXPECT_NE(env.match().state().robots[0].pose.x, end_scripted.robots[0].pose.x);
+  // And the mode does not stick: a later greedy episode is the same as the first.
+  EXPECT_EQ(env.match().state().robots[0].pose.x, [&] {
+    learning::Rng again(42);
+    evaluate_team(env, TeamPolicy::kGreedy, tables, again);
+    return env.match().state().robots[0].pose.x;
+  }());
 }
 
 TEST(Roles, NearestIsAttackerWithHysteresis) {

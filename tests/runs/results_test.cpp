@@ -199,6 +199,14 @@ TEST(Results, ConfrontationFiguresAreSaneAndRoundTrip) {
   }
   ASSERT_TRUE(c.final_figures.has_value());
   EXPECT_EQ(*c.final_figures, c.curve.back().figures);
+  // The baselines sit next to the greedy figures; goal difference is goals home - away.
+  ASSERT_TRUE(c.random_figures.has_value());
+  ASSERT_TRUE(c.scripted_figures.has_value());
+  for (const TeamFigures* f : {&*c.final_figures, &*c.random_figures, &*c.scripted_figures}) {
+    EXPECT_DOUBLE_EQ(f->goal_difference, f->goals_home - f->goals_away);
+    EXPECT_TRUE(f->with_ball_share >= 0.0 && f->with_ball_share <= 1.0);
+  }
+  EXPECT_NE(*c.random_figures, *c.scripted_figures);
   expect_every_key_required(t.result, t.world.kind);
 
   // A curve point without one of its figures is refused with its place.

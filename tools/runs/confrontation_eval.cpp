@@ -2,8 +2,8 @@
 
 #include <algorithm>
 #include <cstdio>
-#include <initializer_list>
 #include <filesystem>
+#include <initializer_list>
 
 #include "agents/confrontation.h"
 #include "agents/shoot_eval.h"
@@ -104,8 +104,7 @@ nlohmann::json evaluate_confrontation_run(const RunFiles& run, int episodes, std
   for (int p = 0; p < 3; ++p) {
     f[p] = evaluate_team_figures(env, policies[p], view, k, seed);
     const TeamFigures& g = f[p];
-    for (const auto& [name, v] :
-         std::initializer_list<std::pair<const char*, double>>{
+    for (const auto& [name, v] : std::initializer_list<std::pair<const char*, double>>{
              {"possession_ratio_home", g.possession_ratio_home},
              {"possession_ratio_away", g.possession_ratio_away},
              {"steal_ratio_home", g.steal_ratio_home},
@@ -126,8 +125,7 @@ nlohmann::json evaluate_confrontation_run(const RunFiles& run, int episodes, std
                 "goal difference per episode: greedy %+.2f, random %+.2f, scripted %+.2f; "
                 "possession home greedy %.3f, random %.3f, scripted %.3f\n",
                 f[0].goal_difference, f[1].goal_difference, f[2].goal_difference,
-                f[0].possession_ratio_home, f[1].possession_ratio_home,
-                f[2].possession_ratio_home);
+                f[0].possession_ratio_home, f[1].possession_ratio_home, f[2].possession_ratio_home);
   report += line;
   return out;
 }

@@ -105,9 +105,8 @@ class ConfrontationExperiment : public Experiment {
     const auto episodes = static_cast<std::uint64_t>(world_.training.episodes);
     if (e % every_ == 0 || e == episodes) {
       team.set_record_every(0);
-      curve_.push_back(
-          {e, evaluate(team, trainer, world_.confrontation.eval_episodes, eval_seed(),
-                       agents::TeamPolicy::kGreedy)});
+      curve_.push_back({e, evaluate(team, trainer, world_.confrontation.eval_episodes, eval_seed(),
+                                    agents::TeamPolicy::kGreedy)});
     }
   }
 

@@ -133,9 +133,9 @@ const std::vector<KindSpec>& experiment_kinds() {
         "goals_home", "goals_away", "steps", "return"},
        {"goal_difference", "goal_difference_random", "goal_difference_scripted",
         "possession_ratio_home", "final possession_ratio_home", "final steal_ratio_home",
-        "final goals_home", "final with_ball_share",
-        "final possession_ratio_away", "final steal_ratio_away", "final goals_away", "wall_seconds",
-        "decisions_per_second", "final return"}},
+        "final goals_home", "final with_ball_share", "final possession_ratio_away",
+        "final steal_ratio_away", "final goals_away", "wall_seconds", "decisions_per_second",
+        "final return"}},
   };
   return kinds;
 }

@@ -1,10 +1,13 @@
 # Team play, 2v2 against the scripted team (the paper's multi-agent comparison): SARSA vs
-# optimized SARSA (teammates share experience triplets), 10 seeds. Run by `pitch reproduce`.
+# optimized SARSA (teammates share experience triplets), paired by seed (both algorithms train on
+# seeds 1..N and meet the same evaluation kick-offs). Seed count: docs/confrontation.md (the
+# spread of the paired differences over 28 seeds asks for about 70 seeds to detect 0.05 in the
+# home possession ratio at 80% power). Run by `pitch reproduce`.
 name: confrontation_2v2
 world: ../confrontation_2v2.yaml
 vary:
   algo:
     key: learning.algo
     values: [sarsa, optimized-sarsa]
-seeds: {first: 1, count: 20}
+seeds: {first: 1, count: 80}
 quick: {seeds: [1, 2], set: {training.episodes: 30, experiment.eval_episodes: 4}}
