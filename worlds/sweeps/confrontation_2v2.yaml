@@ -1,8 +1,9 @@
 # Team play, 2v2 against the scripted team (the paper's multi-agent comparison): SARSA vs
 # optimized SARSA (teammates share experience triplets), paired by seed (both algorithms train on
-# seeds 1..N and meet the same evaluation kick-offs). Seed count: docs/confrontation.md (the
-# spread of the paired differences over 28 seeds asks for about 70 seeds to detect 0.05 in the
-# home possession ratio at 80% power). Run by `pitch reproduce`.
+# seeds 1..N and meet the same evaluation kick-offs). 80 seeds: the spread of the paired
+# differences over the first 20 seeds asked for about 72 seeds to detect 0.05 in the home
+# possession ratio at 80% power (docs/confrontation.md; about 8 CPU-minutes per algorithm).
+# Run by `pitch reproduce`.
 name: confrontation_2v2
 world: ../confrontation_2v2.yaml
 vary:
