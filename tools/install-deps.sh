@@ -12,12 +12,16 @@ packages=(
   libcli11-dev nlohmann-json3-dev libboost-math-dev
   libopenmpi-dev openmpi-bin
   clang-14 libclang-rt-14-dev clang-format
+  chromium nodejs
 )
 
 missing=()
 for p in "${packages[@]}"; do
   dpkg-query -W -f='${Status}' "$p" 2>/dev/null | grep -q "install ok installed" || missing+=("$p")
 done
+# The browser tests' driver comes from the npm registry (tests/browser/); Debian's npm package
+# only where npm did not come with nodejs (a nodejs from elsewhere ships its own).
+command -v npm >/dev/null || missing+=(npm)
 
 if [ ${#missing[@]} -eq 0 ]; then
   echo "install-deps: all ${#packages[@]} packages present"

@@ -1,9 +1,12 @@
-// `pitch render RUN [--episodes 1,10,20,last] [--out DIR] [--no-grid] [--size WxH] [--quiet]`
-// Draws a run's recorded training trajectories (one image each and overlaid) and its greedy path.
+// `pitch render RUN [--episodes 1,10,20,last] [--out DIR] [--no-grid] [--size WxH] [--html]
+// [--quiet]`: draws a run's recorded training trajectories (one image each and overlaid) and its
+// greedy path; with --html, writes instead one replay.html that plays the recorded episodes
+// (of a run or of a `pitch simulate` directory).
 #include <iostream>
 
 #include "tools/pitch/cli_error.h"
 #include "tools/pitch/commands.h"
+#include "tools/report/replay_html.h"
 #include "tools/report/run_render.h"
 #include "tools/runs/experiment.h"
 #include "tools/runs/output_files.h"
@@ -18,6 +21,7 @@ void add_render(CLI::App& app, CliContext& ctx) {
     RenderRunOptions render;
     std::string out;
     bool no_grid = false;
+    bool html = false;
     bool quiet = false;
   };
   auto opt = std::make_shared<Options>();
@@ -32,6 +36,8 @@ void add_render(CLI::App& app, CliContext& ctx) {
   sub->add_option("--height", opt->render.height, "Image height in pixels (default 560)")
       ->check(CLI::Range(64, 8192));
   sub->add_flag("--no-grid", opt->no_grid, "Do not draw the area grid");
+  sub->add_flag("--html", opt->html,
+                "Write one replay.html (player and episodes inline) instead of the PNGs");
   sub->add_flag("--quiet", opt->quiet, "Print nothing");
   sub->callback([opt, &ctx] {
     RenderRunOptions o = opt->render;
@@ -42,15 +48,25 @@ void add_render(CLI::App& app, CliContext& ctx) {
     } catch (const runs::InputError& e) {
       throw UsageError(std::string("--episodes: ") + e.what());
     }
-    if (!o.out.empty()) {
-      // The run is checked before anything is written; another directory follows the one
-      // output-directory rule (an images directory of its own).
-      (void)runs::read_run(opt->run);
-      runs::prepare_output_dir(o.out, "images");
-    }
     std::vector<std::filesystem::path> files;
     try {
-      files = render_run(opt->run, o);
+      // The run is checked (and a replay read whole) before anything is written.
+      const Replay replay = opt->html ? read_replay(opt->run, o.episodes) : Replay{};
+      if (!o.out.empty()) {
+        // Another directory follows the one output-directory rule (an images directory).
+        if (!opt->html) (void)runs::read_run(opt->run);
+        runs::prepare_output_dir(o.out, "images");
+      }
+      if (opt->html) {
+        const std::filesystem::path dir =
+            o.out.empty() ? std::filesystem::path(opt->run) / "images" : o.out;
+        std::filesystem::create_directories(dir);
+        runs::write_file_atomic(dir / "replay.html",
+                                replay_html(replay, {o.width, o.height, o.grid}));
+        files.push_back(dir / "replay.html");
+      } else {
+        files = render_run(opt->run, o);
+      }
     } catch (const runs::InputError& e) {
       const std::string what = e.what();
       if (what.rfind("episode list", 0) != 0) throw;

@@ -1,5 +1,7 @@
 # pitch::report: statistics (Boost.Math distributions), report data and documents, and the
 # images of runs (trajectories, team renders, plots) drawn with pitch::render.
+include(${CMAKE_CURRENT_SOURCE_DIR}/embed_replay_assets.cmake)
+pitch_embed_replay_assets(${CMAKE_CURRENT_BINARY_DIR}/replay_assets.cpp)
 add_library(pitch_report STATIC
   stats.cpp
   bootstrap.cpp
@@ -10,7 +12,11 @@ add_library(pitch_report STATIC
   report_images.cpp
   report_document.cpp
   run_render.cpp
-  confrontation_render.cpp)
+  confrontation_render.cpp
+  replay_data.cpp
+  replay_html.cpp
+  report_replays.cpp
+  ${CMAKE_CURRENT_BINARY_DIR}/replay_assets.cpp)
 add_library(pitch::report ALIAS pitch_report)
 target_include_directories(pitch_report PUBLIC ${CMAKE_SOURCE_DIR})
 target_link_libraries(pitch_report PUBLIC pitch_runs pitch_render Boost::headers)

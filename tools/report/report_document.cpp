@@ -12,6 +12,7 @@
 #include "tools/report/comparisons.h"
 #include "tools/report/report_data.h"
 #include "tools/report/report_images.h"
+#include "tools/report/report_replays.h"
 #include "tools/report/stats.h"
 #include "tools/report/survival.h"
 #include "tools/runs/errors.h"
@@ -139,6 +140,12 @@ class Doc {
     html_ << "<figure><img alt=\"" << html_escape(caption) << "\" src=\"data:image/png;base64,"
           << base64(read_file(file)) << "\"><figcaption>" << html_escape(caption)
           << "</figcaption></figure>\n";
+  }
+  /// A link to a file inside the report directory (a relative path, so it opens from disk).
+  void link(const fs::path& file, const std::string& text) {
+    const std::string rel = fs::relative(file, dir_).generic_string();
+    md_ << "- [" << text << "](" << rel << ")\n";
+    html_ << "<p><a href=\"" << html_escape(rel) << "\">" << html_escape(text) << "</a></p>\n";
   }
   std::string markdown() const { return md_.str(); }
   std::string html(const std::string& title) const {
@@ -455,6 +462,9 @@ void experiment_section(Doc& doc, render::Renderer& renderer, const ReportExperi
       doc.image(p, c.label + ": " + p.stem().string() + " (" + rep.id + ")");
   }
   if (!any) doc.paragraph("The runs of this experiment have no trajectory images to show.");
+  for (const ReportReplay& r : write_config_replays(e, primary, images.parent_path() / "replays"))
+    doc.link(r.file, "replay: " + r.config + ", " + r.which + " seed (run " + r.run + ", " +
+                         primary.name + " = " + num(r.value) + ")");
 
   doc.heading(3, "Recommendation");
   std::vector<std::string> rec;

@@ -1,0 +1,375 @@
+#include "tools/report/replay_data.h"
+
+#include <algorithm>
+#include <charconv>
+#include <cmath>
+#include <limits>
+#include <map>
+#include <sstream>
+#include <string_view>
+
+#include "tools/runs/errors.h"
+#include "tools/runs/experiment.h"
+#include "tools/runs/output_files.h"
+#include "tools/runs/run_reader.h"
+#include "tools/runs/trajectory_file.h"
+#include "worlds/world_loader.h"
+
+namespace pitch::report {
+namespace {
+
+namespace fs = std::filesystem;
+using runs::InputError;
+
+// Body colours as the PNGs draw them: confrontation_render.cpp's team colours, run_render.cpp's
+// ball-finding agent.
+constexpr std::uint32_t kTeamRgb[2] = {0x0072B2, 0xD55E00};
+constexpr std::uint32_t kBallFindingAgentRgb = 0xD55E00;
+
+/// A CSV of numbers with a header, read strictly: every row has every column, every cell is a
+/// finite number (but in the text columns named, which are kept as 0).
+struct Csv {
+  fs::path path;
+  std::map<std::string, std::size_t> index;
+  std::vector<std::vector<double>> rows;
+
+  bool has(const std::string& name) const { return index.count(name) != 0; }
+  std::size_t column(const std::string& name) const {
+    const auto it = index.find(name);
+    if (it == index.end()) throw InputError(path.string() + ":1: no column '" + name + "'");
+    return it->second;
+  }
+  /// Row r's value of a column that must be -1 (none), 0 (home) or 1 (away).
+  int team(std::size_t r, std::size_t c, const char* what) const {
+    const double v = rows[r][c];
+    if (!(v == -1.0 || v == 0.0 || v == 1.0))
+      throw InputError(path.string() + ":" + std::to_string(r + 2) + ": " + what +
+                       " must be -1 (none), 0 (home) or 1 (away)");
+    return static_cast<int>(v);
+  }
+};
+
+Csv read_csv(const fs::path& path, const std::vector<std::string>& text_columns = {}) {
+  Csv csv;
+  csv.path = path;
+  std::istringstream in(runs::read_file(path));
+  std::string line;
+  if (!std::getline(in, line) || line.empty())
+    throw InputError(path.string() + ":1: empty (expected a header)");
+  {
+    std::stringstream ss(line);
+    std::string name;
+    while (std::getline(ss, name, ','))
+      if (!csv.index.emplace(name, csv.index.size()).second)
+        throw InputError(path.string() + ":1: column '" + name + "' twice");
+  }
+  std::vector<bool> text(csv.index.size(), false);
+  for (const auto& name : text_columns)
+    if (csv.has(name)) text[csv.index.at(name)] = true;
+  int number = 1;
+  while (std::getline(in, line)) {
+    ++number;
+    std::vector<double> v;
+    std::size_t start = 0;
+    while (true) {
+      const std::size_t comma = line.find(',', start);
+      const std::string_view cell = std::string_view(line).substr(
+          start, comma == std::string::npos ? std::string::npos : comma - start);
+      double x = 0;
+      const auto [ptr, ec] = std::from_chars(cell.data(), cell.data() + cell.size(), x);
+      const bool is_text = v.size() < text.size() && text[v.size()];
+      if (is_text)
+        x = 0;
+      else if (ec != std::errc() || ptr != cell.data() + cell.size() || !std::isfinite(x))
+        throw InputError(path.string() + ":" + std::to_string(number) + ": bad number '" +
+                         std::string(cell) + "'");
+      v.push_back(x);
+      if (comma == std::string::npos) break;
+      start = comma + 1;
+    }
+    if (v.size() != csv.index.size())
+      throw InputError(path.string() + ":" + std::to_string(number) + ": " +
+                       std::to_string(v.size()) + " values, the header has " +
+                       std::to_string(csv.index.size()));
+    csv.rows.push_back(std::move(v));
+  }
+  return csv;
+}
+
+/// The robots r0, r1, ... of a header with r<i>_x, r<i>_y, r<i>_heading columns.
+int robot_columns(const Csv& csv) {
+  int n = 0;
+  while (csv.has("r" + std::to_string(n) + "_x")) ++n;
+  return n;
+}
+
+/// The recorded episodes of a run: files trajectories/episode_NNNN<suffix>.
+std::vector<std::uint64_t> recorded(const fs::path& dir, std::string_view suffix) {
+  std::vector<std::uint64_t> out;
+  if (!fs::is_directory(dir / "trajectories")) return out;
+  for (const auto& entry : fs::directory_iterator(dir / "trajectories")) {
+    const std::string name = entry.path().filename().string();
+    const std::string_view prefix = "episode_";
+    if (name.size() <= prefix.size() + suffix.size() || name.rfind(prefix, 0) != 0 ||
+        name.compare(name.size() - suffix.size(), suffix.size(), suffix) != 0)
+      continue;
+    const char* b = name.data() + prefix.size();
+    const char* end = name.data() + name.size() - suffix.size();
+    std::uint64_t e = 0;
+    const auto [ptr, ec] = std::from_chars(b, end, e);
+    if (ec == std::errc() && ptr == end) out.push_back(e);
+  }
+  std::sort(out.begin(), out.end());
+  return out;
+}
+
+std::string list_text(const std::vector<std::uint64_t>& xs) {
+  std::string s;
+  for (auto x : xs) s += (s.empty() ? "" : ", ") + std::to_string(x);
+  return s.empty() ? "none" : s;
+}
+
+/// The episodes of `list` (every recorded one when empty), each of them recorded.
+std::vector<std::uint64_t> wanted_episodes(const runs::RunFiles& run, const std::string& list,
+                                           const std::vector<std::uint64_t>& have) {
+  std::vector<std::uint64_t> wanted =
+      list.empty() ? have : runs::parse_episode_list(list, run.result.episodes);
+  for (auto e : wanted)
+    if (!std::binary_search(have.begin(), have.end(), e))
+      throw InputError(run.dir.string() + ": episode " + std::to_string(e) +
+                       " was not recorded (recorded: " + list_text(have) +
+                       "; train with --record-episodes to keep others)");
+  if (wanted.empty()) throw InputError(run.dir.string() + ": no recorded episodes to replay");
+  return wanted;
+}
+
+/// The robot of `team` nearest the ball: the holder when only the team is recorded.
+int nearest_of_team(const ReplayEpisode& ep, const std::vector<ReplayRobot>& robots,
+                    std::size_t row, int team) {
+  int best = -1;
+  double best_d = std::numeric_limits<double>::infinity();
+  for (std::size_t r = 0; r < robots.size(); ++r) {
+    if (robots[r].team != team) continue;
+    const double dx = ep.robots[r][row].x - ep.ball[row].x;
+    const double dy = ep.robots[r][row].y - ep.ball[row].y;
+    if (dx * dx + dy * dy < best_d) best_d = dx * dx + dy * dy, best = static_cast<int>(r);
+  }
+  return best;
+}
+
+/// Goals of a file that does not record them: the first row of each stay of the ball inside a
+/// goal pocket (behind a goal line, inside the mouth); a ball at +x is a goal of team 0.
+void goals_from_ball(const sim::FieldDef& f, ReplayEpisode& ep) {
+  bool inside = false;
+  for (std::size_t i = 0; i < ep.ball.size(); ++i) {
+    const sim::Vec2 b = ep.ball[i];
+    const bool in = std::abs(b.x) > 0.5 * f.length && std::abs(b.y) < 0.5 * f.goal.width;
+    if (in && !inside) ep.events.push_back({i, ReplayEventKind::kGoal, b.x > 0 ? 0 : 1});
+    inside = in;
+  }
+}
+
+/// Possession changes (to a team, not counted as steals) from the possession column.
+void possession_events(ReplayEpisode& ep, bool steals_recorded) {
+  int last = -1;
+  for (std::size_t i = 0; i < ep.possession.size(); ++i) {
+    const int p = ep.possession[i];
+    if (p >= 0 && p != last) {
+      const bool steal = last >= 0;  // straight from one team to the other
+      const bool already = std::any_of(ep.events.begin(), ep.events.end(), [&](const auto& e) {
+        return e.row == i && e.kind == ReplayEventKind::kSteal;
+      });
+      if (!already)
+        ep.events.push_back(
+            {i, steal && !steals_recorded ? ReplayEventKind::kSteal : ReplayEventKind::kPossession,
+             p});
+    }
+    if (p >= 0) last = p;
+  }
+}
+
+void sort_events(ReplayEpisode& ep) {
+  std::stable_sort(ep.events.begin(), ep.events.end(),
+                   [](const ReplayEvent& a, const ReplayEvent& b) { return a.row < b.row; });
+}
+
+/// A team trajectory (`episode_NNNN_team.csv` of shoot and confrontation runs).
+ReplayEpisode read_team_episode(const fs::path& path, const Replay& replay) {
+  const Csv csv = read_csv(path);
+  const std::size_t tick = csv.column("tick"), bx = csv.column("ball_x"), by = csv.column("ball_y");
+  const std::size_t pos = csv.column("possession_team"), steal = csv.column("steal_team"),
+                    goal = csv.column("goal_team");
+  const int n = robot_columns(csv);
+  if (n != static_cast<int>(replay.robots.size()))
+    throw InputError(path.string() + ":1: " + std::to_string(n) + " robots, the run has " +
+                     std::to_string(replay.robots.size()));
+  ReplayEpisode ep;
+  ep.robots.resize(static_cast<std::size_t>(n));
+  bool possession_recorded = false, events_recorded = false;
+  for (std::size_t r = 0; r < csv.rows.size(); ++r) {
+    const auto& v = csv.rows[r];
+    ep.ticks.push_back(static_cast<std::int64_t>(v[tick]));
+    ep.ball.push_back({v[bx], v[by]});
+    for (int k = 0; k < n; ++k) {
+      const std::string p = "r" + std::to_string(k);
+      ep.robots[static_cast<std::size_t>(k)].push_back(
+          {v[csv.column(p + "_x")], v[csv.column(p + "_y")], v[csv.column(p + "_heading")]});
+    }
+    const int p = csv.team(r, pos, "possession_team");
+    const int s = csv.team(r, steal, "steal_team");
+    const int g = csv.team(r, goal, "goal_team");
+    possession_recorded |= p >= 0;
+    events_recorded |= s >= 0 || g >= 0 || p >= 0;
+    ep.possession.push_back(p);
+    if (g >= 0) ep.events.push_back({r, ReplayEventKind::kGoal, g});
+    if (s >= 0) ep.events.push_back({r, ReplayEventKind::kSteal, s});
+  }
+  for (std::size_t r = 0; r < ep.ticks.size(); ++r)
+    ep.holder.push_back(
+        ep.possession[r] < 0 ? -1 : nearest_of_team(ep, replay.robots, r, ep.possession[r]));
+  if (!possession_recorded) ep.possession.clear(), ep.holder.clear();
+  if (!events_recorded) goals_from_ball(replay.world.field, ep);  // shoot runs record neither
+  possession_events(ep, true);
+  sort_events(ep);
+  return ep;
+}
+
+Replay read_simulation(const fs::path& dir, const std::string& episodes) {
+  if (!episodes.empty())
+    throw InputError("episode list '" + episodes + "': a simulation has one recording");
+  const fs::path snapshots = dir / "snapshots.csv";
+  if (!fs::exists(snapshots))
+    throw InputError(snapshots.string() +
+                     ": missing (the replay reads snapshots.csv: simulate with --format csv)");
+  Replay replay;
+  replay.world = worlds::load_world((dir / "config.yaml").string()).sim;
+  replay.kind = "simulate";
+  replay.title = replay.world.name + ": pitch simulate";
+  const Csv csv = read_csv(snapshots, {"fault"});
+  const int n = robot_columns(csv);
+  for (int k = 0; k < n; ++k) {
+    const std::size_t c = csv.column("r" + std::to_string(k) + "_team");
+    const int team =
+        csv.rows.empty() ? 0 : csv.team(0, c, ("r" + std::to_string(k) + "_team").c_str());
+    if (team < 0) throw InputError(snapshots.string() + ":2: robot without a team");
+    const auto& defs = replay.world.teams[static_cast<std::size_t>(team)].robots;
+    replay.robots.push_back(
+        {"r" + std::to_string(k), team, defs.empty() ? 0.075 : defs.front().size, kTeamRgb[team]});
+  }
+  ReplayEpisode ep;
+  ep.caption = "simulation, " + std::to_string(csv.rows.size()) + " snapshots";
+  ep.robots.resize(static_cast<std::size_t>(n));
+  const std::size_t tick = csv.column("tick"), bx = csv.column("ball_x"), by = csv.column("ball_y");
+  const std::size_t sh = csv.column("score_home"), sa = csv.column("score_away");
+  const std::size_t pr = csv.column("possession_robot"), pt = csv.column("possession_team");
+  double score[2] = {0, 0};
+  for (std::size_t r = 0; r < csv.rows.size(); ++r) {
+    const auto& v = csv.rows[r];
+    ep.ticks.push_back(static_cast<std::int64_t>(v[tick]));
+    ep.ball.push_back({v[bx], v[by]});
+    for (int k = 0; k < n; ++k) {
+      const std::string p = "r" + std::to_string(k);
+      ep.robots[static_cast<std::size_t>(k)].push_back(
+          {v[csv.column(p + "_x")], v[csv.column(p + "_y")], v[csv.column(p + "_heading")]});
+    }
+    ep.possession.push_back(csv.team(r, pt, "possession_team"));
+    const int holder = static_cast<int>(v[pr]);
+    if (holder < -1 || holder >= n)
+      throw InputError(snapshots.string() + ":" + std::to_string(r + 2) +
+                       ": possession_robot is no robot");
+    ep.holder.push_back(holder);
+    for (int t = 0; t < 2; ++t) {
+      const double now = v[t == 0 ? sh : sa];
+      if (now > score[t]) ep.events.push_back({r, ReplayEventKind::kGoal, t});
+      score[t] = now;
+    }
+  }
+  possession_events(ep, false);
+  sort_events(ep);
+  replay.episodes.push_back(std::move(ep));
+  return replay;
+}
+
+std::string decisions_caption(std::uint64_t e, const runs::MetricsColumns& m) {
+  std::string text = "episode " + std::to_string(e);
+  if (e >= 1 && e <= m.rows()) {
+    text += ": " + std::to_string(static_cast<long long>(m.at("steps")[e - 1])) + " decisions";
+    if (m.columns.count("optimal_steps"))
+      text +=
+          " (optimum " + std::to_string(static_cast<long long>(m.at("optimal_steps")[e - 1])) + ")";
+    text += m.at("success")[e - 1] != 0 ? ", ball found" : ", not found";
+  }
+  return text;
+}
+
+}  // namespace
+
+Replay read_replay(const fs::path& dir, const std::string& episodes) {
+  const fs::path manifest = dir / "manifest.json";
+  if (fs::exists(manifest)) {
+    const nlohmann::json m = runs::read_json(manifest);
+    if (m.is_object() && m.value("kind", "") == "simulate") return read_simulation(dir, episodes);
+  }
+  const runs::RunFiles run = runs::read_run(dir);
+  Replay replay;
+  replay.world = run.world.sim;
+  const auto kind = run.world.kind;
+  if (kind == worlds::ExperimentKind::kBallFinding) {
+    replay.kind = "ball_finding";
+    replay.grid_cols = run.world.ball_finding.grid.cols;
+    replay.grid_rows = run.world.ball_finding.grid.rows;
+    const auto& defs = run.world.sim.teams[0].robots;
+    replay.robots.push_back(
+        {"r0", 0, defs.empty() ? 0.075 : defs.front().size, kBallFindingAgentRgb});
+    const auto wanted = wanted_episodes(run, episodes, recorded(dir, ".csv"));
+    for (auto e : wanted) {
+      const runs::Trajectory t =
+          runs::read_trajectory(dir / "trajectories" / runs::episode_file_name(e));
+      ReplayEpisode ep;
+      ep.episode = e;
+      ep.caption = decisions_caption(e, run.metrics);
+      ep.ticks = t.ticks;
+      ep.ball = t.ball;
+      ep.robots.push_back(t.agent);
+      replay.episodes.push_back(std::move(ep));
+    }
+    const fs::path greedy = dir / "trajectories" / "greedy.csv";
+    if (fs::exists(greedy))
+      for (const auto& p : runs::read_trajectory(greedy).agent)
+        replay.ghost.push_back(p.position());
+    replay.title =
+        run.world.name + ": ball finding, " + std::to_string(run.result.episodes) + " episodes";
+    return replay;
+  }
+  if (kind != worlds::ExperimentKind::kShoot && kind != worlds::ExperimentKind::kConfrontation)
+    throw InputError(dir.string() + ": a run of this kind records no trajectories to replay");
+  replay.kind = kind == worlds::ExperimentKind::kShoot ? "shoot" : "confrontation";
+  const int home = kind == worlds::ExperimentKind::kConfrontation
+                       ? run.world.confrontation.team_size
+                       : static_cast<int>(run.world.sim.teams[0].robots.size());
+  // Team play builds its teams from experiment.team_size: 2 x team_size robots, home first.
+  const int all = kind == worlds::ExperimentKind::kConfrontation
+                      ? 2 * home
+                      : static_cast<int>(run.world.sim.teams[0].robots.size() +
+                                         run.world.sim.teams[1].robots.size());
+  for (int k = 0; k < all; ++k) {
+    const int team = k < home ? 0 : 1;
+    const auto& defs = run.world.sim.teams[static_cast<std::size_t>(team)].robots;
+    replay.robots.push_back(
+        {"r" + std::to_string(k), team, defs.empty() ? 0.075 : defs.front().size, kTeamRgb[team]});
+  }
+  const auto wanted = wanted_episodes(run, episodes, recorded(dir, "_team.csv"));
+  for (auto e : wanted) {
+    std::string name = runs::episode_file_name(e);
+    name = name.substr(0, name.size() - 4) + "_team.csv";
+    ReplayEpisode ep = read_team_episode(dir / "trajectories" / name, replay);
+    ep.episode = e;
+    ep.caption = "episode " + std::to_string(e);
+    replay.episodes.push_back(std::move(ep));
+  }
+  replay.title = run.world.name + ": " + (replay.kind == "shoot" ? "shooting" : "team play") +
+                 ", " + std::to_string(run.result.episodes) + " episodes";
+  return replay;
+}
+
+}  // namespace pitch::report
