@@ -8,3 +8,5 @@ foreach(module learning sim render agents worlds runs tools)
 endforeach()
 # The hostile-input corpus runs the pitch binary (tests/hostile/README.md).
 add_subdirectory(hostile)
+# replay.html and report.html in headless Chromium (tests/browser/README.md).
+add_subdirectory(browser)
