@@ -135,6 +135,17 @@ TEST(ReplayCli, TeamReplayCarriesEveryRecordedRowAndIsTheSameBytesForTheSameRun)
             0);
   EXPECT_EQ(slurp(out / "replay.html"), html);
   EXPECT_TRUE(fs::exists(out / "manifest.json"));
+
+  // A damaged trajectory file is a located error, and the page written before is kept.
+  const fs::path file = run / "trajectories" / "episode_0001_team.csv";
+  std::string csv = slurp(file);
+  const auto second_row = csv.find('\n', csv.find('\n') + 1) + 1;
+  csv.replace(csv.find(',', second_row) + 1, 1, "x");
+  std::ofstream(file) << csv;
+  const CommandResult bad = run_pitch("render " + run.string() + " --html");
+  EXPECT_EQ(bad.exit_code, 2);
+  EXPECT_NE(bad.err.find("episode_0001_team.csv:3: bad number"), std::string::npos) << bad.err;
+  EXPECT_EQ(slurp(run / "images" / "replay.html"), html);
 }
 
 TEST(ReplayCli, BadValuesAreRefusedWithExit2AndNothingWritten) {
