@@ -122,6 +122,11 @@ test("team: play advances the ticks; space pauses; arrows step one row", async (
   await page.keyboard.press("ArrowLeft");
   await page.keyboard.press("ArrowLeft");
   assert.equal((await page.evaluate(() => window.pitchReplay.state())).row, paused.row - 1);
+  // The play button, then space: the button does not keep the key (one toggle, not two).
+  await page.click("#play");
+  assert.equal((await page.evaluate(() => window.pitchReplay.state())).playing, true);
+  await page.keyboard.press("Space");
+  assert.equal((await page.evaluate(() => window.pitchReplay.state())).playing, false);
   const s = await page.evaluate(() => window.pitchReplay.stats());
   assert.ok(s.framesDrawn > 1, "frames were drawn while playing");
   await B.shot(page, "replay_team_played");

@@ -331,6 +331,10 @@
     requestAnimationFrame(frame);
   }
 
+  // Buttons and menus give the focus back, so that space and the arrows stay the player's keys.
+  document.querySelectorAll("button, select").forEach(function (el) {
+    el.addEventListener(el.tagName === "SELECT" ? "change" : "click", function () { el.blur(); });
+  });
   playButton.addEventListener("click", function () { play(); });
   document.getElementById("back").addEventListener("click", function () { play(false); setRow(st.row - 1); });
   document.getElementById("forward").addEventListener("click", function () { play(false); setRow(st.row + 1); });
