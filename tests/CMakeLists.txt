@@ -17,3 +17,5 @@ if(PITCH_BUILD_PYTHON)
   set_tests_properties(python_module PROPERTIES ENVIRONMENT
     "PYTHONPATH=${CMAKE_BINARY_DIR}/tools/python;PITCH_BIN=$<TARGET_FILE:pitch>;PYTHONDONTWRITEBYTECODE=1")
 endif()
+# replay.html and report.html in headless Chromium (tests/browser/README.md).
+add_subdirectory(browser)
