@@ -42,6 +42,10 @@ TEST(Comparisons, SingleDifference) {
   EXPECT_EQ(single_difference({{"a", "1"}, {"b", "2"}}, {{"a", "1"}, {"b", "3"}}), "b");
   EXPECT_EQ(single_difference({{"a", "1"}, {"b", "2"}}, {{"a", "2"}, {"b", "3"}}), "");
   EXPECT_EQ(single_difference({{"a", "1"}}, {{"a", "1"}}), "");
+  // Described by different factors (two sweeps): not one factor apart, whatever the values.
+  EXPECT_EQ(single_difference({{"algo", "sarsa"}, {"areas", "402"}}, {{"areas", "402"}}), "");
+  EXPECT_EQ(single_difference({{"areas", "402"}}, {{"algo", "sarsa"}, {"areas", "402"}}), "");
+  EXPECT_EQ(single_difference({{"a", "1"}}, {{"b", "1"}}), "");
 }
 
 TEST(Comparisons, ConstantSeriesIsNotTested) {

@@ -207,6 +207,38 @@ TEST(ReportCliTd0, PredictionIsNotComparedWithControl) {
             std::string::npos);
 }
 
+TEST(ReportCliProblems, TwoSweepsAreTwoProblems) {
+  // Two sweeps of one kind with the same factor and labels but other settings (other rewards,
+  // here the cliff's fall reward): two experiments, each configuration with its own 3 runs, and
+  // no comparison across them.
+  TempDir tmp("report_problems");
+  for (const char* name : {"a", "b"}) {
+    std::ofstream(tmp.path() / (std::string(name) + ".yaml"))
+        << "name: " << name << "\nworld: " PITCH_SOURCE_DIR "/worlds/gridworld/cliff.yaml\n"
+        << "set: {training.episodes: 20"
+        << (name[0] == 'b' ? ", experiment.rewards.cliff: -50" : "")
+        << "}\nvary:\n  algo:\n    key: learning.algo\n    values: [sarsa, q-learning]\n"
+           "seeds: [1, 2, 3]\n";
+    const CommandResult sweep =
+        run_pitch("sweep " + (tmp.path() / (std::string(name) + ".yaml")).string() +
+                  " --quiet --out " + (tmp.path() / name).string());
+    ASSERT_EQ(sweep.exit_code, 0) << sweep.err;
+  }
+  const CommandResult report =
+      run_pitch("report " + (tmp.path() / "a").string() + " " + (tmp.path() / "b").string() +
+                " --quiet --out " + (tmp.path() / "report").string());
+  ASSERT_EQ(report.exit_code, 0) << report.err;
+  const auto j = nlohmann::json::parse(slurp(tmp.path() / "report" / "report.json"));
+  ASSERT_EQ(j["experiments"].size(), 2u);
+  std::set<std::string> problems;
+  for (const auto& e : j["experiments"]) {
+    problems.insert(e["problem"].get<std::string>());
+    for (const auto& c : e["configs"]) EXPECT_EQ(c["n"].get<int>(), 3) << c.dump();
+    EXPECT_FALSE(e["comparisons"].empty());
+  }
+  EXPECT_EQ(problems, (std::set<std::string>{"a", "b"}));
+}
+
 TEST(ReportCliErrors, BadInputsAreOneLineExitTwo) {
   TempDir tmp("report_bad");
   fs::create_directories(tmp.path() / "empty");

@@ -45,20 +45,19 @@ std::vector<double> paired_differences(const ConfigSample& a, const ConfigSample
 
 std::string single_difference(const std::map<std::string, std::string>& a,
                               const std::map<std::string, std::string>& b) {
+  // Two configurations described by different factors (from two sweeps, say) differ in what
+  // those factors leave unsaid: never a single-factor difference.
+  if (a.size() != b.size()) return "";
   std::string diff;
   int n = 0;
   for (const auto& [k, v] : a) {
     const auto it = b.find(k);
-    if (it == b.end() || it->second != v) {
+    if (it == b.end()) return "";
+    if (it->second != v) {
       diff = k;
       ++n;
     }
   }
-  for (const auto& [k, v] : b)
-    if (a.find(k) == a.end()) {
-      diff = k;
-      ++n;
-    }
   return n == 1 ? diff : "";
 }
 

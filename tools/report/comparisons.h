@@ -51,8 +51,8 @@ struct FactorComparison {
   double constant_value = 0.0;  ///< that number
 };
 
-/// The labels and values of the two configurations that differ in exactly one factor, or ""
-/// when they differ in none or in more than one.
+/// The factor in which two configurations differ, when they are described by the same factors
+/// and differ in exactly one; "" otherwise (none, several, or different sets of factors).
 std::string single_difference(const std::map<std::string, std::string>& a,
                               const std::map<std::string, std::string>& b);
 

@@ -97,6 +97,9 @@ std::vector<ReportRun> load_report_runs(const std::vector<fs::path>& inputs,
                                    job.at("dir").dump() + " is not runs/" + id);
           ReportRun r = read_one(in / "runs" / id, id);
           r.config = job.at("config").get<std::string>();
+          r.problem = index.contains("sweep") && index["sweep"].is_string()
+                          ? index["sweep"].get<std::string>()
+                          : in.filename().string();
           for (const auto& [k, v] : job.at("values").items()) r.values[k] = v.get<std::string>();
           runs.push_back(std::move(r));
         } catch (const nlohmann::json::exception& e) {
@@ -125,8 +128,10 @@ std::vector<ReportExperiment> group_runs(const std::vector<ReportRun>& runs) {
   std::vector<ReportExperiment> out;
   for (const ReportRun& r : runs) {
     const std::string kind = worlds::kind_name(r.files.world.kind);
-    auto e = std::find_if(out.begin(), out.end(), [&](const auto& x) { return x.kind == kind; });
-    if (e == out.end()) e = out.insert(out.end(), ReportExperiment{kind, {}, {}, {}, {}});
+    auto e = std::find_if(out.begin(), out.end(),
+                          [&](const auto& x) { return x.kind == kind && x.problem == r.problem; });
+    if (e == out.end())
+      e = out.insert(out.end(), ReportExperiment{kind, r.problem, {}, {}, {}, {}});
     auto c = std::find_if(e->configs.begin(), e->configs.end(),
                           [&](const auto& x) { return x.label == r.config; });
     if (c == e->configs.end()) c = e->configs.insert(e->configs.end(), {r.config, r.values, {}});

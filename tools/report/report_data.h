@@ -13,8 +13,9 @@ namespace pitch::report {
 
 /// One training run as the report sees it.
 struct ReportRun {
-  std::string id;                             ///< job id (sweep) or the run directory's name
-  std::string config;                         ///< configuration label
+  std::string id;       ///< job id (sweep) or the run directory's name
+  std::string config;   ///< configuration label
+  std::string problem;  ///< the sweep it came from ("" for a run directory given alone)
   std::map<std::string, std::string> values;  ///< factor -> label
   runs::RunFiles files;
   runs::MetricsColumns metrics;
@@ -38,7 +39,12 @@ struct ReportConfig {
 
 /// One experiment kind present in the inputs.
 struct ReportExperiment {
-  std::string kind;                  ///< the world's experiment.kind
+  std::string kind;  ///< the world's experiment.kind
+  /// The sweep its runs came from ("" for run directories given alone): configurations of two
+  /// sweeps are two problems (another world, other rewards) and are never compared.
+  std::string problem;
+  /// A name for titles and file names: the kind, or the sweep's name.
+  std::string id() const { return problem.empty() ? kind : problem; }
   std::vector<std::string> factors;  ///< what the configurations differ in
   std::vector<ReportConfig> configs;
   std::vector<std::string> curves;  ///< metrics.csv columns drawn as learning curves
@@ -51,8 +57,8 @@ struct ReportExperiment {
 std::vector<ReportRun> load_report_runs(const std::vector<std::filesystem::path>& inputs,
                                         std::vector<std::string>& warnings);
 
-/// Groups runs by experiment kind, then configuration (in first-seen order), and picks the
-/// curves and figures each experiment has.
+/// Groups runs by problem (experiment kind and the sweep they came from), then configuration
+/// (in first-seen order), and picks the curves and figures each experiment has.
 std::vector<ReportExperiment> group_runs(const std::vector<ReportRun>& runs);
 
 /// The value of a figure for a run; NaN when the run lacks it. A run that never converged

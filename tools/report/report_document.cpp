@@ -363,7 +363,7 @@ std::string comparison_sentence(const Figure& f, const report::FactorComparison&
 void experiment_section(Doc& doc, render::Renderer& renderer, const ReportExperiment& e,
                         const std::vector<FigureComparisons>& comparisons, const fs::path& images,
                         nlohmann::json& out, bool quiet) {
-  doc.heading(2, "Experiment: " + e.kind);
+  doc.heading(2, "Experiment: " + e.kind + (e.problem.empty() ? "" : " (sweep " + e.problem + ")"));
   std::size_t runs = 0;
   for (const auto& c : e.configs) runs += c.runs.size();
   std::string factors;
@@ -402,14 +402,14 @@ void experiment_section(Doc& doc, render::Renderer& renderer, const ReportExperi
         "optimized SARSA runs K copies of every episode): each curve is drawn per episode (what "
         "the paper plots) and per environment step spent (what a user pays).");
   for (const auto& col : e.curves) {
-    const fs::path png = images / (e.kind + "_curve_" + col + ".png");
+    const fs::path png = images / (e.id() + "_curve_" + col + ".png");
     draw_curve(renderer, e, col, png);
-    doc.image(png, e.kind + ": " + col + " per episode, mean and 95% bootstrap CI over seeds");
+    doc.image(png, e.id() + ": " + col + " per episode, mean and 95% bootstrap CI over seeds");
     if (!quiet) std::cout << "  " << png.string() << "\n";
     if (unequal_data) {
-      const fs::path data = images / (e.kind + "_curve_" + col + "_per_env_step.png");
+      const fs::path data = images / (e.id() + "_curve_" + col + "_per_env_step.png");
       draw_curve(renderer, e, col, data, CurveAxis::kEnvironmentSteps);
-      doc.image(data, e.kind + ": " + col + " per environment step spent");
+      doc.image(data, e.id() + ": " + col + " per environment step spent");
       if (!quiet) std::cout << "  " << data.string() << "\n";
     }
   }
@@ -502,7 +502,7 @@ void experiment_section(Doc& doc, render::Renderer& renderer, const ReportExperi
   bool any = false;
   for (const auto& c : e.configs) {
     const ReportRun& rep = representative_run(c, primary);
-    const fs::path dir = images / (e.kind + "_" + rep.id);
+    const fs::path dir = images / (e.id() + "_" + rep.id);
     std::vector<fs::path> pics;
     for (const fs::path& p : trajectory_images(rep, dir)) {
       fs::create_directories(dir);
@@ -513,7 +513,7 @@ void experiment_section(Doc& doc, render::Renderer& renderer, const ReportExperi
     fs::create_directories(dir);
     const fs::path policy = dir / "policy_map.png";
     if (draw_policy_map(renderer, rep, policy)) pics.push_back(policy);
-    const fs::path heat = images / (e.kind + "_" + c.label + "_visits.png");
+    const fs::path heat = images / (e.id() + "_" + c.label + "_visits.png");
     if (draw_visit_heat_map(renderer, c, heat)) pics.push_back(heat);
     if (pics.empty()) continue;
     any = true;
@@ -602,7 +602,7 @@ nlohmann::json write_report(const ReportOptions& o) {
                 "their p-values are Holm-corrected as one family.");
   report["comparisons_in_family"] = family.size();
   for (std::size_t i = 0; i < experiments.size(); ++i) {
-    nlohmann::json ej = {{"kind", experiments[i].kind}};
+    nlohmann::json ej = {{"kind", experiments[i].kind}, {"problem", experiments[i].problem}};
     experiment_section(doc, renderer, experiments[i], comparisons[i], o.out / "images", ej,
                        o.quiet);
     report["experiments"].push_back(ej);

@@ -84,7 +84,7 @@ std::vector<CurveBand> curve_bands(const ReportExperiment& e, const std::string&
 void draw_curve(render::Renderer& r, const ReportExperiment& e, const std::string& column,
                 const fs::path& path, CurveAxis axis) {
   render::LinePlot plot;
-  plot.title = e.kind + ": " + axis_title(column) + " (mean and 95% bootstrap CI over seeds)";
+  plot.title = e.id() + ": " + axis_title(column) + " (mean and 95% bootstrap CI over seeds)";
   plot.x.title = axis == CurveAxis::kEpisodes ? "episode" : "environment steps spent (all copies)";
   plot.y.title = axis_title(column);
   double lo = std::numeric_limits<double>::infinity(), hi = 0.0;

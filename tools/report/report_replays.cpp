@@ -54,7 +54,7 @@ std::vector<ReportReplay> write_config_replays(const ReportExperiment& e, const 
     if (worst != best) picks.push_back({"worst", worst});
     for (const auto& [which, run] : picks) {
       const fs::path file =
-          out_dir / (file_part(e.kind) + "_" + file_part(c.label) + "_" + which + ".html");
+          out_dir / (file_part(e.id()) + "_" + file_part(c.label) + "_" + which + ".html");
       fs::create_directories(out_dir);
       write_replay(run->files.dir, "", file);
       out.push_back({c.label, which, run->id, figure_value(*run, primary), file});
