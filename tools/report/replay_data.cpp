@@ -103,32 +103,6 @@ int robot_columns(const Csv& csv) {
   return n;
 }
 
-/// The recorded episodes of a run: files trajectories/episode_NNNN<suffix>.
-std::vector<std::uint64_t> recorded(const fs::path& dir, std::string_view suffix) {
-  std::vector<std::uint64_t> out;
-  if (!fs::is_directory(dir / "trajectories")) return out;
-  for (const auto& entry : fs::directory_iterator(dir / "trajectories")) {
-    const std::string name = entry.path().filename().string();
-    const std::string_view prefix = "episode_";
-    if (name.size() <= prefix.size() + suffix.size() || name.rfind(prefix, 0) != 0 ||
-        name.compare(name.size() - suffix.size(), suffix.size(), suffix) != 0)
-      continue;
-    const char* b = name.data() + prefix.size();
-    const char* end = name.data() + name.size() - suffix.size();
-    std::uint64_t e = 0;
-    const auto [ptr, ec] = std::from_chars(b, end, e);
-    if (ec == std::errc() && ptr == end) out.push_back(e);
-  }
-  std::sort(out.begin(), out.end());
-  return out;
-}
-
-std::string list_text(const std::vector<std::uint64_t>& xs) {
-  std::string s;
-  for (auto x : xs) s += (s.empty() ? "" : ", ") + std::to_string(x);
-  return s.empty() ? "none" : s;
-}
-
 /// The episodes of `list` (every recorded one when empty), each of them recorded.
 std::vector<std::uint64_t> wanted_episodes(const runs::RunFiles& run, const std::string& list,
                                            const std::vector<std::uint64_t>& have) {
@@ -137,7 +111,7 @@ std::vector<std::uint64_t> wanted_episodes(const runs::RunFiles& run, const std:
   for (auto e : wanted)
     if (!std::binary_search(have.begin(), have.end(), e))
       throw InputError(run.dir.string() + ": episode " + std::to_string(e) +
-                       " was not recorded (recorded: " + list_text(have) +
+                       " was not recorded (recorded: " + runs::episode_list_text(have) +
                        "; train with --record-episodes to keep others)");
   if (wanted.empty()) throw InputError(run.dir.string() + ": no recorded episodes to replay");
   return wanted;
@@ -321,7 +295,7 @@ Replay read_replay(const fs::path& dir, const std::string& episodes) {
     const auto& defs = run.world.sim.teams[0].robots;
     replay.robots.push_back(
         {"r0", 0, defs.empty() ? 0.075 : defs.front().size, kBallFindingAgentRgb});
-    const auto wanted = wanted_episodes(run, episodes, recorded(dir, ".csv"));
+    const auto wanted = wanted_episodes(run, episodes, runs::recorded_episodes(dir, ".csv"));
     for (auto e : wanted) {
       const runs::Trajectory t =
           runs::read_trajectory(dir / "trajectories" / runs::episode_file_name(e));
@@ -358,7 +332,7 @@ Replay read_replay(const fs::path& dir, const std::string& episodes) {
     replay.robots.push_back(
         {"r" + std::to_string(k), team, defs.empty() ? 0.075 : defs.front().size, kTeamRgb[team]});
   }
-  const auto wanted = wanted_episodes(run, episodes, recorded(dir, "_team.csv"));
+  const auto wanted = wanted_episodes(run, episodes, runs::recorded_episodes(dir, "_team.csv"));
   for (auto e : wanted) {
     std::string name = runs::episode_file_name(e);
     name = name.substr(0, name.size() - 4) + "_team.csv";

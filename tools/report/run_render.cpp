@@ -1,8 +1,6 @@
 #include "tools/report/run_render.h"
 
 #include <algorithm>
-#include <charconv>
-#include <string_view>
 
 #include "render/render.h"
 #include "tools/report/confrontation_render.h"
@@ -18,33 +16,6 @@ using namespace pitch::runs;  // NOLINT(google-build-using-namespace): the run f
 namespace {
 
 namespace fs = std::filesystem;
-
-/// The 1-based episodes that have a trajectory file in the run.
-std::vector<std::uint64_t> recorded_episodes(const fs::path& dir) {
-  std::vector<std::uint64_t> out;
-  if (!fs::is_directory(dir / "trajectories")) return out;
-  for (const auto& entry : fs::directory_iterator(dir / "trajectories")) {
-    const std::string name = entry.path().filename().string();
-    // episode_NNNN.csv (not episode_NNNN_areas.csv)
-    const std::string_view prefix = "episode_", suffix = ".csv";
-    if (name.size() <= prefix.size() + suffix.size() || name.rfind(prefix, 0) != 0 ||
-        name.compare(name.size() - suffix.size(), suffix.size(), suffix) != 0)
-      continue;
-    const char* b = name.data() + prefix.size();
-    const char* end = name.data() + name.size() - suffix.size();
-    std::uint64_t e = 0;
-    const auto [ptr, ec] = std::from_chars(b, end, e);
-    if (ec == std::errc() && ptr == end) out.push_back(e);
-  }
-  std::sort(out.begin(), out.end());
-  return out;
-}
-
-std::string list_text(const std::vector<std::uint64_t>& xs) {
-  std::string s;
-  for (auto x : xs) s += (s.empty() ? "" : ", ") + std::to_string(x);
-  return s.empty() ? "none" : s;
-}
 
 render::Scene base_scene(const worlds::World& w, const RenderRunOptions& o) {
   render::FieldStyle style;
@@ -101,14 +72,14 @@ std::vector<fs::path> render_ball_finding(const RunFiles& run, const RenderRunOp
   const fs::path greedy_file = run.dir / "trajectories" / "greedy.csv";
   if (!fs::exists(greedy_file))  // written by every finished ball-finding run
     throw runs::InputError(greedy_file.string() + ": missing (summary.json says the run finished)");
-  const auto recorded = recorded_episodes(run.dir);
+  const auto recorded = runs::recorded_episodes(run.dir);
   const std::uint64_t total = run.result.episodes;
   std::vector<std::uint64_t> wanted =
       o.episodes.empty() ? recorded : parse_episode_list(o.episodes, total);
   for (auto e : wanted)
     if (!std::binary_search(recorded.begin(), recorded.end(), e))
       throw runs::InputError(run.dir.string() + ": episode " + std::to_string(e) +
-                             " was not recorded (recorded: " + list_text(recorded) +
+                             " was not recorded (recorded: " + episode_list_text(recorded) +
                              "; train with --record-episodes to keep others)");
   const MetricsColumns metrics = read_metrics(run.dir / "metrics.csv");
   // Every file is read and checked before the first image is written.

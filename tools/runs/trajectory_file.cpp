@@ -3,6 +3,7 @@
 #include <cmath>
 #include <type_traits>
 
+#include <algorithm>
 #include <charconv>
 #include <cstdio>
 #include <sstream>
@@ -102,6 +103,33 @@ Trajectory read_trajectory(const std::filesystem::path& path) {
     }
   }
   return t;
+}
+
+std::vector<std::uint64_t> recorded_episodes(const std::filesystem::path& dir,
+                                             std::string_view suffix) {
+  std::vector<std::uint64_t> out;
+  if (!std::filesystem::is_directory(dir / "trajectories")) return out;
+  for (const auto& entry : std::filesystem::directory_iterator(dir / "trajectories")) {
+    const std::string name = entry.path().filename().string();
+    const std::string_view prefix = "episode_";
+    if (name.size() <= prefix.size() + suffix.size() || name.rfind(prefix, 0) != 0 ||
+        name.compare(name.size() - suffix.size(), suffix.size(), suffix) != 0)
+      continue;
+    // episode_0001_areas.csv is not an episode of suffix ".csv": the number must end there.
+    const char* b = name.data() + prefix.size();
+    const char* end = name.data() + name.size() - suffix.size();
+    std::uint64_t e = 0;
+    const auto [ptr, ec] = std::from_chars(b, end, e);
+    if (ec == std::errc() && ptr == end) out.push_back(e);
+  }
+  std::sort(out.begin(), out.end());
+  return out;
+}
+
+std::string episode_list_text(const std::vector<std::uint64_t>& episodes) {
+  std::string s;
+  for (auto x : episodes) s += (s.empty() ? "" : ", ") + std::to_string(x);
+  return s.empty() ? "none" : s;
 }
 
 }  // namespace pitch::runs

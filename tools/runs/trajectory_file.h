@@ -5,6 +5,7 @@
 #include <cstdint>
 #include <filesystem>
 #include <string>
+#include <string_view>
 #include <vector>
 
 #include "sim/types.h"
@@ -29,5 +30,13 @@ Trajectory read_trajectory(const std::filesystem::path& path);
 
 /// `trajectories/episode_0001.csv` for 1-based episode 1.
 std::string episode_file_name(std::uint64_t episode);
+
+/// The 1-based episodes with a file `trajectories/episode_NNNN<suffix>` in run directory `dir`
+/// (".csv": the agent's trajectories, "_team.csv": team play's), ascending.
+std::vector<std::uint64_t> recorded_episodes(const std::filesystem::path& dir,
+                                             std::string_view suffix = ".csv");
+
+/// "1, 10, 20" (or "none"), for messages that list recorded episodes.
+std::string episode_list_text(const std::vector<std::uint64_t>& episodes);
 
 }  // namespace pitch::runs
