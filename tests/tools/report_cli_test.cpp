@@ -239,6 +239,32 @@ TEST(ReportCliProblems, TwoSweepsAreTwoProblems) {
   EXPECT_EQ(problems, (std::set<std::string>{"a", "b"}));
 }
 
+TEST(ReportCliBaselines, FixedPoliciesAreShownNotCompared) {
+  // The shooter's random and scripted goal rates are the same for every configuration by
+  // design: the report shows them beside the learned one and compares only the learned figures.
+  TempDir tmp("report_baselines");
+  std::ofstream(tmp.path() / "s.yaml")
+      << "name: b\nworld: " PITCH_SOURCE_DIR
+         "/worlds/shoot_vs_keeper.yaml\n"
+         "set: {training.episodes: 10, experiment.eval_episodes: 4}\n"
+         "vary:\n  algo:\n    key: learning.algo\n    values: [sarsa, q-learning]\n"
+         "seeds: [1, 2, 3]\n";
+  const CommandResult sweep =
+      run_pitch("sweep " + (tmp.path() / "s.yaml").string() + " --quiet --jobs 2 --out " +
+                (tmp.path() / "sweep").string());
+  ASSERT_EQ(sweep.exit_code, 0) << sweep.err;
+  const CommandResult report = run_pitch("report " + (tmp.path() / "sweep").string() +
+                                         " --quiet --out " + (tmp.path() / "report").string());
+  ASSERT_EQ(report.exit_code, 0) << report.err;
+  const auto j = nlohmann::json::parse(slurp(tmp.path() / "report" / "report.json"));
+  std::set<std::string> compared;
+  for (const auto& cmp : j["experiments"][0]["comparisons"]) compared.insert(cmp["figure"]);
+  EXPECT_TRUE(compared.count("goal_rate_greedy"));
+  EXPECT_FALSE(compared.count("goal_rate_random"));
+  EXPECT_FALSE(compared.count("goal_rate_scripted"));
+  EXPECT_TRUE(j["experiments"][0]["configs"][0]["figures"].contains("goal_rate_random"));
+}
+
 TEST(ReportCliErrors, BadInputsAreOneLineExitTwo) {
   TempDir tmp("report_bad");
   fs::create_directories(tmp.path() / "empty");

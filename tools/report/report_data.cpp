@@ -166,8 +166,8 @@ std::vector<ReportExperiment> group_runs(const std::vector<ReportRun>& runs) {
           !(any.files.summary.contains(name) &&
             (any.files.summary[name].is_number() || any.files.summary[name].is_null())))
         continue;
-      e.figures.push_back(
-          {name, f->lower_is_better, !from_metrics && !f->derived, f->censored, f->wall_clock});
+      e.figures.push_back({name, f->lower_is_better, !from_metrics && !f->derived, f->censored,
+                           f->wall_clock, f->baseline});
     }
     if (e.figures.empty())
       throw runs::InputError(any.files.dir.string() + ": no figure of kind '" + spec.name +

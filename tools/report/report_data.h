@@ -28,6 +28,7 @@ struct Figure {
   bool from_summary = true;  ///< a summary.json key (else computed from metrics.csv)
   bool censored = false;     ///< a "time to" figure (runs::FigureSpec::censored)
   bool wall_clock = false;   ///< a wall-clock figure, not compared (runs::FigureSpec)
+  bool baseline = false;     ///< a fixed policy's figure, shown, not compared (runs::FigureSpec)
 };
 
 /// One configuration: its runs (one per seed).

@@ -260,11 +260,12 @@ bool is_td0(const ReportConfig& c) {
 }
 
 /// Every single-factor comparison of an experiment, per figure (wall-clock figures left out:
-/// they measure the machine as much as the method).
+/// they measure the machine as much as the method; baselines too: a fixed policy's figure is
+/// the same for every configuration).
 std::vector<FigureComparisons> comparisons_of(const ReportExperiment& e) {
   std::vector<FigureComparisons> out;
   for (const Figure& f : e.figures) {
-    if (f.wall_clock) continue;
+    if (f.wall_clock || f.baseline) continue;
     std::vector<report::ConfigSample> samples;
     for (const ReportConfig& c : e.configs) {
       report::ConfigSample sample{c.label, c.values, {}, {}};

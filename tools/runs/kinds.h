@@ -28,6 +28,9 @@ struct FigureSpec {
   bool wall_clock = false;
   /// Computed by the report from other figures (not a summary.json key).
   bool derived = false;
+  /// A fixed policy's figure (a random or scripted team on the same evaluation episodes), shown
+  /// beside the learned one: the same for every configuration by design, so not compared.
+  bool baseline = false;
 };
 
 /// One experiment kind.
