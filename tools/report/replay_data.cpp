@@ -1,6 +1,7 @@
 #include "tools/report/replay_data.h"
 
 #include <algorithm>
+#include <array>
 #include <charconv>
 #include <cmath>
 #include <limits>
@@ -167,10 +168,33 @@ void sort_events(ReplayEpisode& ep) {
                    [](const ReplayEvent& a, const ReplayEvent& b) { return a.row < b.row; });
 }
 
+/// The columns of tick, ball and every robot's pose in a team or snapshot file.
+struct PoseColumns {
+  std::size_t tick = 0, bx = 0, by = 0;
+  std::vector<std::array<std::size_t, 3>> robots;  ///< x, y, heading of r0, r1, ...
+};
+
+PoseColumns pose_columns(const Csv& csv, int robots) {
+  PoseColumns c{csv.column("tick"), csv.column("ball_x"), csv.column("ball_y"), {}};
+  for (int k = 0; k < robots; ++k) {
+    const std::string p = "r" + std::to_string(k);
+    c.robots.push_back({csv.column(p + "_x"), csv.column(p + "_y"), csv.column(p + "_heading")});
+  }
+  return c;
+}
+
+/// Appends row `r`'s tick, ball and robot poses to `ep` (ep.robots sized to the robots).
+void append_poses(const Csv& csv, const PoseColumns& c, std::size_t r, ReplayEpisode& ep) {
+  const auto& v = csv.rows[r];
+  ep.ticks.push_back(static_cast<std::int64_t>(v[c.tick]));
+  ep.ball.push_back({v[c.bx], v[c.by]});
+  for (std::size_t k = 0; k < c.robots.size(); ++k)
+    ep.robots[k].push_back({v[c.robots[k][0]], v[c.robots[k][1]], v[c.robots[k][2]]});
+}
+
 /// A team trajectory (`episode_NNNN_team.csv` of shoot and confrontation runs).
 ReplayEpisode read_team_episode(const fs::path& path, const Replay& replay) {
   const Csv csv = read_csv(path);
-  const std::size_t tick = csv.column("tick"), bx = csv.column("ball_x"), by = csv.column("ball_y");
   const std::size_t pos = csv.column("possession_team"), steal = csv.column("steal_team"),
                     goal = csv.column("goal_team");
   const int n = robot_columns(csv);
@@ -179,16 +203,10 @@ ReplayEpisode read_team_episode(const fs::path& path, const Replay& replay) {
                      std::to_string(replay.robots.size()));
   ReplayEpisode ep;
   ep.robots.resize(static_cast<std::size_t>(n));
+  const PoseColumns columns = pose_columns(csv, n);
   bool possession_recorded = false, events_recorded = false;
   for (std::size_t r = 0; r < csv.rows.size(); ++r) {
-    const auto& v = csv.rows[r];
-    ep.ticks.push_back(static_cast<std::int64_t>(v[tick]));
-    ep.ball.push_back({v[bx], v[by]});
-    for (int k = 0; k < n; ++k) {
-      const std::string p = "r" + std::to_string(k);
-      ep.robots[static_cast<std::size_t>(k)].push_back(
-          {v[csv.column(p + "_x")], v[csv.column(p + "_y")], v[csv.column(p + "_heading")]});
-    }
+    append_poses(csv, columns, r, ep);
     const int p = csv.team(r, pos, "possession_team");
     const int s = csv.team(r, steal, "steal_team");
     const int g = csv.team(r, goal, "goal_team");
@@ -233,19 +251,13 @@ Replay read_simulation(const fs::path& dir, const std::string& episodes) {
   ReplayEpisode ep;
   ep.caption = "simulation, " + std::to_string(csv.rows.size()) + " snapshots";
   ep.robots.resize(static_cast<std::size_t>(n));
-  const std::size_t tick = csv.column("tick"), bx = csv.column("ball_x"), by = csv.column("ball_y");
+  const PoseColumns columns = pose_columns(csv, n);
   const std::size_t sh = csv.column("score_home"), sa = csv.column("score_away");
   const std::size_t pr = csv.column("possession_robot"), pt = csv.column("possession_team");
   double score[2] = {0, 0};
   for (std::size_t r = 0; r < csv.rows.size(); ++r) {
     const auto& v = csv.rows[r];
-    ep.ticks.push_back(static_cast<std::int64_t>(v[tick]));
-    ep.ball.push_back({v[bx], v[by]});
-    for (int k = 0; k < n; ++k) {
-      const std::string p = "r" + std::to_string(k);
-      ep.robots[static_cast<std::size_t>(k)].push_back(
-          {v[csv.column(p + "_x")], v[csv.column(p + "_y")], v[csv.column(p + "_heading")]});
-    }
+    append_poses(csv, columns, r, ep);
     ep.possession.push_back(csv.team(r, pt, "possession_team"));
     const int holder = static_cast<int>(v[pr]);
     if (holder < -1 || holder >= n)
