@@ -32,6 +32,16 @@ BallFindingDef random_placement(int cols) {
   return def;
 }
 
+/// 1602 areas, the agent two cells left of the ball (cells 8 and 10 of row 20).
+BallFindingDef two_cells_from_ball() {
+  BallFindingDef d = fixed(40);
+  const AreaGrid g = make_area_grid(sim::FieldDef{}, d.grid);
+  const sim::Vec2 start = area_centre(g, cell_area(g, 8, 20));
+  d.agent_start = {start.x, start.y, 0.0};
+  d.ball_position = area_centre(g, cell_area(g, 10, 20));
+  return d;
+}
+
 /// Everything observable about one episode.
 struct Trace {
   std::vector<std::uint32_t> states;
@@ -132,12 +142,8 @@ TEST(BallFinding, StepRewardTruncationAndMetrics) {
 }
 
 TEST(BallFinding, FindingTheBallEndsTheEpisodeWithTheFoundReward) {
-  BallFindingDef d = fixed(40);
+  BallFindingDef d = two_cells_from_ball();
   const AreaGrid g = make_area_grid(sim::FieldDef{}, d.grid);
-  const sim::Vec2 ball = area_centre(g, cell_area(g, 10, 20));
-  const sim::Vec2 start = area_centre(g, cell_area(g, 8, 20));
-  d.agent_start = {start.x, start.y, 0.0};
-  d.ball_position = ball;
   BallFindingEnv env(platform(), d);
   learning::Rng rng(1);
   env.reset(rng);
@@ -161,12 +167,7 @@ TEST(BallFinding, ShapingIsGammaPhiNextMinusPhi) {
   // Phi(s) = -c * (cells to the ball): two cells away, a move closer earns
   // step + c (2 - gamma * 1), a stay step + c (2 - gamma * 2) < step, finding the ball
   // found + c (1 - 0) (Phi = 0 in the terminal state).
-  BallFindingDef d = fixed(40);
-  const AreaGrid g = make_area_grid(sim::FieldDef{}, d.grid);
-  const sim::Vec2 ball = area_centre(g, cell_area(g, 10, 20));
-  const sim::Vec2 start = area_centre(g, cell_area(g, 8, 20));
-  d.agent_start = {start.x, start.y, 0.0};
-  d.ball_position = ball;
+  BallFindingDef d = two_cells_from_ball();
   d.progress_reward = 0.5;
   d.shaping_gamma = 0.9;
   BallFindingEnv env(platform(), d);
