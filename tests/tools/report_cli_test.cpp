@@ -47,6 +47,9 @@ TEST_F(ReportCli, HasEverySection) {
   for (const char* s : {"# pitch decision report",
                         "## Experiment: ball_finding",
                         "### Learning curves",
+                        "### Performance profiles",
+                        "performance profile of converged_episode",
+                        "performance profile of decisions_to_convergence",
                         "### Comparison",
                         "### Comparisons, one factor at a time",
                         "### Trajectories, policy maps",
@@ -263,6 +266,49 @@ TEST(ReportCliBaselines, FixedPoliciesAreShownNotCompared) {
   EXPECT_FALSE(compared.count("goal_rate_random"));
   EXPECT_FALSE(compared.count("goal_rate_scripted"));
   EXPECT_TRUE(j["experiments"][0]["configs"][0]["figures"].contains("goal_rate_random"));
+}
+
+TEST(ReportCliProfiles, ThresholdShareCountsTheRunsPastIt) {
+  // Team play's goal difference has a natural threshold, 0 (the home team wins): the report
+  // quotes the share of runs above it, which must be the count of the runs' own figures.
+  TempDir tmp("report_profiles");
+  std::ofstream(tmp.path() / "s.yaml")
+      << "name: p\nworld: " PITCH_SOURCE_DIR
+         "/worlds/confrontation_2v2.yaml\n"
+         "set: {training.episodes: 3, experiment.eval_episodes: 3}\n"
+         "vary:\n  algo:\n    key: learning.algo\n    values: [sarsa, optimized-sarsa]\n"
+         "seeds: [1, 2, 3, 4]\n";
+  const CommandResult sweep =
+      run_pitch("sweep " + (tmp.path() / "s.yaml").string() + " --quiet --jobs 2 --out " +
+                (tmp.path() / "sweep").string());
+  ASSERT_EQ(sweep.exit_code, 0) << sweep.err;
+  const CommandResult report = run_pitch("report " + (tmp.path() / "sweep").string() +
+                                         " --quiet --out " + (tmp.path() / "report").string());
+  ASSERT_EQ(report.exit_code, 0) << report.err;
+  const auto j = nlohmann::json::parse(slurp(tmp.path() / "report" / "report.json"));
+  const auto& e = j["experiments"][0];
+  ASSERT_TRUE(e["profiles"].contains("goal_difference")) << e["profiles"].dump();
+  std::map<std::string, std::pair<int, int>> above;  // config -> (runs above 0, runs)
+  for (const auto& run : j["runs"]) {
+    const auto summary =
+        nlohmann::json::parse(slurp(fs::path(run["dir"].get<std::string>()) / "summary.json"));
+    auto& [k, n] = above[run["config"].get<std::string>()];
+    k += summary["goal_difference"].get<double>() > 0.0;
+    ++n;
+  }
+  ASSERT_EQ(above.size(), 2u);
+  for (const auto& [config, kn] : above) {
+    const auto& p = e["profiles"]["goal_difference"][config];
+    EXPECT_DOUBLE_EQ(p["share"].get<double>(), double(kn.first) / kn.second) << config;
+    EXPECT_EQ(p["threshold"].get<double>(), 0.0);
+    EXPECT_LE(p["ci"][0].get<double>(), p["share"].get<double>());
+    EXPECT_GE(p["ci"][1].get<double>(), p["share"].get<double>());
+    EXPECT_GE(p["ci"][0].get<double>(), 0.0);
+    EXPECT_LE(p["ci"][1].get<double>(), 1.0);
+  }
+  EXPECT_NE(
+      slurp(tmp.path() / "report" / "report.md").find("Share of runs with goal_difference above 0"),
+      std::string::npos);
 }
 
 TEST(ReportCliErrors, BadInputsAreOneLineExitTwo) {

@@ -171,6 +171,39 @@ TEST(Bootstrap, StratifiedKeepsEachStratumsSize) {
 // R, survival package: survfit(Surv(time, status) ~ x, data = aml) prints
 //   x=Maintained    n 11  events 7  median 31  0.95LCL 18  0.95UCL NA
 //   x=Nonmaintained n 12  events 11 median 23  0.95LCL  8  0.95UCL NA
+TEST(Bootstrap, PerformanceProfileBandIsBinomialAndMonotone) {
+  // 20 runs, 10 above the threshold: each replicate's share is Binomial(20, 0.5) / 20, whose
+  // 2.5% and 97.5% quantiles are 0.30 and 0.70 (binom.ppf). Every replicate's profile falls
+  // with the threshold, so do the band's ends; past the largest value share and band are 0.
+  std::vector<double> x;
+  for (int i = 1; i <= 20; ++i) x.push_back(i);
+  const std::vector<double> tau = {0.0, 5.5, 10.5, 15.5, 25.0};
+  BootstrapOptions o;
+  o.resamples = 4000;
+  o.seed = 7;
+  const ProfileEstimate p = performance_profile_ci(x, tau, false, o);
+  EXPECT_EQ(p.share, performance_profile(x, tau));
+  EXPECT_NEAR(p.lower[2], 0.30, 0.051);
+  EXPECT_NEAR(p.upper[2], 0.70, 0.051);
+  EXPECT_EQ(p.lower[0], 1.0);
+  EXPECT_EQ(p.upper[0], 1.0);
+  EXPECT_EQ(p.lower[4], 0.0);
+  EXPECT_EQ(p.upper[4], 0.0);
+  for (std::size_t i = 0; i < tau.size(); ++i) {
+    EXPECT_LE(p.lower[i], p.share[i]);
+    EXPECT_GE(p.upper[i], p.share[i]);
+    if (i > 0) {
+      EXPECT_LE(p.lower[i], p.lower[i - 1]);
+      EXPECT_LE(p.upper[i], p.upper[i - 1]);
+    }
+  }
+  // Lower is better: the share at or below, and runs that never got there (+inf) never count.
+  x.push_back(std::numeric_limits<double>::infinity());
+  const ProfileEstimate q = performance_profile_ci(x, tau, true, o);
+  EXPECT_DOUBLE_EQ(q.share[4], 20.0 / 21.0);
+  EXPECT_LT(q.upper[4], 1.0 + 1e-12);
+}
+
 TEST(KaplanMeier, MatchesRSurvfitOnTheAmlData) {
   const std::vector<TimeToEvent> maintained{{9, true},   {13, true},  {13, false}, {18, true},
                                             {23, true},  {28, false}, {31, true},  {34, true},

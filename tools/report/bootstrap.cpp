@@ -163,4 +163,23 @@ Estimate probability_of_improvement_ci(std::span<const double> x, std::span<cons
       options);
 }
 
+ProfileEstimate performance_profile_ci(std::span<const double> x,
+                                       std::span<const double> thresholds, bool lower_is_better,
+                                       const BootstrapOptions& options) {
+  ProfileEstimate out;
+  for (double tau : thresholds) {
+    const double t[] = {tau};
+    const Estimate e = bootstrap(
+        x,
+        [&](std::span<const double> v) {
+          return performance_profile(v, t, lower_is_better).front();
+        },
+        options);
+    out.share.push_back(e.value);
+    out.lower.push_back(e.ci.lo);
+    out.upper.push_back(e.ci.hi);
+  }
+  return out;
+}
+
 }  // namespace pitch::report

@@ -72,6 +72,17 @@ Estimate probability_of_improvement_ci(std::span<const double> x, std::span<cons
                                        bool lower_is_better = false,
                                        const BootstrapOptions& options = {});
 
+/// A performance profile (report::performance_profile) with a pointwise bootstrap band: every
+/// threshold's share and interval come from the same replicates (one seed), so the band is that
+/// of one resampled profile, and it stays in [0, 1].
+struct ProfileEstimate {
+  std::vector<double> share, lower, upper;  ///< one per threshold
+};
+ProfileEstimate performance_profile_ci(std::span<const double> x,
+                                       std::span<const double> thresholds,
+                                       bool lower_is_better = false,
+                                       const BootstrapOptions& options = {});
+
 /// The q-quantile (0 <= q <= 1) of a sorted sample with linear interpolation between order
 /// statistics (Hyndman-Fan type 7, numpy's default); NaN when empty.
 double quantile_sorted(std::span<const double> sorted, double q);

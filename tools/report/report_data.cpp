@@ -166,8 +166,9 @@ std::vector<ReportExperiment> group_runs(const std::vector<ReportRun>& runs) {
           !(any.files.summary.contains(name) &&
             (any.files.summary[name].is_number() || any.files.summary[name].is_null())))
         continue;
+      // A profile of "final X" would repeat that of X: only summary figures get one.
       e.figures.push_back({name, f->lower_is_better, !from_metrics && !f->derived, f->censored,
-                           f->wall_clock, f->baseline});
+                           f->wall_clock, f->baseline, f->profile && !from_metrics, f->threshold});
     }
     if (e.figures.empty())
       throw runs::InputError(any.files.dir.string() + ": no figure of kind '" + spec.name +

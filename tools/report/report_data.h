@@ -3,6 +3,7 @@
 #pragma once
 
 #include <filesystem>
+#include <limits>
 #include <map>
 #include <string>
 #include <vector>
@@ -29,6 +30,8 @@ struct Figure {
   bool censored = false;     ///< a "time to" figure (runs::FigureSpec::censored)
   bool wall_clock = false;   ///< a wall-clock figure, not compared (runs::FigureSpec)
   bool baseline = false;     ///< a fixed policy's figure, shown, not compared (runs::FigureSpec)
+  bool profile = false;      ///< its performance profile is drawn (runs::FigureSpec)
+  double threshold = std::numeric_limits<double>::quiet_NaN();  ///< runs::FigureSpec::threshold
 };
 
 /// One configuration: its runs (one per seed).

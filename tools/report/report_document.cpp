@@ -361,6 +361,49 @@ std::string comparison_sentence(const Figure& f, const report::FactorComparison&
   return t;
 }
 
+/// The performance profiles of the figures that have one, and the share of runs better than
+/// each natural threshold (into `out["profiles"]`).
+void profiles_section(Doc& doc, render::Renderer& renderer, const ReportExperiment& e,
+                      const fs::path& images, nlohmann::json& out, bool quiet) {
+  std::vector<const Figure*> profiled;
+  for (const auto& f : e.figures)
+    if (f.profile) profiled.push_back(&f);
+  if (profiled.empty()) return;
+  doc.heading(3, "Performance profiles");
+  doc.paragraph(
+      "A performance profile (Agarwal et al. 2021) draws a figure's whole distribution over "
+      "seeds instead of one summary: for each value, the share of runs at or better than it, "
+      "with a 95% percentile bootstrap band (500 seeded resamples; one set of resamples for the "
+      "whole curve). A curve above another everywhere is better at every quantile.");
+  nlohmann::json pj = nlohmann::json::object();
+  for (const Figure* f : profiled) {
+    const fs::path png = images / (e.id() + "_profile_" + f->name + ".png");
+    if (!draw_performance_profile(renderer, e, *f, png)) continue;
+    doc.image(png, e.id() + ": performance profile of " + f->name);
+    if (!quiet) std::cout << "  " << png.string() << "\n";
+    if (!std::isfinite(f->threshold)) continue;
+    const double tau[] = {f->threshold};
+    std::string shares;
+    for (const auto& c : e.configs) {
+      const std::vector<double> xs = profile_sample(c, *f);
+      if (xs.empty()) continue;
+      report::BootstrapOptions o;
+      o.resamples = kResamples;
+      o.seed = 0x9F0F11E;
+      const report::ProfileEstimate p =
+          report::performance_profile_ci(xs, tau, f->lower_is_better, o);
+      shares += (shares.empty() ? "" : "; ") + c.label + " " + num(p.share[0]) + " " +
+                ci_text({p.lower[0], p.upper[0]});
+      pj[f->name][c.label] = {
+          {"threshold", f->threshold}, {"share", p.share[0]}, {"ci", {p.lower[0], p.upper[0]}}};
+    }
+    doc.paragraph("Share of runs with " + f->name +
+                  (f->lower_is_better ? " at or below " : " above ") + num(f->threshold) + ": " +
+                  shares + ".");
+  }
+  out["profiles"] = pj;
+}
+
 void experiment_section(Doc& doc, render::Renderer& renderer, const ReportExperiment& e,
                         const std::vector<FigureComparisons>& comparisons, const fs::path& images,
                         nlohmann::json& out, bool quiet) {
@@ -414,6 +457,8 @@ void experiment_section(Doc& doc, render::Renderer& renderer, const ReportExperi
       if (!quiet) std::cout << "  " << data.string() << "\n";
     }
   }
+
+  profiles_section(doc, renderer, e, images, out, quiet);
 
   doc.heading(3, "Comparison");
   if (unequal_data) {

@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <cmath>
 #include <limits>
+#include <sstream>
 
 #include "agents/area_grid.h"
 #include "learning/rng.h"
@@ -114,6 +115,91 @@ void draw_curve(render::Renderer& r, const ReportExperiment& e, const std::strin
       for (double& v : s.lower) v = std::max(v, lo * 0.5);  // a band may reach below 0
   }
   render_png(r, render::plot_scene(plot, 900, 540), path);
+}
+
+std::vector<double> profile_sample(const ReportConfig& config, const Figure& f) {
+  std::vector<double> xs;
+  for (const ReportRun* run : config.runs) {
+    const double v = figure_value(*run, f);
+    if (std::isnan(v)) continue;
+    if (f.censored && !converged(*run))
+      xs.push_back(f.lower_is_better ? std::numeric_limits<double>::infinity()
+                                     : -std::numeric_limits<double>::infinity());
+    else
+      xs.push_back(v);
+  }
+  return xs;
+}
+
+std::vector<double> profile_thresholds(const ReportExperiment& e, const Figure& f) {
+  std::vector<double> t;
+  for (const ReportConfig& c : e.configs)
+    for (double v : profile_sample(c, f))
+      if (std::isfinite(v)) t.push_back(v);
+  if (std::isfinite(f.threshold)) t.push_back(f.threshold);
+  std::sort(t.begin(), t.end());
+  t.erase(std::unique(t.begin(), t.end()), t.end());
+  return t;
+}
+
+bool draw_performance_profile(render::Renderer& r, const ReportExperiment& e, const Figure& f,
+                              const fs::path& path) {
+  std::vector<double> taus = profile_thresholds(e, f);
+  if (taus.empty()) return false;
+  // A margin either side, so the first and last steps (and a threshold at the edge) show.
+  const double pad = taus.size() > 1 ? 0.05 * (taus.back() - taus.front()) : 1.0;
+  taus.insert(taus.begin(), taus.front() - pad);
+  taus.push_back(taus.back() + pad);
+  render::LinePlot plot;
+  plot.title = e.id() + ": performance profile of " + f.name + " (95% bootstrap band)";
+  plot.x.title = f.name + (f.censored ? " (runs that never converged are never counted)" : "");
+  plot.y.title =
+      f.lower_is_better ? "share of runs at or below the value" : "share of runs above the value";
+  plot.y.min = 0.0;
+  plot.y.max = 1.0;
+  plot.legend = f.lower_is_better ? render::Corner::kBottomRight : render::Corner::kTopRight;
+  // A profile is a step function: each share holds from its threshold to the next one.
+  const auto steps = [&](const std::vector<double>& y, std::vector<double>& sx,
+                         std::vector<double>& sy) {
+    for (std::size_t i = 0; i < taus.size(); ++i) {
+      if (i > 0) {
+        sx.push_back(taus[i]);
+        sy.push_back(y[i - 1]);
+      }
+      sx.push_back(taus[i]);
+      sy.push_back(y[i]);
+    }
+  };
+  for (const ReportConfig& c : e.configs) {
+    const std::vector<double> xs = profile_sample(c, f);
+    if (xs.empty()) continue;
+    report::BootstrapOptions o;
+    o.resamples = 500;
+    o.seed = 0x9F0F11E;
+    const report::ProfileEstimate p =
+        report::performance_profile_ci(xs, taus, f.lower_is_better, o);
+    render::Series s;
+    s.label = c.label + " (n=" + std::to_string(xs.size()) + ")";
+    std::vector<double> unused;
+    steps(p.share, s.x, s.y);
+    steps(p.lower, unused, s.lower);
+    unused.clear();
+    steps(p.upper, unused, s.upper);
+    plot.series.push_back(std::move(s));
+  }
+  if (std::isfinite(f.threshold)) {
+    render::Series line;
+    std::ostringstream label;
+    label << "threshold " << f.threshold;
+    line.label = label.str();
+    line.x = {f.threshold, f.threshold};
+    line.y = {0.0, 1.0};
+    line.color = render::Color{0.47f, 0.47f, 0.47f, 1.0f};
+    line.width_px = 1.0;
+    plot.series.push_back(std::move(line));
+  }
+  render_png(r, render::plot_scene(plot, 900, 540), path);
+  return true;
 }
 
 bool draw_policy_map(render::Renderer& r, const ReportRun& run, const fs::path& path) {

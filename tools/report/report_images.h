@@ -33,6 +33,21 @@ enum class CurveAxis { kEpisodes, kEnvironmentSteps };
 void draw_curve(render::Renderer& r, const ReportExperiment& e, const std::string& column,
                 const std::filesystem::path& path, CurveAxis axis = CurveAxis::kEpisodes);
 
+/// The values of figure `f` of a configuration's runs that a performance profile counts:
+/// runs without the figure are left out; a censored run (never converged) holds a value past
+/// every threshold.
+std::vector<double> profile_sample(const ReportConfig& config, const Figure& f);
+
+/// The thresholds of `f`'s profile in experiment `e`: every distinct measured value of its
+/// runs (censored placeholders left out), sorted, and the figure's natural threshold.
+std::vector<double> profile_thresholds(const ReportExperiment& e, const Figure& f);
+
+/// Draws the performance profile of `f` (a step curve per configuration: the share of runs at
+/// or better than each value, with a 95% bootstrap band; the natural threshold as a grey line)
+/// to `path`; false (nothing drawn) when no run has a measured value.
+bool draw_performance_profile(render::Renderer& r, const ReportExperiment& e, const Figure& f,
+                              const std::filesystem::path& path);
+
 /// Draws the greedy action of every cell for the ball's area from the run's q.qtable; false
 /// (nothing drawn) when the run is not ball finding.
 bool draw_policy_map(render::Renderer& r, const ReportRun& run, const std::filesystem::path& path);

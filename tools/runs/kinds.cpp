@@ -23,7 +23,7 @@ const std::vector<FigureSpec>& common_figures() {
       {.name = "decisions_per_second", .lower_is_better = false, .wall_clock = true},
       {.name = "physics_steps_per_second", .lower_is_better = false, .wall_clock = true},
       {.name = "seconds_to_convergence", .censored = true, .derived = true},
-      {.name = "decisions_to_convergence", .censored = true, .derived = true}};
+      {.name = "decisions_to_convergence", .censored = true, .derived = true, .profile = true}};
   return f;
 }
 
@@ -55,7 +55,7 @@ const std::vector<KindSpec>& experiment_kinds() {
        {{"greedy_steps", true, -1.0},
         {"greedy_success", false},
         {"greedy_optimal", false},
-        {.name = "converged_episode", .censored = true},
+        {.name = "converged_episode", .censored = true, .profile = true},
         {"optimal_steps", true},
         {"physics_time", true},
         {"physics_seconds", true},
@@ -69,7 +69,7 @@ const std::vector<KindSpec>& experiment_kinds() {
       {ExperimentKind::kShoot,
        "shoot",
        make_shoot_experiment,
-       {{"goal_rate_greedy", false},
+       {{.name = "goal_rate_greedy", .lower_is_better = false, .profile = true},
         {.name = "goal_rate_random", .lower_is_better = false, .baseline = true},
         {.name = "goal_rate_scripted", .lower_is_better = false, .baseline = true},
         {"training_goals", false},
@@ -94,10 +94,13 @@ const std::vector<KindSpec>& experiment_kinds() {
       {ExperimentKind::kConfrontation,
        "confrontation",
        make_confrontation_experiment,
-       {{"goal_difference", false},
+       {{.name = "goal_difference", .lower_is_better = false, .profile = true, .threshold = 0.0},
         {.name = "goal_difference_random", .lower_is_better = false, .baseline = true},
         {.name = "goal_difference_scripted", .lower_is_better = false, .baseline = true},
-        {"possession_ratio_home", false},
+        {.name = "possession_ratio_home",
+         .lower_is_better = false,
+         .profile = true,
+         .threshold = 0.5},
         {.name = "possession_ratio_home_random", .lower_is_better = false, .baseline = true},
         {.name = "possession_ratio_home_scripted", .lower_is_better = false, .baseline = true},
         {"possession_ratio_away", true},

@@ -31,6 +31,12 @@ struct FigureSpec {
   /// A fixed policy's figure (a random or scripted team on the same evaluation episodes), shown
   /// beside the learned one: the same for every configuration by design, so not compared.
   bool baseline = false;
+  /// The report draws the figure's performance profile (the share of runs at or better than
+  /// each value, Agarwal et al. 2021) with a 95% bootstrap band.
+  bool profile = false;
+  /// A natural threshold of the figure, marked on its profile and quoted as the share of runs
+  /// better than it (goal difference 0: the team wins); NaN: none.
+  double threshold = std::numeric_limits<double>::quiet_NaN();
 };
 
 /// One experiment kind.
