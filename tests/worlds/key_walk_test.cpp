@@ -215,8 +215,9 @@ const std::vector<Gap>& known_gaps() {
       // Every robot entry needs `start` (worlds/sim_reader.cpp), but the experiments place
       // their robots themselves: ball finding at experiment.agent.start, shoot the attacker at
       // the ball and the keeper on its line, confrontation in its formation (also at every
-      // kick-off). Refusing it needs `start` optional in experiment worlds and the shipped
-      // worlds without it.
+      // kick-off). `pitch simulate` of the same world does place the robots there (it runs
+      // world.sim as written), so the key cannot be refused at load without knowing the
+      // command (docs/world_format.md).
       {"ball_finding", "teams.home.robots.0.start", kStartWhy},
       {"ball_finding+optimized", "teams.home.robots.0.start", kStartWhy},
       {"shoot", "teams.home.robots.0.start", kStartWhy},
