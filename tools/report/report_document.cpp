@@ -4,6 +4,7 @@
 #include <cmath>
 #include <cstdio>
 #include <iostream>
+#include <limits>
 #include <map>
 #include <sstream>
 
@@ -303,6 +304,7 @@ std::string strength_of(const report::FactorComparison& c) {
 /// One sentence on one comparison of a goal's figure.
 std::string comparison_sentence(const Figure& f, const report::FactorComparison& c,
                                 nlohmann::json& out) {
+  const double nan = std::numeric_limits<double>::quiet_NaN();
   const std::string strength = strength_of(c);
   out = {{"figure", f.name},
          {"factor", c.factor},
@@ -320,8 +322,8 @@ std::string comparison_sentence(const Figure& f, const report::FactorComparison&
          {"test", c.paired ? "wilcoxon_signed_rank" : "mann_whitney_u"},
          {"p_value", c.p_value},
          {"holm_p", c.p_holm},
-         {"minimum_detectable_difference", c.mdd},
-         {"seeds_needed", c.seeds_needed},
+         {"minimum_detectable_difference", f.censored ? nan : c.mdd},
+         {"seeds_needed", f.censored ? nan : c.seeds_needed},
          {"evidence", strength}};
   std::string t =
       c.factor + " " + c.level_a + " vs " + c.level_b + " (" + fixed_text(c.fixed) + "): ";
@@ -508,7 +510,8 @@ void experiment_section(Doc& doc, render::Renderer& renderer, const ReportExperi
                           num(c.mean_difference.value) + " " + ci_text(c.mean_difference.ci)
                     : std::string("- (unpaired)"),
            std::string(c.paired ? "signed-rank " : "U ") + pval(c.p_value), pval(c.p_holm),
-           num(c.mdd)});
+           // Power figures are about means, which censored placeholders would distort.
+           fc.figure->censored ? std::string("-") : num(c.mdd)});
       nlohmann::json j;
       sentences[&c] = comparison_sentence(*fc.figure, c, j);
       pairs.push_back(j);
