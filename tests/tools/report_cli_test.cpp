@@ -72,6 +72,9 @@ TEST_F(ReportCli, HasEverySection) {
   for (const char* s : {"<h3>Recommendation</h3>", "data:image/png;base64,", "<table>"})
     EXPECT_NE(html.find(s), std::string::npos) << s;
   EXPECT_EQ(html.find("src=\"images/"), std::string::npos) << "images are embedded";
+  // Every run finds the ball in every episode: a constant series is a sentence, not a plot.
+  EXPECT_NE(md.find("success: every episode of every run gives 1 (not drawn)."), std::string::npos);
+  EXPECT_EQ(md.find("curve_success.png"), std::string::npos);
   // Optimized SARSA spends K = 4 copies of every episode: the curves are drawn per environment
   // step too.
   for (const char* s : {"curve_steps.png", "curve_steps_per_env_step.png", "policy_map.png",

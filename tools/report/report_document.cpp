@@ -6,6 +6,7 @@
 #include <iostream>
 #include <limits>
 #include <map>
+#include <optional>
 #include <sstream>
 
 #include "render/render.h"
@@ -363,6 +364,21 @@ std::string comparison_sentence(const Figure& f, const report::FactorComparison&
   return t;
 }
 
+/// The value every episode of every run of `e` has in `column`, or nullopt when they differ.
+std::optional<double> constant_column(const ReportExperiment& e, const std::string& column) {
+  std::optional<double> value;
+  for (const auto& c : e.configs)
+    for (const ReportRun* r : c.runs) {
+      const auto it = r->metrics.columns.find(column);
+      if (it == r->metrics.columns.end()) return std::nullopt;
+      for (double v : it->second) {
+        if (!value) value = v;
+        if (!(v == *value)) return std::nullopt;
+      }
+    }
+  return value;
+}
+
 /// The performance profiles of the figures that have one, and the share of runs better than
 /// each natural threshold (into `out["profiles"]`).
 void profiles_section(Doc& doc, render::Renderer& renderer, const ReportExperiment& e,
@@ -379,6 +395,11 @@ void profiles_section(Doc& doc, render::Renderer& renderer, const ReportExperime
       "whole curve). A curve above another everywhere is better at every quantile.");
   nlohmann::json pj = nlohmann::json::object();
   for (const Figure* f : profiled) {
+    if (const std::vector<double> t = profile_thresholds(e, *f);
+        t.size() == 1 && !std::isfinite(f->threshold)) {
+      doc.paragraph(f->name + ": every measured run gives " + num(t[0]) + " (not drawn).");
+      continue;
+    }
     const fs::path png = images / (e.id() + "_profile_" + f->name + ".png");
     if (!draw_performance_profile(renderer, e, *f, png)) continue;
     doc.image(png, e.id() + ": performance profile of " + f->name);
@@ -448,6 +469,11 @@ void experiment_section(Doc& doc, render::Renderer& renderer, const ReportExperi
         "optimized SARSA runs K copies of every episode): each curve is drawn per episode (what "
         "the paper plots) and per environment step spent (what a user pays).");
   for (const auto& col : e.curves) {
+    // A constant series is a sentence, not a plot.
+    if (const std::optional<double> v = constant_column(e, col)) {
+      doc.paragraph(col + ": every episode of every run gives " + num(*v) + " (not drawn).");
+      continue;
+    }
     const fs::path png = images / (e.id() + "_curve_" + col + ".png");
     draw_curve(renderer, e, col, png);
     doc.image(png, e.id() + ": " + col + " per episode, mean and 95% bootstrap CI over seeds");
