@@ -184,23 +184,38 @@ TEST_F(ReportCli, ComparesOnlyConfigurationsThatDifferInOneFactor) {
   }
 }
 
+/// Writes `sweep_yaml` as s.yaml in `tmp`, sweeps it (2 jobs) and reports on it; report.json,
+/// or null with a test failure naming the command that failed.
+nlohmann::json sweep_and_report(const TempDir& tmp, const std::string& sweep_yaml) {
+  std::ofstream(tmp.path() / "s.yaml") << sweep_yaml;
+  const CommandResult sweep =
+      run_pitch("sweep " + (tmp.path() / "s.yaml").string() + " --quiet --jobs 2 --out " +
+                (tmp.path() / "sweep").string());
+  if (sweep.exit_code != 0) {
+    ADD_FAILURE() << "pitch sweep: " << sweep.err;
+    return nullptr;
+  }
+  const CommandResult report = run_pitch("report " + (tmp.path() / "sweep").string() +
+                                         " --quiet --out " + (tmp.path() / "report").string());
+  if (report.exit_code != 0) {
+    ADD_FAILURE() << "pitch report: " << report.err;
+    return nullptr;
+  }
+  return nlohmann::json::parse(slurp(tmp.path() / "report" / "report.json"));
+}
+
 TEST(ReportCliTd0, PredictionIsNotComparedWithControl) {
   // A gridworld sweep over sarsa, q-learning and td0: sarsa vs q-learning is an algorithm
   // comparison; td0 (state-value prediction) is compared with neither and the report says why.
   TempDir tmp("report_td0");
-  std::ofstream(tmp.path() / "s.yaml")
-      << "name: t\nworld: " PITCH_SOURCE_DIR
-         "/worlds/gridworld/cliff.yaml\n"
-         "set: {training.episodes: 30}\n"
-         "vary:\n  algo:\n    key: learning.algo\n    values: [sarsa, q-learning, td0]\n"
-         "seeds: [1, 2, 3]\n";
-  const CommandResult sweep = run_pitch("sweep " + (tmp.path() / "s.yaml").string() +
-                                        " --quiet --out " + (tmp.path() / "sweep").string());
-  ASSERT_EQ(sweep.exit_code, 0) << sweep.err;
-  const CommandResult report = run_pitch("report " + (tmp.path() / "sweep").string() +
-                                         " --quiet --out " + (tmp.path() / "report").string());
-  ASSERT_EQ(report.exit_code, 0) << report.err;
-  const auto j = nlohmann::json::parse(slurp(tmp.path() / "report" / "report.json"));
+  const auto j =
+      sweep_and_report(tmp, "name: t\nworld: " PITCH_SOURCE_DIR
+                            "/worlds/gridworld/cliff.yaml\n"
+                            "set: {training.episodes: 30}\n"
+                            "vary:\n  algo:\n    key: learning.algo\n    values: [sarsa, "
+                            "q-learning, td0]\n"
+                            "seeds: [1, 2, 3]\n");
+  ASSERT_FALSE(j.is_null());
   std::size_t compared = 0;
   for (const auto& e : j["experiments"])
     for (const auto& cmp : e["comparisons"]) {
@@ -249,20 +264,14 @@ TEST(ReportCliBaselines, FixedPoliciesAreShownNotCompared) {
   // The shooter's random and scripted goal rates are the same for every configuration by
   // design: the report shows them beside the learned one and compares only the learned figures.
   TempDir tmp("report_baselines");
-  std::ofstream(tmp.path() / "s.yaml")
-      << "name: b\nworld: " PITCH_SOURCE_DIR
-         "/worlds/shoot_vs_keeper.yaml\n"
-         "set: {training.episodes: 10, experiment.eval_episodes: 4}\n"
-         "vary:\n  algo:\n    key: learning.algo\n    values: [sarsa, q-learning]\n"
-         "seeds: [1, 2, 3]\n";
-  const CommandResult sweep =
-      run_pitch("sweep " + (tmp.path() / "s.yaml").string() + " --quiet --jobs 2 --out " +
-                (tmp.path() / "sweep").string());
-  ASSERT_EQ(sweep.exit_code, 0) << sweep.err;
-  const CommandResult report = run_pitch("report " + (tmp.path() / "sweep").string() +
-                                         " --quiet --out " + (tmp.path() / "report").string());
-  ASSERT_EQ(report.exit_code, 0) << report.err;
-  const auto j = nlohmann::json::parse(slurp(tmp.path() / "report" / "report.json"));
+  const auto j =
+      sweep_and_report(tmp, "name: b\nworld: " PITCH_SOURCE_DIR
+                            "/worlds/shoot_vs_keeper.yaml\n"
+                            "set: {training.episodes: 10, experiment.eval_episodes: 4}\n"
+                            "vary:\n  algo:\n    key: learning.algo\n    values: [sarsa, "
+                            "q-learning]\n"
+                            "seeds: [1, 2, 3]\n");
+  ASSERT_FALSE(j.is_null());
   std::set<std::string> compared;
   for (const auto& cmp : j["experiments"][0]["comparisons"]) compared.insert(cmp["figure"]);
   EXPECT_TRUE(compared.count("goal_rate_greedy"));
@@ -275,20 +284,14 @@ TEST(ReportCliProfiles, ThresholdShareCountsTheRunsPastIt) {
   // Team play's goal difference has a natural threshold, 0 (the home team wins): the report
   // quotes the share of runs above it, which must be the count of the runs' own figures.
   TempDir tmp("report_profiles");
-  std::ofstream(tmp.path() / "s.yaml")
-      << "name: p\nworld: " PITCH_SOURCE_DIR
-         "/worlds/confrontation_2v2.yaml\n"
-         "set: {training.episodes: 3, experiment.eval_episodes: 3}\n"
-         "vary:\n  algo:\n    key: learning.algo\n    values: [sarsa, optimized-sarsa]\n"
-         "seeds: [1, 2, 3, 4]\n";
-  const CommandResult sweep =
-      run_pitch("sweep " + (tmp.path() / "s.yaml").string() + " --quiet --jobs 2 --out " +
-                (tmp.path() / "sweep").string());
-  ASSERT_EQ(sweep.exit_code, 0) << sweep.err;
-  const CommandResult report = run_pitch("report " + (tmp.path() / "sweep").string() +
-                                         " --quiet --out " + (tmp.path() / "report").string());
-  ASSERT_EQ(report.exit_code, 0) << report.err;
-  const auto j = nlohmann::json::parse(slurp(tmp.path() / "report" / "report.json"));
+  const auto j =
+      sweep_and_report(tmp, "name: p\nworld: " PITCH_SOURCE_DIR
+                            "/worlds/confrontation_2v2.yaml\n"
+                            "set: {training.episodes: 3, experiment.eval_episodes: 3}\n"
+                            "vary:\n  algo:\n    key: learning.algo\n    values: [sarsa, "
+                            "optimized-sarsa]\n"
+                            "seeds: [1, 2, 3, 4]\n");
+  ASSERT_FALSE(j.is_null());
   const auto& e = j["experiments"][0];
   ASSERT_TRUE(e["profiles"].contains("goal_difference")) << e["profiles"].dump();
   std::map<std::string, std::pair<int, int>> above;  // config -> (runs above 0, runs)
