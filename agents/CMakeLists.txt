@@ -12,7 +12,8 @@ add_library(pitch_agents
   shoot_eval.cpp
   confrontation.cpp
   macro_action.cpp
-  scripted_drivers.cpp)
+  scripted_drivers.cpp
+  wheel_control.cpp)
 add_library(pitch::agents ALIAS pitch_agents)
 target_include_directories(pitch_agents PUBLIC ${CMAKE_SOURCE_DIR})
 target_link_libraries(pitch_agents PUBLIC pitch::sim)

@@ -130,23 +130,60 @@ std::uint32_t BallFindingEnv::reset(learning::Rng& rng) {
   return state();
 }
 
+void BallFindingEnv::check_running(const char* what) const {
+  if (episode_.done)
+    throw std::logic_error(std::string("pitch::agents::BallFindingEnv::") + what +
+                           ": the episode has ended; reset()");
+}
+
+bool BallFindingEnv::after_physics_step(const sim::MatchState& s, int steps_in_epoch) {
+  if (record_every_ > 0 && steps_in_epoch % record_every_ == 0) record(s);
+  return area_of(grid_, s.robots[0].pose.position()) == area_of(grid_, s.ball.position);
+}
+
 learning::Step BallFindingEnv::step(std::uint32_t action, learning::Rng& rng) {
   (void)rng;
-  if (episode_.done)
-    throw std::logic_error("pitch::agents::BallFindingEnv::step: the episode has ended; reset()");
+  check_running("step");
   if (action >= static_cast<std::uint32_t>(kNumGridActions))
     throw std::invalid_argument("pitch::agents::BallFindingEnv::step: action " +
                                 std::to_string(action) + " out of range");
 
   int steps_in_epoch = 0;
   const StepHook found = [this, &steps_in_epoch](const sim::MatchState& s) {
-    ++steps_in_epoch;
-    if (record_every_ > 0 && steps_in_epoch % record_every_ == 0) record(s);
-    return area_of(grid_, s.robots[0].pose.position()) == area_of(grid_, s.ball.position);
+    return after_physics_step(s, ++steps_in_epoch);
   };
   const auto act = static_cast<GridAction>(action);
   const EpochOutcome out = run_macro_action(match_, 0, grid_, def_.epoch, act, drive_, found);
+  action_path_.push_back(act);
+  return finish_decision(out);
+}
 
+learning::Step BallFindingEnv::step_wheels(sim::WheelCommand wheels, int physics_steps) {
+  check_running("step_wheels");
+  require(physics_steps >= 1, "step_wheels: physics_steps must be at least 1");
+  EpochOutcome out;
+  out.start_area = out.target_area = agent_area_;
+  wheels.kick = false;
+  commands_.assign(static_cast<std::size_t>(match_.robot_count()), sim::WheelCommand{});
+  commands_[0] = wheels;
+  out.fault = match_.state().fault;
+  while (out.fault == sim::Fault::kNone && out.physics_steps < physics_steps) {
+    const sim::MatchState& s = match_.step(commands_);
+    ++out.physics_steps;
+    out.fault = s.fault;
+    if (out.fault == sim::Fault::kNone && after_physics_step(s, out.physics_steps)) {
+      out.stopped = true;
+      break;
+    }
+  }
+  return finish_decision(out);
+}
+
+int BallFindingEnv::default_physics_steps() const {
+  return stay_steps(def_.epoch, match_.def().physics.dt);
+}
+
+learning::Step BallFindingEnv::finish_decision(const EpochOutcome& out) {
   const sim::MatchState& s = match_.state();
   if (path_ticks_.back() != s.tick) record(s);
   const int ball_before = ball_area_;
@@ -154,7 +191,6 @@ learning::Step BallFindingEnv::step(std::uint32_t action, learning::Rng& rng) {
   ball_area_ = area_of(grid_, s.ball.position);
   area_path_.push_back(agent_area_);
   ball_area_path_.push_back(ball_area_);
-  action_path_.push_back(act);
 
   ++episode_.decisions;
   ++total_decisions_;

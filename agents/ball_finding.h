@@ -17,6 +17,7 @@
 #include "agents/ball_finding_def.h"
 #include "agents/drive_controller.h"
 #include "agents/macro_action.h"
+#include "agents/wheel_control.h"
 #include "learning/environment.h"
 #include "learning/rng.h"
 #include "sim/match.h"
@@ -41,8 +42,9 @@ struct BallFindingEpisode {
   bool truncated = false;
 };
 
-/// The ball-finding environment over its own sim::Match.
-class BallFindingEnv : public learning::Environment {
+/// The ball-finding environment over its own sim::Match; also driven by wheel speeds
+/// (WheelControl: the continuous mode, with the same rewards, shaping and ends as step()).
+class BallFindingEnv : public learning::Environment, public WheelControl {
  public:
   /// Builds the match for `world` (copied; a home robot is added if the home team has none, and
   /// kick-off resets after goals are switched off so a ball pushed into a goal stays there) and
@@ -60,6 +62,18 @@ class BallFindingEnv : public learning::Environment {
   std::uint32_t reset(learning::Rng& rng) override;
   /// Runs one macro-action through the physics (rng is not used: physics is deterministic).
   learning::Step step(std::uint32_t action, learning::Rng& rng) override;
+  /// One decision of wheel speeds for physics_steps steps (WheelControl); ends early when the
+  /// robot reaches the ball's area or on a fault. The state index, the reward (step_reward, or
+  /// found_reward, plus the shaping term on the areas before and after) and the ends are
+  /// step()'s; the decision is no move (epoch_success_share counts macro moves only) and adds
+  /// nothing to action_path().
+  learning::Step step_wheels(sim::WheelCommand wheels, int physics_steps) override;
+  /// Robot 0 (the learner).
+  std::span<const int> observed_robots() const override { return kObserved; }
+  /// The match.
+  const sim::Match& controlled_match() const override { return match_; }
+  /// stay_steps(epoch, dt): the stay epoch's physics steps.
+  int default_physics_steps() const override;
   /// optimal_steps, physics_steps, physics_time, epoch_success_share, ball_area_changes, faults.
   void episode_metrics(learning::Metrics& out) const override;
   /// The names episode_metrics() appends.
@@ -86,7 +100,7 @@ class BallFindingEnv : public learning::Environment {
   const std::vector<int>& area_path() const { return area_path_; }
   /// The ball's area at reset and after every decision.
   const std::vector<int>& ball_area_path() const { return ball_area_path_; }
-  /// The action of every decision.
+  /// The action of every macro-action decision.
   const std::vector<GridAction>& action_path() const { return action_path_; }
 
   /// Decisions since construction (all episodes).
@@ -97,8 +111,15 @@ class BallFindingEnv : public learning::Environment {
   std::uint64_t total_faults() const { return total_faults_; }
 
  private:
+  static constexpr int kObserved[] = {0};
+
   void place(learning::Rng& rng);
   void record(const sim::MatchState& state);
+  void check_running(const char* what) const;
+  /// Records every record_every-th step of a decision; true when agent and ball share an area.
+  bool after_physics_step(const sim::MatchState& s, int steps_in_epoch);
+  /// The bookkeeping, reward and ends of a decision that ran (step and step_wheels).
+  learning::Step finish_decision(const EpochOutcome& out);
 
   BallFindingDef def_;
   sim::Match match_;
@@ -115,6 +136,7 @@ class BallFindingEnv : public learning::Environment {
   std::vector<int> area_path_;
   std::vector<int> ball_area_path_;
   std::vector<GridAction> action_path_;
+  std::vector<sim::WheelCommand> commands_;  ///< step_wheels' commands, one per robot
   std::uint64_t total_decisions_ = 0;
   std::uint64_t total_physics_steps_ = 0;
   std::uint64_t total_faults_ = 0;

@@ -2,10 +2,13 @@
 
 #include <array>
 #include <cmath>
+#include <functional>
 #include <numbers>
 #include <optional>
 #include <stdexcept>
+#include <string>
 
+#include "agents/macro_action.h"
 #include "sim/field.h"
 
 namespace pitch::agents {
@@ -137,14 +140,12 @@ std::uint32_t ShootEnv::reset(learning::Rng& rng) {
 
 learning::Step ShootEnv::step(std::uint32_t action, learning::Rng& rng) {
   (void)rng;
-  if (episode_.done)
-    throw std::logic_error("pitch::agents::ShootEnv::step: episode ended; reset()");
+  check_running("step");
   if (action >= 5)
     throw std::invalid_argument("pitch::agents::ShootEnv::step: action out of range");
 
   const bool had_ball = has_ball();
   const sim::MatchState& s0 = match_.state();
-  const std::array<int, 2> score0 = s0.score;
   std::optional<BallAction> ball_action;
   std::optional<GridMove> move;
   if (had_ball) {
@@ -182,12 +183,43 @@ learning::Step ShootEnv::step(std::uint32_t action, learning::Rng& rng) {
     ++episode_.moves;
   }
 
+  return run_decision(
+      [&](const sim::MatchState& s) {
+        return ball_action ? ball_action->command(s) : move->command(s);
+      },
+      [&](const sim::MatchState& n, int) {
+        return ball_action ? ball_action->done() : (move->done() || n.possession.robot == 0);
+      });
+}
+
+learning::Step ShootEnv::step_wheels(sim::WheelCommand wheels, int physics_steps) {
+  check_running("step_wheels");
+  require(physics_steps >= 1, "step_wheels: physics_steps must be at least 1");
+  wheels.kick = false;
+  return run_decision(
+      [wheels](const sim::MatchState&) { return wheels; },
+      [physics_steps](const sim::MatchState&, int steps) { return steps >= physics_steps; });
+}
+
+int ShootEnv::default_physics_steps() const {
+  return stay_steps(def_.epoch, match_.def().physics.dt);
+}
+
+void ShootEnv::check_running(const char* what) const {
+  if (episode_.done)
+    throw std::logic_error(std::string("pitch::agents::ShootEnv::") + what +
+                           ": episode ended; reset()");
+}
+
+learning::Step ShootEnv::run_decision(const AttackerCommand& attacker, const EpochDone& done) {
+  const bool had_ball = has_ball();
+  const std::array<int, 2> score0 = match_.state().score;
   std::array<sim::WheelCommand, 2> cmd{};
   bool saved = false;
   int steps = 0;
   for (;;) {
     const sim::MatchState& s = match_.state();
-    cmd[0] = ball_action ? ball_action->command(s) : move->command(s);
+    cmd[0] = attacker(s);
     cmd[1] = keeper_.command(s);
     const sim::MatchState& n = match_.step(cmd);
     ++steps;
@@ -198,7 +230,7 @@ learning::Step ShootEnv::step(std::uint32_t action, learning::Rng& rng) {
       saved = true;
       break;
     }
-    if (ball_action ? ball_action->done() : (move->done() || n.possession.robot == 0)) break;
+    if (done(n, steps)) break;
   }
   const sim::MatchState& s = match_.state();
   if (path_ticks_.back() != s.tick) record(s);

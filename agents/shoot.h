@@ -12,12 +12,15 @@
 #pragma once
 
 #include <cstdint>
+#include <functional>
+#include <span>
 #include <string>
 #include <vector>
 
 #include "agents/area_grid.h"
 #include "agents/goalkeeper.h"
 #include "agents/shoot_def.h"
+#include "agents/wheel_control.h"
 #include "learning/environment.h"
 #include "learning/rng.h"
 #include "sim/match.h"
@@ -45,8 +48,9 @@ struct ShootEpisode {
   bool done = false;
 };
 
-/// The shooting environment over its own sim::Match.
-class ShootEnv : public learning::Environment {
+/// The shooting environment over its own sim::Match; also driven by wheel speeds
+/// (WheelControl: the continuous mode, with step()'s events, rewards and ends).
+class ShootEnv : public learning::Environment, public WheelControl {
  public:
   /// Builds the match for `world` (copied; a home attacker and an away keeper are added if
   /// missing, goals do not reset the field). record_every: keep the poses every that many
@@ -62,6 +66,17 @@ class ShootEnv : public learning::Environment {
   std::uint32_t reset(learning::Rng& rng) override;
   /// One decision epoch on the physics.
   learning::Step step(std::uint32_t action, learning::Rng& rng) override;
+  /// One decision of the attacker's wheel speeds (no kick) for physics_steps steps while the
+  /// keeper plays on (WheelControl); ends early on a goal, own goal, save or fault. Events,
+  /// rewards (lost: possession at the start but not at the end), the timeout after
+  /// max_decisions and the metrics are step()'s (the decision counts as no shot, dribble or move).
+  learning::Step step_wheels(sim::WheelCommand wheels, int physics_steps) override;
+  /// The attacker, then the keeper.
+  std::span<const int> observed_robots() const override { return kObserved; }
+  /// The match.
+  const sim::Match& controlled_match() const override { return match_; }
+  /// stay_steps(epoch, dt): the stay epoch's physics steps.
+  int default_physics_steps() const override;
   /// goal, save, lost, timeout, shots, dribbles, time_to_goal, ... and the reward terms.
   void episode_metrics(learning::Metrics& out) const override;
   /// The names episode_metrics() appends.
@@ -98,8 +113,17 @@ class ShootEnv : public learning::Environment {
   const std::vector<std::int64_t>& path_ticks() const { return path_ticks_; }
 
  private:
+  static constexpr int kObserved[] = {0, 1};
+  using AttackerCommand = std::function<sim::WheelCommand(const sim::MatchState&)>;
+  /// True when the decision's epoch is over (after the n-th physics step of it).
+  using EpochDone = std::function<bool(const sim::MatchState&, int n)>;
+
   void record(const sim::MatchState& s);
   sim::Vec2 shot_target(int side) const;
+  void check_running(const char* what) const;
+  /// Runs one decision (the attacker's commands against the keeper until an event or done)
+  /// and books its events, rewards and ends.
+  learning::Step run_decision(const AttackerCommand& attacker, const EpochDone& done);
 
   ShootDef def_;
   sim::Match match_;

@@ -14,6 +14,10 @@ namespace pitch::sim {
 /// vertex connects back to the first.
 std::vector<Vec2> wall_outline(const FieldDef& field);
 
+/// How far past the walls a robot's centre may be before it counts as escaped (Fault::
+/// kRobotEscaped): a robot pushed hard into a corner sinks a little into the wall. Metres.
+inline constexpr double kRobotEscapeMargin = 0.05;
+
 /// True if p lies in the field rectangle or a goal pocket grown by margin (metres).
 bool inside_field(const FieldDef& field, Vec2 p, double margin = 0.0);
 

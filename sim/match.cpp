@@ -17,10 +17,6 @@ namespace {
 using detail::to_metres;
 using detail::to_units;
 
-// How far past the walls a robot's centre may be before it counts as escaped: a robot pushed
-// hard into a corner sinks a little into the wall.
-constexpr double kRobotEscapeMargin = 0.05;
-
 const WorldDef& validated(const WorldDef& def) {
   const auto require = [](bool ok, const std::string& what) {
     if (!ok) throw std::invalid_argument("pitch::sim::Match: " + what);

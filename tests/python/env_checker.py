@@ -11,6 +11,11 @@
   sample() repeats after seed(); a different seed gives a different episode when the env is
   random (`random` says so);
 - render() returns an (H, W, 3) uint8 array; close() may be called twice.
+
+Both observation/action modes: Discrete observations and actions (ints), and the continuous
+mode's Box observations (float32 arrays of the space's shape and dtype, a fresh array every
+call) and Box actions (an action outside the box, not finite or of another shape is refused).
+Observations are compared bit for bit (an array by its dtype, shape and bytes).
 """
 
 import numpy as np
@@ -18,8 +23,30 @@ import numpy as np
 import pitch
 
 
+def key(obs):
+    """A hashable form of an observation that compares bit for bit."""
+    if isinstance(obs, np.ndarray):
+        return (obs.dtype.str, obs.shape, obs.tobytes())
+    return obs
+
+
 def _check_obs(env, obs):
     assert env.observation_space.contains(obs), f"observation {obs!r} outside {env.observation_space}"
+    if isinstance(env.observation_space, pitch.spaces.Box):
+        assert isinstance(obs, np.ndarray) and obs.dtype == env.observation_space.dtype
+        assert obs.shape == env.observation_space.shape
+
+
+def bad_actions(space):
+    """Actions outside `space` that a step must refuse."""
+    if isinstance(space, pitch.spaces.Discrete):
+        return [-1, int(space.n)]
+    high = space.high.astype(np.float64)
+    over = high.copy()
+    over[0] = high[0] * 1.5 + 1.0
+    nan = high.copy()
+    nan[-1] = np.nan
+    return [over, -over, nan, np.zeros(space.shape[0] + 1, dtype=space.dtype)]
 
 
 def check_reset(env, seed):
@@ -35,7 +62,9 @@ def check_reset(env, seed):
     else:
         raise AssertionError("reset(seed) accepted a positional argument")
     obs2, _ = env.reset(seed=seed, options=None)
-    assert obs2 == obs
+    assert key(obs2) == key(obs)
+    if isinstance(obs, np.ndarray):
+        assert obs is not obs2 and not np.shares_memory(obs, obs2), "reset() reused its array"
     return obs
 
 
@@ -53,10 +82,10 @@ def check_step(env, action):
 
 def episode(env, seed, actions=None, policy=None, action_seed=0, limit=100000):
     """One episode: actions from `policy(obs)`, else from the seeded action space; returns the
-    list of (obs, reward, terminated, truncated) and the actions taken."""
+    list of (key(obs), reward, terminated, truncated) and the actions taken."""
     obs = check_reset(env, seed)
     env.action_space.seed(action_seed)
-    trace, taken = [(obs, 0.0, False, False)], []
+    trace, taken = [(key(obs), 0.0, False, False)], []
     for t in range(limit):
         if actions is not None:
             if t >= len(actions):
@@ -67,16 +96,20 @@ def episode(env, seed, actions=None, policy=None, action_seed=0, limit=100000):
         else:
             a = env.action_space.sample()
         obs, r, term, trunc, _ = check_step(env, a)
-        trace.append((obs, r, term, trunc))
+        trace.append((key(obs), r, term, trunc))
         taken.append(a)
         if term or trunc:
             break
     return trace, taken
 
 
-def check_time_limit(env, max_steps, seed=7, action=0):
-    """`action` repeated (never reaching the goal) is cut after max_steps decisions: the last
-    step is truncated, not terminated, and no step before it ends the episode."""
+def check_time_limit(env, max_steps, seed=7, action=None):
+    """`action` (default 0, or zero wheel speeds) repeated, never reaching the goal, is cut after
+    max_steps decisions: the last step is truncated, not terminated, and no step before it ends
+    the episode."""
+    if action is None:
+        space = env.action_space
+        action = np.zeros(space.shape, space.dtype) if isinstance(space, pitch.spaces.Box) else 0
     trace, _ = episode(env, seed, actions=[action] * (max_steps + 1))
     assert len(trace) == max_steps + 1
     assert trace[-1][3] and not trace[-1][2]
@@ -94,7 +127,7 @@ def check_env(env, random, policy=None, max_steps=None, seed=7):
     env.action_space.seed(3)
     a = [env.action_space.sample() for _ in range(20)]
     env.action_space.seed(3)
-    assert a == [env.action_space.sample() for _ in range(20)]
+    assert [key(x) for x in a] == [key(env.action_space.sample()) for _ in range(20)]
     assert all(env.action_space.contains(x) for x in a)
 
     # An episode that ends by termination (the first of 20 seeds whose episode does); it
@@ -115,7 +148,7 @@ def check_env(env, random, policy=None, max_steps=None, seed=7):
         raise AssertionError("step() after the episode ended was accepted")
 
     # Out-of-space actions are refused.
-    for bad in (-1, int(env.action_space.n)):
+    for bad in bad_actions(env.action_space):
         env.reset(seed=seed)
         try:
             env.step(bad)
@@ -125,7 +158,7 @@ def check_env(env, random, policy=None, max_steps=None, seed=7):
             raise AssertionError(f"action {bad} outside {env.action_space} accepted")
 
     # A different seed: a different start when the env is random, the same when it is not.
-    starts = {env.reset(seed=s)[0] for s in range(seed, seed + 8)}
+    starts = {key(env.reset(seed=s)[0]) for s in range(seed, seed + 8)}
     if random:
         assert len(starts) > 1, "eight seeds gave the same start"
     else:

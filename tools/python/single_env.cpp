@@ -1,6 +1,8 @@
 // pitch Python module, the single-agent environment `_pitch.Env` (pitch.Env adds the spaces in
-// Python): Gymnasium's reset/step/render/close over one EnvCore. Physics steps run with the GIL
-// released; a gridworld step is too short for that to pay.
+// Python): Gymnasium's reset/step/render/close over one EnvCore, in the discrete mode (int
+// observations and actions) or the continuous one (float32 observation arrays, wheel-speed
+// pairs). Physics steps run with the GIL released; a gridworld step is too short for that to pay.
+#include <array>
 #include <memory>
 #include <optional>
 #include <string>
@@ -23,9 +25,9 @@ namespace {
 class PyEnv {
  public:
   PyEnv(const std::string& path, std::optional<std::uint64_t> seed,
-        const std::vector<std::string>& sets)
+        const std::vector<std::string>& sets, const EnvOptions& options)
       : world_(load_world_args(path, sets)),
-        core_(world_, seed.value_or(world_.seed)),
+        core_(world_, seed.value_or(world_.seed), options),
         release_gil_(world_.kind != worlds::ExperimentKind::kGridworld) {}
 
   py::tuple reset(std::optional<std::uint64_t> seed, const py::object& options) {
@@ -38,16 +40,21 @@ class PyEnv {
     } else {
       obs = core_.reset(seed);
     }
-    return py::make_tuple(obs, py::dict());
+    return py::make_tuple(observation(obs), py::dict());
   }
 
-  py::tuple step(std::int64_t action) {
+  py::tuple step(const py::object& action) {
     StepResult r;
-    if (release_gil_) {
+    if (core_.mode() == Mode::kContinuous) {
+      const auto wheels = wheel_action(action);
       py::gil_scoped_release release;
-      r = core_.step(action);
+      r = core_.step_wheels(wheels[0], wheels[1]);
+    } else if (release_gil_) {
+      const std::int64_t index = action_index(action);
+      py::gil_scoped_release release;
+      r = core_.step(index);
     } else {
-      r = core_.step(action);
+      r = core_.step(action_index(action));
     }
     py::dict info;
     info["success"] = r.success;
@@ -57,7 +64,15 @@ class PyEnv {
       info["episode_steps"] = core_.episode_steps();
       info["metrics"] = metrics;
     }
-    return py::make_tuple(r.obs, r.reward, r.terminated, r.truncated, info);
+    return py::make_tuple(observation(r.obs), r.reward, r.terminated, r.truncated, info);
+  }
+
+  /// Continuous mode: the observation bounds as two float32 arrays.
+  py::tuple observation_bounds() const {
+    const py::ssize_t n = core_.observation_size();
+    py::array_t<float> low(n), high(n);
+    core_.observation_bounds(low.mutable_data(), high.mutable_data());
+    return py::make_tuple(low, high);
   }
 
   py::array_t<std::uint8_t> render() {
@@ -77,6 +92,35 @@ class PyEnv {
   const worlds::World& world() const { return world_; }
 
  private:
+  /// The discrete state index as an int, or a fresh float32 array of the continuous observation.
+  py::object observation(std::uint32_t state) const {
+    if (core_.mode() == Mode::kDiscrete) return py::int_(state);
+    py::array_t<float> obs(core_.observation_size());
+    core_.observe(obs.mutable_data());
+    return obs;
+  }
+
+  /// A macro-action index from an int (or numpy integer).
+  static std::int64_t action_index(const py::object& action) {
+    try {
+      return action.cast<std::int64_t>();
+    } catch (const py::cast_error&) {
+      throw py::type_error("step(): the action is an int of the Discrete space, got " +
+                           py::repr(action).cast<std::string>());
+    }
+  }
+
+  /// Two wheel speeds from any array-like of shape (2,).
+  static std::array<double, 2> wheel_action(const py::object& action) {
+    const auto a = py::array_t<double, py::array::c_style | py::array::forcecast>::ensure(action);
+    if (!a || a.ndim() != 1 || a.shape(0) != 2)
+      throw py::value_error(
+          "step(): mode='continuous' takes two wheel speeds (left, right) "
+          "of shape (2,), got " +
+          py::repr(action).cast<std::string>());
+    return {a.data()[0], a.data()[1]};
+  }
+
   worlds::World world_;
   EnvCore core_;
   bool release_gil_ = true;
@@ -90,10 +134,13 @@ void bind_single_env(py::module_& m) {
   py::class_<PyEnv>(m, "Env", py::dynamic_attr(),
                     "One single-agent environment of a world file (use pitch.make).")
       .def(py::init([](const std::string& path, std::optional<std::uint64_t> seed,
-                       const py::object& overrides, const py::kwargs& kwargs) {
-             return std::make_unique<PyEnv>(path, seed, override_assignments(overrides, kwargs));
+                       const py::object& overrides, const std::string& mode,
+                       std::optional<int> steps_per_action, const py::kwargs& kwargs) {
+             return std::make_unique<PyEnv>(path, seed, override_assignments(overrides, kwargs),
+                                            env_options(mode, steps_per_action));
            }),
-           py::arg("world_path"), py::arg("seed") = py::none(), py::arg("overrides") = py::none())
+           py::arg("world_path"), py::arg("seed") = py::none(), py::arg("overrides") = py::none(),
+           py::arg("mode") = "discrete", py::arg("steps_per_action") = py::none())
       .def("reset", &PyEnv::reset, py::kw_only(), py::arg("seed") = py::none(),
            py::arg("options") = py::none(),
            "Starts an episode -> (obs, info). A seed restarts the environment's random stream: "
@@ -103,6 +150,17 @@ void bind_single_env(py::module_& m) {
       .def("render", &PyEnv::render, "The current state as an RGB array (height, width, 3).")
       .def("close", &PyEnv::close, "Frees the renderer; the environment stays usable.")
       .def_property_readonly("num_states", [](const PyEnv& e) { return e.core().num_states(); })
+      .def_property_readonly("mode",
+                             [](const PyEnv& e) {
+                               return e.core().mode() == Mode::kDiscrete ? "discrete"
+                                                                         : "continuous";
+                             })
+      .def_property_readonly("observation_bounds", &PyEnv::observation_bounds,
+                             "Continuous mode: (low, high) float32 arrays of the observation.")
+      .def_property_readonly("max_wheel_speed",
+                             [](const PyEnv& e) { return e.core().max_wheel_speed(); })
+      .def_property_readonly("steps_per_action",
+                             [](const PyEnv& e) { return e.core().physics_steps(); })
       .def_property_readonly("num_actions", [](const PyEnv& e) { return e.core().num_actions(); })
       .def_property_readonly("kind",
                              [](const PyEnv& e) { return worlds::kind_name(e.world().kind); })

@@ -14,40 +14,52 @@ int checked_envs(int num_envs) {
 }  // namespace
 
 VectorCore::VectorCore(const worlds::World& world, int num_envs, int num_threads,
-                       std::uint64_t seed)
+                       std::uint64_t seed, const EnvOptions& options)
     : autoreset_(static_cast<std::size_t>(checked_envs(num_envs)), 0), pool_(num_threads) {
   envs_.reserve(static_cast<std::size_t>(num_envs));
   for (int i = 0; i < num_envs; ++i)
-    envs_.emplace_back(world, seed + static_cast<std::uint64_t>(i));
+    envs_.emplace_back(world, seed + static_cast<std::uint64_t>(i), options);
 }
 
-void VectorCore::reset(std::optional<std::uint64_t> seed, std::uint32_t* obs) {
+void VectorCore::write_obs(int i, std::uint32_t state, const BatchOut& out) const {
+  const EnvCore& env = envs_[static_cast<std::size_t>(i)];
+  if (env.mode() == Mode::kDiscrete) {
+    out.obs[i] = state;
+  } else {
+    const auto row = static_cast<std::size_t>(env.observation_size());
+    env.observe(out.obs_vec + static_cast<std::size_t>(i) * row);
+  }
+}
+
+void VectorCore::reset(std::optional<std::uint64_t> seed, const BatchOut& out) {
   pool_.run(num_envs(), [&](int begin, int end) {
     for (int i = begin; i < end; ++i) {
       std::optional<std::uint64_t> s;
       if (seed) s = *seed + static_cast<std::uint64_t>(i);
-      obs[i] = envs_[static_cast<std::size_t>(i)].reset(s);
+      write_obs(i, envs_[static_cast<std::size_t>(i)].reset(s), out);
       autoreset_[static_cast<std::size_t>(i)] = 0;
     }
   });
   started_ = true;
 }
 
-void VectorCore::step(const std::int64_t* actions, const BatchOut& out) {
+void VectorCore::step(const std::int64_t* actions, const double* wheels, const BatchOut& out) {
   if (!started_) throw std::logic_error("step() before reset()");
   pool_.run(num_envs(), [&](int begin, int end) {
     for (int i = begin; i < end; ++i) {
       const auto u = static_cast<std::size_t>(i);
       EnvCore& env = envs_[u];
       if (autoreset_[u]) {
-        out.obs[i] = env.reset(std::nullopt);
+        write_obs(i, env.reset(std::nullopt), out);
         out.reward[i] = 0.0;
         out.terminated[i] = out.truncated[i] = out.success[i] = false;
         autoreset_[u] = 0;
         continue;
       }
-      const StepResult r = env.step(actions[i]);
-      out.obs[i] = r.obs;
+      const StepResult r = env.mode() == Mode::kDiscrete
+                               ? env.step(actions[i])
+                               : env.step_wheels(wheels[2 * u], wheels[2 * u + 1]);
+      write_obs(i, r.obs, out);
       out.reward[i] = r.reward;
       out.terminated[i] = r.terminated;
       out.truncated[i] = r.truncated;

@@ -3,6 +3,8 @@
 // released). Environment i is seeded S + i. Finished environments auto-reset in Gymnasium 1.0's
 // NEXT_STEP mode: the step after the one that ended an episode ignores that environment's action,
 // resets it and returns its first observation with reward 0, terminated and truncated false.
+// Both modes (env_core.h): state indices and macro-actions, or float32 observation rows and
+// wheel-speed pairs.
 #pragma once
 
 #include <cstdint>
@@ -17,7 +19,8 @@ namespace pitch::python {
 
 /// Where one batched step writes (each array has num_envs() entries).
 struct BatchOut {
-  std::uint32_t* obs = nullptr;
+  std::uint32_t* obs = nullptr;  ///< discrete mode: the state indices
+  float* obs_vec = nullptr;      ///< continuous mode: num_envs x observation_size, row-major
   double* reward = nullptr;
   bool* terminated = nullptr;
   bool* truncated = nullptr;
@@ -28,15 +31,18 @@ struct BatchOut {
 class VectorCore {
  public:
   /// num_envs >= 1, num_threads >= 1 (std::invalid_argument otherwise); environment i's first
-  /// reset without a seed uses seed + i.
-  VectorCore(const worlds::World& world, int num_envs, int num_threads, std::uint64_t seed);
+  /// reset without a seed uses seed + i. Every environment gets `options`.
+  VectorCore(const worlds::World& world, int num_envs, int num_threads, std::uint64_t seed,
+             const EnvOptions& options = {});
 
-  /// Resets every environment (i with seed + i when a seed is given) into obs.
-  void reset(std::optional<std::uint64_t> seed, std::uint32_t* obs);
-  /// One step of every environment (actions[i] for environment i; auto-reset as above).
-  /// std::logic_error before reset(); std::invalid_argument for an action out of range (the
-  /// environments before it in its chunk have stepped: reset() after such an error).
-  void step(const std::int64_t* actions, const BatchOut& out);
+  /// Resets every environment (i with seed + i when a seed is given) into out.obs (discrete)
+  /// or out.obs_vec (continuous); the other outputs are not written.
+  void reset(std::optional<std::uint64_t> seed, const BatchOut& out);
+  /// One step of every environment (auto-reset as above): discrete, actions[i] for environment
+  /// i; continuous, wheels[2i], wheels[2i + 1] (left, right, m/s). std::logic_error before
+  /// reset(); std::invalid_argument for an action out of range (the environments before it in
+  /// its chunk have stepped: reset() after such an error).
+  void step(const std::int64_t* actions, const double* wheels, const BatchOut& out);
 
   /// Environments.
   int num_envs() const { return static_cast<int>(envs_.size()); }
@@ -46,6 +52,9 @@ class VectorCore {
   const EnvCore& env(int i) const { return envs_[static_cast<std::size_t>(i)]; }
 
  private:
+  /// Environment i's observation after a reset or step that gave state index `state`.
+  void write_obs(int i, std::uint32_t state, const BatchOut& out) const;
+
   std::vector<EnvCore> envs_;
   std::vector<char> autoreset_;
   ThreadPool pool_;

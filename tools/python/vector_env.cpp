@@ -1,7 +1,8 @@
 // pitch Python module, `_pitch.VectorEnv` (pitch.VectorEnv adds the spaces in Python): batched
 // reset/step over a VectorCore with the GIL released; every output is one numpy array
 // allocated before the step and written in place by the C++ threads (no per-environment Python
-// objects).
+// objects). Discrete: uint32 observations (N,), int actions (N,); continuous: float32
+// observations (N, D), wheel speeds (N, 2).
 #include <memory>
 #include <optional>
 #include <string>
@@ -21,46 +22,80 @@ namespace {
 
 class PyVectorEnv {
  public:
-  PyVectorEnv(const worlds::World& world, int num_envs, int num_threads, std::uint64_t seed)
-      : world_(world), core_(world_, num_envs, num_threads, seed) {}
+  PyVectorEnv(const worlds::World& world, int num_envs, int num_threads, std::uint64_t seed,
+              const EnvOptions& options)
+      : world_(world), core_(world_, num_envs, num_threads, seed, options) {}
 
   py::tuple reset(std::optional<std::uint64_t> seed, const py::object& options) {
     if (!options.is_none() && !(py::isinstance<py::dict>(options) && py::len(options) == 0))
       throw py::value_error("reset(): this environment takes no options");
-    py::array_t<std::uint32_t> obs(core_.num_envs());
-    std::uint32_t* p = obs.mutable_data();
+    BatchOut out;
+    py::array obs = observations(out);
     {
       py::gil_scoped_release release;
-      core_.reset(seed, p);
+      core_.reset(seed, out);
     }
     return py::make_tuple(obs, py::dict());
   }
 
-  py::tuple step(
-      const py::array_t<std::int64_t, py::array::c_style | py::array::forcecast>& actions) {
+  py::tuple step(const py::object& action_obj) {
     const py::ssize_t n = core_.num_envs();
-    if (actions.ndim() != 1 || actions.shape(0) != n)
-      throw py::value_error("step(): expected " + std::to_string(n) + " actions, got shape " +
-                            py::repr(py::getattr(actions, "shape")).cast<std::string>());
-    py::array_t<std::uint32_t> obs(n);
+    BatchOut out;
+    py::array obs = observations(out);
     py::array_t<double> reward(n);
     py::array_t<bool> terminated(n), truncated(n), success(n);
-    const BatchOut out{obs.mutable_data(), reward.mutable_data(), terminated.mutable_data(),
-                       truncated.mutable_data(), success.mutable_data()};
-    const std::int64_t* a = actions.data();
-    {
+    out.reward = reward.mutable_data();
+    out.terminated = terminated.mutable_data();
+    out.truncated = truncated.mutable_data();
+    out.success = success.mutable_data();
+    if (continuous()) {
+      const auto wheels =
+          py::array_t<double, py::array::c_style | py::array::forcecast>::ensure(action_obj);
+      if (!wheels || wheels.ndim() != 2 || wheels.shape(0) != n || wheels.shape(1) != 2)
+        throw py::value_error("step(): expected wheel speeds of shape (" + std::to_string(n) +
+                              ", 2), got " + shape_of(action_obj));
+      const double* w = wheels.data();
       py::gil_scoped_release release;
-      core_.step(a, out);
+      core_.step(nullptr, w, out);
+    } else {
+      const auto actions =
+          py::array_t<std::int64_t, py::array::c_style | py::array::forcecast>::ensure(action_obj);
+      if (!actions || actions.ndim() != 1 || actions.shape(0) != n)
+        throw py::value_error("step(): expected " + std::to_string(n) + " actions, got shape " +
+                              shape_of(action_obj));
+      const std::int64_t* a = actions.data();
+      py::gil_scoped_release release;
+      core_.step(a, nullptr, out);
     }
     py::dict info;
     info["success"] = success;
     return py::make_tuple(obs, reward, terminated, truncated, info);
   }
 
+  bool continuous() const { return core_.env(0).mode() == Mode::kContinuous; }
   const VectorCore& core() const { return core_; }
   const worlds::World& world() const { return world_; }
 
  private:
+  /// The batch's observation array, allocated once, and where out writes into it.
+  py::array observations(BatchOut& out) const {
+    const py::ssize_t n = core_.num_envs();
+    if (continuous()) {
+      py::array_t<float> obs({n, static_cast<py::ssize_t>(core_.env(0).observation_size())});
+      out.obs_vec = obs.mutable_data();
+      return obs;
+    }
+    py::array_t<std::uint32_t> obs(n);
+    out.obs = obs.mutable_data();
+    return obs;
+  }
+
+  static std::string shape_of(const py::object& x) {
+    const py::array a = py::array::ensure(x);
+    return a ? py::repr(py::getattr(a, "shape")).cast<std::string>()
+             : py::repr(x).cast<std::string>();
+  }
+
   worlds::World world_;
   VectorCore core_;
 };
@@ -73,14 +108,17 @@ void bind_vector_env(py::module_& m) {
                           "threads; environment i is seeded seed + i.")
       .def(py::init([](const std::string& path, int num_envs, int num_threads,
                        std::optional<std::uint64_t> seed, const py::object& overrides,
+                       const std::string& mode, std::optional<int> steps_per_action,
                        const py::kwargs& kwargs) {
+             const EnvOptions options = env_options(mode, steps_per_action);
              const worlds::World world =
                  load_world_args(path, override_assignments(overrides, kwargs));
              return std::make_unique<PyVectorEnv>(world, num_envs, num_threads,
-                                                  seed.value_or(world.seed));
+                                                  seed.value_or(world.seed), options);
            }),
            py::arg("world_path"), py::arg("num_envs") = 8, py::arg("num_threads") = 1,
-           py::arg("seed") = py::none(), py::arg("overrides") = py::none())
+           py::arg("seed") = py::none(), py::arg("overrides") = py::none(),
+           py::arg("mode") = "discrete", py::arg("steps_per_action") = py::none())
       .def("reset", &PyVectorEnv::reset, py::kw_only(), py::arg("seed") = py::none(),
            py::arg("options") = py::none(),
            "Resets every environment (i with seed + i) -> (obs, info).")
@@ -91,6 +129,20 @@ void bind_vector_env(py::module_& m) {
       .def_property_readonly("num_envs", [](const PyVectorEnv& e) { return e.core().num_envs(); })
       .def_property_readonly("num_threads",
                              [](const PyVectorEnv& e) { return e.core().num_threads(); })
+      .def_property_readonly(
+          "mode", [](const PyVectorEnv& e) { return e.continuous() ? "continuous" : "discrete"; })
+      .def_property_readonly("observation_bounds",
+                             [](const PyVectorEnv& e) {
+                               const EnvCore& c = e.core().env(0);
+                               py::array_t<float> low(c.observation_size()),
+                                   high(c.observation_size());
+                               c.observation_bounds(low.mutable_data(), high.mutable_data());
+                               return py::make_tuple(low, high);
+                             })
+      .def_property_readonly("max_wheel_speed",
+                             [](const PyVectorEnv& e) { return e.core().env(0).max_wheel_speed(); })
+      .def_property_readonly("steps_per_action",
+                             [](const PyVectorEnv& e) { return e.core().env(0).physics_steps(); })
       .def_property_readonly("num_states",
                              [](const PyVectorEnv& e) { return e.core().env(0).num_states(); })
       .def_property_readonly("num_actions",
