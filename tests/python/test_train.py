@@ -39,9 +39,9 @@ def test_run_contents(pitch_bin, tmp_path):
     run = pitch.load_run(str(tmp_path / "cli"))
     assert run.kind == "ball_finding" and run.world_name == "ball_finding_402"
     header = (tmp_path / "cli" / "metrics.csv").read_text().splitlines()[0].split(",")
-    assert list(run.metrics) == header
-    assert all(c.dtype == np.float64 and c.shape == (20,) for c in run.metrics.values())
-    assert list(run.metrics["episode"]) == list(range(1, 21))
+    assert list(run.metric_columns) == header
+    assert all(c.dtype == np.float64 and c.shape == (20,) for c in run.metric_columns.values())
+    assert list(run.metric_columns["episode"]) == list(range(1, 21))
     summary = json.loads((tmp_path / "cli" / "summary.json").read_text())
     assert run.summary == summary
 

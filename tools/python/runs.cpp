@@ -211,8 +211,14 @@ std::string episodes_text(const py::object& episodes) {
 void bind_runs(py::module_& m) {
   py::class_<Run>(m, "Run", "A finished run directory (pitch.train, pitch.load_run).")
       .def_property_readonly("path", [](const Run& r) { return r.files().dir.string(); })
-      .def_property_readonly("metrics", &Run::metrics,
+      .def_property_readonly("metric_columns", &Run::metrics,
                              "metrics.csv as a dict of column name -> float64 numpy array.")
+      .def_property_readonly(
+          "metrics",
+          [](const Run& r) {
+            return py::module_::import("pitch.tables").attr("metrics_table")(r.metrics());
+          },
+          "metrics.csv as a pandas DataFrame when pandas is importable, else metric_columns.")
       .def_property_readonly("summary", &Run::summary, "summary.json as a dict.")
       .def_property_readonly("kind",
                              [](const Run& r) { return worlds::kind_name(r.files().world.kind); })
