@@ -18,14 +18,16 @@ X, Y, HEADING, VX, VY, OMEGA = range(6)
 
 
 def chase(v=1.0, ball=6):
-    """Drives toward the ball (observation entries ball, ball + 1) at forward speed v."""
+    """Drives toward the ball (observation entries ball, ball + 1) at forward speed up to v,
+    slowing down near it; turns at omega = 2 turn / wheel_base, about half the heading error per
+    0.1 s decision."""
 
     def policy(obs):
         dx, dy = obs[ball] - obs[X], obs[ball + 1] - obs[Y]
         err = (math.atan2(dy, dx) - obs[HEADING] + math.pi) % (2 * math.pi) - math.pi
-        fwd = v * max(0.0, math.cos(err))
-        turn = v * float(np.clip(1.5 * err, -1.0, 1.0))
-        return np.clip(np.array([fwd - turn, fwd + turn], np.float32), -v, v)
+        fwd = v * min(1.0, 2 * math.hypot(dx, dy)) * max(0.0, math.cos(err))
+        turn = float(np.clip(0.15 * err, -0.3, 0.3))
+        return np.clip(np.array([fwd - turn, fwd + turn], np.float32), -1.5, 1.5)
 
     return policy
 
@@ -125,6 +127,7 @@ def test_steps_per_action_and_discrete_rewards():
     # Chasing the ball ends terminated with the found reward (plus the last cell's shaping).
     trace, _ = episode(pitch.make("BallFinding402", mode="continuous"), 1, policy=chase())
     assert trace[-1][2] and not trace[-1][3] and trace[-1][1] >= 10.0
+    assert len(trace) - 1 < 40  # about 2.2 m at up to 1 m/s, 0.1 s per decision
 
 
 def test_same_seed_repeats_different_seed_differs(test_seed):

@@ -1,6 +1,9 @@
 // pitch Python module, `_pitch.cpp_loop_seconds`: the plain C++ loop the benchmark (bench.py)
 // compares Python against: num_envs EnvCores of a world stepped one after the other on the
-// calling thread, with the given actions and the same NEXT_STEP auto-reset as VectorEnv.
+// calling thread, with the given actions and the same NEXT_STEP auto-reset as VectorEnv. Either
+// mode: integer actions (steps, num_envs) for the discrete one, wheel speeds
+// (steps, num_envs, 2) with mode="continuous" (each reset and step then also writes the
+// observation vector, as a Python step does).
 #include <chrono>
 #include <optional>
 #include <string>
@@ -8,6 +11,7 @@
 
 #include <pybind11/numpy.h>
 #include <pybind11/pybind11.h>
+#include <pybind11/stl.h>
 
 #include "tools/python/bindings.h"
 #include "tools/python/env_core.h"
@@ -20,36 +24,58 @@ namespace pitch::python {
 void bind_bench_loop(py::module_& m) {
   m.def(
       "cpp_loop_seconds",
-      [](const std::string& path,
-         const py::array_t<std::int64_t, py::array::c_style | py::array::forcecast>& actions,
-         std::uint64_t seed, const py::object& overrides, const py::kwargs& kwargs) {
-        if (actions.ndim() != 2) throw py::value_error("actions: expected (steps, num_envs)");
+      [](const std::string& path, const py::array& actions, std::uint64_t seed,
+         const py::object& overrides, const std::string& mode, std::optional<int> steps_per_action,
+         const py::kwargs& kwargs) {
+        const EnvOptions options = env_options(mode, steps_per_action);
+        const bool continuous = options.mode == Mode::kContinuous;
+        const auto index =
+            py::array_t<std::int64_t, py::array::c_style | py::array::forcecast>::ensure(actions);
+        const auto wheels =
+            py::array_t<double, py::array::c_style | py::array::forcecast>::ensure(actions);
+        if (continuous ? (wheels.ndim() != 3 || wheels.shape(2) != 2) : index.ndim() != 2)
+          throw py::value_error(continuous ? "actions: expected (steps, num_envs, 2)"
+                                           : "actions: expected (steps, num_envs)");
         const worlds::World world = load_world_args(path, override_assignments(overrides, kwargs));
         const auto steps = actions.shape(0), n = actions.shape(1);
         std::vector<EnvCore> envs;
         for (py::ssize_t i = 0; i < n; ++i)
-          envs.emplace_back(world, seed + static_cast<std::uint64_t>(i));
+          envs.emplace_back(world, seed + static_cast<std::uint64_t>(i), options);
         std::vector<char> done(static_cast<std::size_t>(n), 0);
-        const std::int64_t* a = actions.data();
+        std::vector<float> obs(continuous ? static_cast<std::size_t>(envs[0].observation_size())
+                                          : 0);
+        const auto observe = [&](const EnvCore& e) {
+          if (continuous) e.observe(obs.data());
+        };
+        const std::int64_t* a = continuous ? nullptr : index.data();
+        const double* w = continuous ? wheels.data() : nullptr;
         py::gil_scoped_release release;
         const auto start = std::chrono::steady_clock::now();
-        for (auto& e : envs) e.reset(std::nullopt);
+        for (auto& e : envs) {
+          e.reset(std::nullopt);
+          observe(e);
+        }
         for (py::ssize_t t = 0; t < steps; ++t)
           for (py::ssize_t i = 0; i < n; ++i) {
             EnvCore& e = envs[static_cast<std::size_t>(i)];
             if (done[static_cast<std::size_t>(i)]) {
               e.reset(std::nullopt);
+              observe(e);
               done[static_cast<std::size_t>(i)] = 0;
               continue;
             }
-            const StepResult r = e.step(a[t * n + i]);
+            const py::ssize_t k = t * n + i;
+            const StepResult r = continuous ? e.step_wheels(w[2 * k], w[2 * k + 1]) : e.step(a[k]);
+            observe(e);
             done[static_cast<std::size_t>(i)] = (r.terminated || r.truncated) ? 1 : 0;
           }
         return std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
       },
       py::arg("world_path"), py::arg("actions"), py::arg("seed") = 1,
-      py::arg("overrides") = py::none(),
-      "Seconds the plain C++ loop takes over actions (steps, num_envs) (benchmarks only).");
+      py::arg("overrides") = py::none(), py::arg("mode") = "discrete",
+      py::arg("steps_per_action") = py::none(),
+      "Seconds the plain C++ loop takes over actions (steps, num_envs), or wheel speeds "
+      "(steps, num_envs, 2) with mode='continuous' (benchmarks only).");
 }
 
 }  // namespace pitch::python

@@ -1,11 +1,12 @@
 #!/usr/bin/env python3
 """pitch Python benchmark: prints, side by side in one run,
   1. a single env's step() from Python against the plain C++ loop over the same env and actions
-     (ball finding on 402 areas and cliff walking, whose C++ step is tiny: the binding's own
-     overhead shows there), in microseconds per step;
+     (ball finding on 402 areas in both modes, and cliff walking, whose C++ step is tiny: the
+     binding's own overhead shows there), in microseconds per step;
   2. VectorEnv with 64 ball-finding envs on 1 and 2 threads against the plain C++ loop over the
      same 64 envs on one thread, in decisions per second, with the cores the process got
-     (CPU seconds / wall seconds).
+     (CPU seconds / wall seconds); the discrete mode (the issue's targets), then the continuous
+     one (6 physics steps per decision).
 Wall-clock figures: the best of `--repeats` runs (a shared machine is noisy; the best run is the
 least disturbed). Usage: PYTHONPATH=build/release/tools/python /usr/bin/python3 tools/python/benchmark/bench.py
 """
@@ -35,9 +36,9 @@ def best_with_cpu(fn, repeats):
     return min(runs)
 
 
-def python_single(path, actions, seed, overrides):
-    env = pitch.make(path, seed=seed, **overrides)
-    acts = [int(a) for a in actions]
+def python_single(path, actions, seed, mode):
+    env = pitch.make(path, seed=seed, mode=mode)
+    acts = [int(a) for a in actions] if mode == "discrete" else list(actions)
 
     def run():
         env.reset(seed=seed)
@@ -56,8 +57,9 @@ def python_single(path, actions, seed, overrides):
     return run
 
 
-def vector(path, actions, threads, seed):
-    venv = pitch.VectorEnv(path, num_envs=actions.shape[1], num_threads=threads, seed=seed)
+def vector(path, actions, threads, seed, mode):
+    venv = pitch.VectorEnv(path, num_envs=actions.shape[1], num_threads=threads, seed=seed,
+                           mode=mode)
 
     def run():
         t0 = time.perf_counter()
@@ -67,6 +69,13 @@ def vector(path, actions, threads, seed):
         return time.perf_counter() - t0
 
     return run
+
+
+def actions_for(rng, mode, shape):
+    """Random macro-actions, or random wheel speeds (float32, within +-1.5 m/s)."""
+    if mode == "discrete":
+        return rng.integers(0, 5, size=shape)
+    return rng.uniform(-1.5, 1.5, size=shape + (2,)).astype(np.float32)
 
 
 def main():
@@ -82,31 +91,41 @@ def main():
           "figures vary from run to run)")
 
     print("\n1. single env, microseconds per step (same env, same actions)")
-    print(f"{'env':<22}{'C++ loop':>12}{'Python step()':>16}{'overhead':>12}")
-    for name, rel, steps in (("BallFinding402", "worlds/ball_finding_402.yaml", args.steps),
-                             ("CliffWalking", "worlds/gridworld/cliff.yaml", args.steps * 20)):
-        path = os.path.join(src, rel)
-        actions = rng.integers(0, pitch.make(path).num_actions, size=steps)
-        cpp = best(lambda: _pitch.cpp_loop_seconds(path, actions.reshape(-1, 1), args.seed),
+    print(f"{'env':<34}{'C++ loop':>12}{'Python step()':>16}{'overhead':>12}")
+    bf402 = os.path.join(src, "worlds/ball_finding_402.yaml")
+    cliff = os.path.join(src, "worlds/gridworld/cliff.yaml")
+    for name, path, mode, steps in (
+            ("BallFinding402", bf402, "discrete", args.steps),
+            ("BallFinding402 continuous", bf402, "continuous", args.steps),
+            ("CliffWalking", cliff, "discrete", args.steps * 20)):
+        if mode == "discrete":
+            actions = rng.integers(0, pitch.make(path).num_actions, size=steps)
+            loop_actions = actions.reshape(-1, 1)
+        else:
+            actions = actions_for(rng, mode, (steps,))
+            loop_actions = actions.reshape(-1, 1, 2)
+        cpp = best(lambda: _pitch.cpp_loop_seconds(path, loop_actions, args.seed, mode=mode),
                    args.repeats)
-        py = best(python_single(path, actions, args.seed, {}), args.repeats)
+        py = best(python_single(path, actions, args.seed, mode), args.repeats)
         c_us, p_us = cpp / steps * 1e6, py / steps * 1e6
-        print(f"{name:<22}{c_us:>12.3f}{p_us:>16.3f}{p_us - c_us:>12.3f}")
+        print(f"{name:<34}{c_us:>12.3f}{p_us:>16.3f}{p_us - c_us:>12.3f}")
 
-    print("\n2. 64 BallFinding402 envs, decisions per second")
-    path = os.path.join(src, "worlds/ball_finding_402.yaml")
-    actions = rng.integers(0, 5, size=(args.vector_steps, 64))
-    decisions = actions.size
-    wall, cores = best_with_cpu(lambda: _pitch.cpp_loop_seconds(path, actions, args.seed),
-                                args.repeats)
-    cpp = decisions / wall
-    print(f"{'':<26}{'decisions/s':>12}{'ratio':>8}{'cores used':>12}")
-    print(f"{'C++ loop, 1 thread':<26}{cpp:>12,.0f}{'1.00x':>8}{cores:>12.2f}")
-    for threads in (1, 2):
-        wall, cores = best_with_cpu(vector(path, actions, threads, args.seed), args.repeats)
-        rate = decisions / wall
-        print(f"{f'VectorEnv, {threads} thread' + ('s' if threads > 1 else ''):<26}"
-              f"{rate:>12,.0f}{rate / cpp:>7.2f}x{cores:>12.2f}")
+    for mode in ("discrete", "continuous"):
+        print(f"\n2{'ab'[mode == 'continuous']}. 64 BallFinding402 envs, {mode} mode, "
+              "decisions per second")
+        actions = actions_for(rng, mode, (args.vector_steps, 64))
+        decisions = args.vector_steps * 64
+        wall, cores = best_with_cpu(
+            lambda: _pitch.cpp_loop_seconds(bf402, actions, args.seed, mode=mode), args.repeats)
+        cpp = decisions / wall
+        print(f"{'':<26}{'decisions/s':>12}{'ratio':>8}{'cores used':>12}")
+        print(f"{'C++ loop, 1 thread':<26}{cpp:>12,.0f}{'1.00x':>8}{cores:>12.2f}")
+        for threads in (1, 2):
+            wall, cores = best_with_cpu(vector(bf402, actions, threads, args.seed, mode),
+                                        args.repeats)
+            rate = decisions / wall
+            print(f"{f'VectorEnv, {threads} thread' + ('s' if threads > 1 else ''):<26}"
+                  f"{rate:>12,.0f}{rate / cpp:>7.2f}x{cores:>12.2f}")
 
 
 if __name__ == "__main__":
