@@ -4,6 +4,7 @@
     env = pitch.make("BallFinding402")          # or a world file path; overrides as --set
     obs, info = env.reset(seed=3)
     obs, reward, terminated, truncated, info = env.step(env.action_space.sample())
+    env = pitch.make("BallFinding402", mode="continuous")   # float32 poses, wheel speeds
 
 See docs/python.md."""
 
