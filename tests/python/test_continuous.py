@@ -11,7 +11,7 @@ import pytest
 
 import pitch
 from conftest import world
-from env_checker import check_env, check_time_limit, episode, key
+from env_checker import check_env, episode, key
 
 # Observation layout (docs/python.md): per robot x, y, heading, vx, vy, omega; then the ball.
 X, Y, HEADING, VX, VY, OMEGA = range(6)
