@@ -12,6 +12,7 @@ add_library(pitch_worlds
   experiment_checks.cpp
   world_loader.cpp
   sweep_loader.cpp
+  check_loader.cpp
   describe.cpp
   learner_config.cpp
   key_use.cpp)

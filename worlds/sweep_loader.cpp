@@ -67,7 +67,8 @@ std::string check_label(const std::string& label, const Mark& mark, const std::s
   return label;
 }
 
-/// A map of key path -> value as overrides (`set:` and labelled factor values).
+}  // namespace
+
 std::vector<SweepOverride> read_assignments(const Value& v, const std::string& path) {
   if (!v.is_map())
     throw ConfigError(v.mark, path,
@@ -111,6 +112,8 @@ std::vector<std::uint64_t> read_seeds(const Value& v, const std::string& path) {
   if (seeds.empty()) throw ConfigError(v.mark, path, "at least one seed is needed");
   return seeds;
 }
+
+namespace {
 
 SweepFactor read_factor(const std::string& name, const Mark& name_mark, const Value& v,
                         const std::string& path) {
@@ -182,8 +185,9 @@ void check_job_count(const Sweep& s, const std::vector<std::uint64_t>& seeds, co
                         " jobs, over the limit of " + std::to_string(kMaxSweepJobs) + " jobs");
 }
 
-/// Loads every configuration once so that a bad value fails now, at its line in the sweep file.
-void validate(const Sweep& s, const std::vector<SweepOverride>& extra) {
+}  // namespace
+
+void validate_sweep(const Sweep& s, const std::vector<SweepOverride>& extra) {
   // The world file (and its extends chain) is read once; each configuration copies its tree.
   const Value tree = load_world_tree(s.world);
   std::vector<std::size_t> index(s.factors.size(), 0);
@@ -207,6 +211,8 @@ void validate(const Sweep& s, const std::vector<SweepOverride>& extra) {
     if (f == index.size()) break;
   }
 }
+
+namespace {
 
 Sweep read_sweep(const Value& root, const std::string& name, const std::string& base_dir) {
   if (!root.is_map())
@@ -256,8 +262,8 @@ Sweep read_sweep(const Value& root, const std::string& name, const std::string& 
   check_job_count(s, s.seeds, count_mark, count_path);
   if (s.quick.present && !s.quick.seeds.empty())
     check_job_count(s, s.quick.seeds, r.mark_of("quick"), "quick.seeds");
-  validate(s, {});
-  if (s.quick.present) validate(s, s.quick.set);
+  validate_sweep(s, {});
+  if (s.quick.present) validate_sweep(s, s.quick.set);
   return s;
 }
 

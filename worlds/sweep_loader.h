@@ -63,6 +63,17 @@ Sweep load_sweep_text(const std::string& text, const std::string& name,
 /// Replaces seeds and appends the quick overrides when the sweep has a `quick:` section.
 Sweep quick_variant(const Sweep& sweep);
 
+/// Reads a map of key path -> value (a sweep's `set`, a check's `set`) as overrides; refuses
+/// `seed` and `extends`. Throws ConfigError at `path`.
+std::vector<SweepOverride> read_assignments(const Value& v, const std::string& path);
+
+/// Reads `seeds`: a list of distinct seeds or {first: F, count: N}. Throws ConfigError.
+std::vector<std::uint64_t> read_seeds(const Value& v, const std::string& path);
+
+/// Loads every configuration of `sweep` (with `extra` overrides after its `set`) once, so that a
+/// bad value fails now, at its line in the file it was written in. Throws ConfigError.
+void validate_sweep(const Sweep& sweep, const std::vector<SweepOverride>& extra = {});
+
 /// The YAML flow text of a parsed value ({a: 1, b: [2, 3]}), for override assignments.
 std::string flow_yaml(const Value& value);
 

@@ -11,7 +11,9 @@ add_executable(pitch
   cmd_render.cpp
   cmd_sweep.cpp
   cmd_report.cpp
-  cmd_reproduce.cpp)
+  cmd_reproduce.cpp
+  cmd_check.cpp
+  cmd_diff.cpp)
 target_include_directories(pitch PRIVATE ${CMAKE_SOURCE_DIR})
 target_compile_definitions(pitch PRIVATE PITCH_VERSION="${PROJECT_VERSION}"
                                          PITCH_GIT_REVISION="${PITCH_GIT_REVISION}"

@@ -51,6 +51,10 @@ void add_render(CLI::App& app, CliContext& ctx);
 void add_sweep(CLI::App& app, CliContext& ctx);
 /// `pitch report RUN_OR_SWEEP.. --out DIR`: the decision report.
 void add_report(CLI::App& app, CliContext& ctx);
+/// `pitch check CHECKS.yaml...`: train checks and test their expectations.
+void add_check(CLI::App& app, CliContext& ctx);
+/// `pitch diff RUN_A RUN_B`: what differs between two runs.
+void add_diff(CLI::App& app, CliContext& ctx);
 /// `pitch reproduce [--quick]`: the paper's experiments and their report.
 void add_reproduce(CLI::App& app, CliContext& ctx);
 

@@ -24,6 +24,8 @@ int main(int argc, char** argv) {
   add_sweep(app, ctx);
   add_report(app, ctx);
   add_reproduce(app, ctx);
+  add_check(app, ctx);
+  add_diff(app, ctx);
   if (argc > 1 && argv[1][0] != '-') {
     bool known = false;
     std::string names;

@@ -16,6 +16,11 @@ add_library(pitch_report STATIC
   replay_data.cpp
   replay_html.cpp
   report_replays.cpp
+  path_overlay.cpp
+  greedy_policy.cpp
+  check_run.cpp
+  junit.cpp
+  run_diff.cpp
   ${CMAKE_CURRENT_BINARY_DIR}/replay_assets.cpp)
 add_library(pitch::report ALIAS pitch_report)
 target_include_directories(pitch_report PUBLIC ${CMAKE_SOURCE_DIR})

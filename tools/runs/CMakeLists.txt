@@ -18,7 +18,10 @@ add_library(pitch_runs STATIC
   train_job.cpp
   simulate.cpp
   sweep_cluster.cpp
-  sweep_run.cpp)
+  sweep_run.cpp
+  path_compare.cpp
+  golden_file.cpp
+  table_policy.cpp)
 add_library(pitch::runs ALIAS pitch_runs)
 target_include_directories(pitch_runs PUBLIC ${CMAKE_SOURCE_DIR})
 target_compile_definitions(pitch_runs PRIVATE PITCH_VERSION="${PROJECT_VERSION}"
