@@ -31,3 +31,10 @@ target_link_libraries(rundir_test PRIVATE GTest::gtest_main nlohmann_json::nlohm
 target_compile_definitions(rundir_test PRIVATE PITCH_BINARY="$<TARGET_FILE:pitch>")
 add_dependencies(rundir_test pitch)
 gtest_discover_tests(rundir_test PROPERTIES TIMEOUT 600)
+# `pitch check` and `pitch diff` (docs/checks.md).
+add_executable(check_cli_test check_cli_test.cpp cli_runner.cpp)
+target_link_libraries(check_cli_test PRIVATE GTest::gtest_main)
+target_include_directories(check_cli_test PRIVATE ${CMAKE_SOURCE_DIR})
+target_compile_definitions(check_cli_test PRIVATE PITCH_BINARY="$<TARGET_FILE:pitch>")
+add_dependencies(check_cli_test pitch)
+gtest_discover_tests(check_cli_test PROPERTIES TIMEOUT 300)

@@ -1,0 +1,239 @@
+// `pitch check` and `pitch diff` end to end through the binary on the physics: goldens are
+// refused until recorded, --update-golden writes them (naming them) and the next run passes; a
+// deliberate change (a slower robot, another reward) fails the golden expectations by name with
+// an overlay PNG; a golden of another world is refused before anything is written; `pitch diff`
+// of a run with itself is identical, of two seeds and of a hand-made pair names the first
+// differing episode.
+#include <gtest/gtest.h>
+
+#include <fstream>
+#include <sstream>
+
+#include "tests/tools/cli_runner.h"
+
+namespace pitch::testing {
+namespace {
+
+namespace fs = std::filesystem;
+
+const std::string kWorld = std::string(PITCH_SOURCE_DIR) + "/worlds/ball_finding_402.yaml";
+
+/// A check file of one check on the 402-area world, 12 episodes, seeds 1 and 2.
+std::string check_file(const std::string& name, const std::string& world, const std::string& set) {
+  return "checks:\n"
+         "  - name: " +
+         name +
+         "\n"
+         "    world: " +
+         world +
+         "\n"
+         "    set: {training.episodes: 12" +
+         set +
+         "}\n"
+         "    seeds: [1, 2]\n"
+         "    expect:\n"
+         "      - {figure: successes, at_least: 1}\n"
+         "      - {golden_path: \"golden/bf_s{seed}.path\"}\n"
+         "      - {golden_trajectory: golden/bf_s1.trajectory, within: 0.01}\n"
+         "      - {golden_table: golden/bf_s1.table}\n";
+}
+
+void write(const fs::path& file, const std::string& text) {
+  std::ofstream(file) << text;
+}
+
+int count(const std::string& text, const std::string& word) {
+  int n = 0;
+  for (auto at = text.find(word); at != std::string::npos; at = text.find(word, at + 1)) ++n;
+  return n;
+}
+
+class CheckCli : public ::testing::Test {
+ protected:
+  CheckCli() : dir_("check_cli") { write(dir_.path() / "c.yaml", check_file("bf", kWorld, "")); }
+  /// Records the goldens of c.yaml.
+  void record() {
+    const CommandResult r =
+        run_pitch("check c.yaml --update-golden --quiet --out out", dir_.path());
+    ASSERT_EQ(r.exit_code, 0) << r.out << r.err;
+  }
+  TempDir dir_;
+};
+
+TEST_F(CheckCli, GoldensAreRecordedOnlyWhenAskedAndTheNextRunPasses) {
+  // No goldens yet: refused before anything is written.
+  CommandResult r = run_pitch("check c.yaml --quiet --out out", dir_.path());
+  EXPECT_EQ(r.exit_code, 2) << r.out << r.err;
+  EXPECT_NE(r.err.find("c.yaml:8:23: checks.0.expect.1: no golden file"), std::string::npos)
+      << r.err;
+  EXPECT_NE(r.err.find("--update-golden"), std::string::npos);
+  EXPECT_FALSE(fs::exists(dir_.path() / "out"));
+
+  r = run_pitch("check c.yaml --update-golden --quiet --out out", dir_.path());
+  ASSERT_EQ(r.exit_code, 0) << r.out << r.err;
+  EXPECT_EQ(count(r.out, "golden updated: "), 4) << r.out;
+  for (const char* f : {"bf_s1.path", "bf_s2.path", "bf_s1.trajectory", "bf_s1.table"})
+    EXPECT_NE(r.out.find(std::string("golden updated: golden/") + f), std::string::npos) << r.out;
+  const std::string golden = slurp(dir_.path() / "golden" / "bf_s1.path");
+  for (const char* key : {"pitch_version: ", "world: ball_finding_402", "world_hash: ", "seed: 1"})
+    EXPECT_NE(golden.find(key), std::string::npos) << golden;
+  EXPECT_NE(golden, slurp(dir_.path() / "golden" / "bf_s2.path"));  // seeds differ
+
+  r = run_pitch("check c.yaml --quiet --out out", dir_.path());
+  EXPECT_EQ(r.exit_code, 0) << r.out << r.err;
+  EXPECT_EQ(count(r.out, "\nPASS ") + (r.out.rfind("PASS ", 0) == 0), 5) << r.out;
+  EXPECT_EQ(count(r.out, "FAIL "), 0) << r.out;
+  EXPECT_NE(r.out.find("PASS bf: greedy path equals golden bf_s2.path (seed 2): equal"),
+            std::string::npos)
+      << r.out;
+
+  // Asked again with nothing changed: nothing is rewritten.
+  r = run_pitch("check c.yaml --update-golden --quiet --out out", dir_.path());
+  EXPECT_EQ(r.exit_code, 0);
+  EXPECT_EQ(count(r.out, "golden updated"), 0) << r.out;
+  EXPECT_EQ(slurp(dir_.path() / "golden" / "bf_s1.path"), golden);
+
+  // Same check, same seed: bit-identical runs; the two seeds' runs differ.
+  r = run_pitch("check c.yaml --quiet --out out2", dir_.path());
+  EXPECT_EQ(r.exit_code, 0);
+  const fs::path a = dir_.path() / "out" / "bf" / "runs";
+  const fs::path b = dir_.path() / "out2" / "bf" / "runs";
+  EXPECT_EQ(slurp(a / "default_s1" / "metrics.csv"), slurp(b / "default_s1" / "metrics.csv"));
+  EXPECT_NE(slurp(a / "default_s1" / "metrics.csv"), slurp(a / "default_s2" / "metrics.csv"));
+}
+
+TEST_F(CheckCli, ADeliberateChangeFailsTheRightExpectationsWithAnOverlay) {
+  record();
+  // A slower robot keeps the area path (the grid absorbs it) but not the trajectory; another
+  // step reward changes the learned path itself.
+  struct Change {
+    std::string set;
+    bool path_fails;
+  };
+  for (const Change& change : {Change{", robot.max_wheel_speed: 0.6", false},
+                               Change{", experiment.rewards.step: -3", true}}) {
+    SCOPED_TRACE(change.set);
+    write(dir_.path() / "changed.yaml", check_file("bf", kWorld, change.set));
+    const CommandResult r =
+        run_pitch("check changed.yaml --quiet --out changed --junit changed.xml", dir_.path());
+    EXPECT_EQ(r.exit_code, 1) << r.out << r.err;
+    EXPECT_NE(r.out.find("PASS bf: successes >= 1"), std::string::npos) << r.out;
+    EXPECT_NE(r.out.find("FAIL bf: greedy trajectory within 0.01 m (Frechet) of golden "
+                         "bf_s1.trajectory (seed 1): Frechet "),
+              std::string::npos)
+        << r.out;
+    EXPECT_NE(r.out.find("image: changed/images/bf_expect2_s1.png"), std::string::npos) << r.out;
+    EXPECT_EQ(slurp(dir_.path() / "changed/images/bf_expect2_s1.png").substr(0, 8),
+              "\x89PNG\r\n\x1a\n");
+    EXPECT_EQ(r.out.find("FAIL bf: greedy path equals golden bf_s1.path (seed 1): differs at "
+                         "decision ") != std::string::npos,
+              change.path_fails)
+        << r.out;
+    EXPECT_EQ(fs::exists(dir_.path() / "changed/images/bf_expect1_s1.png"), change.path_fails);
+    EXPECT_NE(r.out.find("the check's overrides changed since the golden was made"),
+              std::string::npos);
+    EXPECT_NE(slurp(dir_.path() / "changed.xml").find("<failure message=\"measured Frechet "),
+              std::string::npos);
+  }
+}
+
+TEST_F(CheckCli, AGoldenOfAnotherWorldIsRefused) {
+  record();
+  write(dir_.path() / "other.yaml",
+        check_file("other", std::string(PITCH_SOURCE_DIR) + "/worlds/ball_finding_1602.yaml", ""));
+  const CommandResult r = run_pitch("check other.yaml --quiet --out other", dir_.path());
+  EXPECT_EQ(r.exit_code, 2) << r.out << r.err;
+  EXPECT_NE(r.err.find("golden/bf_s1.path: made from another world content (world "
+                       "ball_finding_402"),
+            std::string::npos)
+      << r.err;
+  EXPECT_NE(r.err.find("refusing to compare"), std::string::npos);
+  EXPECT_FALSE(fs::exists(dir_.path() / "other"));
+  EXPECT_EQ(r.out, "");
+}
+
+TEST_F(CheckCli, BadInputIsExitTwo) {
+  CommandResult r = run_pitch("check missing.yaml --out out", dir_.path());
+  EXPECT_EQ(r.exit_code, 2);
+  write(dir_.path() / "bad.yaml", "checks:\n  - {name: x, world: " + kWorld +
+                                      ", seeds: [1], expect: [{figure: nope, at_least: 1}]}\n");
+  r = run_pitch("check bad.yaml --out out", dir_.path());
+  EXPECT_EQ(r.exit_code, 2);
+  EXPECT_NE(r.err.find("bad.yaml:2:"), std::string::npos) << r.err;
+  EXPECT_NE(r.err.find("'nope' is not a figure of ball_finding runs"), std::string::npos) << r.err;
+  EXPECT_FALSE(fs::exists(dir_.path() / "out"));
+}
+
+/// The first 1-based episode at which column `name` of two metrics.csv texts differs (0: none).
+int first_differing_episode(const std::string& a, const std::string& b, const std::string& name) {
+  std::istringstream ia(a), ib(b);
+  std::string la, lb;
+  std::getline(ia, la);
+  std::getline(ib, lb);
+  int column = 0;
+  {
+    std::istringstream h(la);
+    std::string cell;
+    while (std::getline(h, cell, ',') && cell != name) ++column;
+  }
+  for (int episode = 1; std::getline(ia, la) && std::getline(ib, lb); ++episode) {
+    auto cell = [&](const std::string& line) {
+      std::istringstream s(line);
+      std::string c;
+      for (int i = 0; i <= column; ++i) std::getline(s, c, ',');
+      return c;
+    };
+    if (cell(la) != cell(lb)) return episode;
+  }
+  return 0;
+}
+
+TEST_F(CheckCli, DiffOfARunWithItselfIsIdenticalAndOfTwoSeedsNamesTheFirstDivergence) {
+  record();
+  const std::string runs = "out/bf/runs/";
+  CommandResult r = run_pitch("diff " + runs + "default_s1 " + runs + "default_s1", dir_.path());
+  EXPECT_EQ(r.exit_code, 0) << r.out << r.err;
+  EXPECT_EQ(r.out.rfind("identical: ", 0), 0u) << r.out;
+
+  r = run_pitch("diff " + runs + "default_s1 " + runs + "default_s2 --out d", dir_.path());
+  EXPECT_EQ(r.exit_code, 1) << r.out << r.err;
+  EXPECT_NE(r.out.find("config seed: A 1, B 2"), std::string::npos) << r.out;
+  const int first =
+      first_differing_episode(slurp(dir_.path() / runs / "default_s1/metrics.csv"),
+                              slurp(dir_.path() / runs / "default_s2/metrics.csv"), "steps");
+  ASSERT_GT(first, 0);
+  EXPECT_NE(
+      r.out.find("metrics.csv steps: first differs at episode " + std::to_string(first) + " "),
+      std::string::npos)
+      << r.out;
+  EXPECT_EQ(slurp(dir_.path() / "d" / "greedy_overlay.png").substr(0, 4), "\x89PNG");
+
+  // A hand-made pair: the same run with one return changed in episode 5.
+  fs::copy(dir_.path() / runs / "default_s1", dir_.path() / "edited", fs::copy_options::recursive);
+  std::string metrics = slurp(dir_.path() / "edited" / "metrics.csv");
+  std::istringstream in(metrics);
+  std::string line, out;
+  for (int row = 0; std::getline(in, line); ++row) {
+    if (row == 5) {  // episode 5: "5,steps,return,..."
+      const auto c1 = line.find(',');
+      const auto c2 = line.find(',', c1 + 1);
+      const auto c3 = line.find(',', c2 + 1);
+      line = line.substr(0, c2 + 1) + "123.5" + line.substr(c3);
+    }
+    out += line + "\n";
+  }
+  write(dir_.path() / "edited" / "metrics.csv", out);
+  r = run_pitch("diff " + runs + "default_s1 edited", dir_.path());
+  EXPECT_EQ(r.exit_code, 1) << r.out << r.err;
+  EXPECT_NE(r.out.find("metrics.csv return: first differs at episode 5 ("), std::string::npos)
+      << r.out;
+  EXPECT_NE(r.out.find("B 123.5"), std::string::npos) << r.out;
+  EXPECT_NE(r.out.find("1 of 12 episodes differ"), std::string::npos) << r.out;
+  EXPECT_EQ(count(r.out, "\n"), 1) << r.out;  // nothing else differs
+
+  r = run_pitch("diff " + runs + "default_s1 nowhere", dir_.path());
+  EXPECT_EQ(r.exit_code, 2);
+}
+
+}  // namespace
+}  // namespace pitch::testing
