@@ -8,6 +8,8 @@ foreach(module learning sim render agents worlds runs tools)
 endforeach()
 # The hostile-input corpus runs the pitch binary (tests/hostile/README.md).
 add_subdirectory(hostile)
+# Golden-path checks through `pitch check` (tests/checks).
+add_subdirectory(checks)
 # The Python module's pytest suite (tests/python), with Debian's interpreter (docs/python.md).
 if(PITCH_BUILD_PYTHON)
   add_test(NAME python_module

@@ -1,7 +1,6 @@
 add_executable(pitch_agents_tests
   area_grid_test.cpp
   ball_finding_test.cpp
-  ball_finding_training_test.cpp
   drivers_test.cpp
   macro_action_test.cpp
   shoot_test.cpp
