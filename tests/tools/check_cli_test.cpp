@@ -162,6 +162,16 @@ TEST_F(CheckCli, BadInputIsExitTwo) {
   EXPECT_NE(r.err.find("bad.yaml:2:"), std::string::npos) << r.err;
   EXPECT_NE(r.err.find("'nope' is not a figure of ball_finding runs"), std::string::npos) << r.err;
   EXPECT_FALSE(fs::exists(dir_.path() / "out"));
+  // A JUnit file in a missing directory, an --out that is a directory of the user's.
+  record();
+  r = run_pitch("check c.yaml --quiet --out out --junit nowhere/j.xml", dir_.path());
+  EXPECT_EQ(r.exit_code, 2);
+  EXPECT_NE(r.err.find("--junit nowhere/j.xml: no such directory"), std::string::npos) << r.err;
+  fs::create_directories(dir_.path() / "mine");
+  write(dir_.path() / "mine" / "notes.txt", "keep");
+  r = run_pitch("check c.yaml --quiet --out mine", dir_.path());
+  EXPECT_EQ(r.exit_code, 2);
+  EXPECT_EQ(slurp(dir_.path() / "mine" / "notes.txt"), "keep");
 }
 
 /// The first 1-based episode at which column `name` of two metrics.csv texts differs (0: none).

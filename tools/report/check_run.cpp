@@ -109,8 +109,9 @@ std::string statement(const worlds::Expectation& e, std::size_t seeds, std::uint
     case ExpectKind::kFigure:
       if (e.across == AcrossSeeds::kIntervalLow || e.across == AcrossSeeds::kIntervalHigh)
         return std::string(e.across == AcrossSeeds::kIntervalLow ? "lower" : "upper") +
-               " end of the " + format_double(e.level * 100) + "% interval of the mean of " +
-               e.figure + " " + op_text(e.comparison) + " " + format_double(e.bound);
+               " end of the " + format_double(std::round(e.level * 1e6) / 1e4) +
+               "% interval of the mean of " + e.figure + " " + op_text(e.comparison) + " " +
+               format_double(e.bound);
       return e.figure + " " + op_text(e.comparison) + " " +
              (e.bound_figure.empty() ? format_double(e.bound) : e.bound_figure) +
              seeds_text(e, seeds);
