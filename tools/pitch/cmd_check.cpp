@@ -5,6 +5,7 @@
 
 #include <chrono>
 #include <cmath>
+#include <cstdlib>
 #include <ctime>
 #include <iostream>
 
@@ -44,6 +45,9 @@ std::string hostname() {
 }
 
 void run_check_command(CheckCliOptions& opt, CliContext& ctx) {
+  // One sweep after another: MPI can be started once per process, so not under mpirun.
+  if (std::getenv("OMPI_COMM_WORLD_SIZE") != nullptr)
+    throw UsageError("pitch check runs on one machine (--jobs threads), not under mpirun");
   // Everything is read and checked before the first file is written.
   std::vector<worlds::CheckFile> files;
   for (const auto& f : opt.files) files.push_back(worlds::load_checks(f));

@@ -103,7 +103,6 @@ std::string seeds_text(const worlds::Expectation& e, std::size_t n) {
 }
 
 std::string statement(const worlds::Expectation& e, std::size_t seeds, std::uint64_t seed) {
-  const std::string golden = fs::path(runs::golden_type_name(golden_type(e.kind))).string();
   const std::string file = fs::path(worlds::golden_file_for(e, seed)).filename().string();
   switch (e.kind) {
     case ExpectKind::kFigure:
@@ -126,7 +125,7 @@ std::string statement(const worlds::Expectation& e, std::size_t seeds, std::uint
       return "at most " + std::to_string(e.max_differing) + " states' greedy action differ from " +
              "golden " + file + " (seed " + std::to_string(seed) + ")";
   }
-  return golden;
+  return "";
 }
 
 /// A figure of a finished run: booleans as 0/1; nullopt for null or the kind's "no
