@@ -458,13 +458,15 @@ class CheckRunner {
         break;
       }
       case ExpectKind::kGoldenTable: {
-        if (g.states != run.result.states || g.actions != run.result.actions)
-          throw runs::InputError(file.string() + ": a table of " + std::to_string(g.states) +
-                                 " x " + std::to_string(g.actions) + ", the run's is " +
-                                 std::to_string(run.result.states) + " x " +
-                                 std::to_string(run.result.actions));
-        const auto diff = differing_states(g.greedy_actions, run_greedy_actions(run));
         out.bound = "<= " + std::to_string(e.max_differing);
+        if (g.states != run.result.states || g.actions != run.result.actions) {
+          // The check's `set` changed the table's dimensions: nothing state by state to compare.
+          out.measured = "a table of " + std::to_string(run.result.states) + " x " +
+                         std::to_string(run.result.actions) + ", the golden's is " +
+                         std::to_string(g.states) + " x " + std::to_string(g.actions);
+          break;
+        }
+        const auto diff = differing_states(g.greedy_actions, run_greedy_actions(run));
         out.passed = static_cast<std::int64_t>(diff.size()) <= e.max_differing;
         out.measured = std::to_string(diff.size()) + " states differ (of " +
                        std::to_string(g.greedy_actions.size()) + " in the golden)";
