@@ -3,6 +3,7 @@
 #include <chrono>
 #include <cmath>
 #include <map>
+#include <mutex>
 #include <optional>
 #include <set>
 #include <sstream>
@@ -247,21 +248,16 @@ class CheckRunner {
               CheckReport& report)
       : file_(file), c_(check), o_(o), report_(report) {}
 
-  void run() {
-    runs::SweepOptions so;
-    so.out = o_.out / c_.name;
-    so.jobs = o_.jobs;
-    so.command = o_.command;
-    if (o_.log) so.log = [this](const std::string& line) { o_.log(c_.name + ": " + line); };
-    const auto t0 = std::chrono::steady_clock::now();
-    const runs::SweepOutcome outcome = runs::run_sweep(c_.sweep, so);
-    seconds_ = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+  /// Decides every expectation on the check's finished sweep (`outcome` of run_sweeps_locally).
+  void decide_all(const runs::SweepOutcome& outcome) {
+    const fs::path dir = o_.out / c_.name;
+    seconds_ = outcome.wall_seconds;
     report_.failed_jobs += outcome.failed;
     for (const runs::SweepJob& job : runs::plan_jobs(c_.sweep)) {
       RunData d;
       d.seed = job.seed;
       try {
-        d.files = runs::read_run(so.out / "runs" / job.id);
+        d.files = runs::read_run(dir / "runs" / job.id);
       } catch (const std::exception& e) {
         d.problem = e.what();
       }
@@ -522,10 +518,31 @@ void validate_checks(const std::vector<worlds::CheckFile>& files, bool update_go
 CheckReport run_checks(const std::vector<worlds::CheckFile>& files, const CheckOptions& o) {
   validate_checks(files, o.update_golden);
   runs::prepare_output_dir(o.out, "check");
+  // One sweep per check, every job of every check on one pool of threads.
+  std::vector<std::pair<const worlds::CheckFile*, const worlds::Check*>> checks;
+  std::vector<worlds::Sweep> sweeps;
+  std::vector<runs::SweepOptions> options;
+  std::mutex log_mutex;
+  for (const auto& f : files)
+    for (const auto& c : f.checks) {
+      checks.emplace_back(&f, &c);
+      sweeps.push_back(c.sweep);
+      runs::SweepOptions so;
+      so.out = o.out / c.name;
+      so.command = o.command;
+      if (o.log)
+        so.log = [&o, &log_mutex, name = c.name](const std::string& line) {
+          std::lock_guard<std::mutex> lock(log_mutex);
+          o.log(name + ": " + line);
+        };
+      options.push_back(std::move(so));
+    }
   CheckReport report;
   const auto t0 = std::chrono::steady_clock::now();
-  for (const auto& f : files)
-    for (const auto& c : f.checks) CheckRunner(f, c, o, report).run();
+  const std::vector<runs::SweepOutcome> outcomes =
+      runs::run_sweeps_locally(sweeps, options, o.jobs);
+  for (std::size_t i = 0; i < checks.size(); ++i)
+    CheckRunner(*checks[i].first, *checks[i].second, o, report).decide_all(outcomes[i]);
   report.wall_seconds =
       std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
   return report;

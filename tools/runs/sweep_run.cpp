@@ -100,6 +100,33 @@ std::string prepare_sweep_dir(const worlds::Sweep& sweep, const SweepOptions& o)
   return "";
 }
 
+/// Trains one job into its run directory (an unfinished attempt removed first); returns the
+/// failure's message, or "" when it finished.
+std::string run_job(const worlds::Sweep& sweep, const SweepJob& job, const SweepOptions& o) {
+  try {
+    const worlds::World world = worlds::load_world(sweep.world, job.overrides);
+    std::error_code ec;
+    fs::remove_all(run_dir(o.out, job), ec);  // an unfinished attempt
+    TrainJob tj;
+    tj.out = run_dir(o.out, job);
+    tj.command = o.command;
+    train_world(world, tj);
+  } catch (const std::exception& e) {
+    return e.what();
+  }
+  return "";
+}
+
+/// "[3/20] default_s3 done in 412 ms" (or "FAILED: why"), as the sweep log shows a finished job.
+std::string job_line(const std::string& rank, int done, std::size_t total, const SweepJob& job,
+                     const std::string& error, double secs) {
+  std::ostringstream line;
+  line << "[" << rank << done << "/" << total << "] " << job.id
+       << (error.empty() ? " done in " + std::to_string(std::lround(secs * 1000.0)) + " ms"
+                         : " FAILED: " + error);
+  return line.str();
+}
+
 }  // namespace
 
 std::vector<SweepJob> plan_jobs(const worlds::Sweep& sweep) {
@@ -275,31 +302,15 @@ SweepOutcome run_sweep(const worlds::Sweep& sweep, const SweepOptions& o) {
     for (std::size_t i = next++; i < mine.size(); i = next++) {
       const SweepJob& job = *mine[i];
       const auto t0 = std::chrono::steady_clock::now();
-      std::string error;
-      try {
-        const worlds::World world = worlds::load_world(sweep.world, job.overrides);
-        std::error_code ec;
-        fs::remove_all(run_dir(o.out, job), ec);  // an unfinished attempt
-        TrainJob tj;
-        tj.out = run_dir(o.out, job);
-        tj.command = o.command;
-        train_world(world, tj);
-      } catch (const std::exception& e) {
-        error = e.what();
-      }
+      const std::string error = run_job(sweep, job, o);
       const double secs =
           std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
       std::lock_guard<std::mutex> lock(mutex);
       ++done;
       if (!error.empty()) errors[job.id] = error;
-      if (o.log) {
-        std::ostringstream line;
-        line << "[" << (cluster.mpi ? "rank " + std::to_string(cluster.rank) + " " : "") << done
-             << "/" << mine.size() << "] " << job.id
-             << (error.empty() ? " done in " + std::to_string(std::lround(secs * 1000.0)) + " ms"
-                               : " FAILED: " + error);
-        o.log(line.str());
-      }
+      if (o.log)
+        o.log(job_line(cluster.mpi ? "rank " + std::to_string(cluster.rank) + " " : "", done,
+                       mine.size(), job, error, secs));
       if (!cluster.mpi) write_index(o.out, build_index(sweep, o.out, errors));
     }
   };
@@ -342,6 +353,69 @@ SweepOutcome run_sweep(const worlds::Sweep& sweep, const SweepOptions& o) {
   outcome.failed = 0;
   for (const auto& job : index["jobs"]) outcome.failed += job["status"] != "done";
   return outcome;
+}
+
+std::vector<SweepOutcome> run_sweeps_locally(const std::vector<worlds::Sweep>& sweeps,
+                                             const std::vector<SweepOptions>& options, int jobs) {
+  if (sweeps.size() != options.size()) throw std::logic_error("one SweepOptions per sweep");
+  for (const auto& sweep : sweeps) check_sweep_names(sweep);
+  for (std::size_t i = 0; i < sweeps.size(); ++i)
+    if (const std::string message = prepare_sweep_dir(sweeps[i], options[i]); !message.empty())
+      throw InputError(message);
+  // Every job of every sweep, in order, on one pool.
+  std::vector<std::pair<std::size_t, SweepJob>> all;
+  std::vector<std::size_t> totals(sweeps.size(), 0);
+  for (std::size_t i = 0; i < sweeps.size(); ++i)
+    for (SweepJob& job : plan_jobs(sweeps[i])) {
+      all.emplace_back(i, std::move(job));
+      ++totals[i];
+    }
+  int threads =
+      jobs > 0 ? jobs : static_cast<int>(std::max(1u, std::thread::hardware_concurrency()));
+  threads = std::max(1, std::min<int>(threads, static_cast<int>(all.size())));
+  std::vector<SweepOutcome> outcomes(sweeps.size());
+  for (std::size_t i = 0; i < sweeps.size(); ++i) {
+    outcomes[i].total = static_cast<int>(totals[i]);
+    if (options[i].log) {
+      std::ostringstream line;
+      line << "sweep " << sweeps[i].name << ": " << totals[i] << " jobs, on " << threads
+           << " threads shared by " << sweeps.size() << " sweeps";
+      options[i].log(line.str());
+    }
+  }
+  const auto start = std::chrono::steady_clock::now();
+  std::atomic<std::size_t> next{0};
+  std::mutex mutex;
+  std::vector<std::map<std::string, std::string>> errors(sweeps.size());
+  std::vector<int> done(sweeps.size(), 0);
+  std::vector<double> finished(sweeps.size(), 0.0);  // seconds from the start to its last job
+  auto worker = [&] {
+    for (std::size_t k = next++; k < all.size(); k = next++) {
+      const auto& [i, job] = all[k];
+      const auto t0 = std::chrono::steady_clock::now();
+      const std::string error = run_job(sweeps[i], job, options[i]);
+      const double secs =
+          std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+      std::lock_guard<std::mutex> lock(mutex);
+      ++done[i];
+      finished[i] = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+      if (!error.empty()) errors[i][job.id] = error;
+      if (options[i].log) options[i].log(job_line("", done[i], totals[i], job, error, secs));
+      write_index(options[i].out, build_index(sweeps[i], options[i].out, errors[i]));
+    }
+  };
+  std::vector<std::thread> pool;
+  for (int t = 1; t < threads; ++t) pool.emplace_back(worker);
+  worker();
+  for (auto& t : pool) t.join();
+  for (std::size_t i = 0; i < sweeps.size(); ++i) {
+    const nlohmann::json index = build_index(sweeps[i], options[i].out, errors[i]);
+    write_index(options[i].out, index);
+    outcomes[i].ran = static_cast<int>(totals[i]) - static_cast<int>(errors[i].size());
+    outcomes[i].wall_seconds = finished[i];
+    for (const auto& job : index["jobs"]) outcomes[i].failed += job["status"] != "done";
+  }
+  return outcomes;
 }
 
 }  // namespace pitch::runs

@@ -63,6 +63,14 @@ void check_sweep_names(const worlds::Sweep& sweep);
 /// InputError when `out` holds another sweep or an unfinished one without `resume`.
 SweepOutcome run_sweep(const worlds::Sweep& sweep, const SweepOptions& options);
 
+/// Runs several sweeps in this process, every job of every sweep on one pool of `jobs` threads
+/// (0: the number of cores), in order (the first sweep's jobs first): `pitch check` with a sweep
+/// per check. Each sweep directory is prepared first (InputError as run_sweep, before anything
+/// is trained) and gets its index; an outcome's wall_seconds is the time from the start to its
+/// sweep's last finished job. Not under MPI; `resume` is not supported (fresh directories).
+std::vector<SweepOutcome> run_sweeps_locally(const std::vector<worlds::Sweep>& sweeps,
+                                             const std::vector<SweepOptions>& options, int jobs);
+
 /// Builds index.json from the run directories on disk (`errors`: job id -> failure message).
 nlohmann::json build_index(const worlds::Sweep& sweep, const std::filesystem::path& dir,
                            const std::map<std::string, std::string>& errors);
