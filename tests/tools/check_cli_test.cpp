@@ -123,6 +123,9 @@ TEST_F(CheckCli, ADeliberateChangeFailsTheRightExpectationsWithAnOverlay) {
               std::string::npos)
         << r.out;
     EXPECT_NE(r.out.find("image: changed/images/bf_expect2_s1.png"), std::string::npos) << r.out;
+    EXPECT_NE(r.out.find("replay: changed/images/bf_expect2_s1.html"), std::string::npos) << r.out;
+    EXPECT_NE(slurp(dir_.path() / "changed/images/bf_expect2_s1.html").find("<html"),
+              std::string::npos);
     EXPECT_EQ(slurp(dir_.path() / "changed/images/bf_expect2_s1.png").substr(0, 8),
               "\x89PNG\r\n\x1a\n");
     EXPECT_EQ(r.out.find("FAIL bf: greedy path equals golden bf_s1.path (seed 1): differs at "

@@ -71,6 +71,7 @@ void run_check_command(CheckCliOptions& opt, CliContext& ctx) {
     if (!o.passed) {
       for (const auto& d : o.details) std::cout << "     " << d << "\n";
       for (const auto& i : o.images) std::cout << "     image: " << i.string() << "\n";
+      for (const auto& r : o.replays) std::cout << "     replay: " << r.string() << "\n";
     }
   }
   for (const auto& g : report.updated_goldens)

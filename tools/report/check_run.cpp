@@ -10,6 +10,7 @@
 
 #include "tools/report/greedy_policy.h"
 #include "tools/report/path_overlay.h"
+#include "tools/report/replay_html.h"
 #include "tools/report/stats.h"
 #include "tools/runs/errors.h"
 #include "tools/runs/golden_file.h"
@@ -417,8 +418,7 @@ class CheckRunner {
       out.details.push_back("the check's overrides changed since the golden was made (run hash " +
                             runs::hex64(g.run_hash) + " then, " +
                             runs::hex64(run.world.content_hash) + " now)");
-    const std::string run_note = "run: " + run.dir.string() + " (pitch render " + run.dir.string() +
-                                 " --html draws its replay)";
+    const std::string run_note = "run: " + run.dir.string();
     switch (e.kind) {
       case ExpectKind::kGoldenPath: {
         const std::vector<std::int64_t> today = greedy_areas(run);
@@ -487,6 +487,11 @@ class CheckRunner {
     write_path_overlay(run.world, golden, today,
                        c_.name + " seed " + std::to_string(seed) + ": golden vs today", file);
     out.images.push_back(file);
+    // The run's recorded training episodes in the browser (docs/replays.md), beside the image.
+    fs::path replay = file;
+    replay.replace_extension(".html");
+    write_replay(run.dir, "", replay);
+    out.replays.push_back(replay);
   }
 
   const worlds::CheckFile& file_;

@@ -32,7 +32,8 @@ struct ExpectationOutcome {
   std::string measured;              ///< what was measured ("9 of 10 seeds", "Frechet 0.012 m")
   std::string bound;                 ///< what it had to be
   std::vector<std::string> details;  ///< e.g. the seeds where it failed
-  std::vector<std::filesystem::path> images;  ///< overlays of failed path expectations
+  std::vector<std::filesystem::path> images;   ///< overlays of failed path expectations
+  std::vector<std::filesystem::path> replays;  ///< replay.html pages of their runs
   double seconds = 0.0;  ///< the check's training time (shared by its expectations)
 };
 

@@ -83,6 +83,7 @@ std::string junit_xml(const CheckReport& report, const std::string& timestamp,
       std::string body;
       for (const auto& d : o->details) body += d + "\n";
       for (const auto& i : o->images) body += "image: " + i.string() + "\n";
+      for (const auto& r : o->replays) body += "replay: " + r.string() + "\n";
       x << xml_escape(body) << "</failure>\n    </testcase>\n";
     }
     x << "    <system-out/>\n    <system-err/>\n  </testsuite>\n";
