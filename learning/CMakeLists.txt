@@ -8,7 +8,11 @@ add_library(pitch_learning
   table_errors.cpp
   table_file.cpp
   learner.cpp
+  linear_sarsa.cpp
+  tile_coding.cpp
   trainer.cpp)
 add_library(pitch::learning ALIAS pitch_learning)
 target_include_directories(pitch_learning PUBLIC ${CMAKE_SOURCE_DIR})
 target_compile_features(pitch_learning PUBLIC cxx_std_20)
+# Eigen: the linear learner's weights and traces (linear_sarsa.h).
+target_link_libraries(pitch_learning PUBLIC Eigen3::Eigen)

@@ -1,0 +1,91 @@
+// pitch::learning linear SARSA(lambda) over tile coding, Eigen vectors for weights and traces.
+#include "learning/linear_sarsa.h"
+
+#include <cmath>
+#include <stdexcept>
+#include <string>
+
+namespace pitch::learning {
+
+void validate(const LinearSarsaParams& p) {
+  if (!(p.alpha > 0.0 && p.alpha <= 1.0))
+    throw std::invalid_argument("alpha " + std::to_string(p.alpha) + " not in (0, 1]");
+  if (!(p.gamma >= 0.0 && p.gamma <= 1.0))
+    throw std::invalid_argument("gamma " + std::to_string(p.gamma) + " not in [0, 1]");
+  if (!(p.lambda >= 0.0 && p.lambda <= 1.0))
+    throw std::invalid_argument("lambda " + std::to_string(p.lambda) + " not in [0, 1]");
+  if (!std::isfinite(p.initial_value))
+    throw std::invalid_argument("initial value " + std::to_string(p.initial_value) + " not finite");
+}
+
+LinearSarsaLambda::LinearSarsaLambda(TileCodingSpec coding, LinearSarsaParams params)
+    : coder_(std::move(coding)), params_(params) {
+  validate(params_);
+  const auto n = static_cast<Eigen::Index>(coder_.table_size());
+  weights_ = Eigen::VectorXd::Constant(n, params_.initial_value / coder_.tiles_per_point());
+  traces_ = Eigen::VectorXd::Zero(n);
+}
+
+double LinearSarsaLambda::sum(const std::vector<std::uint32_t>& tiles) const {
+  double q = 0.0;
+  for (std::uint32_t i : tiles) q += weights_[i];
+  return q;
+}
+
+double LinearSarsaLambda::value(const double* state, int action) const {
+  coder_.tiles(state, action, tiles_);
+  return sum(tiles_);
+}
+
+void LinearSarsaLambda::values(const double* state, std::vector<double>& out) const {
+  out.resize(static_cast<std::size_t>(num_actions()));
+  for (int a = 0; a < num_actions(); ++a) out[static_cast<std::size_t>(a)] = value(state, a);
+}
+
+double LinearSarsaLambda::update(const double* s, int a, double reward, const double* s2, int a2,
+                                 bool terminal, double duration) {
+  const double discount = duration == 1.0 ? params_.gamma : std::pow(params_.gamma, duration);
+  double next = 0.0;
+  if (!terminal) {
+    coder_.tiles(s2, a2, next_tiles_);
+    next = sum(next_tiles_);
+  }
+  coder_.tiles(s, a, tiles_);
+  const double delta = reward + discount * next - sum(tiles_);
+  for (std::uint32_t i : tiles_) traces_[i] = 1.0;  // replacing traces
+  const double step = params_.alpha / coder_.tiles_per_point();
+  weights_.noalias() += (step * delta) * traces_;
+  if (terminal)
+    traces_.setZero();
+  else
+    traces_ *= discount * params_.lambda;
+  return delta;
+}
+
+std::uint32_t argmax_random_tie(const double* values, std::uint32_t n, Rng& rng) {
+  double best = values[0];
+  std::uint32_t pick = 0, count = 1;
+  for (std::uint32_t a = 1; a < n; ++a) {
+    if (values[a] > best) {
+      best = values[a];
+      pick = a;
+      count = 1;
+    } else if (values[a] == best) {
+      ++count;
+    }
+  }
+  if (count == 1) return pick;
+  std::uint32_t k = rng.below(count);
+  for (std::uint32_t a = pick;; ++a)
+    if (values[a] == best && k-- == 0) return a;
+}
+
+std::uint32_t epsilon_greedy(const double* values, std::uint32_t n, double epsilon, Rng& rng) {
+  const std::uint64_t x = rng.next();
+  const bool explore = static_cast<double>(x >> 11) * 0x1.0p-53 < epsilon;
+  const auto random = static_cast<std::uint32_t>(((x & 0xFFFFFFFFULL) * n) >> 32);
+  const std::uint32_t greedy = argmax_random_tie(values, n, rng);
+  return explore ? random : greedy;
+}
+
+}  // namespace pitch::learning

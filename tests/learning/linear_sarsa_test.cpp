@@ -1,0 +1,261 @@
+// Tile coding and linear SARSA(lambda): one tile per tiling, shared tiles against distance,
+// hashed indices inside the table, and the linear learner against tabular SARSA(lambda) (and
+// SARSA for lambda = 0) on the windy gridworld, step for step.
+#include <gtest/gtest.h>
+
+#include <algorithm>
+#include <cmath>
+#include <set>
+#include <vector>
+
+#include "learning/gridworld.h"
+#include "learning/linear_sarsa.h"
+#include "learning/rng.h"
+#include "learning/tile_coding.h"
+
+namespace pitch::learning {
+namespace {
+
+TileCodingSpec one_variable(int tilings, std::uint32_t table, double width = 1.0) {
+  TileCodingSpec s;
+  s.num_variables = 1;
+  s.num_actions = 1;
+  s.table_size = table;
+  s.groups.push_back({{0}, {width}, tilings, {}});
+  return s;
+}
+
+TEST(TileCoding, APointActivatesExactlyOneTilePerTiling) {
+  TileCodingSpec s;
+  s.num_variables = 3;
+  s.num_actions = 2;
+  s.table_size = 1u << 20;
+  s.groups.push_back({{0}, {0.5}, 8, {10}});
+  s.groups.push_back({{1, 2}, {0.25, 0.1}, 4, {20, 50}});
+  const TileCoder dense(s);
+  ASSERT_TRUE(dense.dense());
+  EXPECT_EQ(dense.tiles_per_point(), 12);
+  // Tiling t of group g owns a contiguous block: each index falls in the block of its tiling.
+  const std::uint64_t g0 = 11, g1 = 21 * 51;  // tiles of one tiling (counts + 1 for offsets)
+  Rng rng(7);
+  std::vector<std::uint32_t> tiles;
+  for (int i = 0; i < 200; ++i) {
+    const double x[3] = {rng.uniform(0.0, 5.0), rng.uniform(0.0, 5.0), rng.uniform(0.0, 5.0)};
+    const int a = static_cast<int>(rng.below(2));
+    dense.tiles(x, a, tiles);
+    ASSERT_EQ(tiles.size(), 12u);
+    const std::uint64_t base = static_cast<std::uint64_t>(a) * (8 * g0 + 4 * g1);
+    for (int t = 0; t < 8; ++t) {
+      EXPECT_GE(tiles[t], base + t * g0);
+      EXPECT_LT(tiles[t], base + (t + 1) * g0);
+    }
+    for (int t = 0; t < 4; ++t) {
+      EXPECT_GE(tiles[8 + t], base + 8 * g0 + t * g1);
+      EXPECT_LT(tiles[8 + t], base + 8 * g0 + (t + 1) * g1);
+    }
+  }
+  // Hashed (no counts): still one index per tiling, all distinct for one point.
+  s.groups[0].counts.clear();
+  const TileCoder hashed(s);
+  ASSERT_FALSE(hashed.dense());
+  const double x[3] = {1.3, 2.2, 0.7};
+  hashed.tiles(x, 1, tiles);
+  EXPECT_EQ(tiles.size(), 12u);
+  EXPECT_EQ(std::set<std::uint32_t>(tiles.begin(), tiles.end()).size(), 12u);
+}
+
+TEST(TileCoding, NeighbouringPointsShareTilesInProportionToTheirDistance) {
+  const int n = 32;
+  const TileCoder coder(one_variable(n, 1u << 20, 1.0));
+  std::vector<std::uint32_t> a, b;
+  Rng rng(3);
+  for (int i = 0; i < 100; ++i) {
+    const double x = rng.uniform(-10.0, 10.0);
+    const double d = rng.uniform(0.0, 1.5);
+    const double y = x + d;
+    coder.tiles(&x, 0, a);
+    coder.tiles(&y, 0, b);
+    int shared = 0;
+    for (int t = 0; t < n; ++t) shared += a[t] == b[t];
+    const double expected = std::max(0.0, n * (1.0 - d));
+    EXPECT_NEAR(shared, expected, 1.0) << "x " << x << " d " << d;
+  }
+}
+
+TEST(TileCoding, HashedIndicesStayInsideTheTableAndSpreadOverIt) {
+  TileCodingSpec s;
+  s.num_variables = 2;
+  s.num_actions = 3;
+  s.table_size = 997;  // not a power of two
+  s.groups.push_back({{0}, {0.1}, 16, {}});
+  s.groups.push_back({{0, 1}, {0.3, 0.3}, 8, {}});
+  const TileCoder coder(s);
+  std::vector<std::uint32_t> tiles;
+  std::vector<int> hits(997, 0);
+  Rng rng(11);
+  for (int i = 0; i < 2000; ++i) {
+    const double x[2] = {rng.uniform(-1e4, 1e4), rng.uniform(-1e4, 1e4)};
+    coder.tiles(x, static_cast<int>(rng.below(3)), tiles);
+    for (std::uint32_t t : tiles) {
+      ASSERT_LT(t, 997u);
+      ++hits[t];
+    }
+  }
+  // 48000 indices over 997 cells: every cell is hit (a bad hash leaves most of them empty).
+  EXPECT_EQ(std::count(hits.begin(), hits.end(), 0), 0);
+}
+
+TEST(TileCoding, RefusesBadSpecs) {
+  TileCodingSpec s = one_variable(4, 64);
+  s.groups[0].widths[0] = 0.0;
+  EXPECT_THROW(TileCoder{s}, std::invalid_argument);
+  s = one_variable(0, 64);
+  EXPECT_THROW(TileCoder{s}, std::invalid_argument);
+  s = one_variable(4, 0);
+  EXPECT_THROW(TileCoder{s}, std::invalid_argument);
+  s = one_variable(4, 64);
+  s.groups[0].variables[0] = 1;
+  EXPECT_THROW(TileCoder{s}, std::invalid_argument);
+  EXPECT_THROW(LinearSarsaLambda(one_variable(1, 8), {.alpha = 0.0}), std::invalid_argument);
+  EXPECT_THROW(LinearSarsaLambda(one_variable(1, 8), {.lambda = 1.5}), std::invalid_argument);
+}
+
+/// Tabular SARSA(lambda) with replacing traces (Sutton & Barto 1998, figure 7.11, replacing
+/// traces), in doubles: the reference the linear learner must reproduce with unit tiles.
+class TabularSarsaLambda {
+ public:
+  TabularSarsaLambda(std::uint32_t states, std::uint32_t actions, double alpha, double gamma,
+                     double lambda)
+      : actions_(actions),
+        alpha_(alpha),
+        gamma_(gamma),
+        lambda_(lambda),
+        q_(states * actions, 0.0),
+        e_(states * actions, 0.0) {}
+  const double* row(std::uint32_t s) const { return &q_[s * actions_]; }
+  void update(std::uint32_t s, std::uint32_t a, double r, std::uint32_t s2, std::uint32_t a2,
+              bool terminal) {
+    const double next = terminal ? 0.0 : q_[s2 * actions_ + a2];
+    const double delta = r + gamma_ * next - q_[s * actions_ + a];
+    e_[s * actions_ + a] = 1.0;
+    for (std::size_t i = 0; i < q_.size(); ++i) q_[i] += (alpha_ * delta) * e_[i];
+    for (double& e : e_) e = terminal ? 0.0 : e * (gamma_ * lambda_);
+  }
+
+ private:
+  std::uint32_t actions_;
+  double alpha_, gamma_, lambda_;
+  std::vector<double> q_, e_;
+};
+
+/// Plain one-step SARSA in doubles.
+class TabularSarsa {
+ public:
+  TabularSarsa(std::uint32_t states, std::uint32_t actions, double alpha, double gamma)
+      : actions_(actions), alpha_(alpha), gamma_(gamma), q_(states * actions, 0.0) {}
+  const double* row(std::uint32_t s) const { return &q_[s * actions_]; }
+  void update(std::uint32_t s, std::uint32_t a, double r, std::uint32_t s2, std::uint32_t a2,
+              bool terminal) {
+    double& x = q_[s * actions_ + a];
+    const double next = terminal ? 0.0 : q_[s2 * actions_ + a2];
+    x += alpha_ * (r + gamma_ * next - x);
+  }
+
+ private:
+  std::uint32_t actions_;
+  double alpha_, gamma_;
+  std::vector<double> q_;
+};
+
+/// (row, col) of a windy-gridworld state as the linear learner's state variables.
+std::vector<double> cell_vars(const Gridworld& g, std::uint32_t s) {
+  const Cell c = g.cell_of(s);
+  return {static_cast<double>(c.row), static_cast<double>(c.col)};
+}
+
+/// Runs the tabular reference and the linear learner side by side, each on its own windy
+/// gridworld with its own Rng of the same seed, and checks every action and every value of
+/// the visited row agree exactly. Returns the decisions made.
+template <class Tabular>
+long side_by_side(Tabular& tab, double lambda, int episodes) {
+  const double alpha = 0.5, gamma = 0.9, epsilon = 0.1;
+  Gridworld g1(windy_gridworld_spec()), g2(windy_gridworld_spec());
+  TileCodingSpec spec;
+  spec.num_variables = 2;
+  spec.num_actions = 4;
+  spec.table_size = 7 * 10 * 4;
+  spec.groups.push_back({{0, 1}, {1.0, 1.0}, 1, {7, 10}});
+  LinearSarsaLambda lin(spec, {.alpha = alpha, .gamma = gamma, .lambda = lambda});
+  EXPECT_TRUE(lin.coder().dense());
+  Rng r1(42), r2(42);
+  std::vector<double> q;
+  long decisions = 0;
+  for (int ep = 0; ep < episodes; ++ep) {
+    lin.begin_episode();
+    std::uint32_t s1 = g1.reset(r1), s2 = g2.reset(r2);
+    std::uint32_t a1 = epsilon_greedy(tab.row(s1), 4, epsilon, r1);
+    std::vector<double> x = cell_vars(g2, s2);
+    lin.values(x.data(), q);
+    std::uint32_t a2 = epsilon_greedy(q.data(), 4, epsilon, r2);
+    for (int t = 0; t < 100000; ++t) {
+      ++decisions;
+      EXPECT_EQ(s1, s2);
+      EXPECT_EQ(a1, a2);
+      if (s1 != s2 || a1 != a2) return decisions;
+      const Step st1 = g1.step(a1, r1), st2 = g2.step(a2, r2);
+      const std::uint32_t n1 = epsilon_greedy(tab.row(st1.next_state), 4, epsilon, r1);
+      const std::vector<double> x2 = cell_vars(g2, st2.next_state);
+      lin.values(x2.data(), q);
+      const std::uint32_t n2 = epsilon_greedy(q.data(), 4, epsilon, r2);
+      tab.update(s1, a1, st1.reward, st1.next_state, n1, st1.terminal);
+      lin.update(x.data(), static_cast<int>(a2), st2.reward, x2.data(), static_cast<int>(n2),
+                 st2.terminal);
+      lin.values(x.data(), q);
+      for (int a = 0; a < 4; ++a) EXPECT_EQ(q[a], tab.row(s1)[a]) << "episode " << ep;
+      if (st1.terminal) break;
+      s1 = st1.next_state;
+      s2 = st2.next_state;
+      a1 = n1;
+      a2 = n2;
+      x = x2;
+    }
+  }
+  return decisions;
+}
+
+TEST(LinearSarsaLambda, UnitTilesEqualTabularSarsaLambdaOnTheWindyGridworld) {
+  TabularSarsaLambda tab(70, 4, 0.5, 0.9, 0.8);
+  const long decisions = side_by_side(tab, 0.8, 30);
+  EXPECT_GT(decisions, 1000);
+}
+
+TEST(LinearSarsaLambda, LambdaZeroEqualsSarsa) {
+  TabularSarsa tab(70, 4, 0.5, 0.9);
+  const long decisions = side_by_side(tab, 0.0, 30);
+  EXPECT_GT(decisions, 1000);
+}
+
+TEST(LinearSarsaLambda, TracesAreCutAtTheEndOfAnEpisode) {
+  LinearSarsaLambda lin(one_variable(4, 256), {.alpha = 0.1, .gamma = 1.0, .lambda = 0.9});
+  const double x = 0.3, y = 2.7;
+  lin.update(&x, 0, 1.0, &y, 0, false);
+  EXPECT_GT(lin.traces().sum(), 0.0);
+  lin.update(&y, 0, 1.0, &x, 0, true);
+  EXPECT_EQ(lin.traces().sum(), 0.0);
+  // One update of a fresh learner moves Q(x) by alpha * delta exactly (the step is shared
+  // among the active tiles).
+  LinearSarsaLambda fresh(one_variable(4, 256), {.alpha = 0.1, .gamma = 1.0, .lambda = 0.0});
+  fresh.update(&x, 0, 2.0, &y, 0, true);
+  EXPECT_NEAR(fresh.value(&x, 0), 0.2, 1e-12);
+}
+
+TEST(LinearSarsaLambda, SemiMarkovDurationsDiscountByGammaToTheDuration) {
+  LinearSarsaLambda lin(one_variable(1, 64), {.alpha = 1.0, .gamma = 0.5, .lambda = 0.0});
+  const double x = 0.5, y = 5.5;
+  lin.update(&y, 0, 8.0, &x, 0, true);  // Q(y) = 8
+  const double delta = lin.update(&x, 0, 1.0, &y, 0, false, 3.0);
+  EXPECT_DOUBLE_EQ(delta, 1.0 + 0.125 * 8.0);
+}
+
+}  // namespace
+}  // namespace pitch::learning
