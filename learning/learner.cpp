@@ -108,6 +108,10 @@ std::unique_ptr<Learner<Q>> make_learner(Algorithm algo, const LearnerParams& pa
       if (v == nullptr || v_visits == nullptr)
         throw std::invalid_argument("make_learner: td0 needs a V table");
       return std::make_unique<Td0Learner<Q>>(params, q, q_visits, *v, *v_visits);
+    case Algorithm::SarsaLambda:
+      throw std::invalid_argument(
+          "sarsa-lambda is the linear learner over tile-coded state variables: it needs a "
+          "feature environment (keepaway), not a table");
   }
   throw std::invalid_argument("make_learner: unknown algorithm");
 }

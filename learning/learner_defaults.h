@@ -19,6 +19,7 @@ struct LearnerDefaults {
   static constexpr double kBeta = 1.0;     ///< weight of shared experience
   static constexpr TableKind kTable = TableKind::Dense;
   static constexpr double kInitialQ = 0.0;
+  static constexpr double kLambda = 0.0;  ///< sarsa-lambda's trace decay (the keepaway study's)
   static constexpr std::uint64_t kMaxTableBytes = kDefaultMaxTableBytes;  ///< per table
 };
 

@@ -26,6 +26,13 @@ LinearSarsaLambda::LinearSarsaLambda(TileCodingSpec coding, LinearSarsaParams pa
   traces_ = Eigen::VectorXd::Zero(n);
 }
 
+void LinearSarsaLambda::set_alpha(double alpha) {
+  LinearSarsaParams p = params_;
+  p.alpha = alpha;
+  validate(p);
+  params_ = p;
+}
+
 double LinearSarsaLambda::sum(const std::vector<std::uint32_t>& tiles) const {
   double q = 0.0;
   for (std::uint32_t i : tiles) q += weights_[i];

@@ -40,6 +40,8 @@ class LinearSarsaLambda {
   const TileCoder& coder() const { return coder_; }
   /// The parameters.
   const LinearSarsaParams& params() const { return params_; }
+  /// Changes the step size (a schedule's value for the episode); validated as alpha.
+  void set_alpha(double alpha);
   /// Actions.
   int num_actions() const { return coder_.spec().num_actions; }
 

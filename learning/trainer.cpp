@@ -25,6 +25,7 @@ void validate(const LearnerConfig& config) {
                                 ")");
   if (config.max_table_bytes == 0)
     throw std::invalid_argument("max_table_bytes must be positive (got 0)");
+  check_range("lambda", config.lambda, 0.0, 1.0);
 }
 
 TableInfo make_table_info(const LearnerConfig& config, std::uint64_t world_hash) {
@@ -110,6 +111,95 @@ Trainer::Trainer(const LearnerConfig& config, const MultiAgentFactory& factory, 
   build_actors(teams);
 }
 
+Trainer::Trainer(const LearnerConfig& config, const FeatureEnvironmentFactory& factory,
+                 const TileCodingSpec& coding, std::uint64_t seed)
+    : config_(config), seed_(seed) {
+  validate(config_);
+  if (config_.algo != Algorithm::SarsaLambda)
+    throw std::invalid_argument("Trainer: a feature environment needs sarsa-lambda (got " +
+                                std::string(to_string(config_.algo)) + ")");
+  if (config_.alpha.needs_visits())
+    throw std::invalid_argument("Trainer: sarsa-lambda has no visit counts (alpha 1/n)");
+  if (!factory) throw std::invalid_argument("Trainer: the environment factory is empty");
+  feature_env_ = factory();
+  if (!feature_env_) throw std::invalid_argument("Trainer: the environment factory returned null");
+  actions_ = feature_env_->num_actions();
+  if (coding.num_variables != feature_env_->num_variables() ||
+      coding.num_actions != static_cast<int>(actions_))
+    throw std::invalid_argument("Trainer: the tile coding does not fit the environment");
+  LinearSarsaParams params;
+  params.alpha = config_.alpha.at(0);
+  params.gamma = config_.gamma;
+  params.lambda = config_.lambda;
+  params.initial_value = config_.initial_q;
+  linear_ = std::make_unique<LinearSarsaLambda>(coding, params);
+  algos_.push_back(Algorithm::SarsaLambda);
+  rngs_.emplace_back(derive_seed(seed_, kFirstActorStream));
+}
+
+LinearSarsaLambda& Trainer::linear_learner() {
+  if (!linear_) throw std::logic_error("Trainer::linear_learner: not a linear trainer");
+  return *linear_;
+}
+
+const LinearSarsaLambda& Trainer::linear_learner() const {
+  if (!linear_) throw std::logic_error("Trainer::linear_learner: not a linear trainer");
+  return *linear_;
+}
+
+FeatureEnvironment& Trainer::feature_environment() {
+  if (!feature_env_) throw std::logic_error("Trainer::feature_environment: not a linear trainer");
+  return *feature_env_;
+}
+
+EpisodeRecord Trainer::run_linear_episode() {
+  LinearSarsaLambda& learner = *linear_;
+  FeatureEnvironment& env = *feature_env_;
+  Rng& rng = rngs_[0];
+  const double epsilon = config_.epsilon.at(episode_);
+  learner.set_alpha(config_.alpha.at(episode_));
+  const std::uint64_t max_steps = config_.max_steps_per_episode;
+  const auto n = static_cast<std::size_t>(env.num_variables());
+  std::vector<double> s(n), s2(n), q;
+  EpisodeRecord rec;
+  rec.episode = episode_;
+  rec.epsilon = epsilon;
+  learner.begin_episode();
+  env.reset(rng, s);
+  learner.values(s.data(), q);
+  std::uint32_t a = epsilon_greedy(q.data(), actions_, epsilon, rng);
+  for (;;) {
+    const FeatureStep st = env.step(a, rng, s2);
+    ++rec.steps;
+    rec.ret += st.reward;
+    const bool cut = st.truncated || (max_steps != 0 && rec.steps >= max_steps);
+    if (st.terminal) {
+      learner.update(s.data(), static_cast<int>(a), st.reward, nullptr, 0, true, st.duration);
+    } else if (!cut) {
+      learner.values(s2.data(), q);
+      const std::uint32_t a2 = epsilon_greedy(q.data(), actions_, epsilon, rng);
+      learner.update(s.data(), static_cast<int>(a), st.reward, s2.data(), static_cast<int>(a2),
+                     false, st.duration);
+      s.swap(s2);
+      a = a2;
+      continue;
+    }
+    rec.success = st.success;
+    rec.truncated = !st.terminal;
+    break;
+  }
+  learner.begin_episode();  // traces cut at every end, truncations included
+  rec.env_steps = rec.steps;
+  rec.mean_steps = static_cast<double>(rec.steps);
+  rec.mean_return = rec.ret;
+  rec.success_rate = rec.success ? 1.0 : 0.0;
+  env.episode_metrics(rec.extra);
+  rec.extra_mean = rec.extra;
+  total_steps_ += rec.steps;
+  ++episode_;
+  return rec;
+}
+
 bool shares_one_table(const LearnerConfig& config, Algorithm algo, int team_size) {
   return algo == Algorithm::OptimizedSarsa && config.beta == 1.0 && team_size > 1;
 }
@@ -188,6 +278,7 @@ Trainer::~Trainer() = default;
 
 Environment& Trainer::environment(int entity) {
   if (multi_) throw std::logic_error("Trainer::environment: a multi-agent trainer");
+  if (linear_) throw std::logic_error("Trainer::environment: a linear trainer");
   return *envs_[static_cast<std::size_t>(entity)];
 }
 
@@ -241,6 +332,7 @@ void Trainer::set_state(const TrainerState& state) {
 }
 
 EpisodeRecord Trainer::run_episode() {
+  if (linear_) return run_linear_episode();
   if (config_.table == TableKind::Dense) return run_episode_with<QTable>();
   return run_episode_with<SparseQTable>();
 }

@@ -21,6 +21,12 @@
 // Order: the copies step in lockstep (copy 0, 1, ..., then again); within a copy, after the
 // environment step, off-policy learners (Q-learning) update, then every actor draws its next
 // action, then on-policy learners update. OptimizedSarsa with entities = 1 is exactly Sarsa.
+//
+// Linear actor: a FeatureEnvironment (real state variables, decisions of any duration) is one
+// copy with one actor learning SarsaLambda (LinearSarsaLambda over a TileCoder, its weights
+// and traces Eigen vectors; alpha per episode from the schedule, epsilon-greedy on its values,
+// Rng derive_seed(seed, kFirstActorStream) for both). It has no Q table (num_tables() 0); a
+// truncated decision (time limit, fault) is not learned from, and traces are cut at every end.
 #pragma once
 
 #include <cstdint>
@@ -32,8 +38,10 @@
 
 #include "learning/algorithm.h"
 #include "learning/environment.h"
+#include "learning/feature_environment.h"
 #include "learning/learner.h"
 #include "learning/learner_defaults.h"
+#include "learning/linear_sarsa.h"
 #include "learning/multi_agent_environment.h"
 #include "learning/rng.h"
 #include "learning/rollout.h"
@@ -56,6 +64,7 @@ struct LearnerConfig {
   EpsilonSchedule epsilon = EpsilonSchedule::constant(LearnerDefaults::kEpsilon);
   int entities = LearnerDefaults::kEntities;  ///< K, OptimizedSarsa only; >= 1
   double beta = LearnerDefaults::kBeta;       ///< sharing weight, >= 0
+  double lambda = LearnerDefaults::kLambda;   ///< trace decay of sarsa-lambda, in [0, 1]
   TableKind table = LearnerDefaults::kTable;
   float initial_q = static_cast<float>(LearnerDefaults::kInitialQ);  ///< initial Q (and V) values
   std::uint64_t max_table_bytes = LearnerDefaults::kMaxTableBytes;   ///< per table
@@ -104,6 +113,8 @@ struct EpisodeRecord {
 using EnvironmentFactory = std::function<std::unique_ptr<Environment>()>;
 /// Builds the multi-agent environment; called once by the Trainer's constructor.
 using MultiAgentFactory = std::function<std::unique_ptr<MultiAgentEnvironment>()>;
+/// Builds the feature environment of a linear actor; called once by the Trainer's constructor.
+using FeatureEnvironmentFactory = std::function<std::unique_ptr<FeatureEnvironment>()>;
 /// Called after every episode.
 using EpisodeCallback = std::function<void(const EpisodeRecord&)>;
 
@@ -127,6 +138,10 @@ class Trainer {
   /// Validates `config` and builds one multi-agent environment with one actor per agent
   /// (config.entities does not apply); throws TableTooLarge as above.
   Trainer(const LearnerConfig& config, const MultiAgentFactory& factory, std::uint64_t seed);
+  /// Validates `config` (algo must be SarsaLambda; alpha not 1/n) and `coding` (its variables
+  /// and actions those of the environment) and builds one linear actor over the environment.
+  Trainer(const LearnerConfig& config, const FeatureEnvironmentFactory& factory,
+          const TileCodingSpec& coding, std::uint64_t seed);
   ~Trainer();
   Trainer(const Trainer&) = delete;
   Trainer& operator=(const Trainer&) = delete;
@@ -141,7 +156,7 @@ class Trainer {
   /// The seed entity streams derive from.
   std::uint64_t seed() const { return seed_; }
   /// Number of actors (K for a single-agent environment, its agents for a multi-agent one).
-  int num_entities() const { return static_cast<int>(table_of_.size()); }
+  int num_entities() const { return linear_ ? 1 : static_cast<int>(table_of_.size()); }
   /// Whether the environment is a multi-agent one.
   bool multi_agent() const { return multi_ != nullptr; }
   /// States of the environment.
@@ -190,6 +205,14 @@ class Trainer {
   Environment& environment(int entity);
   /// The multi-agent environment (std::logic_error for a single-agent trainer).
   MultiAgentEnvironment& multi_environment();
+  /// Whether the one actor is the linear learner over a feature environment.
+  bool linear() const { return linear_ != nullptr; }
+  /// The linear learner (std::logic_error unless linear()).
+  LinearSarsaLambda& linear_learner();
+  /// The linear learner.
+  const LinearSarsaLambda& linear_learner() const;
+  /// The feature environment (std::logic_error unless linear()).
+  FeatureEnvironment& feature_environment();
   /// Actor i's algorithm.
   Algorithm algorithm(int entity) const;
 
@@ -212,6 +235,7 @@ class Trainer {
   void build_learners(const std::vector<int>& teams);
   template <class Q>
   EpisodeRecord run_episode_with();
+  EpisodeRecord run_linear_episode();
 
   LearnerConfig config_;
   std::uint64_t seed_;
@@ -231,6 +255,8 @@ class Trainer {
   std::vector<int> table_of_;          ///< actor -> its table
   std::vector<VisitCounts> v_visits_;
   std::vector<Rng> rngs_;
+  std::unique_ptr<FeatureEnvironment> feature_env_;
+  std::unique_ptr<LinearSarsaLambda> linear_;
   std::uint64_t episode_ = 0;
   std::uint64_t total_steps_ = 0;
 };

@@ -12,6 +12,7 @@
 #include "learning/linear_sarsa.h"
 #include "learning/rng.h"
 #include "learning/tile_coding.h"
+#include "learning/trainer.h"
 
 namespace pitch::learning {
 namespace {
@@ -255,6 +256,97 @@ TEST(LinearSarsaLambda, SemiMarkovDurationsDiscountByGammaToTheDuration) {
   lin.update(&y, 0, 8.0, &x, 0, true);  // Q(y) = 8
   const double delta = lin.update(&x, 0, 1.0, &y, 0, false, 3.0);
   EXPECT_DOUBLE_EQ(delta, 1.0 + 0.125 * 8.0);
+}
+
+/// The windy gridworld as a feature environment: (row, col) as the state variables.
+class GridFeatures : public FeatureEnvironment {
+ public:
+  GridFeatures() : g_(windy_gridworld_spec()) {}
+  int num_variables() const override { return 2; }
+  std::uint32_t num_actions() const override { return 4; }
+  void reset(Rng& rng, std::span<double> state) override { write(g_.reset(rng), state); }
+  FeatureStep step(std::uint32_t action, Rng& rng, std::span<double> next) override {
+    const Step st = g_.step(action, rng);
+    write(st.next_state, next);
+    FeatureStep out;
+    out.reward = st.reward;
+    out.terminal = st.terminal;
+    out.truncated = st.truncated;
+    out.success = st.success;
+    return out;
+  }
+
+ private:
+  void write(std::uint32_t s, std::span<double> out) const {
+    const Cell c = g_.cell_of(s);
+    out[0] = c.row;
+    out[1] = c.col;
+  }
+  Gridworld g_;
+};
+
+LearnerConfig linear_config(double lambda) {
+  LearnerConfig c;
+  c.algo = Algorithm::SarsaLambda;
+  c.alpha = AlphaSchedule::constant(0.5);
+  c.gamma = 1.0;
+  c.lambda = lambda;
+  c.epsilon = EpsilonSchedule::constant(0.1);
+  return c;
+}
+
+TileCodingSpec grid_coding() {
+  TileCodingSpec spec;
+  spec.num_variables = 2;
+  spec.num_actions = 4;
+  spec.table_size = 1u << 12;
+  spec.groups.push_back({{0, 1}, {1.0, 1.0}, 1, {7, 10}});
+  return spec;
+}
+
+TEST(LinearTrainer, LearnsTheWindyGridworldThroughTheOneTrainer) {
+  Trainer t(
+      linear_config(0.8), [] { return std::make_unique<GridFeatures>(); }, grid_coding(), 5);
+  EXPECT_TRUE(t.linear());
+  EXPECT_EQ(t.num_entities(), 1);
+  EXPECT_EQ(t.num_tables(), 0);
+  std::uint64_t first = 0, last = 0;
+  for (int e = 0; e < 200; ++e) {
+    const EpisodeRecord r = t.run_episode();
+    EXPECT_TRUE(r.success);
+    if (e < 5) first += r.steps;
+    if (e >= 180) last += r.steps;
+  }
+  // The optimum is 15 moves; epsilon 0.1 exploration adds a few.
+  EXPECT_LT(static_cast<double>(last) / 20, 30.0);
+  EXPECT_GT(static_cast<double>(first) / 5, 100.0);
+  EXPECT_EQ(t.linear_learner().traces().sum(), 0.0);  // cut at the episode end
+}
+
+TEST(LinearTrainer, SameSeedIsBitIdenticalAndOtherSeedsDiffer) {
+  const auto run = [](std::uint64_t seed) {
+    Trainer t(
+        linear_config(0.5), [] { return std::make_unique<GridFeatures>(); }, grid_coding(), seed);
+    std::vector<std::uint64_t> steps;
+    for (int e = 0; e < 20; ++e) steps.push_back(t.run_episode().steps);
+    return std::make_pair(steps, t.linear_learner().weights());
+  };
+  const auto a = run(1), b = run(1), c = run(2);
+  EXPECT_EQ(a.first, b.first);
+  EXPECT_TRUE(a.second == b.second);
+  EXPECT_NE(a.first, c.first);
+}
+
+TEST(LinearTrainer, RefusesATabularAlgorithmAndAMismatchedCoding) {
+  const auto grid = [] { return std::make_unique<GridFeatures>(); };
+  LearnerConfig sarsa = linear_config(0.0);
+  sarsa.algo = Algorithm::Sarsa;
+  EXPECT_THROW(Trainer(sarsa, grid, grid_coding(), 1), std::invalid_argument);
+  TileCodingSpec wrong = grid_coding();
+  wrong.num_actions = 5;
+  EXPECT_THROW(Trainer(linear_config(0.0), grid, wrong, 1), std::invalid_argument);
+  LearnerConfig bad = linear_config(1.5);
+  EXPECT_THROW(Trainer(bad, grid, grid_coding(), 1), std::invalid_argument);
 }
 
 }  // namespace
