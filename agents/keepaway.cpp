@@ -55,15 +55,15 @@ double segment_distance(sim::Vec2 p, sim::Vec2 a, sim::Vec2 b) {
 }
 
 sim::WorldDef prepared(sim::WorldDef w, const KeepawayDef& d) {
-  sim::RobotDef base = !w.teams[0].robots.empty()   ? w.teams[0].robots[0]
-                       : !w.teams[1].robots.empty() ? w.teams[1].robots[0]
-                                                    : sim::RobotDef{};
-  sim::RobotDef keeper = base, taker = base;
-  keeper.kicker.enabled = true;
-  keeper.kicker.impulse = w.ball.mass * d.pass_speed;
-  taker.kicker.enabled = false;
-  w.teams[0].robots.assign(static_cast<std::size_t>(d.keepers), keeper);
-  w.teams[1].robots.assign(static_cast<std::size_t>(d.takers), taker);
+  require(static_cast<int>(w.teams[0].robots.size()) == d.keepers &&
+              static_cast<int>(w.teams[1].robots.size()) == d.takers,
+          "the world's teams must have " + std::to_string(d.keepers) +
+              " home robots (keepers) and " + std::to_string(d.takers) + " away robots (takers)");
+  for (sim::RobotDef& keeper : w.teams[0].robots) {
+    keeper.kicker.enabled = true;
+    keeper.kicker.impulse = w.ball.mass * d.pass_speed;
+  }
+  for (sim::RobotDef& taker : w.teams[1].robots) taker.kicker.enabled = false;
   w.referee.reset_on_goal = false;
   return w;
 }
@@ -132,6 +132,42 @@ void keepaway_state(sim::Vec2 centre, std::span<const sim::Vec2> keepers,
     out[o++] = best;
   }
   if (teammates) teammates->assign(ks.begin() + 1, ks.end());
+}
+
+void keepaway_kickoff(sim::WorldDef& w, const KeepawayDef& d) {
+  const sim::RobotDef base = !w.teams[0].robots.empty() ? w.teams[0].robots[0] : sim::RobotDef{};
+  w.teams[0].robots.assign(static_cast<std::size_t>(d.keepers), base);
+  w.teams[1].robots.assign(static_cast<std::size_t>(d.takers), base);
+  const double h = d.region / 2 - kStartInset;
+  // N + 1 points along the edge of the square (side 2h) from its bottom-left corner.
+  const auto edge_point = [&](double f) {
+    const double u = f * 8 * h;  // perimeter position
+    const double side = 2 * h;
+    sim::Vec2 p;
+    if (u < side)
+      p = {-h + u, -h};
+    else if (u < 2 * side)
+      p = {h, -h + (u - side)};
+    else if (u < 3 * side)
+      p = {h - (u - 2 * side), h};
+    else
+      p = {-h, h - (u - 3 * side)};
+    return d.centre + p;
+  };
+  const auto facing_centre = [&](sim::Vec2 p) {
+    const sim::Vec2 to = d.centre - p;
+    return sim::Pose{p.x, p.y, std::atan2(to.y, to.x)};
+  };
+  const int n = d.keepers;
+  for (int k = 0; k < n; ++k)
+    w.teams[0].robots[static_cast<std::size_t>(k)].start =
+        facing_centre(edge_point(static_cast<double>(k) / (n + 1)));
+  const sim::Vec2 corner = edge_point(static_cast<double>(n) / (n + 1));
+  const sim::Vec2 in = unit(d.centre - corner);
+  const sim::Vec2 across{-in.y, in.x};
+  for (int t = 0; t < d.takers; ++t)
+    w.teams[1].robots[static_cast<std::size_t>(t)].start =
+        facing_centre(corner + ((t - (d.takers - 1) / 2.0) * 0.12) * across);
 }
 
 learning::TileCodingSpec keepaway_tile_coding(const KeepawayDef& d) {
@@ -208,43 +244,17 @@ void KeepawayEnv::reset(learning::Rng& rng, std::span<double> state) {
   ball_path_.clear();
   robot_path_.clear();
   passes_.clear();
-  const double h = def_.region / 2 - kStartInset;
-  // N + 1 points along the edge of the square (side 2h) from its bottom-left corner.
-  const auto edge_point = [&](double f) {
-    const double u = f * 8 * h;  // perimeter position
-    const double side = 2 * h;
-    sim::Vec2 p;
-    if (u < side)
-      p = {-h + u, -h};
-    else if (u < 2 * side)
-      p = {h, -h + (u - side)};
-    else if (u < 3 * side)
-      p = {h - (u - 2 * side), h};
-    else
-      p = {-h, h - (u - 3 * side)};
-    return def_.centre + p;
-  };
   const auto jitter = [&] {
     const double j = def_.start_jitter;
     return sim::Vec2{rng.uniform(-j, j), rng.uniform(-j, j)};
   };
-  const int n = def_.keepers;
   sim::Pose k0;
-  for (int k = 0; k < n; ++k) {
-    const sim::Vec2 p = edge_point(static_cast<double>(k) / (n + 1)) + jitter();
-    const sim::Vec2 to = def_.centre - p;
-    const sim::Pose pose{p.x, p.y, std::atan2(to.y, to.x)};
-    if (k == 0) k0 = pose;
-    match_.set_robot_pose(k, pose);
-  }
-  const sim::Vec2 corner = edge_point(static_cast<double>(n) / (n + 1));
-  for (int t = 0; t < def_.takers; ++t) {
-    // Side by side toward the centre from the takers' corner, facing the centre.
-    const sim::Vec2 in = unit(def_.centre - corner);
-    const sim::Vec2 across{-in.y, in.x};
-    const sim::Vec2 p = corner + ((t - (def_.takers - 1) / 2.0) * 0.12) * across + jitter();
-    const sim::Vec2 to = def_.centre - p;
-    match_.set_robot_pose(n + t, {p.x, p.y, std::atan2(to.y, to.x)});
+  for (int r = 0; r < match_.robot_count(); ++r) {
+    const sim::Pose start = match_.robot_def(r).start;
+    const sim::Vec2 p = start.position() + jitter();
+    const sim::Pose pose{p.x, p.y, start.heading};
+    if (r == 0) k0 = pose;
+    match_.set_robot_pose(r, pose);
   }
   const double back = match_.robot_def(0).size / 2 + match_.def().ball.radius + kPlaceGap;
   match_.set_ball({k0.x + back * std::cos(k0.heading), k0.y + back * std::sin(k0.heading)});

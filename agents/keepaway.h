@@ -76,18 +76,18 @@ enum class KeepawayPolicy { kLearned, kRandom, kHold, kHandCoded };
 /// The keepaway environment over its own sim::Match.
 class KeepawayEnv : public learning::FeatureEnvironment {
  public:
-  /// Builds the match for `world` (copied; home and away robots resized to keepers and takers,
-  /// copies of the first robot definition; keepers' kickers on with impulse ball mass x
-  /// pass_speed, takers' off; goals do not reset). record_every: keep poses every that many
-  /// physics steps (0: none). Throws std::invalid_argument for a bad def or a region outside
-  /// the field.
+  /// Builds the match for `world` (copied), whose home robots are the keepers and away robots
+  /// the takers (def.keepers and def.takers of them); keepers' kickers on with impulse ball
+  /// mass x pass_speed, takers' off; goals do not reset. record_every: keep poses every that
+  /// many physics steps (0: none). Throws std::invalid_argument for a bad def, other team
+  /// sizes or a region outside the field.
   KeepawayEnv(const sim::WorldDef& world, const KeepawayDef& def, int record_every = 0);
 
   int num_variables() const override { return state_size_; }
   std::uint32_t num_actions() const override { return static_cast<std::uint32_t>(def_.keepers); }
-  /// Keepers at N of N + 1 points spaced along the region's edge from a corner, the takers
-  /// together at the last one, each drawn +- start_jitter; the ball at the front of keeper 0
-  /// (which faces the centre): the first decision is at time 0.
+  /// Every robot at its kick-off pose (RobotDef::start) moved by U[-start_jitter,
+  /// start_jitter) per axis; the ball at the front of keeper 0: the first decision is at the
+  /// first tick.
   void reset(learning::Rng& rng, std::span<double> state) override;
   /// One decision of the keeper with the ball, then the physics until the next decision or
   /// the end.
@@ -157,6 +157,12 @@ class KeepawayEnv : public learning::FeatureEnvironment {
   std::vector<sim::Pose> robot_path_;
   std::vector<KeepawayPass> passes_;
 };
+
+/// Sizes `world`'s teams to def.keepers home and def.takers away robots (copies of the first
+/// home robot) and sets their kick-off poses: keepers at N of N + 1 points spaced along a
+/// square 0.2 m inside the region's edge from its bottom-left corner, the takers side by side
+/// at the last point, all facing the centre (the layout of worlds/keepaway_3v2.yaml).
+void keepaway_kickoff(sim::WorldDef& world, const KeepawayDef& def);
 
 /// The tile coding of a keepaway state: every state variable tiled alone with def.tiles
 /// (distances with `distance` widths, angles with `angle`), one weight table.

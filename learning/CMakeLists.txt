@@ -10,7 +10,8 @@ add_library(pitch_learning
   learner.cpp
   linear_sarsa.cpp
   tile_coding.cpp
-  trainer.cpp)
+  trainer.cpp
+  weights_file.cpp)
 add_library(pitch::learning ALIAS pitch_learning)
 target_include_directories(pitch_learning PUBLIC ${CMAKE_SOURCE_DIR})
 target_compile_features(pitch_learning PUBLIC cxx_std_20)

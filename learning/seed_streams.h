@@ -26,6 +26,8 @@ inline constexpr std::uint64_t kPlacementStream = kGreedyStream + 1;
 inline constexpr std::uint64_t kShootEvalStream = 2'000'001;
 /// The confrontation experiment's evaluation seed (tools/runs/confrontation_experiment.cpp).
 inline constexpr std::uint64_t kConfrontationEvalStream = 3'000'001;
+/// Keepaway's evaluation kick-offs (learned and benchmark policies on the same ones).
+inline constexpr std::uint64_t kKeepawayEvalStream = 4'000'001;
 /// `pitch simulate` (tools/runs/simulate.cpp, no learners): the match is reset after fault f
 /// with stream f (0, 1, ...), so these may reuse the actors' numbers.
 inline constexpr std::uint64_t kFirstFaultResetStream = 0;
@@ -59,6 +61,7 @@ inline constexpr SeedStreamRange kRunSeedStreams[] = {
     {"ball-finding placements", kPlacementStream, 1},
     {"shoot evaluation", kShootEvalStream, 1},
     {"confrontation evaluation", kConfrontationEvalStream, 1},
+    {"keepaway evaluation", kKeepawayEvalStream, 1},
 };
 
 }  // namespace pitch::learning

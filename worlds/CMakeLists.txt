@@ -8,6 +8,7 @@ add_library(pitch_worlds
   ball_finding_reader.cpp
   shoot_reader.cpp
   confrontation_reader.cpp
+  keepaway_reader.cpp
   learning_reader.cpp
   experiment_checks.cpp
   world_loader.cpp

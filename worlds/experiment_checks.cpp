@@ -12,10 +12,12 @@
 #include "agents/confrontation.h"
 #include "agents/goalkeeper.h"
 #include "agents/grid_action.h"
+#include "agents/keepaway.h"
 #include "agents/possession_state.h"
 #include "agents/shoot_actions.h"
 #include "learning/gridworld.h"
 #include "learning/trainer.h"
+#include "sim/field.h"
 #include "worlds/learner_config.h"
 #include "worlds/section_readers.h"
 
@@ -76,6 +78,7 @@ TableShape table_shape(const World& w) {
   TableShape t;
   switch (w.kind) {
     case ExperimentKind::kNone:
+    case ExperimentKind::kKeepaway:  // no table: tile-coded weights (experiment.tiles)
       break;
     case ExperimentKind::kGridworld:
       t.states = static_cast<std::uint64_t>(w.gridworld.rows) *
@@ -209,6 +212,69 @@ void backstop(const Value& tree, const char* section, F&& check) {
   }
 }
 
+/// Keepaway: the region inside the field, and the linear learner (the only one with features).
+void check_keepaway(const World& w, const Value& tree) {
+  const agents::KeepawayDef& d = w.keepaway;
+  const Value* experiment = at_path(tree, {"experiment"});
+  const Mark here = experiment ? experiment->mark : tree.mark;
+  if (d.keepers < 2 || d.takers != d.keepers - 1) {
+    const Blame b =
+        blame(tree, {{"teams.away", {"teams", "away"}}, {"teams", {"teams"}}}, {here, "teams"});
+    throw ConfigError(b.mark, b.path,
+                      "keepaway is N v N-1 with N >= 2 (home robots keep, away robots take): " +
+                          std::to_string(d.keepers) + " home and " + std::to_string(d.takers) +
+                          " away robots");
+  }
+  // Kickers are the experiment's: keepers kick passes at pass_speed, takers never kick.
+  if (const Value* v = at_path(tree, {"robot", "kicker"}))
+    throw ConfigError(v->mark, "robot.kicker",
+                      "not used by kind 'keepaway' (the keepers' kickers give passes "
+                      "experiment.pass_speed; takers do not kick)");
+  const char* team_names[2] = {"home", "away"};
+  for (int t = 0; t < 2; ++t) {
+    const Value* robots = at_path(tree, {"teams", team_names[t], "robots"});
+    if (robots == nullptr || !robots->is_seq()) continue;
+    for (std::size_t i = 0; i < robots->seq.size(); ++i) {
+      const Value& r = robots->seq[i];
+      const std::string path =
+          std::string("teams.") + team_names[t] + ".robots." + std::to_string(i);
+      if (r.is_map() && r.index_of("kicker") >= 0)
+        throw ConfigError(r.map[static_cast<std::size_t>(r.index_of("kicker"))].second.mark,
+                          path + ".kicker",
+                          "not used by kind 'keepaway' (the keepers' kickers give passes "
+                          "experiment.pass_speed; takers do not kick)");
+      const sim::RobotDef& def = w.sim.teams[static_cast<std::size_t>(t)].robots[i];
+      const sim::Vec2 p = def.start.position() - d.centre;
+      if (std::abs(p.x) > d.region / 2 || std::abs(p.y) > d.region / 2)
+        throw ConfigError(r.mark, path + ".start",
+                          "keepaway robots start inside the region (centre [" +
+                              std::to_string(d.centre.x) + ", " + std::to_string(d.centre.y) +
+                              "], side " + std::to_string(d.region) + " m)");
+    }
+  }
+  const double h = d.region / 2;
+  if (!sim::inside_field(w.sim.field, {d.centre.x - h, d.centre.y - h}) ||
+      !sim::inside_field(w.sim.field, {d.centre.x + h, d.centre.y + h})) {
+    const Blame b = blame(tree,
+                          {{"experiment.region", {"experiment", "region"}},
+                           {"experiment.centre", {"experiment", "centre"}}},
+                          {here, "experiment.region"});
+    throw ConfigError(b.mark, b.path,
+                      "the " + std::to_string(d.region) + " m region does not fit the " +
+                          std::to_string(w.sim.field.length) + " x " +
+                          std::to_string(w.sim.field.width) + " m field");
+  }
+  backstop(tree, "experiment", [&] { agents::validate(d); });
+  if (w.learning.algo != learning::Algorithm::SarsaLambda) {
+    const Blame b =
+        blame(tree, {{"learning.algo", {"learning", "algo"}}}, {tree.mark, "learning.algo"});
+    throw ConfigError(b.mark, b.path,
+                      "not used by kind 'keepaway' (its state is real-valued: it learns with "
+                      "sarsa-lambda over tile coding, not with the table of " +
+                          std::string(learning::to_string(w.learning.algo)) + ")");
+  }
+}
+
 }  // namespace
 
 void check_experiment(const World& w, const Value& tree) {
@@ -232,6 +298,25 @@ void check_experiment(const World& w, const Value& tree) {
     case ExperimentKind::kConfrontation:  // every algorithm trains team play (one loop)
       backstop(tree, "experiment", [&] { agents::validate(w.confrontation); });
       break;
+    case ExperimentKind::kKeepaway:
+      check_keepaway(w, tree);
+      break;
+  }
+  if (w.kind != ExperimentKind::kKeepaway) {
+    const bool opponent = w.kind == ExperimentKind::kConfrontation &&
+                          w.confrontation.opponent_learns &&
+                          w.confrontation.opponent_algo == learning::Algorithm::SarsaLambda;
+    if (w.learning.algo == learning::Algorithm::SarsaLambda || opponent) {
+      const Blame b =
+          opponent ? blame(tree, {{"experiment.opponent.algo", {"experiment", "opponent", "algo"}}},
+                           {tree.mark, "experiment.opponent.algo"})
+                   : blame(tree, {{"learning.algo", {"learning", "algo"}}},
+                           {tree.mark, "learning.algo"});
+      throw ConfigError(b.mark, b.path,
+                        "sarsa-lambda learns over real state variables (tile coding): only "
+                        "kind 'keepaway' has them; kind '" +
+                            std::string(kind_name(w.kind)) + "' learns tables");
+    }
   }
   backstop(tree, "learning", [&] { learning::validate(to_learner_config(w.learning)); });
 }

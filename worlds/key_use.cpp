@@ -73,15 +73,54 @@ const std::vector<Rule>& rules() {
            return "not used by " + kind_text(w) +
                   " (every episode places the ball within experiment.placement, and a goal "
                   "does not reset it)";
+         if (w.kind == ExperimentKind::kKeepaway)
+           return "not used by " + kind_text(w) +
+                  " (every episode puts the ball at the front of keeper 0)";
          return "";
        }},
       {"referee.reset_on_goal",
        [](const World& w) -> std::string {
-         if (w.kind == ExperimentKind::kBallFinding || w.kind == ExperimentKind::kShoot)
+         if (w.kind == ExperimentKind::kBallFinding || w.kind == ExperimentKind::kShoot ||
+             w.kind == ExperimentKind::kKeepaway)
            return "not used by " + kind_text(w) + " (a goal never resets the field there)";
          if (w.kind == ExperimentKind::kConfrontation)
            return "not used by " + kind_text(w) + " (a goal always resets the field there)";
          return "";
+       }},
+      {"noise.kickoff_jitter",
+       [](const World& w) -> std::string {
+         return w.kind == ExperimentKind::kKeepaway
+                    ? "not used by " + kind_text(w) +
+                          " (every episode places the robots itself: experiment.start_jitter)"
+                    : "";
+       }},
+      {"learning.lambda",
+       [](const World& w) -> std::string {
+         return w.learning.algo == learning::Algorithm::SarsaLambda
+                    ? ""
+                    : "not used by " + algo_text(w) + " (only sarsa-lambda has traces)";
+       }},
+      {"learning.table",
+       [](const World& w) -> std::string {
+         return w.learning.algo == learning::Algorithm::SarsaLambda
+                    ? "not used by " + algo_text(w) +
+                          " (it learns tile weights, sized by experiment.tiles.table_size)"
+                    : "";
+       }},
+      {"learning.max_table_mb",
+       [](const World& w) -> std::string {
+         return w.learning.algo == learning::Algorithm::SarsaLambda
+                    ? "not used by " + algo_text(w) +
+                          " (it learns tile weights, sized by experiment.tiles.table_size)"
+                    : "";
+       }},
+      {"training.checkpoint_every",
+       [](const World& w) -> std::string {
+         return w.kind == ExperimentKind::kKeepaway
+                    ? "not used by " + kind_text(w) +
+                          " (the linear learner's weights are not checkpointed: a keepaway run "
+                          "cannot be resumed)"
+                    : "";
        }},
       {"experiment.opponent.keeper",
        [](const World& w) -> std::string {

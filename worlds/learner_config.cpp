@@ -25,6 +25,7 @@ learning::LearnerConfig to_learner_config(const LearningDef& def) {
                                             learning::decay_shape(e.decay).value());
   c.entities = static_cast<int>(def.entities);
   c.beta = def.beta;
+  c.lambda = def.lambda;
   c.table = def.table;
   c.initial_q = static_cast<float>(def.initial_q);
   c.max_table_bytes = static_cast<std::uint64_t>(def.max_table_mb) << 20;

@@ -45,6 +45,7 @@ void read_learning(MapReader& r, LearningDef& def) {
   read_schedule(r, "epsilon", def.epsilon, kUnit, false);
   def.entities = r.integer("entities", def.entities, 1, 64);
   def.beta = r.number("beta", def.beta, kNonNegative);
+  def.lambda = r.number("lambda", def.lambda, kUnit);
   def.table = r.choice("table", def.table, learning::table_kind_names());
   // Tables hold float32: a larger initial value would be infinite.
   def.initial_q = r.number("initial_q", def.initial_q, {-3.0e38, 3.0e38, false, false});

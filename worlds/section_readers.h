@@ -27,6 +27,9 @@ void read_ball_finding(MapReader& experiment, const sim::WorldDef& sim,
 void read_shoot(MapReader& experiment, const sim::WorldDef& sim, agents::ShootDef& def);
 /// experiment (kind: confrontation) -> a ConfrontationDef.
 void read_confrontation(MapReader& experiment, agents::ConfrontationDef& def);
+/// experiment (kind: keepaway) -> a KeepawayDef, keepers and takers the teams of `sim`
+/// (checked in check_experiment).
+void read_keepaway(MapReader& experiment, const sim::WorldDef& sim, agents::KeepawayDef& def);
 /// epoch -> EpochDef (tolerance, timeout, stay); finishes the reader.
 void read_epoch(MapReader& epoch, agents::EpochDef& def);
 /// buckets and actions of an experiment -> possession buckets and ball actions.

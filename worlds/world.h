@@ -9,6 +9,7 @@
 
 #include "agents/ball_finding_def.h"
 #include "agents/confrontation.h"
+#include "agents/keepaway_def.h"
 #include "agents/shoot_def.h"
 #include "learning/algorithm.h"
 #include "learning/gridworld.h"
@@ -35,8 +36,9 @@ struct LearningDef {
   double gamma = Defaults::kGamma;  ///< discount in [0, 1]
   ScheduleDef epsilon{learning::ScheduleDecay::Constant, Defaults::kEpsilon, Defaults::kEpsilon, 1};
   std::int64_t entities =
-      Defaults::kEntities;        ///< optimized-sarsa learners in a single-agent world
-  double beta = Defaults::kBeta;  ///< weight of shared experience
+      Defaults::kEntities;            ///< optimized-sarsa learners in a single-agent world
+  double beta = Defaults::kBeta;      ///< weight of shared experience
+  double lambda = Defaults::kLambda;  ///< sarsa-lambda's trace decay
   learning::TableKind table = Defaults::kTable;
   double initial_q = Defaults::kInitialQ;  ///< initial table values
   /// Refuse a table larger than this (MiB).
@@ -50,7 +52,7 @@ struct TrainingDef {
 };
 
 /// Which experiment the world sets up (`experiment.kind`).
-enum class ExperimentKind { kNone, kGridworld, kBallFinding, kShoot, kConfrontation };
+enum class ExperimentKind { kNone, kGridworld, kBallFinding, kShoot, kConfrontation, kKeepaway };
 
 /// A loaded world.
 struct World {
@@ -63,6 +65,7 @@ struct World {
   agents::BallFindingDef ball_finding;     ///< when kind == kBallFinding
   agents::ShootDef shoot;                  ///< when kind == kShoot
   agents::ConfrontationDef confrontation;  ///< when kind == kConfrontation
+  agents::KeepawayDef keepaway;            ///< when kind == kKeepaway
   LearningDef learning;
   TrainingDef training;
   std::string resolved_yaml;       ///< the merged config, canonical YAML

@@ -129,8 +129,8 @@ World read_world(Value tree, const std::string& path, const std::vector<Override
   MapReader experiment = root.child("experiment");
   if (root.has("experiment")) {
     experiment.require("kind");
-    const std::string kind =
-        experiment.choice("kind", "", {"gridworld", "ball_finding", "shoot", "confrontation"});
+    const std::string kind = experiment.choice(
+        "kind", "", {"gridworld", "ball_finding", "shoot", "confrontation", "keepaway"});
     if (kind == "gridworld") {
       w.kind = ExperimentKind::kGridworld;
       read_gridworld(experiment, w.gridworld);
@@ -143,6 +143,9 @@ World read_world(Value tree, const std::string& path, const std::vector<Override
     } else if (kind == "confrontation") {
       w.kind = ExperimentKind::kConfrontation;
       read_confrontation(experiment, w.confrontation);
+    } else if (kind == "keepaway") {
+      w.kind = ExperimentKind::kKeepaway;
+      read_keepaway(experiment, w.sim, w.keepaway);
     }
     experiment.finish();
   }
@@ -193,6 +196,8 @@ const char* kind_name(ExperimentKind kind) {
       return "shoot";
     case ExperimentKind::kConfrontation:
       return "confrontation";
+    case ExperimentKind::kKeepaway:
+      return "keepaway";
   }
   return "?";
 }

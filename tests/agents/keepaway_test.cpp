@@ -12,10 +12,10 @@
 namespace pitch::agents {
 namespace {
 
-sim::WorldDef world() {
+sim::WorldDef world(const KeepawayDef& d = {}) {
   sim::WorldDef w;
   w.ball.restitution = 0.1;
-  w.teams[0].robots.emplace_back();
+  keepaway_kickoff(w, d);
   return w;
 }
 
@@ -46,7 +46,7 @@ TEST(Keepaway, APassReachesAStillTeammate) {
   KeepawayDef d;
   d.taker_speed = 1e-6;  // takers stand still in their corner
   d.start_jitter = 0.0;
-  KeepawayEnv env(world(), d);
+  KeepawayEnv env(world(d), d);
   learning::Rng rng(1);
   std::vector<double> s(13);
   env.reset(rng, s);
@@ -72,7 +72,7 @@ TEST(Keepaway, APassReachesAStillTeammate) {
 
 TEST(Keepaway, ATakerTouchingTheBallEndsTheEpisode) {
   KeepawayDef d;
-  KeepawayEnv env(world(), d);
+  KeepawayEnv env(world(d), d);
   learning::Rng rng(2);
   std::vector<double> s(13);
   env.reset(rng, s);
@@ -99,7 +99,7 @@ TEST(Keepaway, ATakerTouchingTheBallEndsTheEpisode) {
 
 TEST(Keepaway, BenchmarkPoliciesOnTheSameKickOffs) {
   KeepawayDef d;
-  KeepawayEnv env(world(), d);
+  KeepawayEnv env(world(d), d);
   const auto random = evaluate_keepaway(env, KeepawayPolicy::kRandom, nullptr, 20, 5);
   const auto hold = evaluate_keepaway(env, KeepawayPolicy::kHold, nullptr, 20, 5);
   const auto hand = evaluate_keepaway(env, KeepawayPolicy::kHandCoded, nullptr, 20, 5);
@@ -140,13 +140,15 @@ TEST(Keepaway, FourVersusThreeHasNineteenVariablesAndFourActions) {
   d.keepers = 4;
   d.takers = 3;
   d.region = 2.0;
-  KeepawayEnv env(world(), d);
+  KeepawayEnv env(world(d), d);
   EXPECT_EQ(env.num_variables(), 19);
   EXPECT_EQ(env.num_actions(), 4u);
   const auto hand = evaluate_keepaway(env, KeepawayPolicy::kHandCoded, nullptr, 5, 3);
   EXPECT_GT(hand.mean_duration, 1.0);
   d.takers = 2;
-  EXPECT_THROW(KeepawayEnv(world(), d), std::invalid_argument);
+  EXPECT_THROW(KeepawayEnv(world(d), d), std::invalid_argument);
+  KeepawayDef three;
+  EXPECT_THROW(KeepawayEnv(world(three), d), std::invalid_argument);  // 3 + 2 robots for 4 v 3
 }
 
 }  // namespace

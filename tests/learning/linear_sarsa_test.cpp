@@ -11,8 +11,12 @@
 #include "learning/gridworld.h"
 #include "learning/linear_sarsa.h"
 #include "learning/rng.h"
+#include "learning/table_errors.h"
 #include "learning/tile_coding.h"
 #include "learning/trainer.h"
+#include "learning/weights_file.h"
+
+#include <filesystem>
 
 namespace pitch::learning {
 namespace {
@@ -347,6 +351,23 @@ TEST(LinearTrainer, RefusesATabularAlgorithmAndAMismatchedCoding) {
   EXPECT_THROW(Trainer(linear_config(0.0), grid, wrong, 1), std::invalid_argument);
   LearnerConfig bad = linear_config(1.5);
   EXPECT_THROW(Trainer(bad, grid, grid_coding(), 1), std::invalid_argument);
+}
+
+TEST(WeightsFile, RoundTripsAndRefusesAnotherCoding) {
+  const auto dir = std::filesystem::temp_directory_path() / "pitch_weights_test";
+  std::filesystem::create_directories(dir);
+  LinearSarsaLambda a(one_variable(4, 256), {.alpha = 0.1, .lambda = 0.5});
+  const double x = 0.3, y = 2.7;
+  a.update(&x, 0, 1.5, &y, 0, false);
+  a.update(&y, 0, 2.0, &x, 0, true);
+  save_weights(dir / "w.lweights", a, 0xabcdef);
+  LinearSarsaLambda b(one_variable(4, 256), {});
+  EXPECT_EQ(load_weights(dir / "w.lweights", b), 0xabcdefu);
+  EXPECT_TRUE(a.weights() == b.weights());
+  LinearSarsaLambda other(one_variable(4, 512), {});
+  EXPECT_THROW(load_weights(dir / "w.lweights", other), TableFileError);
+  EXPECT_THROW(load_weights(dir / "missing.lweights", b), TableFileError);
+  std::filesystem::remove_all(dir);
 }
 
 }  // namespace

@@ -18,6 +18,7 @@
 
 #include "agents/ball_finding.h"
 #include "agents/confrontation.h"
+#include "agents/keepaway.h"
 #include "agents/shoot.h"
 #include "learning/rng.h"
 #include "sim/match_state.h"
@@ -78,8 +79,14 @@ const std::map<std::string, Row>& rows() {
       {"robot.traction", values({"0.7"})},
       {"robot.kicker.enabled", values({"true", "false"})},
       {"robot.kicker.impulse", values({"0.08"})},
-      {"teams.home.robots", values({"[{start: [-0.7, 0.3, 0.2], mass: 0.6}]"})},
-      {"teams.away.robots", values({"[{start: [0.7, -0.3, 3.0], mass: 0.6}]", "[]"})},
+      {"teams.home.robots",
+       values({"[{start: [-0.7, 0.3, 0.2], mass: 0.6}]",
+               // keepaway: three keepers inside the region
+               "[{start: [-0.6, -0.6, 0.78], mass: 0.6}, {start: [0.6, -0.6, 2.36]}, {start: "
+               "[0.6, 0.6, -2.36]}]"})},
+      {"teams.away.robots",
+       values({"[{start: [0.7, -0.3, 3.0], mass: 0.6}]", "[]",
+               "[{start: [-0.64, 0.56, -0.71], mass: 0.6}, {start: [-0.56, 0.64, -0.86]}]"})},
       {"teams.home.robots.*.start", values({"[-0.7, 0.3, 0.2]"})},
       {"teams.away.robots.*.start", values({"[0.7, -0.3, 3.0]"})},
       {"referee.possession_gap", values({"0.04"})},
@@ -87,7 +94,7 @@ const std::map<std::string, Row>& rows() {
       {"referee.steal_max_free_time", values({"0.5"})},
       {"referee.reset_on_goal", values({"false", "true"})},
       {"referee.max_speed", values({"15"})},
-      {"noise.kickoff_jitter", values({"0.01"})},
+      {"noise.kickoff_jitter", values({"0.01", "0.004"})},
       {"noise.wheel_jitter", values({"0.1"})},
       // experiment, every kind
       {"experiment.kind", skip("selects the kind (each kind is walked on its own world)")},
@@ -176,6 +183,25 @@ const std::map<std::string, Row>& rows() {
       {"learning.table", values({"sparse"})},
       {"learning.initial_q", values({"-1", "-2"})},
       {"learning.max_table_mb", values({"2048"})},
+      {"learning.lambda", values({"0.3"})},
+      // keepaway
+      {"experiment.region", values({"1.5"})},
+      {"experiment.centre", values({"[0.05, 0.0]"})},
+      {"experiment.pass_speed", values({"1.0"})},
+      {"experiment.strike_speed", values({"0.4"})},
+      {"experiment.hold_time", values({"0.2"})},
+      {"experiment.keeper_speed", values({"0.8"})},
+      {"experiment.taker_speed", values({"0.5"})},
+      {"experiment.control_gap", values({"0.02"})},
+      {"experiment.control_speed", values({"0.2"})},
+      {"experiment.taker_gap", values({"0.01"})},
+      {"experiment.max_time", values({"30"})},
+      {"experiment.hand_hold_distance", values({"0.5"})},
+      {"experiment.start_jitter", values({"0.02"})},
+      {"experiment.tiles.tilings", values({"16"})},
+      {"experiment.tiles.distance", values({"0.3"})},
+      {"experiment.tiles.angle_deg", values({"15"})},
+      {"experiment.tiles.table_size", values({"4096"})},
       // training
       {"training.episodes", values({"7"})},
       {"training.checkpoint_every", values({"5"})},
@@ -262,6 +288,7 @@ const std::vector<Base>& bases() {
       {"confrontation+learning",
        "worlds/confrontation_2v2.yaml",
        {"experiment.opponent.kind=learning", "experiment.opponent.algo=optimized-sarsa"}},
+      {"keepaway", "worlds/keepaway_3v2.yaml", {}},
   };
   return b;
 }
@@ -275,6 +302,7 @@ struct RunInputs {
   agents::BallFindingDef ball_finding;
   agents::ShootDef shoot;
   agents::ConfrontationDef confrontation;
+  agents::KeepawayDef keepaway;
   /// The physics the environment's Match runs, kick-off placements cleared (see reset_state).
   sim::WorldDef physics;
   /// hash_state of the Match after one reset with a fixed Rng: where ball and robots start.
@@ -340,6 +368,14 @@ RunInputs run_inputs(const World& w) {
       agents::ConfrontationEnv env(w.sim, w.confrontation);
       std::vector<std::uint32_t> states(static_cast<std::size_t>(env.num_agents()));
       env.reset(rng, states);
+      read_match(env, in);
+      break;
+    }
+    case ExperimentKind::kKeepaway: {
+      in.keepaway = w.keepaway;
+      agents::KeepawayEnv env(w.sim, w.keepaway);
+      std::vector<double> state(static_cast<std::size_t>(env.num_variables()));
+      env.reset(rng, state);
       read_match(env, in);
       break;
     }
@@ -452,8 +488,8 @@ TEST(KeyWalk, EveryAcceptedKeyOfEveryKindIsUsedOrRefused) {
              "make it take effect";
     }
   }
-  EXPECT_EQ(walked_kinds,
-            (std::set<std::string>{"gridworld", "ball_finding", "shoot", "confrontation"}));
+  EXPECT_EQ(walked_kinds, (std::set<std::string>{"gridworld", "ball_finding", "shoot",
+                                                 "confrontation", "keepaway"}));
   // Every row of the table is a key some reader accepts (no stale rows).
   for (const auto& [key, row] : rows()) {
     SCOPED_TRACE("row " + key);

@@ -45,7 +45,13 @@ TEST(TypedLearning, EveryAlgorithmSpellingLoadsAsItsEnum) {
     EXPECT_EQ(learning::to_string(algo), name);
     EXPECT_EQ(learning::algorithm_from_string(name), algo);
   }
-  EXPECT_EQ(std::size(learning::kAlgorithmNames), std::size(cases));
+  // sarsa-lambda (the linear learner) loads only in a world with real-valued state: keepaway.
+  const World k = load_world(kSource + "/worlds/keepaway_3v2.yaml", {"learning.algo=sarsa-lambda"});
+  EXPECT_EQ(k.learning.algo, Algorithm::SarsaLambda);
+  EXPECT_EQ(to_learner_config(k.learning).algo, Algorithm::SarsaLambda);
+  EXPECT_EQ(learning::to_string(Algorithm::SarsaLambda), "sarsa-lambda");
+  EXPECT_EQ(learning::algorithm_from_string("sarsa-lambda"), Algorithm::SarsaLambda);
+  EXPECT_EQ(std::size(learning::kAlgorithmNames), std::size(cases) + 1);
 }
 
 TEST(TypedLearning, EveryTableSpellingLoadsAsItsEnum) {
@@ -101,7 +107,7 @@ TEST(TypedLearning, OpponentAlgorithmLoadsAsItsEnum) {
 TEST(TypedLearning, BadSpellingsAreLocatedErrors) {
   EXPECT_EQ(error_of("learning: {algo: q_learning}\n"),
             "w.yaml:1:18: learning.algo: must be one of sarsa, q-learning, optimized-sarsa, td0, "
-            "got 'q_learning' (did you mean 'q-learning'?)");
+            "sarsa-lambda, got 'q_learning' (did you mean 'q-learning'?)");
   EXPECT_EQ(error_of("learning: {algo: qlearning}\n").rfind("w.yaml:1:18: learning.algo: ", 0), 0u);
   EXPECT_EQ(error_of("learning:\n  table: sparce\n"),
             "w.yaml:2:10: learning.table: must be one of dense, sparse, got 'sparce' (did you "
@@ -115,7 +121,7 @@ TEST(TypedLearning, BadSpellingsAreLocatedErrors) {
   EXPECT_EQ(error_of("experiment:\n  kind: confrontation\n  opponent: {kind: learning, algo: "
                      "optimized_sarsa}\n")
                 .rfind("w.yaml:3:36: experiment.opponent.algo: must be one of sarsa, q-learning, "
-                       "optimized-sarsa, td0, got 'optimized_sarsa' (did you mean "
+                       "optimized-sarsa, td0, sarsa-lambda, got 'optimized_sarsa' (did you mean "
                        "'optimized-sarsa'?)",
                        0),
             0u);

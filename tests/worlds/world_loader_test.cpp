@@ -187,7 +187,7 @@ INSTANTIATE_TEST_SUITE_P(
                 "w.yaml:1:19: learning.alpha: must be in (0, 1], got 1.5"},
         BadCase{"bad_algo", "learning: {algo: sarsaa}\n",
                 "w.yaml:1:18: learning.algo: must be one of sarsa, q-learning, optimized-sarsa, "
-                "td0, got "
+                "td0, sarsa-lambda, got "
                 "'sarsaa' (did you mean 'sarsa'?)"},
         BadCase{"bad_bool", "referee: {reset_on_goal: maybe}\n",
                 "w.yaml:1:26: referee.reset_on_goal: expected true or false, got 'maybe'"},

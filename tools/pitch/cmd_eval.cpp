@@ -5,8 +5,10 @@
 #include <iostream>
 
 #include "agents/ball_finding_eval.h"
+#include "agents/keepaway.h"
 #include "learning/gridworld.h"
 #include "learning/table_file.h"
+#include "learning/weights_file.h"
 #include "tools/pitch/cli_error.h"
 #include "tools/pitch/commands.h"
 #include "tools/runs/confrontation_eval.h"
@@ -91,6 +93,40 @@ void run_eval(const EvalOptions& opt, CliContext& ctx) {
              run.world.kind == worlds::ExperimentKind::kConfrontation) {
     result["eval"] = evaluate_confrontation_run(run, opt.placements,
                                                 static_cast<std::uint64_t>(opt.seed), report);
+  } else if (run.world.kind == worlds::ExperimentKind::kKeepaway) {
+    // The learned keepers (greedy on weights.lweights) and the study's three benchmark
+    // policies, each on the same K kick-offs drawn from --seed.
+    const agents::KeepawayDef& def = run.world.keepaway;
+    learning::LinearSarsaLambda learner(agents::keepaway_tile_coding(def), {});
+    const auto path = run.dir / "weights.lweights";
+    try {
+      if (learning::load_weights(path, learner) != run.world.content_hash)
+        throw UsageError(path.string() + ": the weights were trained on another world");
+    } catch (const learning::TableFileError& e) {
+      throw UsageError(e.what());
+    }
+    agents::KeepawayEnv env(run.world.sim, def);
+    const int k = opt.placements > 0 ? opt.placements : def.eval_episodes;
+    const std::pair<const char*, agents::KeepawayPolicy> policies[] = {
+        {"learned", agents::KeepawayPolicy::kLearned},
+        {"random", agents::KeepawayPolicy::kRandom},
+        {"hold", agents::KeepawayPolicy::kHold},
+        {"hand_coded", agents::KeepawayPolicy::kHandCoded}};
+    result["eval_episodes"] = k;
+    for (const auto& [name, policy] : policies) {
+      const agents::KeepawayEvaluation e =
+          agents::evaluate_keepaway(env, policy, &learner, k, static_cast<std::uint64_t>(opt.seed));
+      result[name] = {{"mean_duration", e.mean_duration},
+                      {"sd_duration", e.sd_duration},
+                      {"mean_passes", e.mean_passes},
+                      {"taker_rate", e.taker_rate},
+                      {"out_rate", e.out_rate}};
+      std::snprintf(line, sizeof line,
+                    "%-10s %d kick-offs: %.2f s (sd %.2f), %.2f passes, taker %.0f%%, out %.0f%%\n",
+                    name, k, e.mean_duration, e.sd_duration, e.mean_passes, 100 * e.taker_rate,
+                    100 * e.out_rate);
+      report += line;
+    }
   } else {
     throw UsageError(run.dir.string() + ": nothing to evaluate for a run without an experiment");
   }

@@ -194,6 +194,9 @@ std::vector<fs::path> render_run(const fs::path& dir, const RenderRunOptions& op
     case worlds::ExperimentKind::kShoot:
     case worlds::ExperimentKind::kConfrontation:
       return render_confrontation(run, options);
+    case worlds::ExperimentKind::kKeepaway:
+      throw runs::InputError(dir.string() +
+                             ": keepaway runs record no trajectories yet: nothing to render");
     case worlds::ExperimentKind::kNone:
       break;
   }

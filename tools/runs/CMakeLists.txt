@@ -14,6 +14,7 @@ add_library(pitch_runs STATIC
   shoot_experiment.cpp
   confrontation_experiment.cpp
   confrontation_eval.cpp
+  keepaway_experiment.cpp
   checkpoint.cpp
   train_job.cpp
   simulate.cpp

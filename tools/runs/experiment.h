@@ -78,6 +78,10 @@ std::unique_ptr<Experiment> make_confrontation_experiment(const worlds::World& w
 std::unique_ptr<Experiment> make_shoot_experiment(const worlds::World& world,
                                                   const ExperimentOptions& options);
 
+/// Keepaway N v N-1 (linear SARSA(lambda) over tile coding) on the physics.
+std::unique_ptr<Experiment> make_keepaway_experiment(const worlds::World& world,
+                                                     const ExperimentOptions& options);
+
 /// The 1-based episodes named by a list like "1,10,20,last" or "all" (with `total`
 /// episodes); InputError for anything else, and for episodes past `total` unless
 /// `drop_past_end` (then they are left out).

@@ -176,6 +176,27 @@ void put(json& s, const ConfrontationResult& r) {
   baseline(r.scripted_figures, "_scripted");
 }
 
+constexpr const char* kKeepawayPolicies[] = {"learned", "random", "hold", "hand_coded"};
+
+void put(json& s, const KeepawayResult& r) {
+  s["keepers"] = r.keepers;
+  s["takers"] = r.takers;
+  s["simulated_hours"] = r.simulated_hours;
+  s["weights"] = r.weights;
+  s["eval_episodes"] = r.eval_episodes;
+  const KeepawayPolicyFigures* all[] = {&r.learned, &r.random, &r.hold, &r.hand_coded};
+  for (int i = 0; i < 4; ++i) {
+    const KeepawayPolicyFigures& e = *all[i];
+    const std::string name = kKeepawayPolicies[i];
+    s["episode_duration_" + name] = e.mean_duration;
+    s["eval_" + name] = {{"episodes", e.episodes},
+                         {"sd_duration", e.sd_duration},
+                         {"mean_passes", e.mean_passes},
+                         {"taker_rate", e.taker_rate},
+                         {"out_rate", e.out_rate}};
+  }
+}
+
 GridworldResult gridworld_of(const Fields& f) {
   GridworldResult r;
   r.greedy_steps = f.unsigned_("greedy_steps");
@@ -267,6 +288,28 @@ ConfrontationResult confrontation_of(const Fields& f, const std::string& where) 
   return r;
 }
 
+KeepawayResult keepaway_of(const Fields& f) {
+  KeepawayResult r;
+  r.keepers = f.unsigned_("keepers");
+  r.takers = f.unsigned_("takers");
+  r.simulated_hours = f.number("simulated_hours");
+  r.weights = f.unsigned_("weights");
+  r.eval_episodes = f.unsigned_("eval_episodes");
+  KeepawayPolicyFigures* all[] = {&r.learned, &r.random, &r.hold, &r.hand_coded};
+  for (int i = 0; i < 4; ++i) {
+    const std::string name = kKeepawayPolicies[i];
+    KeepawayPolicyFigures& e = *all[i];
+    e.mean_duration = f.number("episode_duration_" + name);
+    const Fields o = f.object("eval_" + name);
+    e.episodes = o.unsigned_("episodes");
+    e.sd_duration = o.number("sd_duration");
+    e.mean_passes = o.number("mean_passes");
+    e.taker_rate = o.number("taker_rate");
+    e.out_rate = o.number("out_rate");
+  }
+  return r;
+}
+
 }  // namespace
 
 worlds::ExperimentKind kind_of(const RunResult& result) {
@@ -277,6 +320,8 @@ worlds::ExperimentKind kind_of(const RunResult& result) {
       return worlds::ExperimentKind::kBallFinding;
     case 2:
       return worlds::ExperimentKind::kShoot;
+    case 4:
+      return worlds::ExperimentKind::kKeepaway;
     default:
       return worlds::ExperimentKind::kConfrontation;
   }
@@ -334,6 +379,9 @@ RunResult result_from_json(const nlohmann::json& summary, const std::filesystem:
       break;
     case worlds::ExperimentKind::kConfrontation:
       r.kind = confrontation_of(f, where);
+      break;
+    case worlds::ExperimentKind::kKeepaway:
+      r.kind = keepaway_of(f);
       break;
     case worlds::ExperimentKind::kNone:
       throw InputError(where + ": the run's world has no experiment to report on");

@@ -118,9 +118,32 @@ struct ConfrontationResult {
   bool operator==(const ConfrontationResult&) const = default;
 };
 
+/// One keeper policy over the evaluation kick-offs of a keepaway run.
+struct KeepawayPolicyFigures {
+  std::uint64_t episodes = 0;
+  double mean_duration = 0.0;  ///< summary.json's episode_duration_<policy>, s
+  double sd_duration = 0.0;
+  double mean_passes = 0.0;
+  double taker_rate = 0.0;
+  double out_rate = 0.0;
+  bool operator==(const KeepawayPolicyFigures&) const = default;
+};
+
+/// Keepaway N v N-1 (the learned keepers against the study's benchmark policies).
+struct KeepawayResult {
+  std::uint64_t keepers = 0;
+  std::uint64_t takers = 0;
+  double simulated_hours = 0.0;  ///< of training play
+  std::uint64_t weights = 0;     ///< tile-coding table size
+  std::uint64_t eval_episodes = 0;
+  /// On the same kick-offs: greedy learned, random, always hold, hand-coded.
+  KeepawayPolicyFigures learned, random, hold, hand_coded;
+  bool operator==(const KeepawayResult&) const = default;
+};
+
 /// The figures of one kind.
-using KindResult =
-    std::variant<GridworldResult, BallFindingResult, ShootResult, ConfrontationResult>;
+using KindResult = std::variant<GridworldResult, BallFindingResult, ShootResult,
+                                ConfrontationResult, KeepawayResult>;
 
 /// A finished training: what every run has, then its kind's figures.
 struct RunResult {

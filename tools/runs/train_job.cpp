@@ -169,7 +169,9 @@ RunResult train_world(const worlds::World& world, const TrainJob& job) {
   result.decisions_per_second = wall > 0 ? static_cast<double>(trainer->total_steps()) / wall : 0.0;
   result.states = trainer->num_states();
   result.actions = trainer->num_actions();
-  result.table_bytes = std::visit([](const auto& q) { return q.memory_bytes(); }, trainer->q(0));
+  // A linear trainer has no table: its experiment sets table_bytes (weights and traces).
+  if (trainer->num_tables() > 0)
+    result.table_bytes = std::visit([](const auto& q) { return q.memory_bytes(); }, trainer->q(0));
   experiment->finish(*trainer, result, dir);
   write_json(dir / "summary.json", to_json(result));
   remove_checkpoint_files(dir, false);  // the run is complete: summary.json is its mark

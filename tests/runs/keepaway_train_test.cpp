@@ -1,0 +1,105 @@
+// Keepaway through `pitch train`'s one path (train_world): the run files, the cumulative
+// simulated hours, determinism, and a short training that keeps the ball longer than the random
+// policy on the same evaluation kick-offs.
+#include <gtest/gtest.h>
+
+#include <sstream>
+#include <string>
+#include <vector>
+
+#include "agents/keepaway.h"
+#include "learning/weights_file.h"
+#include "tests/runs/run_test_files.h"
+#include "tools/runs/run_reader.h"
+#include "tools/runs/train_job.h"
+#include "worlds/world_loader.h"
+
+namespace pitch::runs {
+namespace {
+
+namespace fs = std::filesystem;
+using testing::fresh;
+using testing::kWorlds;
+using testing::slurp;
+
+worlds::World keepaway(int episodes, std::vector<std::string> extra = {}) {
+  extra.push_back("training.episodes=" + std::to_string(episodes));
+  extra.push_back("experiment.eval_episodes=20");
+  return worlds::load_world(kWorlds + "keepaway_3v2.yaml", extra);
+}
+
+/// The values of metrics.csv column `name`.
+std::vector<double> column(const fs::path& dir, const std::string& name) {
+  std::istringstream in(slurp(dir / "metrics.csv"));
+  std::string line;
+  std::getline(in, line);
+  int index = -1, i = 0;
+  std::istringstream header(line);
+  for (std::string cell; std::getline(header, cell, ','); ++i)
+    if (cell == name) index = i;
+  EXPECT_GE(index, 0) << "no column " << name;
+  std::vector<double> out;
+  while (std::getline(in, line)) {
+    std::istringstream row(line);
+    std::string cell;
+    for (int c = 0; c <= index; ++c) std::getline(row, cell, ',');
+    out.push_back(std::stod(cell));
+  }
+  return out;
+}
+
+TEST(KeepawayTraining, WritesTheRunFilesWithEpisodeSecondsAndSimulatedHours) {
+  TrainJob job;
+  job.out = fresh("keepaway/files");
+  const worlds::World w = keepaway(30);
+  const RunResult r = train_world(w, job);
+  const auto& k = std::get<KeepawayResult>(r.kind);
+  EXPECT_EQ(k.keepers, 3u);
+  EXPECT_EQ(k.eval_episodes, 20u);
+  const std::vector<double> seconds = column(job.out, "episode_duration");
+  const std::vector<double> hours = column(job.out, "simulated_hours");
+  ASSERT_EQ(seconds.size(), 30u);
+  double sum = 0;
+  for (std::size_t i = 0; i < seconds.size(); ++i) {
+    EXPECT_GT(seconds[i], 1.0);
+    sum += seconds[i];
+    EXPECT_NEAR(hours[i], sum / 3600, 1e-9);
+  }
+  EXPECT_NEAR(k.simulated_hours, sum / 3600, 1e-9);
+  // The return of an episode is its duration less the first tick (rewards: seconds per decision).
+  const std::vector<double> returns = column(job.out, "return");
+  for (std::size_t i = 0; i < seconds.size(); ++i)
+    EXPECT_NEAR(returns[i] + w.sim.physics.dt, seconds[i], 1e-6);
+  // summary.json reads back into the same typed result, weights.lweights into the learner.
+  const RunFiles files = read_run(job.out);
+  EXPECT_EQ(std::get<KeepawayResult>(files.result.kind), k);
+  learning::LinearSarsaLambda learner(agents::keepaway_tile_coding(w.keepaway), {});
+  EXPECT_EQ(learning::load_weights(job.out / "weights.lweights", learner), w.content_hash);
+  EXPECT_GT(learner.weights().cwiseAbs().sum(), 0.0);
+}
+
+TEST(KeepawayTraining, SameSeedIsBitIdenticalAndOtherSeedsDiffer) {
+  const auto run = [](const std::string& name, std::vector<std::string> sets) {
+    TrainJob job;
+    job.out = fresh("keepaway/" + name);
+    train_world(keepaway(15, std::move(sets)), job);
+    return slurp(job.out / "metrics.csv") + slurp(job.out / "weights.lweights");
+  };
+  const std::string a = run("a", {}), b = run("b", {}), c = run("c", {"seed=2"});
+  EXPECT_EQ(a, b);
+  EXPECT_NE(a, c);
+}
+
+TEST(KeepawayTraining, AShortTrainingKeepsTheBallLongerThanRandomOnTheSameKickOffs) {
+  TrainJob job;
+  job.out = fresh("keepaway/short");
+  const RunResult r = train_world(keepaway(300), job);
+  const auto& k = std::get<KeepawayResult>(r.kind);
+  // Measured: 5.0 s learned, 3.7 s random, 2.5 s always hold (4.7 s hand-coded) over these 20
+  // kick-offs.
+  EXPECT_GT(k.learned.mean_duration, k.random.mean_duration + 0.3);
+  EXPECT_GT(k.learned.mean_duration, k.hold.mean_duration);
+}
+
+}  // namespace
+}  // namespace pitch::runs

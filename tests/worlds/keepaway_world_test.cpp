@@ -1,0 +1,104 @@
+// The keepaway world file: it loads into the KeepawayDef and learner the run uses, its kick-off
+// poses are agents::keepaway_kickoff's layout, and each key that does not fit is refused with
+// FILE:LINE:COL: key.path: message.
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <string>
+#include <vector>
+
+#include "agents/keepaway.h"
+#include "worlds/config_error.h"
+#include "worlds/world_loader.h"
+
+namespace pitch::worlds {
+namespace {
+
+const std::string kWorld = std::string(PITCH_SOURCE_DIR) + "/worlds/keepaway_3v2.yaml";
+
+std::string error_of(const std::vector<std::string>& overrides) {
+  try {
+    load_world(kWorld, overrides);
+  } catch (const ConfigError& e) {
+    const std::string m = e.what();
+    const std::size_t at = m.find("keepaway_3v2.yaml");
+    return at == std::string::npos ? m : m.substr(at);
+  }
+  return "";
+}
+
+TEST(KeepawayWorld, LoadsTheStudysTask) {
+  const World w = load_world(kWorld);
+  ASSERT_EQ(w.kind, ExperimentKind::kKeepaway);
+  EXPECT_EQ(w.keepaway.keepers, 3);
+  EXPECT_EQ(w.keepaway.takers, 2);
+  EXPECT_EQ(w.keepaway.region, 1.6);
+  EXPECT_EQ(w.keepaway.tiles.tilings, 32);
+  EXPECT_NEAR(w.keepaway.tiles.angle, 10 * M_PI / 180, 1e-12);
+  EXPECT_EQ(w.learning.algo, learning::Algorithm::SarsaLambda);
+  EXPECT_EQ(w.learning.lambda, 0.9);
+  // The world's kick-off is the layout keepaway_kickoff computes for it.
+  sim::WorldDef layout = w.sim;
+  agents::keepaway_kickoff(layout, w.keepaway);
+  for (int t = 0; t < 2; ++t)
+    for (std::size_t i = 0; i < w.sim.teams[t].robots.size(); ++i) {
+      const sim::Pose a = w.sim.teams[t].robots[i].start, b = layout.teams[t].robots[i].start;
+      EXPECT_NEAR(a.x, b.x, 1e-6);
+      EXPECT_NEAR(a.y, b.y, 1e-6);
+      EXPECT_NEAR(a.heading, b.heading, 1e-6);
+    }
+}
+
+TEST(KeepawayWorld, RefusesWhatDoesNotFitWithItsLocation) {
+  EXPECT_EQ(error_of({"learning.algo=sarsa"}),
+            "--set:1:15: learning.algo: not used by kind 'keepaway' (its state is real-valued: "
+            "it learns with sarsa-lambda over tile coding, not with the table of sarsa)");
+  EXPECT_NE(error_of({"learning.table=sparse"})
+                .find("learning.table: not used by learning.algo "
+                      "'sarsa-lambda'"),
+            std::string::npos);
+  EXPECT_NE(error_of({"training.checkpoint_every=10"}).find("cannot be resumed"),
+            std::string::npos);
+  EXPECT_NE(error_of({"experiment.region=3.0"})
+                .find("experiment.region: the 3.000000 m region "
+                      "does not fit"),
+            std::string::npos);
+  EXPECT_NE(error_of({"robot.kicker.enabled=true"})
+                .find("robot.kicker: not used by kind "
+                      "'keepaway'"),
+            std::string::npos);
+  EXPECT_NE(error_of({"teams.away.robots=[{start: [-0.6, 0.6, 0]}]"}).find("keepaway is N v N-1"),
+            std::string::npos)
+      << error_of({"teams.away.robots=[{start: [-0.6, 0.6, 0]}]"});
+  EXPECT_NE(error_of({"teams.away.robots.1.start=[1.5, 0.0]"}).find("start inside the region"),
+            std::string::npos);
+  EXPECT_NE(error_of({"experiment.tiles.tilings=0"}).find("experiment.tiles.tilings: must be in"),
+            std::string::npos);
+  EXPECT_EQ(error_of({"experiment.centre=[1.5, 0.0]"}),
+            "keepaway_3v2.yaml:33:9: teams.home.robots.0.start: keepaway robots start inside the "
+            "region (centre [1.500000, 0.000000], side 1.600000 m)");
+  EXPECT_NE(error_of({"experiment.pass_spead=1"}).find("unknown key"), std::string::npos);
+  EXPECT_NE(error_of({"ball.position=[0.1, 0.1]"}).find("front of keeper 0"), std::string::npos);
+}
+
+TEST(KeepawayWorld, SarsaLambdaAndLambdaOnlyWhereTheyApply) {
+  const std::string windy = std::string(PITCH_SOURCE_DIR) + "/worlds/gridworld/windy.yaml";
+  try {
+    load_world(windy, {"learning.algo=sarsa-lambda"});
+    FAIL() << "sarsa-lambda accepted on a gridworld";
+  } catch (const ConfigError& e) {
+    EXPECT_NE(std::string(e.what()).find("only kind 'keepaway' has them"), std::string::npos)
+        << e.what();
+  }
+  try {
+    load_world(windy, {"learning.lambda=0.5"});
+    FAIL() << "learning.lambda accepted with sarsa";
+  } catch (const ConfigError& e) {
+    EXPECT_NE(std::string(e.what()).find("learning.lambda: not used by learning.algo 'sarsa'"),
+              std::string::npos)
+        << e.what();
+  }
+}
+
+}  // namespace
+}  // namespace pitch::worlds

@@ -1,0 +1,88 @@
+// Keepaway under `pitch train`: the linear SARSA(lambda) keepers through the one Trainer; every
+// episode adds the cumulative simulated hours of play to metrics.csv; at the end the learned
+// weights are written (weights.lweights) and the greedy learned policy and the study's three
+// benchmark policies (random, always hold, hand-coded) play the same evaluation kick-offs.
+#include "agents/keepaway.h"
+#include "learning/seed_streams.h"
+#include "learning/weights_file.h"
+#include "tools/runs/experiment.h"
+
+namespace pitch::runs {
+namespace {
+
+KeepawayPolicyFigures figures_of(const agents::KeepawayEvaluation& e) {
+  KeepawayPolicyFigures f;
+  f.episodes = static_cast<std::uint64_t>(e.episodes);
+  f.mean_duration = e.mean_duration;
+  f.sd_duration = e.sd_duration;
+  f.mean_passes = e.mean_passes;
+  f.taker_rate = e.taker_rate;
+  f.out_rate = e.out_rate;
+  return f;
+}
+
+class KeepawayExperiment : public Experiment {
+ public:
+  KeepawayExperiment(const worlds::World& world, const ExperimentOptions& options) : world_(world) {
+    if (options.placements > 0) world_.keepaway.eval_episodes = options.placements;
+  }
+
+  /// Keepaway has no tabular environment: make_trainer builds the linear one.
+  learning::EnvironmentFactory factory() const override { return {}; }
+
+  std::unique_ptr<learning::Trainer> make_trainer(const learning::LearnerConfig& config,
+                                                  std::uint64_t seed) const override {
+    const sim::WorldDef sim = world_.sim;
+    const agents::KeepawayDef def = world_.keepaway;
+    return std::make_unique<learning::Trainer>(
+        config, [sim, def] { return std::make_unique<agents::KeepawayEnv>(sim, def); },
+        agents::keepaway_tile_coding(def), seed);
+  }
+
+  std::string table_name(int) const override { return "weights.lweights"; }
+
+  void on_episode(learning::Trainer& trainer, learning::EpisodeRecord& record,
+                  const std::filesystem::path&) override {
+    const auto& env = static_cast<agents::KeepawayEnv&>(trainer.feature_environment());
+    seconds_ += env.episode().duration;
+    record.extra.emplace_back("simulated_hours", seconds_ / 3600.0);
+    record.extra_mean = record.extra;
+  }
+
+  void finish(learning::Trainer& trainer, RunResult& result,
+              const std::filesystem::path& run_dir) const override {
+    auto& env = static_cast<agents::KeepawayEnv&>(trainer.feature_environment());
+    const learning::LinearSarsaLambda& learner = trainer.linear_learner();
+    learning::save_weights(run_dir / "weights.lweights", learner, world_.content_hash);
+    result.physics_steps = env.total_physics_steps();
+    result.table_bytes = learner.memory_bytes();
+    KeepawayResult r;
+    r.keepers = static_cast<std::uint64_t>(world_.keepaway.keepers);
+    r.takers = static_cast<std::uint64_t>(world_.keepaway.takers);
+    r.simulated_hours = seconds_ / 3600.0;
+    r.weights = learner.coder().table_size();
+    const int k = world_.keepaway.eval_episodes;
+    r.eval_episodes = static_cast<std::uint64_t>(k);
+    const std::uint64_t seed = learning::derive_seed(trainer.seed(), learning::kKeepawayEvalStream);
+    agents::KeepawayEnv eval(world_.sim, world_.keepaway);
+    using P = agents::KeepawayPolicy;
+    r.learned = figures_of(agents::evaluate_keepaway(eval, P::kLearned, &learner, k, seed));
+    r.random = figures_of(agents::evaluate_keepaway(eval, P::kRandom, nullptr, k, seed));
+    r.hold = figures_of(agents::evaluate_keepaway(eval, P::kHold, nullptr, k, seed));
+    r.hand_coded = figures_of(agents::evaluate_keepaway(eval, P::kHandCoded, nullptr, k, seed));
+    result.kind = r;
+  }
+
+ private:
+  worlds::World world_;
+  double seconds_ = 0.0;  ///< simulated play of the training episodes so far
+};
+
+}  // namespace
+
+std::unique_ptr<Experiment> make_keepaway_experiment(const worlds::World& world,
+                                                     const ExperimentOptions& options) {
+  return std::make_unique<KeepawayExperiment>(world, options);
+}
+
+}  // namespace pitch::runs
