@@ -1,0 +1,67 @@
+// Keepaway 3 v 2 throughput: one decision of the keeper with the ball = the physics until the
+// next decision (fixed keeper and taker policies, HoldBall / PassBall by the kicker), the 13
+// state variables, epsilon-greedy over the tile-coded values and one SARSA(lambda) update of
+// the Eigen weight and trace vectors (the shipped world's settings).
+#include <benchmark/benchmark.h>
+
+#include <cstdint>
+#include <vector>
+
+#include "agents/keepaway.h"
+#include "learning/linear_sarsa.h"
+#include "learning/rng.h"
+
+namespace {
+
+using pitch::agents::KeepawayDef;
+using pitch::agents::KeepawayEnv;
+
+void BM_KeepawayDecision3v2(benchmark::State& state) {
+  KeepawayDef def;
+  pitch::sim::WorldDef world;
+  world.ball.restitution = 0.1;
+  pitch::agents::keepaway_kickoff(world, def);
+  KeepawayEnv env(world, def);
+  pitch::learning::LinearSarsaLambda learner(
+      pitch::agents::keepaway_tile_coding(def),
+      {.alpha = 0.125, .gamma = 1.0, .lambda = 0.9, .initial_value = 10.0});
+  pitch::learning::Rng rng(1);
+  std::vector<double> s(13), s2(13), q;
+  env.reset(rng, s);
+  learner.values(s.data(), q);
+  std::uint32_t a = pitch::learning::epsilon_greedy(q.data(), 3, 0.01, rng);
+  const std::uint64_t steps_before = env.total_physics_steps();
+  double simulated = 0.0;
+  std::uint64_t episodes = 0;
+  for (auto _ : state) {
+    const pitch::learning::FeatureStep st = env.step(a, rng, s2);
+    simulated += st.duration;
+    if (st.terminal || st.truncated) {
+      if (st.terminal) learner.update(s.data(), static_cast<int>(a), st.reward, nullptr, 0, true);
+      learner.begin_episode();
+      env.reset(rng, s);
+      learner.values(s.data(), q);
+      a = pitch::learning::epsilon_greedy(q.data(), 3, 0.01, rng);
+      ++episodes;
+      continue;
+    }
+    learner.values(s2.data(), q);
+    const std::uint32_t a2 = pitch::learning::epsilon_greedy(q.data(), 3, 0.01, rng);
+    learner.update(s.data(), static_cast<int>(a), st.reward, s2.data(), static_cast<int>(a2), false,
+                   st.duration);
+    s.swap(s2);
+    a = a2;
+  }
+  state.SetItemsProcessed(state.iterations());
+  state.counters["physics_steps_per_decision"] =
+      benchmark::Counter(static_cast<double>(env.total_physics_steps() - steps_before),
+                         benchmark::Counter::kAvgIterations);
+  state.counters["simulated_s_per_decision"] =
+      benchmark::Counter(simulated, benchmark::Counter::kAvgIterations);
+  // Simulated seconds per wall second (the real-time factor), from the decisions' durations.
+  state.counters["realtime_factor"] = benchmark::Counter(simulated, benchmark::Counter::kIsRate);
+  state.counters["episodes"] = static_cast<double>(episodes);
+}
+BENCHMARK(BM_KeepawayDecision3v2)->MinTime(2.0);
+
+}  // namespace
