@@ -407,6 +407,19 @@ void experiment_section(Doc& doc, render::Renderer& renderer, const ReportExperi
     draw_curve(renderer, e, col, png);
     doc.image(png, e.id() + ": " + col + " per episode, mean and 95% bootstrap CI over seeds");
     if (!quiet) std::cout << "  " << png.string() << "\n";
+    // Keepaway's curves as the study draws them: against hours of simulated play.
+    const bool hours = std::all_of(e.configs.begin(), e.configs.end(), [](const auto& c) {
+      return std::all_of(c.runs.begin(), c.runs.end(), [](const ReportRun* r) {
+        return r->metrics.columns.count("simulated_hours") > 0;
+      });
+    });
+    if (hours) {
+      const fs::path sim = images / (e.id() + "_curve_" + col + "_per_simulated_hour.png");
+      draw_curve(renderer, e, col, sim, CurveAxis::kSimulatedHours);
+      doc.image(sim, e.id() + ": " + col +
+                         " against hours of simulated play, mean and 95% bootstrap CI over seeds");
+      if (!quiet) std::cout << "  " << sim.string() << "\n";
+    }
     if (unequal_data) {
       const fs::path data = images / (e.id() + "_curve_" + col + "_per_env_step.png");
       draw_curve(renderer, e, col, data, CurveAxis::kEnvironmentSteps);

@@ -44,10 +44,11 @@ std::vector<CurveBand> curve_bands(const ReportExperiment& e, const std::string&
     CurveBand b;
     b.config = c.label;
     std::size_t n = std::numeric_limits<std::size_t>::max();
-    bool budget = true;
+    bool budget = true, hours = !c.runs.empty();
     for (const ReportRun* r : c.runs) {
       n = std::min(n, r->metrics.at(column).size());
       budget = budget && r->metrics.columns.count("env_steps");
+      hours = hours && r->metrics.columns.count("simulated_hours");
     }
     std::vector<double> spent(c.runs.size(), 0.0);
     // A "no measurement" value (greedy_steps -1: no path found) is left out of the mean; an
@@ -75,6 +76,11 @@ std::vector<CurveBand> curve_bands(const ReportExperiment& e, const std::string&
       b.lower.push_back(m.ci.lo);
       b.upper.push_back(m.ci.hi);
       if (budget) b.env_steps.push_back(report::mean(spent));
+      if (hours) {
+        std::vector<double> h;
+        for (const ReportRun* r : c.runs) h.push_back(r->metrics.at("simulated_hours")[i]);
+        b.simulated_hours.push_back(report::mean(h));
+      }
     }
     out.push_back(std::move(b));
   }
@@ -85,7 +91,9 @@ void draw_curve(render::Renderer& r, const ReportExperiment& e, const std::strin
                 const fs::path& path, CurveAxis axis) {
   render::LinePlot plot;
   plot.title = e.id() + ": " + axis_title(column) + " (mean and 95% bootstrap CI over seeds)";
-  plot.x.title = axis == CurveAxis::kEpisodes ? "episode" : "environment steps spent (all copies)";
+  plot.x.title = axis == CurveAxis::kEpisodes         ? "episode"
+                 : axis == CurveAxis::kSimulatedHours ? "training time (hours of simulated play)"
+                                                      : "environment steps spent (all copies)";
   plot.y.title = axis_title(column);
   double lo = std::numeric_limits<double>::infinity(), hi = 0.0;
   for (const CurveBand& b : curve_bands(e, column)) {
@@ -95,8 +103,10 @@ void draw_curve(render::Renderer& r, const ReportExperiment& e, const std::strin
                                           [&](const auto& c) { return c.label == b.config; })
                                  ->runs.size()) +
               ")";
-    s.x = axis == CurveAxis::kEpisodes ? b.episode : b.env_steps;
-    if (s.x.size() != b.mean.size()) continue;  // no env_steps column
+    s.x = axis == CurveAxis::kEpisodes         ? b.episode
+          : axis == CurveAxis::kSimulatedHours ? b.simulated_hours
+                                               : b.env_steps;
+    if (s.x.size() != b.mean.size()) continue;  // no env_steps / simulated_hours column
     s.y = b.mean;
     s.lower = b.lower;
     s.upper = b.upper;

@@ -18,6 +18,9 @@ struct CurveBand {
   /// Mean over seeds of the environment steps spent up to and including each episode (empty
   /// when the runs have no env_steps column).
   std::vector<double> env_steps;
+  /// Mean over seeds of the simulated hours of play up to and including each episode (empty
+  /// when the runs have no simulated_hours column: keepaway has one).
+  std::vector<double> simulated_hours;
 };
 
 /// The per-episode mean and 95% band of `column` for every configuration (episodes up to the
@@ -26,7 +29,7 @@ struct CurveBand {
 std::vector<CurveBand> curve_bands(const ReportExperiment& e, const std::string& column);
 
 /// The budget axis a curve is drawn against.
-enum class CurveAxis { kEpisodes, kEnvironmentSteps };
+enum class CurveAxis { kEpisodes, kEnvironmentSteps, kSimulatedHours };
 
 /// Draws the learning curve of `column` (one colour per configuration, log y for step counts
 /// spanning over a decade) against `axis` to `path`.
