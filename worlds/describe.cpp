@@ -54,6 +54,15 @@ std::string describe(const World& w) {
       o << "epoch      tolerance " << b.epoch.tolerance << " of a cell, timeout " << b.epoch.timeout
         << " s\n";
     }
+    if (w.kind == ExperimentKind::kKeepaway) {
+      const auto& k = w.keepaway;
+      o << "keepaway   " << k.keepers << " v " << k.takers << " in a " << fixed(k.region, 2)
+        << " m square at [" << fixed(k.centre.x, 2) << ", " << fixed(k.centre.y, 2) << "], passes "
+        << k.pass_speed << " m/s, takers " << k.taker_speed << " m/s\n";
+      o << "tiles      " << k.tiles.tilings << " tilings per variable, widths " << k.tiles.distance
+        << " m and " << fixed(k.tiles.angle * 180 / 3.14159265358979, 1) << " deg, "
+        << k.tiles.table_size << " weights\n";
+    }
     const auto& s = w.sim;
     o << "field      " << fixed(s.field.length, 2) << " x " << fixed(s.field.width, 2)
       << " m, goals " << fixed(s.field.goal.width, 2) << " m wide, " << fixed(s.field.goal.depth, 2)
@@ -83,6 +92,7 @@ std::string describe(const World& w) {
     << (l.alpha.decay == learning::ScheduleDecay::Visits ? std::string("1/n")
                                                          : fixed(l.alpha.start, 3))
     << ", gamma " << l.gamma << ", epsilon " << l.epsilon.start;
+  if (l.algo == learning::Algorithm::SarsaLambda) o << ", lambda " << l.lambda;
   if (l.epsilon.decay != learning::ScheduleDecay::Constant)
     o << " -> " << l.epsilon.end << " (" << learning::to_string(l.epsilon.decay) << " over "
       << l.epsilon.episodes << " episodes)";
