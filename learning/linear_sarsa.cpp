@@ -24,6 +24,13 @@ LinearSarsaLambda::LinearSarsaLambda(TileCodingSpec coding, LinearSarsaParams pa
   const auto n = static_cast<Eigen::Index>(coder_.table_size());
   weights_ = Eigen::VectorXd::Constant(n, params_.initial_value / coder_.tiles_per_point());
   traces_ = Eigen::VectorXd::Zero(n);
+  is_active_.assign(static_cast<std::size_t>(n), 0);
+}
+
+void LinearSarsaLambda::begin_episode() {
+  traces_(active_).setZero();
+  for (Eigen::Index i : active_) is_active_[static_cast<std::size_t>(i)] = 0;
+  active_.clear();
 }
 
 void LinearSarsaLambda::set_alpha(double alpha) {
@@ -59,13 +66,20 @@ double LinearSarsaLambda::update(const double* s, int a, double reward, const do
   }
   coder_.tiles(s, a, tiles_);
   const double delta = reward + discount * next - sum(tiles_);
-  for (std::uint32_t i : tiles_) traces_[i] = 1.0;  // replacing traces
+  for (std::uint32_t i : tiles_) {
+    traces_[i] = 1.0;  // replacing traces
+    if (!is_active_[i]) {
+      is_active_[i] = 1;
+      active_.push_back(static_cast<Eigen::Index>(i));
+    }
+  }
   const double step = params_.alpha / coder_.tiles_per_point();
-  weights_.noalias() += (step * delta) * traces_;
-  if (terminal)
-    traces_.setZero();
+  weights_(active_) += (step * delta) * traces_(active_);
+  const double decay = discount * params_.lambda;
+  if (terminal || decay == 0.0)
+    begin_episode();  // every trace 0 (lambda 0: they would be 0 after this step anyway)
   else
-    traces_ *= discount * params_.lambda;
+    traces_(active_) *= decay;
   return delta;
 }
 

@@ -51,12 +51,14 @@ class LinearSarsaLambda {
   void values(const double* state, std::vector<double>& out) const;
 
   /// Starts an episode: every trace 0.
-  void begin_episode() { traces_.setZero(); }
+  void begin_episode();
   /// One update for the decision (s, a) that earned `reward` over `duration` (the discount is
   /// gamma^duration; 1 for an ordinary step) and was followed by (s2, a2), or ended the episode
   /// (`terminal`: bootstrap 0, traces cut; s2 and a2 are then not read). Returns the TD error.
   /// delta = r + gamma^d Q(s2, a2) - Q(s, a); e(tiles of s, a) = 1 (replacing);
-  /// w += alpha / tiles * delta * e; e *= gamma^d lambda.
+  /// w += alpha / tiles * delta * e; e *= gamma^d lambda. Both vector operations run on the
+  /// Eigen indexed view of the tiles whose trace is non-zero (the rest of e is 0, so the
+  /// result is the dense one bit for bit, at the cost of the episode's tiles, not the table's).
   double update(const double* s, int a, double reward, const double* s2, int a2, bool terminal,
                 double duration = 1.0);
 
@@ -78,6 +80,8 @@ class LinearSarsaLambda {
   LinearSarsaParams params_;
   Eigen::VectorXd weights_;
   Eigen::VectorXd traces_;
+  std::vector<Eigen::Index> active_;  ///< tiles whose trace may be non-zero this episode
+  std::vector<char> is_active_;
   mutable std::vector<std::uint32_t> tiles_;
   mutable std::vector<std::uint32_t> next_tiles_;
 };
