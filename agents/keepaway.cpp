@@ -434,7 +434,9 @@ learning::FeatureStep KeepawayEnv::step(std::uint32_t action, learning::Rng& rng
     doing_ = Doing::kPass;
     ++episode_.passes;
     const int to = teammate(static_cast<int>(action));
-    passes_.push_back({match_.state().tick, holder_, to});
+    passes_.push_back({match_.state().tick, holder_, to,
+                       match_.state().robots[static_cast<std::size_t>(holder_)].pose.position(),
+                       match_.state().robots[static_cast<std::size_t>(to)].pose.position()});
     BallActionDef a;
     a.approach_speed = def_.keeper_speed;
     a.shot_speed = def_.strike_speed;
@@ -552,6 +554,28 @@ std::uint32_t KeepawayEnv::benchmark_action(KeepawayPolicy policy, learning::Rng
   throw std::invalid_argument("benchmark_action: the learned policy is not a benchmark");
 }
 
+void play_keepaway_episode(KeepawayEnv& env, KeepawayPolicy policy,
+                           const learning::LinearSarsaLambda* learner, std::uint64_t seed,
+                           int index) {
+  if (policy == KeepawayPolicy::kLearned && learner == nullptr)
+    throw std::invalid_argument("play_keepaway_episode: the learned policy needs a learner");
+  std::vector<double> state(static_cast<std::size_t>(env.num_variables())), q;
+  const std::uint64_t s = learning::derive_seed(seed, static_cast<std::uint64_t>(index));
+  learning::Rng kickoff(s), draws(s ^ 1);
+  env.reset(kickoff, state);
+  for (;;) {
+    std::uint32_t a = 0;
+    if (policy == KeepawayPolicy::kLearned) {
+      learner->values(state.data(), q);
+      a = learning::argmax_random_tie(q.data(), env.num_actions(), draws);
+    } else {
+      a = env.benchmark_action(policy, draws);
+    }
+    const learning::FeatureStep st = env.step(a, kickoff, state);
+    if (st.terminal || st.truncated) break;
+  }
+}
+
 KeepawayEvaluation evaluate_keepaway(KeepawayEnv& env, KeepawayPolicy policy,
                                      const learning::LinearSarsaLambda* learner, int episodes,
                                      std::uint64_t seed) {
@@ -559,23 +583,9 @@ KeepawayEvaluation evaluate_keepaway(KeepawayEnv& env, KeepawayPolicy policy,
     throw std::invalid_argument("evaluate_keepaway: the learned policy needs a learner");
   KeepawayEvaluation e;
   e.episodes = episodes;
-  std::vector<double> state(static_cast<std::size_t>(env.num_variables()));
-  std::vector<double> durations, q;
+  std::vector<double> durations;
   for (int i = 0; i < episodes; ++i) {
-    const std::uint64_t s = learning::derive_seed(seed, static_cast<std::uint64_t>(i));
-    learning::Rng kickoff(s), draws(s ^ 1);
-    env.reset(kickoff, state);
-    for (;;) {
-      std::uint32_t a = 0;
-      if (policy == KeepawayPolicy::kLearned) {
-        learner->values(state.data(), q);
-        a = learning::argmax_random_tie(q.data(), env.num_actions(), draws);
-      } else {
-        a = env.benchmark_action(policy, draws);
-      }
-      const learning::FeatureStep st = env.step(a, kickoff, state);
-      if (st.terminal || st.truncated) break;
-    }
+    play_keepaway_episode(env, policy, learner, seed, i);
     const KeepawayEpisode& ep = env.episode();
     durations.push_back(ep.duration);
     e.mean_passes += ep.passes;

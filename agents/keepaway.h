@@ -56,8 +56,9 @@ enum class KeepawayEnd : std::uint8_t { kNone = 0, kTaker, kOut, kTimeout, kFaul
 
 /// One pass of an episode (for renders).
 struct KeepawayPass {
-  std::int64_t tick = 0;  ///< tick of the decision
-  int from = 0, to = 0;   ///< keeper indices
+  std::int64_t tick = 0;     ///< tick of the decision
+  int from = 0, to = 0;      ///< keeper indices
+  sim::Vec2 from_at, to_at;  ///< their positions at the decision
 };
 
 /// What one episode did.
@@ -177,6 +178,12 @@ struct KeepawayEvaluation {
   double taker_rate = 0.0;  ///< share of episodes a taker ended
   double out_rate = 0.0;    ///< share the ball left the region
 };
+
+/// Plays evaluation kick-off `index` (as evaluate_keepaway draws it from `seed`) with `policy`;
+/// the episode is then env.episode() (and its record, when env records).
+void play_keepaway_episode(KeepawayEnv& env, KeepawayPolicy policy,
+                           const learning::LinearSarsaLambda* learner, std::uint64_t seed,
+                           int index);
 
 /// Runs `policy` (kLearned: greedy on `learner`) on `episodes` kick-offs, kick-off e drawn
 /// from Rng(derive_seed(seed, e)) — the same for every policy — and the random policy's and

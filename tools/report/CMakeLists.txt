@@ -13,6 +13,7 @@ add_library(pitch_report STATIC
   report_document.cpp
   run_render.cpp
   confrontation_render.cpp
+  keepaway_render.cpp
   replay_data.cpp
   replay_html.cpp
   report_replays.cpp

@@ -4,6 +4,7 @@
 
 #include "render/render.h"
 #include "tools/report/confrontation_render.h"
+#include "tools/report/keepaway_render.h"
 #include "tools/report/png_file.h"
 #include "tools/runs/errors.h"
 #include "tools/runs/experiment.h"
@@ -195,8 +196,7 @@ std::vector<fs::path> render_run(const fs::path& dir, const RenderRunOptions& op
     case worlds::ExperimentKind::kConfrontation:
       return render_confrontation(run, options);
     case worlds::ExperimentKind::kKeepaway:
-      throw runs::InputError(dir.string() +
-                             ": keepaway runs record no trajectories yet: nothing to render");
+      return render_keepaway(run, options);
     case worlds::ExperimentKind::kNone:
       break;
   }
