@@ -67,6 +67,9 @@ std::set<std::string> figure_names(ExperimentKind kind) {
       r.kind = t;
       break;
     }
+    case ExperimentKind::kKeepaway:
+      r.kind = runs::KeepawayResult{};
+      break;
     case ExperimentKind::kNone:
       return {};
   }

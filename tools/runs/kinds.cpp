@@ -142,7 +142,7 @@ const std::vector<KindSpec>& experiment_kinds() {
       {ExperimentKind::kKeepaway,
        "keepaway",
        make_keepaway_experiment,
-       {{"episode_duration_learned", false},
+       {{.name = "episode_duration_learned", .lower_is_better = false, .profile = true},
         {.name = "episode_duration_random", .lower_is_better = false, .baseline = true},
         {.name = "episode_duration_hold", .lower_is_better = false, .baseline = true},
         {.name = "episode_duration_hand_coded", .lower_is_better = false, .baseline = true},
