@@ -28,6 +28,7 @@ std::string axis_title(const std::string& column) {
   if (column == "steps") return "decisions to reach the ball (per episode)";
   if (column == "greedy_steps") return "greedy path length (decisions)";
   if (column == "success") return "success (share of seeds)";
+  if (column == "episode_duration") return "episode duration (s of play)";
   std::string s = column;
   std::replace(s.begin(), s.end(), '_', ' ');
   return s;
