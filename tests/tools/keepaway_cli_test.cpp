@@ -1,5 +1,6 @@
 // Keepaway through the real `pitch` binary: train, eval (the four policies on the same
-// kick-offs) and render (the region, paths and passes of a replayed evaluation kick-off).
+// kick-offs) and render (the region, paths and passes of a replayed evaluation kick-off; the
+// HTML replay of the same kick-offs).
 #include <gtest/gtest.h>
 
 #include <filesystem>
@@ -34,6 +35,42 @@ TEST(KeepawayCli, TrainEvalAndRenderAShortRun) {
   const render::Image other = render::read_png(run / "images" / "keepaway_learned_2.png");
   EXPECT_EQ(learned.width, 800);
   EXPECT_NE(learned.rgba, other.rgba);  // another kick-off, another episode
+  // The replay page plays the same kick-offs, each by the learned and the hand-coded keepers:
+  // one row per recorded instant, a possession event per pass, a steal when a taker ended it.
+  r = run_pitch("render " + run.string() + " --html --episodes 1,2 --quiet");
+  ASSERT_EQ(r.exit_code, 0) << r.err;
+  const std::string html = slurp(run / "images" / "replay.html");
+  const std::string open = "id=\"pitch-replay-data\">";
+  const auto a = html.find(open);
+  ASSERT_NE(a, std::string::npos);
+  const nlohmann::json page = nlohmann::json::parse(
+      html.substr(a + open.size(), html.find("</script>", a) - a - open.size()));
+  EXPECT_EQ(page.at("kind"), "keepaway");
+  EXPECT_EQ(page.at("robots").size(), 5u);
+  ASSERT_EQ(page.at("episodes").size(), 4u);
+  for (std::size_t i = 0; i < 4; ++i) {
+    const auto& ep = page["episodes"][i];
+    const std::string caption = ep.at("caption");
+    SCOPED_TRACE(caption);
+    EXPECT_EQ(ep.at("episode"), i / 2 + 1);
+    EXPECT_NE(caption.find(i % 2 == 0 ? "learned keepers" : "hand_coded keepers"),
+              std::string::npos);
+    EXPECT_GT(ep.at("n").get<int>(), 10);
+    int passes = 0, steals = 0;
+    for (const auto& ev : ep.at("events")) {
+      passes += ev[1] == "possession";
+      if (ev[1] == "steal") {
+        ++steals;
+        EXPECT_EQ(ev[0].get<int>(), ep.at("n").get<int>() - 1);
+        EXPECT_EQ(ev[2], 1);
+      }
+    }
+    const auto p = caption.find(" passes");
+    ASSERT_NE(p, std::string::npos);
+    EXPECT_EQ(std::to_string(passes),
+              caption.substr(caption.rfind(' ', p - 1) + 1, p - caption.rfind(' ', p - 1) - 1));
+    EXPECT_EQ(steals, caption.find("a taker got the ball") != std::string::npos ? 1 : 0);
+  }
   // A kick-off past the evaluation episodes is refused, and a checkpoint is not offered.
   EXPECT_EQ(run_pitch("render " + run.string() + " --episodes 9 --quiet").exit_code, 2);
   EXPECT_EQ(run_pitch("train " + world + " --out " + (dir.path() / "ck").string() +

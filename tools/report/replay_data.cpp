@@ -9,6 +9,7 @@
 #include <sstream>
 #include <string_view>
 
+#include "tools/report/keepaway_render.h"
 #include "tools/runs/errors.h"
 #include "tools/runs/experiment.h"
 #include "tools/runs/output_files.h"
@@ -327,6 +328,8 @@ Replay read_replay(const fs::path& dir, const std::string& episodes) {
         run.world.name + ": ball finding, " + std::to_string(run.result.episodes) + " episodes";
     return replay;
   }
+  // Keepaway records no training trajectories: its replay plays evaluation kick-offs again.
+  if (kind == worlds::ExperimentKind::kKeepaway) return keepaway_replay(run, episodes);
   if (kind != worlds::ExperimentKind::kShoot && kind != worlds::ExperimentKind::kConfrontation)
     throw InputError(dir.string() + ": a run of this kind records no trajectories to replay");
   replay.kind = kind == worlds::ExperimentKind::kShoot ? "shoot" : "confrontation";

@@ -1,7 +1,7 @@
-// pitch replay data: the recorded episodes of a run directory (ball finding, shooting, team play)
-// or of a `pitch simulate` directory, read into one shape for the HTML replay player: every
-// robot's pose and the ball per recorded tick, possession, and the goals, steals and
-// possession changes as events.
+// pitch replay data: the recorded episodes of a run directory (ball finding, shooting, team play;
+// keepaway's evaluation kick-offs played again) or of a `pitch simulate` directory, read into one
+// shape for the HTML replay player: every robot's pose and the ball per recorded tick, possession,
+// and the goals, steals and possession changes as events.
 #pragma once
 
 #include <cstdint>
@@ -47,7 +47,7 @@ struct ReplayEpisode {
 /// The replay of one directory.
 struct Replay {
   std::string title;  ///< world name and what was recorded
-  std::string kind;   ///< "ball_finding", "shoot", "confrontation" or "simulate"
+  std::string kind;   ///< "ball_finding", "shoot", "confrontation", "keepaway" or "simulate"
   sim::WorldDef world;
   int grid_cols = 0;  ///< the agent's area grid (ball finding); 0: none
   int grid_rows = 0;

@@ -224,10 +224,10 @@
     document.getElementById("clock").textContent =
       "t = " + (tick * data.dt).toFixed(2) + " s (tick " + tick + ", row " + (i + 1) + "/" + e.n + ")";
     const sc = score(e, i);
-    document.getElementById("score").textContent = data.kind === "ball_finding" ? "" : "home " + sc[0] + " : " + sc[1] + " away";
+    document.getElementById("score").textContent = data.kind === "ball_finding" || data.kind === "keepaway" ? "" : "home " + sc[0] + " : " + sc[1] + " away";
     const pos = e.possession ? e.possession[i] : -2;
     document.getElementById("possession").textContent =
-      pos === -2 ? (data.kind === "ball_finding" ? "" : "possession not recorded")
+      pos === -2 ? (data.kind === "ball_finding" || data.kind === "keepaway" ? "" : "possession not recorded")
         : pos < 0 ? "loose ball" : "possession: " + (pos === 0 ? "home" : "away") + (holder >= 0 ? " (" + data.robots[holder].id + ")" : "");
     document.getElementById("scrub").value = i;
     const now = performance.now();
@@ -244,12 +244,15 @@
   episodes.forEach(function (e, k) {
     const o = document.createElement("option");
     o.value = k;
-    o.textContent = e.episode ? "episode " + e.episode : "simulation";
+    // Keepaway plays each kick-off twice (learned, hand-coded keepers): its caption tells them apart.
+    o.textContent = data.kind === "keepaway" ? e.caption : e.episode ? "episode " + e.episode : "simulation";
     picker.appendChild(o);
   });
   document.getElementById("title").textContent = data.title;
   document.getElementById("legend").textContent = data.kind === "ball_finding"
     ? "orange: the agent and its path so far; dashed blue: the greedy path after training; yellow: the agent's area"
+    : data.kind === "keepaway"
+    ? "blue: keepers, orange: takers (the region is not drawn); marks on the scrub bar: the passes and the steal that ended the episode; trails: the last 2 s"
     : "blue: home, orange: away; yellow ring: the robot with the ball (the possessing team's robot nearest the ball when only the team is recorded); trails: the last 2 s";
 
   function showEpisode(k) {

@@ -24,7 +24,7 @@ std::string file_part(const std::string& s) {
 bool replays(const ReportRun& run) {
   const auto k = run.files.world.kind;
   return k == worlds::ExperimentKind::kBallFinding || k == worlds::ExperimentKind::kShoot ||
-         k == worlds::ExperimentKind::kConfrontation;
+         k == worlds::ExperimentKind::kConfrontation || k == worlds::ExperimentKind::kKeepaway;
 }
 
 }  // namespace
