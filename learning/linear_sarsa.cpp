@@ -5,6 +5,8 @@
 #include <stdexcept>
 #include <string>
 
+#include "learning/policy.h"
+
 namespace pitch::learning {
 
 void validate(const LinearSarsaParams& p) {
@@ -84,21 +86,7 @@ double LinearSarsaLambda::update(const double* s, int a, double reward, const do
 }
 
 std::uint32_t argmax_random_tie(const double* values, std::uint32_t n, Rng& rng) {
-  double best = values[0];
-  std::uint32_t pick = 0, count = 1;
-  for (std::uint32_t a = 1; a < n; ++a) {
-    if (values[a] > best) {
-      best = values[a];
-      pick = a;
-      count = 1;
-    } else if (values[a] == best) {
-      ++count;
-    }
-  }
-  if (count == 1) return pick;
-  std::uint32_t k = rng.below(count);
-  for (std::uint32_t a = pick;; ++a)
-    if (values[a] == best && k-- == 0) return a;
+  return argmax_random_tie_scan(values, n, rng);
 }
 
 std::uint32_t epsilon_greedy(const double* values, std::uint32_t n, double epsilon, Rng& rng) {

@@ -26,17 +26,11 @@ inline std::uint32_t argmax_random_tie_fixed(const float* values, Rng& rng) {
   return mask == 0 ? 0 : static_cast<std::uint32_t>(std::countr_zero(mask));  // 0 only for NaN
 }
 
-/// argmax over `n` values; ties broken uniformly at random by `rng` (no draw when unique).
-inline std::uint32_t argmax_random_tie(const float* values, std::uint32_t n, Rng& rng) {
-  switch (n) {
-    case 4:
-      return argmax_random_tie_fixed<4>(values, rng);
-    case 5:
-      return argmax_random_tie_fixed<5>(values, rng);
-    default:
-      break;
-  }
-  float best = values[0];
+/// argmax over `n` values of any type (float tables, double linear values); ties broken
+/// uniformly at random by `rng` (no draw when unique).
+template <typename T>
+std::uint32_t argmax_random_tie_scan(const T* values, std::uint32_t n, Rng& rng) {
+  T best = values[0];
   std::uint32_t pick = 0, count = 1;
   for (std::uint32_t a = 1; a < n; ++a) {
     if (values[a] > best) {
@@ -51,6 +45,18 @@ inline std::uint32_t argmax_random_tie(const float* values, std::uint32_t n, Rng
   std::uint32_t k = rng.below(count);
   for (std::uint32_t a = pick;; ++a)
     if (values[a] == best && k-- == 0) return a;
+}
+
+/// argmax over `n` values; ties broken uniformly at random by `rng` (no draw when unique).
+inline std::uint32_t argmax_random_tie(const float* values, std::uint32_t n, Rng& rng) {
+  switch (n) {
+    case 4:
+      return argmax_random_tie_fixed<4>(values, rng);
+    case 5:
+      return argmax_random_tie_fixed<5>(values, rng);
+    default:
+      return argmax_random_tie_scan(values, n, rng);
+  }
 }
 
 /// Greedy: argmax_a Q(s, a), ties broken at random with the caller's seeded Rng.

@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <cstdio>
+#include <stdexcept>
 #include <string>
 
 #include "agents/keepaway.h"
@@ -83,6 +84,9 @@ Replay keepaway_replay(const runs::RunFiles& run, const std::string& episodes) {
         ep.ball = env.ball_path();
         ep.robots.assign(static_cast<std::size_t>(robots), {});
         const std::size_t rows = ep.ticks.size();
+        if (env.robot_path().size() != rows * static_cast<std::size_t>(robots) ||
+            ep.ball.size() != rows)
+          throw std::logic_error("keepaway_replay: the recorded paths disagree in length");
         for (std::size_t i = 0; i < rows; ++i)
           for (int r = 0; r < robots; ++r)
             ep.robots[static_cast<std::size_t>(r)].push_back(
@@ -94,10 +98,12 @@ Replay keepaway_replay(const runs::RunFiles& run, const std::string& episodes) {
           return static_cast<std::size_t>(std::min<std::ptrdiff_t>(
               it - ep.ticks.begin(), static_cast<std::ptrdiff_t>(rows) - 1));
         };
-        for (const agents::KeepawayPass& p : env.passes())
-          ep.events.push_back({row_of(p.tick), ReplayEventKind::kPossession, 0});
-        if (env.episode().ending_taker >= 0 && rows > 0)
-          ep.events.push_back({rows - 1, ReplayEventKind::kSteal, 1});
+        if (rows > 0) {
+          for (const agents::KeepawayPass& p : env.passes())
+            ep.events.push_back({row_of(p.tick), ReplayEventKind::kPossession, 0});
+          if (env.episode().ending_taker >= 0)
+            ep.events.push_back({rows - 1, ReplayEventKind::kSteal, 1});
+        }
         replay.episodes.push_back(std::move(ep));
       });
   replay.title = run.world.name + ": keepaway " + std::to_string(def.keepers) + " vs " +
