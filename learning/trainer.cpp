@@ -219,6 +219,7 @@ void Trainer::build_actors(const std::vector<int>& teams) {
                              config_.max_table_bytes);
     else
       q_visits_.emplace_back();
+    state_visits_.emplace_back(states_, sparse, config_.max_table_bytes);
   };
   std::map<int, int> shared_table_of_team;  // team -> its one table
   for (std::size_t i = 0; i < k; ++i) {
@@ -395,6 +396,7 @@ EpisodeRecord Trainer::run_episode_with() {
         const Step& st = steps[i];
         ++live[i].steps;
         live[i].ret += st.reward;
+        state_visits_[static_cast<std::size_t>(table_of_[i])].increment(live[i].s);
         if (learners[i]->off_policy())
           learners[i]->update({live[i].s, live[i].a, st.reward, st.next_state, 0, st.terminal},
                               episode_);

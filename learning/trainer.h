@@ -183,6 +183,14 @@ class Trainer {
   const AnyQTable& table(int t) const { return q_[static_cast<std::size_t>(t)]; }
   /// Q table t's visit counts.
   VisitCounts& table_visits(int t) { return q_visits_[static_cast<std::size_t>(t)]; }
+  /// Decisions made in each state by the actors on table t (key s; counted always, whatever
+  /// the step-size schedule; dense or hashed like the table). A run writes them beside its
+  /// tables, so table comparisons can weight states by how often they were acted in.
+  VisitCounts& state_visits(int t) { return state_visits_[static_cast<std::size_t>(t)]; }
+  /// Table t's state visits.
+  const VisitCounts& state_visits(int t) const {
+    return state_visits_[static_cast<std::size_t>(t)];
+  }
   /// How many actors act on and update table t (1, or the team's size when it shares one).
   int table_actors(int t) const;
   /// The first actor on table t (its files are named after it).
@@ -251,8 +259,9 @@ class Trainer {
   std::vector<Rng> env_rngs_;
   std::vector<AnyQTable> q_;
   std::vector<VTable> v_;
-  std::vector<VisitCounts> q_visits_;  ///< one per table
-  std::vector<int> table_of_;          ///< actor -> its table
+  std::vector<VisitCounts> q_visits_;      ///< one per table
+  std::vector<VisitCounts> state_visits_;  ///< one per table: decisions per state
+  std::vector<int> table_of_;              ///< actor -> its table
   std::vector<VisitCounts> v_visits_;
   std::vector<Rng> rngs_;
   std::unique_ptr<FeatureEnvironment> feature_env_;

@@ -1,8 +1,11 @@
-// pitch::learning: visit counts n(key) for the 1/n step-size schedule.
+// pitch::learning: visit counts n(key), for the 1/n step-size schedule (per state-action) and
+// for the decisions a run made in each state (per state, written with the run's tables).
 #pragma once
 
+#include <algorithm>
 #include <cstdint>
 #include <unordered_map>
+#include <utility>
 #include <vector>
 
 #include "learning/table_errors.h"
@@ -46,6 +49,29 @@ class VisitCounts {
     if (!sparse_) return dense_[key];
     auto it = hashed_.find(key);
     return it == hashed_.end() ? 0 : it->second;
+  }
+  /// Every (key, count) with a non-zero count, keys ascending (the same list whatever order
+  /// the keys were counted or restored in).
+  std::vector<std::pair<std::uint64_t, std::uint32_t>> nonzero() const {
+    std::vector<std::pair<std::uint64_t, std::uint32_t>> out;
+    if (sparse_) {
+      out.assign(hashed_.begin(), hashed_.end());
+      std::sort(out.begin(), out.end());
+    } else {
+      for (std::uint64_t k = 0; k < dense_.size(); ++k)
+        if (dense_[k] != 0) out.emplace_back(k, dense_[k]);
+    }
+    return out;
+  }
+  /// Sum of all counts.
+  std::uint64_t total() const {
+    std::uint64_t n = 0;
+    if (sparse_) {
+      for (const auto& kv : hashed_) n += kv.second;
+    } else {
+      for (const std::uint32_t c : dense_) n += c;
+    }
+    return n;
   }
   /// Number of keys.
   std::uint64_t size() const { return size_; }

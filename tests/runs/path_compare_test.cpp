@@ -68,10 +68,14 @@ TEST_F(GoldenFile, RoundTripsEveryType) {
   p.seed = 7;
   p.source = "c.yaml c";
   p.path = {125, 126, 146};
+  p.grid_cols = 20;
+  p.grid_rows = 10;
   const fs::path pf = write("p.path", golden_text(p));
   const Golden back = read_golden(pf, GoldenType::kPath);
   EXPECT_TRUE(same_golden_content(back, p));
   EXPECT_EQ(back.path, p.path);
+  EXPECT_EQ(back.grid_cols, 20);
+  EXPECT_EQ(back.grid_rows, 10);
   EXPECT_EQ(back.world_hash, p.world_hash);
   EXPECT_EQ(back.seed, 7u);
 
@@ -86,6 +90,7 @@ TEST_F(GoldenFile, RoundTripsEveryType) {
   Golden q = p;
   q.type = GoldenType::kTable;
   q.path.clear();
+  q.grid_cols = q.grid_rows = 0;
   q.states = 10;
   q.actions = 5;
   q.greedy_actions = {{2, 4}, {7, 0}};
@@ -93,6 +98,43 @@ TEST_F(GoldenFile, RoundTripsEveryType) {
   EXPECT_EQ(qb.greedy_actions, q.greedy_actions);
   // Another type is refused, not misread.
   EXPECT_THROW(read_golden(pf, GoldenType::kTable), InputError);
+}
+
+TEST_F(GoldenFile, AFormatOnePathHasNoGridAndAFormatTwoPathNeedsOne) {
+  Golden p;
+  p.pitch_version = "0.1.0";
+  p.world = "w";
+  p.source = "c.yaml c";
+  p.path = {3, 4};
+  p.grid_cols = 5;
+  p.grid_rows = 4;
+  std::string v1 = golden_text(p);
+  v1.replace(v1.find("pitch-golden 2"), 14, "pitch-golden 1");
+  v1.erase(v1.find("grid: 5 4\n"), 10);
+  const Golden old = read_golden(write("v1.path", v1), GoldenType::kPath);
+  EXPECT_EQ(old.path, p.path);
+  EXPECT_EQ(old.grid_cols, 0);  // not recorded: compared as today's grid
+  EXPECT_FALSE(same_golden_content(old, p));
+
+  std::string no_grid = golden_text(p);
+  no_grid.erase(no_grid.find("grid: 5 4\n"), 10);
+  const fs::path f = write("nogrid.path", no_grid);
+  try {
+    read_golden(f, GoldenType::kPath);
+    FAIL() << "accepted";
+  } catch (const InputError& e) {
+    EXPECT_EQ(std::string(e.what()), f.string() + ":10: expected `grid: ...`");
+  }
+  std::string zero = golden_text(p);
+  zero.replace(zero.find("grid: 5 4"), 9, "grid: 0 4");
+  const fs::path z = write("zero.path", zero);
+  try {
+    read_golden(z, GoldenType::kPath);
+    FAIL() << "accepted";
+  } catch (const InputError& e) {
+    EXPECT_EQ(std::string(e.what()),
+              z.string() + ":10: grid: expected `cols rows` (two whole numbers from 1 to 100000)");
+  }
 }
 
 TEST_F(GoldenFile, RefusesMalformedFilesAtTheirLine) {

@@ -34,7 +34,7 @@ add_dependencies(rundir_test pitch)
 gtest_discover_tests(rundir_test PROPERTIES TIMEOUT 600)
 # `pitch check` and `pitch diff` (docs/checks.md).
 add_executable(check_cli_test check_cli_test.cpp cli_runner.cpp)
-target_link_libraries(check_cli_test PRIVATE GTest::gtest_main)
+target_link_libraries(check_cli_test PRIVATE GTest::gtest_main nlohmann_json::nlohmann_json)
 target_include_directories(check_cli_test PRIVATE ${CMAKE_SOURCE_DIR})
 target_compile_definitions(check_cli_test PRIVATE PITCH_BINARY="$<TARGET_FILE:pitch>")
 add_dependencies(check_cli_test pitch)

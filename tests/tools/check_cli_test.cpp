@@ -9,6 +9,8 @@
 #include <fstream>
 #include <sstream>
 
+#include <nlohmann/json.hpp>
+
 #include "tests/tools/cli_runner.h"
 
 namespace pitch::testing {
@@ -246,6 +248,73 @@ TEST_F(CheckCli, DiffOfARunWithItselfIsIdenticalAndOfTwoSeedsNamesTheFirstDiverg
 
   r = run_pitch("diff " + runs + "default_s1 nowhere", dir_.path());
   EXPECT_EQ(r.exit_code, 2);
+}
+
+TEST_F(CheckCli, DiffWeighsDifferingStatesByTheDecisionsMadeInThem) {
+  record();
+  const fs::path a = dir_.path() / "out/bf/runs/default_s1";
+  const fs::path b = dir_.path() / "out/bf/runs/default_s2";
+  // Every decision of a run is counted once, in the state it was made in.
+  const nlohmann::json summary = nlohmann::json::parse(slurp(a / "summary.json"));
+  const std::string visits = slurp(a / "q.visits.csv");
+  ASSERT_EQ(visits.rfind("state,visits\n", 0), 0u) << visits;
+  std::uint64_t total = 0;
+  std::istringstream rows(visits.substr(visits.find('\n') + 1));
+  for (std::string row; std::getline(rows, row);)
+    total += std::stoull(row.substr(row.find(',') + 1));
+  EXPECT_EQ(total, summary.at("decisions").get<std::uint64_t>());
+
+  CommandResult r = run_pitch("diff " + a.string() + " " + b.string(), dir_.path());
+  EXPECT_EQ(r.exit_code, 1) << r.out << r.err;
+  const std::string of_a = " of A's " + std::to_string(total) + " decisions and ";
+  ASSERT_NE(r.out.find(of_a), std::string::npos) << r.out;
+  // The most visited differing state, named first with both runs' counts.
+  const std::string lead = "were made in them; most visited: ";
+  const auto at = r.out.find(lead);
+  ASSERT_NE(at, std::string::npos) << r.out;
+  const std::string state =
+      r.out.substr(at + lead.size(), r.out.find(' ', at + lead.size()) - at - lead.size());
+
+  // A hand-made pair of visit files: A made 5 of its 20 decisions in that state (the other 15
+  // in the last state, which neither run learned about), B all of its 1000.
+  const fs::path ea = dir_.path() / "ea", eb = dir_.path() / "eb";
+  fs::copy(a, ea, fs::copy_options::recursive);
+  fs::copy(b, eb, fs::copy_options::recursive);
+  const std::string last = std::to_string(summary.at("states").get<std::uint64_t>() - 1);
+  write(ea / "q.visits.csv", "state,visits\n" + state + ",5\n" + last + ",15\n");
+  write(eb / "q.visits.csv", "state,visits\n" + state + ",1000\n");
+  r = run_pitch("diff ea eb", dir_.path());
+  EXPECT_EQ(r.exit_code, 1) << r.out << r.err;
+  EXPECT_NE(r.out.find("visit-weighted: 25% of A's 20 decisions and 100% of B's 1000 were made "
+                       "in them; most visited: " +
+                       state + " (A 5, B 1000)"),
+            std::string::npos)
+      << r.out;
+
+  // A malformed visits file is a located refusal.
+  write(eb / "q.visits.csv", "state,visits\n" + state + ",0\n");
+  r = run_pitch("diff ea eb", dir_.path());
+  EXPECT_EQ(r.exit_code, 2) << r.out << r.err;
+  EXPECT_NE(r.err.find("q.visits.csv:2: a zero count"), std::string::npos) << r.err;
+}
+
+TEST_F(CheckCli, AGoldenPathOfAnotherGridFailsAndIsDrawnOnItsOwnGrid) {
+  record();
+  // The check's `set` now asks for 40 x 40 cells: the golden's areas number the 20 x 20 grid.
+  write(dir_.path() / "finer.yaml",
+        check_file("bf", kWorld, ", experiment.grid.cols: 40, experiment.grid.rows: 40"));
+  const CommandResult r = run_pitch("check finer.yaml --quiet --out finer", dir_.path());
+  EXPECT_EQ(r.exit_code, 1) << r.out << r.err;
+  EXPECT_NE(r.out.find("FAIL bf: greedy path equals golden bf_s1.path (seed 1): the golden "
+                       "numbers areas of a 20 x 20 grid, today's path a 40 x 40 grid: not "
+                       "compared area by area; Frechet "),
+            std::string::npos)
+      << r.out;
+  EXPECT_NE(r.out.find("image: finer/images/bf_expect1_s1.png"), std::string::npos) << r.out;
+  EXPECT_EQ(slurp(dir_.path() / "finer/images/bf_expect1_s1.png").substr(0, 4), "\x89PNG");
+  // Its table has other dimensions: nothing state by state to compare.
+  EXPECT_NE(r.out.find("FAIL bf: "), std::string::npos);
+  EXPECT_NE(r.out.find("the golden's is "), std::string::npos) << r.out;
 }
 
 }  // namespace

@@ -7,6 +7,7 @@
 #include <optional>
 #include <set>
 #include <sstream>
+#include <tuple>
 
 #include "tools/report/greedy_policy.h"
 #include "tools/report/path_overlay.h"
@@ -169,6 +170,7 @@ runs::Golden golden_of(runs::GoldenType type, const runs::RunFiles& run, std::ui
   switch (type) {
     case runs::GoldenType::kPath:
       g.path = greedy_areas(run);
+      std::tie(g.grid_cols, g.grid_rows) = area_grid_of(run.world);
       break;
     case runs::GoldenType::kTrajectory:
       g.trajectory = greedy_points(run);
@@ -425,8 +427,31 @@ class CheckRunner {
     switch (e.kind) {
       case ExpectKind::kGoldenPath: {
         const std::vector<std::int64_t> today = greedy_areas(run);
-        const std::int64_t at = runs::first_divergence(g.path, today);
+        const auto [cols, rows] = area_grid_of(run.world);
+        const std::string unit = run.world.kind == ExperimentKind::kGridworld ? " cells" : " m";
+        // A format 1 golden did not record its grid: its areas are taken as today's.
+        const int g_cols = g.grid_cols ? g.grid_cols : cols,
+                  g_rows = g.grid_cols ? g.grid_rows : rows;
+        const std::vector<sim::Vec2> golden_points =
+            area_centres(run.world, g.path, g_cols, g_rows);
+        const OverlayPath golden{"golden path (" + g.pitch_version + ", " + std::to_string(g_cols) +
+                                     " x " + std::to_string(g_rows) + " grid)",
+                                 golden_points};
         out.bound = "equal";
+        if (g_cols != cols || g_rows != rows) {
+          // The check's `set` changed the grid: area numbers of two grids name different places.
+          out.passed = false;
+          const double frechet =
+              runs::frechet_distance(golden_points, area_centres(run.world, today));
+          out.measured = "the golden numbers areas of a " + std::to_string(g_cols) + " x " +
+                         std::to_string(g_rows) + " grid, today's path a " + std::to_string(cols) +
+                         " x " + std::to_string(rows) + " grid: not compared area by area; " +
+                         "Frechet " + format_double(std::round(frechet * 1e4) / 1e4) + unit +
+                         " between their area centres";
+          draw(index, seed, run, golden, out);
+          break;
+        }
+        const std::int64_t at = runs::first_divergence(g.path, today);
         out.passed = at < 0;
         if (out.passed) {
           out.measured = "equal (" + std::to_string(today.size()) + " areas)";
@@ -436,13 +461,12 @@ class CheckRunner {
           return i < static_cast<std::int64_t>(p.size()) ? std::to_string(p[i]) : "end";
         };
         const double frechet =
-            runs::frechet_distance(area_centres(run.world, g.path), area_centres(run.world, today));
+            runs::frechet_distance(golden_points, area_centres(run.world, today));
         out.measured = "differs at decision " + std::to_string(at) + " (golden " +
                        area(g.path, at) + ", today " + area(today, at) + "), edit distance " +
                        std::to_string(runs::edit_distance(g.path, today)) + " areas, Frechet " +
-                       format_double(std::round(frechet * 1e4) / 1e4) + " m";
-        draw(index, seed, run,
-             {"golden path (" + g.pitch_version + ")", area_centres(run.world, g.path)}, out);
+                       format_double(std::round(frechet * 1e4) / 1e4) + unit;
+        draw(index, seed, run, golden, out);
         break;
       }
       case ExpectKind::kGoldenTrajectory: {

@@ -1,6 +1,7 @@
 #include "tools/report/path_overlay.h"
 
 #include <algorithm>
+#include <stdexcept>
 
 #include "agents/area_grid.h"
 #include "render/render.h"
@@ -8,19 +9,38 @@
 
 namespace pitch::report {
 
+std::pair<int, int> area_grid_of(const worlds::World& w) {
+  if (w.kind == worlds::ExperimentKind::kGridworld) return {w.gridworld.cols, w.gridworld.rows};
+  if (w.kind == worlds::ExperimentKind::kBallFinding)
+    return {w.ball_finding.grid.cols, w.ball_finding.grid.rows};
+  return {0, 0};
+}
+
 std::vector<sim::Vec2> area_centres(const worlds::World& w,
                                     const std::vector<std::int64_t>& areas) {
+  const auto [cols, rows] = area_grid_of(w);
+  return area_centres(w, areas, cols, rows);
+}
+
+std::vector<sim::Vec2> area_centres(const worlds::World& w, const std::vector<std::int64_t>& areas,
+                                    int cols, int rows) {
   std::vector<sim::Vec2> out;
+  if (cols < 1 || rows < 1) return out;
   if (w.kind == worlds::ExperimentKind::kGridworld) {
     const auto& g = w.gridworld;
     const render::GridLayout layout = render::grid_world_layout(g.cols, g.rows);
     for (auto a : areas)
-      if (a >= 0 && a < static_cast<std::int64_t>(g.cols) * g.rows)
-        out.push_back(
-            layout.cell_centre(static_cast<int>(a % g.cols), static_cast<int>(a / g.cols)));
+      if (a >= 0 && a < static_cast<std::int64_t>(cols) * rows)
+        out.push_back(layout.cell_centre(static_cast<int>(a % cols), static_cast<int>(a / cols)));
     return out;
   }
-  const agents::AreaGrid grid = agents::make_area_grid(w.sim.field, w.ball_finding.grid);
+  if (w.kind != worlds::ExperimentKind::kBallFinding) return out;
+  agents::AreaGrid grid;
+  try {
+    grid = agents::make_area_grid(w.sim.field, cols, rows);
+  } catch (const std::invalid_argument&) {
+    return out;  // a grid no world could have (a crafted golden): nothing to draw
+  }
   for (auto a : areas)
     if (a >= 0 && a < grid.num_areas())
       out.push_back(agents::area_centre(grid, static_cast<int>(a)));

@@ -1,7 +1,8 @@
 // pitch::report run differences (`pitch diff RUN_A RUN_B`): what differs between two runs of the
 // same kind: configuration keys, per-episode figures (the first episode that differs and by how
 // much), final figures, greedy paths (first divergence, edit distance, Frechet distance) and
-// the tables' greedy actions, with an overlay image of both greedy paths.
+// the tables' greedy actions (weighted by the decisions each run made in the differing states,
+// from the runs' q.visits.csv), with an overlay image of both greedy paths.
 #pragma once
 
 #include <filesystem>

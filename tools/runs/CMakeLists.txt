@@ -22,7 +22,8 @@ add_library(pitch_runs STATIC
   sweep_run.cpp
   path_compare.cpp
   golden_file.cpp
-  table_policy.cpp)
+  table_policy.cpp
+  state_visits_file.cpp)
 add_library(pitch::runs ALIAS pitch_runs)
 target_include_directories(pitch_runs PUBLIC ${CMAKE_SOURCE_DIR})
 target_compile_definitions(pitch_runs PRIVATE PITCH_VERSION="${PROJECT_VERSION}"

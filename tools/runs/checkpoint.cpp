@@ -16,7 +16,7 @@ namespace fs = std::filesystem;
 namespace {
 
 constexpr const char* kFormat = "pitch-checkpoint";
-constexpr int kVersion = 2;  // 2: the /checksum field
+constexpr int kVersion = 3;  // 2: the /checksum field; 3: state visits in the visits file
 /// Stated limits, checked before anything is allocated for them.
 constexpr std::uint64_t kMaxCheckpointJsonBytes = 64ull << 20;
 constexpr std::uint64_t kMaxEntities = 4096;
@@ -24,6 +24,8 @@ constexpr auto kMaxEpisodes = static_cast<std::uint64_t>(learning::kMaxEpisodes)
 constexpr std::int64_t kMaxPlacements = 100'000;  // pitch train --placements
 constexpr std::size_t kMaxEpisodeList = 4096;
 constexpr char kVisitsMagic[8] = {'P', 'I', 'T', 'C', 'H', 'V', 'I', 'S'};
+/// 2: each table's state visits follow its Q and V visit counts.
+constexpr std::uint32_t kVisitsVersion = 2;
 
 std::string generation_prefix(std::uint64_t episode) {
   char buf[32];
@@ -144,6 +146,18 @@ void put_visits(std::string& out, const learning::VisitCounts& visits, const lea
   out += body;
 }
 
+/// Counters written by their own non-zero list (state visits: hashed ones are not keyed by the
+/// table's stored rows).
+void put_counts(std::string& out, const learning::VisitCounts& counts) {
+  const auto nonzero = counts.nonzero();
+  put<std::uint64_t>(out, counts.size());
+  put<std::uint64_t>(out, nonzero.size());
+  for (const auto& [key, c] : nonzero) {
+    put<std::uint64_t>(out, key);
+    put<std::uint32_t>(out, c);
+  }
+}
+
 void take_visits(const std::string& in, std::size_t& at, learning::VisitCounts& visits,
                  std::uint64_t max_total, const fs::path& path) {
   const auto size = take<std::uint64_t>(in, at, path);
@@ -220,12 +234,13 @@ void write_checkpoint(const fs::path& dir, learning::Trainer& trainer,
       }
     }
     std::string visits(kVisitsMagic, sizeof kVisitsMagic);
-    put<std::uint32_t>(visits, 1);
+    put<std::uint32_t>(visits, kVisitsVersion);
     put<std::uint32_t>(visits, static_cast<std::uint32_t>(trainer.num_tables()));
     for (int t = 0; t < trainer.num_tables(); ++t) {
       const int i = trainer.table_owner(t);
       put_visits(visits, trainer.table_visits(t), trainer.table(t), true);
       put_visits(visits, trainer.v_visits(i), trainer.table(t), false);
+      put_counts(visits, trainer.state_visits(t));
     }
     write_file_atomic(dir / (prefix + ".visits"), visits);
     record(prefix + ".visits", "visits");
@@ -395,13 +410,15 @@ void restore_checkpoint(const fs::path& dir, const Checkpoint& checkpoint,
       std::memcmp(in.data(), kVisitsMagic, sizeof kVisitsMagic) != 0)
     throw InputError(visits_name + ": not a visit counts file");
   at = sizeof kVisitsMagic;
-  if (take<std::uint32_t>(in, at, visits_name) != 1 ||
+  if (take<std::uint32_t>(in, at, visits_name) != kVisitsVersion ||
       take<std::uint32_t>(in, at, visits_name) != static_cast<std::uint32_t>(trainer.num_tables()))
     throw InputError(visits_name + ": visit counts of another version or table count");
   for (int t = 0; t < trainer.num_tables(); ++t) {
     take_visits(in, at, trainer.table_visits(t), max_total, visits_name);
     take_visits(in, at, trainer.v_visits(trainer.table_owner(t)), max_total, visits_name);
+    take_visits(in, at, trainer.state_visits(t), max_total, visits_name);
   }
+  if (at != in.size()) throw InputError(visits_name + ": bytes after the last visit counts");
   trainer.set_state(checkpoint.trainer);
 }
 

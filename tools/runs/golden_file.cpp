@@ -11,7 +11,9 @@
 namespace pitch::runs {
 namespace {
 
-constexpr const char* kFormat = "pitch-golden 1";
+/// 2: path goldens record their grid. Format 1 files are still read (a path then has no grid).
+constexpr const char* kFormat = "pitch-golden 2";
+constexpr const char* kFormat1 = "pitch-golden 1";
 /// Golden files are small: a path of decisions, a trajectory of a few thousand points, the
 /// greedy actions of the states a run learned about.
 constexpr std::uint64_t kMaxGoldenBytes = std::uint64_t{64} << 20;
@@ -59,6 +61,7 @@ std::string golden_text(const Golden& g) {
   out << "source: " << g.source << "\n";
   switch (g.type) {
     case GoldenType::kPath:
+      out << "grid: " << g.grid_cols << " " << g.grid_rows << "\n";
       out << "areas:";
       for (auto a : g.path) out << " " << a;
       out << "\n";
@@ -106,7 +109,8 @@ Golden read_golden(const std::filesystem::path& file, GoldenType type) {
   };
   Golden g;
   g.type = type;
-  if (header("format") != kFormat)
+  const std::string format = header("format");
+  if (format != kFormat && format != kFormat1)
     fail("not a pitch golden file of this version (format: " + std::string(kFormat) + ")");
   const std::string t = header("type");
   if (t != golden_type_name(type))
@@ -130,6 +134,14 @@ Golden read_golden(const std::filesystem::path& file, GoldenType type) {
   };
   switch (type) {
     case GoldenType::kPath: {
+      if (format != kFormat1) {
+        std::istringstream grid(header("grid"));
+        std::string cols, rows, extra;
+        if (!(grid >> cols >> rows) || (grid >> extra) || !parse_whole(cols, g.grid_cols) ||
+            !parse_whole(rows, g.grid_rows) || g.grid_cols < 1 || g.grid_rows < 1 ||
+            g.grid_cols > 100000 || g.grid_rows > 100000)
+          fail("grid: expected `cols rows` (two whole numbers from 1 to 100000)");
+      }
       std::istringstream areas(header("areas"));
       for (std::string word; areas >> word;) {
         std::int64_t a = 0;

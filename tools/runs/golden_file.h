@@ -31,8 +31,10 @@ struct Golden {
   /// golden is still compared (the check's conditions changed) and the change is named.
   std::uint64_t run_hash = 0;
   std::uint64_t seed = 0;
-  std::string source;                     ///< the check that wrote it ("<file> <check>")
-  std::vector<std::int64_t> path;         ///< kPath: areas (gridworld: row * cols + col)
+  std::string source;              ///< the check that wrote it ("<file> <check>")
+  std::vector<std::int64_t> path;  ///< kPath: areas (gridworld: row * cols + col)
+  /// kPath: the cols x rows grid its areas number (0 x 0 in format 1 files: not recorded).
+  int grid_cols = 0, grid_rows = 0;
   std::vector<sim::Vec2> trajectory;      ///< kTrajectory: the agent's positions, metres
   std::uint64_t states = 0, actions = 0;  ///< kTable: its dimensions
   std::vector<std::pair<std::uint64_t, int>> greedy_actions;  ///< kTable: (state, action)

@@ -10,6 +10,7 @@
 #include "tools/runs/errors.h"
 #include "tools/runs/output_files.h"
 #include "tools/runs/run_files.h"
+#include "tools/runs/state_visits_file.h"
 #include "worlds/learner_config.h"
 
 namespace pitch::runs {
@@ -148,12 +149,14 @@ RunResult train_world(const worlds::World& world, const TrainJob& job) {
 
   write_file_atomic(dir / "metrics.csv", joined_metrics(resumed.metrics_csv, metrics));
   // One file per table, named after its first actor: a table shared by K actors (optimized
-  // SARSA with beta = 1) is written once, its header saying how many acted on it.
+  // SARSA with beta = 1) is written once, its header saying how many acted on it; beside it,
+  // the decisions made in each of its states.
   for (int t = 0; t < trainer->num_tables(); ++t) {
     learning::TableInfo table_info = info;
     table_info.actors = static_cast<std::uint32_t>(trainer->table_actors(t));
-    learning::save_table(dir / experiment->table_name(trainer->table_owner(t)), trainer->table(t),
-                         table_info);
+    const std::string name = experiment->table_name(trainer->table_owner(t));
+    learning::save_table(dir / name, trainer->table(t), table_info);
+    write_file_atomic(dir / state_visits_name(name), state_visits_text(trainer->state_visits(t)));
   }
   if (trainer->has_v()) learning::save_table(dir / "v.vtable", trainer->v(0), info);
 
