@@ -167,6 +167,11 @@ TEST_F(CheckCli, BadInputIsExitTwo) {
   EXPECT_NE(r.err.find("bad.yaml:2:"), std::string::npos) << r.err;
   EXPECT_NE(r.err.find("'nope' is not a figure of ball_finding runs"), std::string::npos) << r.err;
   EXPECT_FALSE(fs::exists(dir_.path() / "out"));
+  r = run_pitch("check bad.yaml --jobs abc --out out", dir_.path());
+  EXPECT_EQ(r.exit_code, 2);
+  EXPECT_NE(r.err.find("--jobs: 'abc' is not a whole number in plain decimal digits"),
+            std::string::npos)
+      << r.err;
   // A JUnit file in a missing directory, an --out that is a directory of the user's.
   record();
   r = run_pitch("check c.yaml --quiet --out out --junit nowhere/j.xml", dir_.path());

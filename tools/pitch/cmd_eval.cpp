@@ -154,8 +154,10 @@ void add_eval(CLI::App& app, CliContext& ctx) {
       app.add_subcommand("eval", "Follow a run's greedy policy; steps against the optimum");
   sub->add_option("run", opt->run, "Run directory (from pitch train)")->required();
   sub->add_option("--placements", opt->placements, "Also from K seeded random placements")
+      ->check(kDecimal)
       ->check(CLI::Range(0, 100000));
   sub->add_option("--seed", opt->seed, "Seed of the placements and tie-breaking (default 1)")
+      ->check(kDecimal)
       ->check(CLI::Range(std::int64_t{0}, INT64_MAX));
   sub->add_option("--out", opt->out,
                   "Directory for eval.json (default RUN); absent, empty or an earlier eval's");

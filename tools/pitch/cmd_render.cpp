@@ -32,8 +32,10 @@ void add_render(CLI::App& app, CliContext& ctx) {
   sub->add_option("--out", opt->out,
                   "Image directory (default RUN/images); absent, empty or an earlier render's");
   sub->add_option("--width", opt->render.width, "Image width in pixels (default 800)")
+      ->check(kDecimal)
       ->check(CLI::Range(64, 8192));
   sub->add_option("--height", opt->render.height, "Image height in pixels (default 560)")
+      ->check(kDecimal)
       ->check(CLI::Range(64, 8192));
   sub->add_flag("--no-grid", opt->no_grid, "Do not draw the area grid");
   sub->add_flag("--html", opt->html,

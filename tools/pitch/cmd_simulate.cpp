@@ -67,6 +67,7 @@ void add_simulate(CLI::App& app, CliContext& ctx) {
   sub->add_option("--format", opt->run.format, "Snapshot file format: csv or jsonl (default csv)")
       ->check(CLI::IsMember({"csv", "jsonl"}));
   sub->add_option("--every", opt->run.every, "Write every N-th snapshot (default 1: all)")
+      ->check(kDecimal)
       ->check(CLI::Range(std::int64_t{1}, std::int64_t{1'000'000}));
   sub->add_option("--set", opt->overrides, "Override a key: key.path=value (value as YAML)");
   sub->add_option("--out", opt->out, "Output directory (default runs/<world>-simulate-<seed>)");

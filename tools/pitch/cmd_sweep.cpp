@@ -46,6 +46,7 @@ void add_sweep(CLI::App& app, CliContext& ctx) {
       "sweep", "Train every (configuration, seed) job of a sweep file into one sweep directory");
   sub->add_option("sweep", opt->file, "Sweep file (YAML)")->required();
   sub->add_option("--jobs", opt->run.jobs, "Worker threads (default: the number of cores)")
+      ->check(kDecimal)
       ->check(CLI::Range(1, 1024));
   sub->add_option("--out", opt->out, "Sweep directory (default runs/sweep-<name>)");
   sub->add_flag("--resume", opt->run.resume,

@@ -131,6 +131,7 @@ void add_train(CLI::App& app, CliContext& ctx) {
       ->capture_default_str();
   sub->add_option("--placements", opt->experiment.placements,
                   "Also evaluate the greedy policy from K random placements")
+      ->check(kDecimal)
       ->check(CLI::Range(0, 100000));
   sub->add_option("--checkpoint-every", opt->checkpoint_every,
                   "Checkpoint every K episodes (overrides training.checkpoint_every; 0: none)")
