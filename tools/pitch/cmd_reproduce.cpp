@@ -24,6 +24,7 @@ const char* const kReproduceSweeps[] = {
     "ball_finding_unshaped.yaml",  // section 4.1 with the paper's rewards alone (SARSA)
     "shoot_vs_keeper.yaml",        // section 4.2: single-agent confrontation
     "confrontation_2v2.yaml",      // section 4.3: SARSA vs optimized SARSA in team play
+    "keepaway_3v2.yaml",           // the keepaway task the paper builds on (SARSA(lambda))
 };
 
 struct ReproduceOptions {

@@ -1,7 +1,7 @@
 # Keepaway 3 v 2 (Stone, Sutton and Kuhlmann 2005): SARSA(lambda) keepers over tile coding,
 # lambda 0 (the study's) against 0.9, 10 seeds of 6000 episodes (about 8 simulated hours each);
 # every run also evaluates the random, always-hold and hand-coded keepers on its kick-offs.
-# Not in `pitch reproduce` (docs/keepaway.md: it costs minutes).
+# The last sweep of `pitch reproduce` (minutes; its quick variant, seconds).
 name: keepaway_3v2
 world: ../keepaway_3v2.yaml
 vary:
