@@ -150,7 +150,15 @@ Expectation read_expectation(const Value& v, const std::string& path, const Chec
   } else {
     e.kind = ExpectKind::kGoldenTable;
     read_golden(r, kind, c, base_dir, e);
-    e.max_differing = r.integer("max_differing", 0, 0, kMaxSeed);
+    if (r.has("max_visit_share")) {
+      if (r.has("max_differing"))
+        throw ConfigError(r.mark_of("max_visit_share"), r.path_of("max_visit_share"),
+                          "one bound per table expectation (max_differing and max_visit_share: "
+                          "write two expectations)");
+      e.max_visit_share = r.number("max_visit_share", 0.0, Range{0.0, 1.0});
+    } else {
+      e.max_differing = r.integer("max_differing", 0, 0, kMaxSeed);
+    }
   }
   r.finish();
   return e;

@@ -23,6 +23,7 @@ enum class ExpectKind {
   kGoldenPath,        ///< the greedy area path equals a golden one
   kGoldenTrajectory,  ///< the greedy trajectory is within `within` metres (Frechet) of a golden
   kGoldenTable,       ///< at most `max_differing` states' greedy action differs from a golden
+                      ///< (or they hold at most `max_visit_share` of the run's decisions)
 };
 
 /// How a figure is compared with its bound.
@@ -57,6 +58,9 @@ struct Expectation {
   std::vector<std::uint64_t> golden_seeds;  ///< the seeds it is compared in
   double within = 0.0;                      ///< metres (trajectories)
   std::int64_t max_differing = 0;           ///< states (tables)
+  /// Tables: when >= 0, the bound is instead on the share of the run's decisions made in
+  /// states whose greedy action differs (max_visit_share, in [0, 1]); -1: not given.
+  double max_visit_share = -1.0;
 };
 
 /// One check: a sweep without factors (one configuration, its seeds) and its expectations.

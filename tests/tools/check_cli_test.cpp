@@ -303,6 +303,35 @@ TEST_F(CheckCli, DiffWeighsDifferingStatesByTheDecisionsMadeInThem) {
   EXPECT_NE(r.err.find("q.visits.csv:2: a zero count"), std::string::npos) << r.err;
 }
 
+TEST_F(CheckCli, ATableBoundOnTheShareOfDecisionsInDifferingStates) {
+  record();
+  // Another step reward changes the learned table: the share of today's decisions made in the
+  // states whose greedy action changed bounds the change, whatever their count.
+  const std::string expect =
+      "      - {golden_table: golden/bf_s1.table, max_visit_share: 0}\n"
+      "      - {golden_table: golden/bf_s1.table, max_visit_share: 1}\n";
+  write(dir_.path() / "share.yaml",
+        "checks:\n  - name: bf\n    world: " + kWorld +
+            "\n    set: {training.episodes: 12, experiment.rewards.step: -3}\n"
+            "    seeds: [1, 2]\n    expect:\n" +
+            expect);
+  const CommandResult r = run_pitch("check share.yaml --quiet --out share", dir_.path());
+  EXPECT_EQ(r.exit_code, 1) << r.out << r.err;
+  const nlohmann::json summary =
+      nlohmann::json::parse(slurp(dir_.path() / "share/bf/runs/default_s1/summary.json"));
+  const std::string today =
+      " of today's " + std::to_string(summary.at("decisions").get<std::uint64_t>()) + " decisions";
+  EXPECT_NE(r.out.find("FAIL bf: states whose greedy action differs from golden bf_s1.table hold "
+                       "at most 0 of the decisions (seed 1): "),
+            std::string::npos)
+      << r.out;
+  EXPECT_NE(r.out.find("PASS bf: states whose greedy action differs from golden bf_s1.table hold "
+                       "at most 1 of the decisions (seed 1): "),
+            std::string::npos)
+      << r.out;
+  EXPECT_EQ(count(r.out, today), 2) << r.out;
+}
+
 TEST_F(CheckCli, AGoldenPathOfAnotherGridFailsAndIsDrawnOnItsOwnGrid) {
   record();
   // The check's `set` now asks for 40 x 40 cells: the golden's areas number the 20 x 20 grid.

@@ -36,14 +36,15 @@ TEST(CheckLoader, ReadsChecksAndExpectations) {
       "      - {converged_by: 20}\n"
       "      - {golden_path: \"g/p_s{seed}.path\"}\n"
       "      - {golden_trajectory: g/t.trajectory, within: 0.05, seed: 4}\n"
-      "      - {golden_table: g/q.table, max_differing: 2}\n");
+      "      - {golden_table: g/q.table, max_differing: 2}\n"
+      "      - {golden_table: g/q.table, max_visit_share: 0.05}\n");
   ASSERT_EQ(f.checks.size(), 1u);
   const Check& c = f.checks[0];
   EXPECT_EQ(c.name, "c");
   EXPECT_EQ(c.sweep.seeds, (std::vector<std::uint64_t>{3, 4, 5, 6}));
   ASSERT_EQ(c.sweep.set.size(), 1u);
   EXPECT_EQ(c.sweep.set[0].assignment, "training.episodes=5");
-  ASSERT_EQ(c.expect.size(), 6u);
+  ASSERT_EQ(c.expect.size(), 7u);
   EXPECT_EQ(c.expect[0].kind, ExpectKind::kFigure);
   EXPECT_EQ(c.expect[0].comparison, Comparison::kAtMost);
   EXPECT_EQ(c.expect[0].bound_figure, "optimal_steps");
@@ -60,6 +61,8 @@ TEST(CheckLoader, ReadsChecksAndExpectations) {
   EXPECT_DOUBLE_EQ(c.expect[4].within, 0.05);
   EXPECT_EQ(c.expect[5].golden_seeds, (std::vector<std::uint64_t>{3}));  // the first seed
   EXPECT_EQ(c.expect[5].max_differing, 2);
+  EXPECT_DOUBLE_EQ(c.expect[5].max_visit_share, -1.0);  // not given
+  EXPECT_DOUBLE_EQ(c.expect[6].max_visit_share, 0.05);
 }
 
 TEST(CheckLoader, RefusesBadInputAtItsLocation) {
@@ -84,6 +87,13 @@ TEST(CheckLoader, RefusesBadInputAtItsLocation) {
   EXPECT_NE(error_of("    seeds: [1]\n    expect:\n"
                      "      - {figure: successes, interval_low_at_least: 1}\n")
                 .find("needs at least 2 seeds"),
+            std::string::npos);
+  EXPECT_EQ(
+      error_of(seeds + "      - {golden_table: q.table, max_differing: 1, max_visit_share: 0}\n"),
+      "c.yaml:6:68: checks.0.expect.0.max_visit_share: one bound per table expectation "
+      "(max_differing and max_visit_share: write two expectations)");
+  EXPECT_NE(error_of(seeds + "      - {golden_table: q.table, max_visit_share: 1.5}\n")
+                .find("c.yaml:6:50: checks.0.expect.0.max_visit_share: must be in [0, 1], got 1.5"),
             std::string::npos);
   // A bad override fails at its line in the check file, like a sweep's.
   EXPECT_NE(error_of("    set: {learning.gamma: 2}\n" + seeds + "      - {converged_by: 2}\n")

@@ -128,8 +128,12 @@ std::string statement(const worlds::Expectation& e, std::size_t seeds, std::uint
       return "greedy trajectory within " + format_double(e.within) + " m (Frechet) of golden " +
              file + " (seed " + std::to_string(seed) + ")";
     case ExpectKind::kGoldenTable:
-      return "at most " + std::to_string(e.max_differing) + " states' greedy action differ from " +
-             "golden " + file + " (seed " + std::to_string(seed) + ")";
+      return (e.max_visit_share >= 0
+                  ? "states whose greedy action differs from golden " + file + " hold at most " +
+                        format_double(e.max_visit_share) + " of the decisions"
+                  : "at most " + std::to_string(e.max_differing) +
+                        " states' greedy action differ from golden " + file) +
+             " (seed " + std::to_string(seed) + ")";
   }
   return "";
 }
@@ -481,7 +485,9 @@ class CheckRunner {
         break;
       }
       case ExpectKind::kGoldenTable: {
-        out.bound = "<= " + std::to_string(e.max_differing);
+        const bool by_visits = e.max_visit_share >= 0;
+        out.bound = "<= " + (by_visits ? format_double(e.max_visit_share) + " of the decisions"
+                                       : std::to_string(e.max_differing));
         if (g.states != run.result.states || g.actions != run.result.actions) {
           // The check's `set` changed the table's dimensions: nothing state by state to compare.
           out.measured = "a table of " + std::to_string(run.result.states) + " x " +
@@ -493,6 +499,19 @@ class CheckRunner {
         out.passed = static_cast<std::int64_t>(diff.size()) <= e.max_differing;
         out.measured = std::to_string(diff.size()) + " states differ (of " +
                        std::to_string(g.greedy_actions.size()) + " in the golden)";
+        const auto visits = run_state_visits(run);
+        if (by_visits && visits.empty()) {
+          out.passed = false;
+          out.measured += "; the run has no state visits (q.visits.csv) to weigh them by";
+        } else if (!visits.empty()) {
+          // Today's decisions made in the differing states: how much of what the agent does
+          // the change touches.
+          const VisitShare share = visit_share(visits, diff);
+          if (by_visits) out.passed = share.share() <= e.max_visit_share;
+          out.measured += "; they hold " + std::to_string(share.in) + " of today's " +
+                          std::to_string(share.total) + " decisions (" +
+                          format_double(std::round(share.share() * 1e4) / 1e4) + ")";
+        }
         if (!diff.empty()) {
           std::string first;
           for (std::size_t i = 0; i < diff.size() && i < 10; ++i)

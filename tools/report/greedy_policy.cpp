@@ -2,6 +2,7 @@
 
 #include "tools/report/path_overlay.h"
 #include "tools/runs/path_compare.h"
+#include "tools/runs/state_visits_file.h"
 #include "tools/runs/table_policy.h"
 #include "tools/runs/trajectory_file.h"
 
@@ -46,6 +47,23 @@ std::vector<std::uint64_t> differing_states(const std::vector<std::pair<std::uin
     }
   }
   return out;
+}
+
+std::map<std::uint64_t, std::uint64_t> run_state_visits(const runs::RunFiles& run) {
+  const std::filesystem::path file = run.dir / runs::state_visits_name("q.qtable");
+  if (!std::filesystem::exists(file)) return {};
+  return runs::read_state_visits(file, run.result.states);
+}
+
+VisitShare visit_share(const std::map<std::uint64_t, std::uint64_t>& visits,
+                       const std::vector<std::uint64_t>& states) {
+  VisitShare v;
+  for (const auto& [s, n] : visits) v.total += n;
+  for (const std::uint64_t s : states) {
+    const auto it = visits.find(s);
+    if (it != visits.end()) v.in += it->second;
+  }
+  return v;
 }
 
 }  // namespace pitch::report

@@ -3,6 +3,7 @@
 #pragma once
 
 #include <cstdint>
+#include <map>
 #include <utility>
 #include <vector>
 
@@ -26,5 +27,21 @@ std::vector<std::pair<std::uint64_t, int>> run_greedy_actions(const runs::RunFil
 /// one list only counts too.
 std::vector<std::uint64_t> differing_states(const std::vector<std::pair<std::uint64_t, int>>& a,
                                             const std::vector<std::pair<std::uint64_t, int>>& b);
+
+/// Decisions a run made in each state (its q.visits.csv, runs::read_state_visits); empty when
+/// the run has none (a run of a pitch before it was written).
+std::map<std::uint64_t, std::uint64_t> run_state_visits(const runs::RunFiles& run);
+
+/// The decisions of `visits` made in `states`, and all of its decisions.
+struct VisitShare {
+  std::uint64_t in = 0;
+  std::uint64_t total = 0;
+  /// in / total (0 when there are none).
+  double share() const {
+    return total ? static_cast<double>(in) / static_cast<double>(total) : 0.0;
+  }
+};
+VisitShare visit_share(const std::map<std::uint64_t, std::uint64_t>& visits,
+                       const std::vector<std::uint64_t>& states);
 
 }  // namespace pitch::report

@@ -11,7 +11,6 @@
 #include "tools/runs/output_files.h"
 #include "tools/runs/path_compare.h"
 #include "tools/runs/run_reader.h"
-#include "tools/runs/state_visits_file.h"
 #include "worlds/sweep_loader.h"
 #include "worlds/yaml_tree.h"
 
@@ -133,17 +132,8 @@ void diff_paths(const runs::RunFiles& a, const runs::RunFiles& b, const fs::path
   }
 }
 
-/// A run's state visits beside q.qtable; empty when the run has none (older runs).
-std::map<std::uint64_t, std::uint64_t> table_visits(const runs::RunFiles& run) {
-  const fs::path file = run.dir / runs::state_visits_name("q.qtable");
-  if (!fs::exists(file)) return {};
-  return runs::read_state_visits(file, run.result.states);
-}
-
-std::string percent(std::uint64_t part, std::uint64_t whole) {
-  return format_double(std::round(1000.0 * static_cast<double>(part) / static_cast<double>(whole)) /
-                       10.0) +
-         "%";
+std::string percent(const VisitShare& v) {
+  return format_double(std::round(1000.0 * v.share()) / 10.0) + "%";
 }
 
 void diff_tables(const runs::RunFiles& a, const runs::RunFiles& b, RunDiff& d) {
@@ -160,7 +150,7 @@ void diff_tables(const runs::RunFiles& a, const runs::RunFiles& b, RunDiff& d) {
   std::string line = "tables: " + std::to_string(diff.size()) +
                      " states' greedy action differ (A learned " + std::to_string(ga.size()) +
                      " states, B " + std::to_string(gb.size()) + ")";
-  const auto va = table_visits(a), vb = table_visits(b);
+  const auto va = run_state_visits(a), vb = run_state_visits(b);
   if (va.empty() || vb.empty()) {
     std::string first;
     for (std::size_t i = 0; i < diff.size() && i < 8; ++i)
@@ -175,13 +165,7 @@ void diff_tables(const runs::RunFiles& a, const runs::RunFiles& b, RunDiff& d) {
     const auto it = v.find(s);
     return it == v.end() ? std::uint64_t{0} : it->second;
   };
-  std::uint64_t total_a = 0, total_b = 0, in_a = 0, in_b = 0;
-  for (const auto& [s, n] : va) total_a += n;
-  for (const auto& [s, n] : vb) total_b += n;
-  for (const std::uint64_t s : diff) {
-    in_a += visits(va, s);
-    in_b += visits(vb, s);
-  }
+  const VisitShare share_a = visit_share(va, diff), share_b = visit_share(vb, diff);
   std::stable_sort(diff.begin(), diff.end(), [&](std::uint64_t x, std::uint64_t y) {
     return visits(va, x) + visits(vb, x) > visits(va, y) + visits(vb, y);
   });
@@ -190,9 +174,9 @@ void diff_tables(const runs::RunFiles& a, const runs::RunFiles& b, RunDiff& d) {
     first += std::string(i ? ", " : "") + std::to_string(diff[i]) + " (A " +
              std::to_string(visits(va, diff[i])) + ", B " + std::to_string(visits(vb, diff[i])) +
              ")";
-  d.lines.push_back(line + "; visit-weighted: " + percent(in_a, total_a) + " of A's " +
-                    std::to_string(total_a) + " decisions and " + percent(in_b, total_b) +
-                    " of B's " + std::to_string(total_b) +
+  d.lines.push_back(line + "; visit-weighted: " + percent(share_a) + " of A's " +
+                    std::to_string(share_a.total) + " decisions and " + percent(share_b) +
+                    " of B's " + std::to_string(share_b.total) +
                     " were made in them; most visited: " + first);
 }
 
