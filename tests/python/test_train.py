@@ -52,6 +52,9 @@ def test_run_contents(pitch_bin, tmp_path):
     raw = (tmp_path / "cli" / "q.qtable").read_bytes()
     assert q.tobytes() in raw  # the file's payload, values as stored
     assert np.any(q != -5.0)   # learned (initial_q is -5)
+    visits = run.state_visits()
+    assert visits.shape == (402 * 402,) and visits.dtype == np.uint64
+    assert int(visits.sum()) == summary["decisions"]  # every decision, in the state it was made in
     path = run.greedy_path()
     assert list(path) == summary["greedy_area_path"] and len(path) == summary["greedy_steps"] + 1
     del run

@@ -2,6 +2,7 @@
 // `pitch train`, with Ctrl-C as a stop request at the next episode boundary), pitch.load_run
 // (runs::read_run of a run directory), Run (metrics columns, summary, Q tables as numpy views,
 // the greedy path) and pitch.render_run (report::render_run).
+#include <algorithm>
 #include <chrono>
 #include <csignal>
 #include <map>
@@ -22,6 +23,7 @@
 #include "tools/runs/experiment.h"
 #include "tools/runs/output_files.h"
 #include "tools/runs/run_reader.h"
+#include "tools/runs/state_visits_file.h"
 #include "tools/runs/train_job.h"
 
 namespace py = pybind11;
@@ -70,6 +72,20 @@ class Run {
                    q.data(), self);
     py::detail::array_proxy(view.ptr())->flags &= ~py::detail::npy_api::NPY_ARRAY_WRITEABLE_;
     return view;
+  }
+
+  /// The decisions made in each state by the actors on table `name` (its .visits.csv), as a
+  /// uint64 array of one count per state.
+  py::array_t<std::uint64_t> state_visits(const std::string& name) const {
+    const auto path = files_.dir / runs::state_visits_name(name);
+    if (!std::filesystem::exists(path))
+      throw runs::InputError(path.string() + ": no state visits in the run (for table " + name +
+                             ")");
+    const auto visits = runs::read_state_visits(path, files_.result.states);
+    py::array_t<std::uint64_t> out(static_cast<py::ssize_t>(files_.result.states));
+    std::fill_n(out.mutable_data(), out.size(), std::uint64_t{0});
+    for (const auto& [s, n] : visits) out.mutable_data()[s] = n;
+    return out;
   }
 
   py::object greedy_path() const {
@@ -230,6 +246,9 @@ void bind_runs(py::module_& m) {
           },
           py::arg("name") = "q.qtable",
           "The learned Q table as a read-only (states, actions) float32 view (no copy).")
+      .def("state_visits", &Run::state_visits, py::arg("name") = "q.qtable",
+           "Decisions made in each state by the actors on table `name` (its .visits.csv), as "
+           "a (states,) uint64 array.")
       .def("greedy_path", &Run::greedy_path,
            "The greedy path after training: gridworld cells (n, 2) [row, col], ball-finding "
            "areas (n,).");
