@@ -10,6 +10,7 @@
 #include "learning/table_file.h"
 #include "render/render.h"
 #include "tools/report/bootstrap.h"
+#include "tools/report/greedy_policy.h"
 #include "tools/report/png_file.h"
 #include "tools/report/run_render.h"
 #include "tools/report/stats.h"
@@ -255,38 +256,33 @@ bool draw_visit_heat_map(render::Renderer& r, const ReportConfig& config, const 
   const worlds::World& w = config.runs.front()->files.world;
   if (w.kind != worlds::ExperimentKind::kBallFinding) return false;
   const agents::AreaGrid grid = grid_of(w);
+  // Every decision of every training episode, in the agent's area (runs' q.visits.csv).
   std::vector<double> visits(static_cast<std::size_t>(grid.num_cells()), 0.0);
-  int episodes = 0;
+  std::uint64_t decisions = 0;
+  std::size_t seeds = 0;
   for (const ReportRun* run : config.runs) {
-    const fs::path dir = run->files.dir / "trajectories";
-    if (!fs::is_directory(dir)) continue;
-    std::vector<fs::path> files;
-    for (const auto& entry : fs::directory_iterator(dir)) {
-      const std::string name = entry.path().filename().string();
-      if (name.rfind("episode_", 0) == 0 && name.find("_areas") == std::string::npos &&
-          entry.path().extension() == ".csv")
-        files.push_back(entry.path());
-    }
-    std::sort(files.begin(), files.end());
-    for (const fs::path& f : files) {
-      const Trajectory t = read_trajectory(f);
-      ++episodes;
-      for (int a : t.areas)
-        if (a >= 0 && a < grid.num_cells()) visits[static_cast<std::size_t>(a)] += 1.0;
+    const auto counts = run_state_visits(run->files);
+    if (counts.empty()) continue;
+    ++seeds;
+    for (const auto& [state, n] : counts) {
+      decisions += n;
+      const int a = agents::agent_area_of_state(grid, static_cast<std::uint32_t>(state));
+      if (a >= 0 && a < grid.num_cells())
+        visits[static_cast<std::size_t>(a)] += static_cast<double>(n);
     }
   }
-  if (episodes == 0) return false;
+  if (decisions == 0) return false;
   for (double& v : visits) v = v > 0.0 ? std::log10(v) : std::numeric_limits<double>::quiet_NaN();
   render::FieldStyle style;
   render::Scene scene = render::field_scene(w.sim, style);
   const render::GridLayout layout = render::field_grid(w.sim.field, grid.cols, grid.rows);
   render::HeatMapStyle hs;
-  hs.label = "log10 visits";
+  hs.label = "log10 decisions";
   render::add_heat_map(scene, layout, visits, hs);
   render::add_grid(scene, layout, render::rgb(0xffffff, 0.22));
   render::add_ball(scene, w.ball_finding.ball_position, w.sim.ball.radius * 1.5);
-  render::add_title(scene, "visits " + config.label + ": " + std::to_string(episodes) +
-                               " recorded episodes, " + std::to_string(config.runs.size()) +
+  render::add_title(scene, "visits " + config.label + ": " + std::to_string(decisions) +
+                               " decisions of all training episodes, " + std::to_string(seeds) +
                                " seeds");
   render_png(r, scene, path);
   return true;

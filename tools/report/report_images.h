@@ -55,8 +55,9 @@ bool draw_performance_profile(render::Renderer& r, const ReportExperiment& e, co
 /// (nothing drawn) when the run is not ball finding.
 bool draw_policy_map(render::Renderer& r, const ReportRun& run, const std::filesystem::path& path);
 
-/// Draws how often the agent visited each area in the recorded episodes of the
-/// configuration's runs; false when nothing was recorded or it is not ball finding.
+/// Draws how many decisions the agent made in each area over every training episode of the
+/// configuration's runs (their q.visits.csv); false when no run has one or it is not ball
+/// finding.
 bool draw_visit_heat_map(render::Renderer& r, const ReportConfig& config,
                          const std::filesystem::path& path);
 
