@@ -261,6 +261,12 @@ void KeepawayEnv::reset(learning::Rng& rng, std::span<double> state) {
   for (auto& c : commands_) c = {};
   match_.step(commands_);
   ++total_physics_steps_;
+  // Nothing of the last episode carries over: the first plan skips the keeper that takes the
+  // ball, whose open target is then where it stands (not where it went last episode).
+  for (int k = 0; k < def_.keepers; ++k)
+    open_targets_[static_cast<std::size_t>(k)] =
+        match_.state().robots[static_cast<std::size_t>(k)].pose.position();
+  hold_ticks_ = 0;
   episode_.physics_steps = 0;
   holder_ = 0;
   record();

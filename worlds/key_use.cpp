@@ -114,14 +114,6 @@ const std::vector<Rule>& rules() {
                           " (it learns tile weights, sized by experiment.tiles.table_size)"
                     : "";
        }},
-      {"training.checkpoint_every",
-       [](const World& w) -> std::string {
-         return w.kind == ExperimentKind::kKeepaway
-                    ? "not used by " + kind_text(w) +
-                          " (the linear learner's weights are not checkpointed: a keepaway run "
-                          "cannot be resumed)"
-                    : "";
-       }},
       {"experiment.opponent.keeper",
        [](const World& w) -> std::string {
          return w.confrontation.opponent_learns ? "not used by a learning opponent" : "";

@@ -135,6 +135,32 @@ TEST(Keepaway, SameSeedIsBitIdenticalAndOtherSeedsDiffer) {
   EXPECT_NE(run(4), run(5));
 }
 
+TEST(Keepaway, NothingCarriesOverFromOneEpisodeToTheNext) {
+  // An episode played after others equals the same episode of a fresh environment (the same
+  // Rng state at reset): what a resumed run relies on. The keeper that took the ball at
+  // kick-off used to keep the open target of its last episode.
+  const auto episode = [](KeepawayEnv& env, learning::Rng& rng) {
+    std::vector<double> s(13), out;
+    env.reset(rng, s);
+    learning::FeatureStep st;
+    do {
+      st = env.step(env.benchmark_action(KeepawayPolicy::kHandCoded, rng), rng, s);
+      out.push_back(st.duration);
+      out.insert(out.end(), s.begin(), s.end());
+    } while (!st.terminal && !st.truncated);
+    return out;
+  };
+  KeepawayEnv played(world(), KeepawayDef{});
+  learning::Rng rng(11);
+  for (int e = 0; e < 25; ++e) {
+    const learning::Rng at_reset = rng;
+    const std::vector<double> after_others = episode(played, rng);
+    KeepawayEnv fresh(world(), KeepawayDef{});
+    learning::Rng same = at_reset;
+    ASSERT_EQ(episode(fresh, same), after_others) << "episode " << e;
+  }
+}
+
 TEST(Keepaway, FourVersusThreeHasNineteenVariablesAndFourActions) {
   KeepawayDef d;
   d.keepers = 4;

@@ -45,6 +45,11 @@ std::vector<Kind> kinds() {
        6,
        {"experiment.eval_episodes=2"},
        {"possession_ratio_home", "curve"}},
+      {"keepaway",
+       "keepaway_3v2.yaml",
+       8,
+       {"experiment.eval_episodes=3"},
+       {"episode_duration_learned", "simulated_hours"}},
   };
 }
 

@@ -71,12 +71,19 @@ TEST(KeepawayCli, TrainEvalAndRenderAShortRun) {
               caption.substr(caption.rfind(' ', p - 1) + 1, p - caption.rfind(' ', p - 1) - 1));
     EXPECT_EQ(steals, caption.find("a taker got the ball") != std::string::npos ? 1 : 0);
   }
-  // A kick-off past the evaluation episodes is refused, and a checkpoint is not offered.
+  // A kick-off past the evaluation episodes is refused.
   EXPECT_EQ(run_pitch("render " + run.string() + " --episodes 9 --quiet").exit_code, 2);
-  EXPECT_EQ(run_pitch("train " + world + " --out " + (dir.path() / "ck").string() +
-                      " --quiet --set training.checkpoint_every=5")
-                .exit_code,
-            2);
+  // Periodic checkpoints change nothing of the run (its weights are checkpointed; the resume
+  // is tested byte for byte in train_job_test).
+  const fs::path ck = dir.path() / "ck";
+  r = run_pitch("train " + world + " --out " + ck.string() +
+                " --quiet --set training.episodes=40 --set experiment.eval_episodes=5 --set "
+                "training.checkpoint_every=5");
+  ASSERT_EQ(r.exit_code, 0) << r.err;
+  EXPECT_EQ(slurp(ck / "metrics.csv"), slurp(run / "metrics.csv"));
+  // The weights file's 32-byte header holds the world hash, which the checkpoint key changes.
+  EXPECT_EQ(slurp(ck / "weights.lweights").substr(32), slurp(run / "weights.lweights").substr(32));
+  EXPECT_FALSE(fs::exists(ck / "checkpoint.json"));
 }
 
 }  // namespace

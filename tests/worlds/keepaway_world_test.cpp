@@ -57,8 +57,7 @@ TEST(KeepawayWorld, RefusesWhatDoesNotFitWithItsLocation) {
                 .find("learning.table: not used by learning.algo "
                       "'sarsa-lambda'"),
             std::string::npos);
-  EXPECT_NE(error_of({"training.checkpoint_every=10"}).find("cannot be resumed"),
-            std::string::npos);
+  EXPECT_EQ(error_of({"training.checkpoint_every=10"}), "");  // weights are checkpointed
   EXPECT_NE(error_of({"experiment.region=3.0"})
                 .find("experiment.region: the 3.000000 m region "
                       "does not fit"),

@@ -7,6 +7,8 @@
 
 #include "learning/atomic_file.h"
 #include "learning/learner_defaults.h"
+#include "learning/table_errors.h"
+#include "learning/weights_file.h"
 #include "tools/runs/errors.h"
 #include "tools/runs/output_files.h"
 #include "tools/runs/run_files.h"
@@ -233,6 +235,14 @@ void write_checkpoint(const fs::path& dir, learning::Trainer& trainer,
         record(v, "v" + std::to_string(i));
       }
     }
+    if (trainer.linear()) {
+      // The linear learner's weights (its traces are 0 at an episode boundary).
+      const std::string w = prefix + ".weights.lweights";
+      written.push_back(w);
+      learning::save_weights(dir / w, trainer.linear_learner(), meta.world_hash);
+      written.pop_back();
+      record(w, "weights");
+    }
     std::string visits(kVisitsMagic, sizeof kVisitsMagic);
     put<std::uint32_t>(visits, kVisitsVersion);
     put<std::uint32_t>(visits, static_cast<std::uint32_t>(trainer.num_tables()));
@@ -353,9 +363,10 @@ Checkpoint read_checkpoint(const fs::path& dir) {
     if (name.find('/') != std::string::npos || name.rfind("checkpoint-", 0) != 0 ||
         name.find("..") != std::string::npos)
       bad(path, at + "/name", "bad file name " + name);
-    if (role != "visits" && role != "metrics" &&
+    if (role != "visits" && role != "metrics" && role != "weights" &&
         (role_entity(role) < 0 || role_entity(role) >= static_cast<int>(kMaxEntities)))
-      bad(path, at + "/role", "'" + role + "' is not visits, metrics, q<i> or v<i> (i < 4096)");
+      bad(path, at + "/role",
+          "'" + role + "' is not visits, metrics, weights, q<i> or v<i> (i < 4096)");
     if (!names.insert(name).second || !roles.insert(role).second)
       bad(path, at, "repeats a file name or role");
     std::error_code ec;
@@ -370,8 +381,12 @@ Checkpoint read_checkpoint(const fs::path& dir) {
       throw InputError((dir / name).string() + ": checkpoint file corrupt (size or hash mismatch)");
     if (role == "metrics") c.metrics_csv = content;
   }
-  for (const char* role : {"visits", "metrics", "q0"})
+  for (const char* role : {"visits", "metrics"})
     if (!roles.count(role)) bad(path, "/files", std::string("no file of role ") + role);
+  // A tabular run's first table, or a linear run's weights (checked against the run by
+  // restore_checkpoint).
+  if (!roles.count("q0") && !roles.count("weights"))
+    bad(path, "/files", "no file of role q0 (a table) or weights (a linear learner)");
   return c;
 }
 
@@ -383,12 +398,29 @@ void restore_checkpoint(const fs::path& dir, const Checkpoint& checkpoint,
                      std::to_string(checkpoint.trainer.rngs.size()) +
                      " random streams, the run has " + std::to_string(trainer.num_streams()));
   std::string visits_name;
+  bool has_weights = false;
   for (const auto& f : checkpoint.manifest.at("files")) {
     const std::string role = f.at("role").get<std::string>();
     const fs::path path = dir / f.at("name").get<std::string>();
     if (role == "visits") visits_name = path.string();
+    if (role == "weights") {
+      if (!trainer.linear())
+        throw InputError((dir / kCheckpointFile).string() +
+                         ": /files: weights of a linear learner, the run learns tables");
+      try {
+        if (learning::load_weights(path, trainer.linear_learner()) != checkpoint.meta.world_hash)
+          throw InputError(path.string() + ": weights of another world (world hash differs)");
+      } catch (const learning::TableFileError& e) {
+        throw InputError(e.what());
+      }
+      has_weights = true;
+      continue;
+    }
     if (role.size() < 2 || (role[0] != 'q' && role[0] != 'v') || role == "visits") continue;
     const int i = role_entity(role);  // checked by read_checkpoint
+    if (trainer.num_tables() == 0)
+      throw InputError((dir / kCheckpointFile).string() + ": /files: role " + role +
+                       " is a table, the run learns a linear learner");
     if (i < 0 || i >= trainer.num_entities())
       throw InputError((dir / kCheckpointFile).string() + ": /files: role " + role +
                        " names no entity of the run (it has " +
@@ -402,6 +434,9 @@ void restore_checkpoint(const fs::path& dir, const Checkpoint& checkpoint,
     }
   }
   if (visits_name.empty()) throw InputError((dir / kCheckpointFile).string() + ": no visit counts");
+  if (trainer.linear() && !has_weights)
+    throw InputError((dir / kCheckpointFile).string() +
+                     ": /files: no weights, the run learns a linear learner");
   // Each decision of any entity updates a table entry at most once per entity.
   const std::uint64_t max_total = 2 * checkpoint.trainer.total_steps + 16;
   const std::string in = slurp(visits_name);

@@ -2,10 +2,16 @@
 // episode adds the cumulative simulated hours of play to metrics.csv; at the end the learned
 // weights are written (weights.lweights) and the greedy learned policy and the study's three
 // benchmark policies (random, always hold, hand-coded) play the same evaluation kick-offs.
+// Checkpoints hold the weights (runs/checkpoint.h) and the simulated play so far.
+#include <bit>
+#include <charconv>
+#include <cmath>
+
 #include "agents/keepaway.h"
 #include "learning/seed_streams.h"
 #include "learning/weights_file.h"
 #include "tools/runs/experiment.h"
+#include "tools/runs/output_files.h"
 
 namespace pitch::runs {
 namespace {
@@ -54,7 +60,7 @@ class KeepawayExperiment : public Experiment {
     auto& env = static_cast<agents::KeepawayEnv&>(trainer.feature_environment());
     const learning::LinearSarsaLambda& learner = trainer.linear_learner();
     learning::save_weights(run_dir / "weights.lweights", learner, world_.content_hash);
-    result.physics_steps = env.total_physics_steps();
+    result.physics_steps = base_physics_steps_ + env.total_physics_steps();
     result.table_bytes = learner.memory_bytes();
     KeepawayResult r;
     r.keepers = static_cast<std::uint64_t>(world_.keepaway.keepers);
@@ -73,9 +79,36 @@ class KeepawayExperiment : public Experiment {
     result.kind = r;
   }
 
+  nlohmann::json save_state(learning::Trainer& trainer) const override {
+    const auto& env = static_cast<agents::KeepawayEnv&>(trainer.feature_environment());
+    // The simulated play so far, bit for bit (the metrics' simulated_hours continue from it).
+    return {{"seconds_bits", hex64(std::bit_cast<std::uint64_t>(seconds_))},
+            {"physics_steps", base_physics_steps_ + env.total_physics_steps()}};
+  }
+
+  void restore_state(const nlohmann::json& state) override {
+    try {
+      const std::string bits = state.at("seconds_bits").get<std::string>();
+      std::uint64_t v = 0;
+      const auto [ptr, ec] = std::from_chars(bits.data(), bits.data() + bits.size(), v, 16);
+      const double seconds = std::bit_cast<double>(v);
+      if (bits.size() != 16 || ec != std::errc() || ptr != bits.data() + bits.size() ||
+          !std::isfinite(seconds) || seconds < 0)
+        throw InputError(
+            "keepaway checkpoint state: seconds_bits: expected 16 hex digits of a "
+            "finite, non-negative double");
+      seconds_ = seconds;
+      // The environment restarts its total at 0: this is added in finish().
+      base_physics_steps_ = state.at("physics_steps").get<std::uint64_t>();
+    } catch (const nlohmann::json::exception& e) {
+      throw InputError(std::string("keepaway checkpoint state: ") + e.what());
+    }
+  }
+
  private:
   worlds::World world_;
-  double seconds_ = 0.0;  ///< simulated play of the training episodes so far
+  double seconds_ = 0.0;                  ///< simulated play of the training episodes so far
+  std::uint64_t base_physics_steps_ = 0;  ///< a resumed run's physics steps before the resume
 };
 
 }  // namespace
