@@ -16,6 +16,7 @@
 #include "tools/report/stats.h"
 #include "tools/runs/errors.h"
 #include "tools/runs/kinds.h"
+#include "tools/runs/output_files.h"
 #include "tools/runs/trajectory_file.h"
 
 namespace pitch::report {
@@ -54,6 +55,13 @@ std::vector<CurveBand> curve_bands(const ReportExperiment& e, const std::string&
       hours = hours && r->metrics.columns.count("simulated_hours");
     }
     std::vector<double> spent(c.runs.size(), 0.0);
+    // Each run's trailing moving average over the kind's window (1: the episodes as they are).
+    const std::size_t window =
+        c.runs.empty() ? 1
+                       : static_cast<std::size_t>(std::max(
+                             1, runs::kind_spec(c.runs.front()->files.world.kind).curve_window));
+    std::vector<double> sums(c.runs.size(), 0.0);
+    std::vector<std::size_t> counts(c.runs.size(), 0);
     // A "no measurement" value (greedy_steps -1: no path found) is left out of the mean; an
     // episode where no run measured anything has no point.
     const double missing = c.runs.empty()
@@ -61,9 +69,22 @@ std::vector<CurveBand> curve_bands(const ReportExperiment& e, const std::string&
                                : runs::missing_value(c.runs.front()->files.world.kind, column);
     for (std::size_t i = 0; i < n; ++i) {
       std::vector<double> xs;
-      for (const ReportRun* r : c.runs) {
-        const double v = r->metrics.at(column)[i];
-        if (!(v == missing)) xs.push_back(v);
+      for (std::size_t k = 0; k < c.runs.size(); ++k) {
+        const auto& col = c.runs[k]->metrics.at(column);
+        if (window == 1) {
+          if (!(col[i] == missing)) xs.push_back(col[i]);
+          continue;
+        }
+        // Measured values of episodes i - window + 1 .. i (a window never mixes in "missing").
+        if (!(col[i] == missing)) {
+          sums[k] += col[i];
+          ++counts[k];
+        }
+        if (i >= window && !(col[i - window] == missing)) {
+          sums[k] -= col[i - window];
+          --counts[k];
+        }
+        if (counts[k] > 0) xs.push_back(sums[k] / static_cast<double>(counts[k]));
       }
       if (budget)
         for (std::size_t k = 0; k < c.runs.size(); ++k)
@@ -93,7 +114,15 @@ std::vector<CurveBand> curve_bands(const ReportExperiment& e, const std::string&
 void draw_curve(render::Renderer& r, const ReportExperiment& e, const std::string& column,
                 const fs::path& path, CurveAxis axis) {
   render::LinePlot plot;
-  plot.title = e.id() + ": " + axis_title(column) + " (mean and 95% bootstrap CI over seeds)";
+  const runs::KindSpec* kind =
+      e.configs.empty() || e.configs.front().runs.empty()
+          ? nullptr
+          : &runs::kind_spec(e.configs.front().runs.front()->files.world.kind);
+  const int window = kind ? std::max(1, kind->curve_window) : 1;
+  plot.title = e.id() + ": " + axis_title(column) +
+               (window > 1 ? " (" + std::to_string(window) +
+                                 "-episode moving average, mean and 95% CI over seeds)"
+                           : " (mean and 95% bootstrap CI over seeds)");
   plot.x.title = axis == CurveAxis::kEpisodes         ? "episode"
                  : axis == CurveAxis::kSimulatedHours ? "training time (hours of simulated play)"
                                                       : "environment steps spent (all copies)";
@@ -119,6 +148,37 @@ void draw_curve(render::Renderer& r, const ReportExperiment& e, const std::strin
     }
     plot.series.push_back(std::move(s));
   }
+  // Fixed policies' figures as horizontal lines across the curves' extent (their mean over
+  // every run of the experiment: the same evaluation kick-offs for every configuration).
+  double x0 = std::numeric_limits<double>::infinity(), x1 = -x0;
+  for (const render::Series& s : plot.series)
+    for (double x : s.x) {
+      x0 = std::min(x0, x);
+      x1 = std::max(x1, x);
+    }
+  const std::uint32_t greys[] = {0x333333, 0x777777, 0xAAAAAA};
+  std::size_t ref = 0;
+  if (kind && x0 < x1)
+    for (const runs::CurveReference& c : kind->curve_references) {
+      if (c.column != column) continue;
+      std::vector<double> v;
+      for (const ReportConfig& config : e.configs)
+        for (const ReportRun* run : config.runs) {
+          const auto it = run->files.summary.find(c.figure);
+          if (it != run->files.summary.end() && it->is_number()) v.push_back(it->get<double>());
+        }
+      if (v.empty()) continue;
+      render::Series line;
+      const double y = report::mean(v);
+      line.label = c.label + " " + runs::format_double(std::round(y * 100) / 100);
+      line.x = {x0, x1};
+      line.y = {y, y};
+      line.color = render::rgb(greys[std::min(ref++, std::size(greys) - 1)]);
+      line.width_px = 1.5;
+      lo = std::min(lo, y);
+      hi = std::max(hi, y);
+      plot.series.push_back(std::move(line));
+    }
   // Step counts fall by orders of magnitude early in training: a log axis shows the tail.
   if (column.find("steps") != std::string::npos && lo > 0.0 && hi / lo > 10.0) {
     plot.y.scale = render::AxisScale::kLog;

@@ -39,7 +39,7 @@ std::unique_ptr<Experiment> make_gridworld(const worlds::World& w, const Experim
 
 const std::vector<KindSpec>& experiment_kinds() {
   static const std::vector<KindSpec> kinds = {
-      {ExperimentKind::kNone, "none", make_none, {}, {}, {}},
+      {ExperimentKind::kNone, "none", make_none, {}, {}, {}, 1, {}},
       {ExperimentKind::kGridworld,
        "gridworld",
        make_gridworld,
@@ -48,7 +48,9 @@ const std::vector<KindSpec>& experiment_kinds() {
         {"greedy_success", false},
         {"cliff_falls", true}},
        {"steps", "greedy_steps", "return", "success"},
-       {"final steps", "greedy_steps", "wall_seconds", "decisions_per_second", "final return"}},
+       {"final steps", "greedy_steps", "wall_seconds", "decisions_per_second", "final return"},
+       1,
+       {}},
       {ExperimentKind::kBallFinding,
        "ball_finding",
        make_ball_finding_experiment,
@@ -65,7 +67,9 @@ const std::vector<KindSpec>& experiment_kinds() {
        {"steps", "greedy_steps", "return", "success"},
        {"final steps", "converged_episode", "decisions_to_convergence", "greedy_steps",
         "epoch_success_share", "wall_seconds", "decisions_per_second", "seconds_to_convergence",
-        "final return"}},
+        "final return"},
+       1,
+       {}},
       {ExperimentKind::kShoot,
        "shoot",
        make_shoot_experiment,
@@ -90,7 +94,9 @@ const std::vector<KindSpec>& experiment_kinds() {
         {"reward_step", false}},
        {"goal", "steps", "return", "success"},
        {"goal_rate_greedy", "final goal", "goal_rate_random", "goal_rate_scripted", "wall_seconds",
-        "decisions_per_second", "final return"}},
+        "decisions_per_second", "final return"},
+       1,
+       {}},
       {ExperimentKind::kConfrontation,
        "confrontation",
        make_confrontation_experiment,
@@ -138,7 +144,9 @@ const std::vector<KindSpec>& experiment_kinds() {
         "possession_ratio_home", "final possession_ratio_home", "final steal_ratio_home",
         "final goals_home", "final with_ball_share", "final possession_ratio_away",
         "final steal_ratio_away", "final goals_away", "wall_seconds", "decisions_per_second",
-        "final return"}},
+        "final return"},
+       1,
+       {}},
       {ExperimentKind::kKeepaway,
        "keepaway",
        make_keepaway_experiment,
@@ -156,7 +164,12 @@ const std::vector<KindSpec>& experiment_kinds() {
        {"episode_duration", "passes", "steps", "return"},
        {"episode_duration_learned", "final episode_duration", "episode_duration_random",
         "episode_duration_hold", "episode_duration_hand_coded", "wall_seconds",
-        "decisions_per_second", "final return"}},
+        "decisions_per_second", "final return"},
+       // Episodes end after a few seconds by chance: the study draws a sliding window.
+       300,
+       {{"episode_duration", "episode_duration_hand_coded", "hand-coded keepers (evaluation)"},
+        {"episode_duration", "episode_duration_random", "random keepers (evaluation)"},
+        {"episode_duration", "episode_duration_hold", "always hold (evaluation)"}}},
   };
   return kinds;
 }

@@ -39,6 +39,14 @@ struct FigureSpec {
   double threshold = std::numeric_limits<double>::quiet_NaN();
 };
 
+/// A fixed policy's figure drawn across a learning curve as a horizontal line (keepaway: the
+/// benchmark keepers' mean episode duration on the runs' evaluation kick-offs).
+struct CurveReference {
+  std::string column;  ///< the curve it is drawn on (a metrics.csv column)
+  std::string figure;  ///< the summary.json figure, averaged over the experiment's runs
+  std::string label;   ///< its legend text
+};
+
 /// One experiment kind.
 struct KindSpec {
   worlds::ExperimentKind kind = worlds::ExperimentKind::kNone;
@@ -53,6 +61,11 @@ struct KindSpec {
   /// summary.json figures, or derived: seconds_to_convergence (wall seconds up to
   /// converged_episode) and decisions_to_convergence (env_steps spent up to it).
   std::vector<std::string> compared;
+  /// The report's curves are drawn as a trailing moving average over this many episodes of
+  /// each run (then the mean and band over seeds); 1: every episode as it is.
+  int curve_window = 1;
+  /// Horizontal reference lines on the curves.
+  std::vector<CurveReference> curve_references;
 };
 
 /// Every kind, in the order of worlds::ExperimentKind.
