@@ -9,6 +9,7 @@ add_library(pitch_learning
   table_file.cpp
   learner.cpp
   linear_sarsa.cpp
+  tabular_features.cpp
   tile_coding.cpp
   trainer.cpp
   weights_file.cpp)

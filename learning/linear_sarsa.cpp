@@ -24,7 +24,9 @@ LinearSarsaLambda::LinearSarsaLambda(TileCodingSpec coding, LinearSarsaParams pa
     : coder_(std::move(coding)), params_(params) {
   validate(params_);
   const auto n = static_cast<Eigen::Index>(coder_.table_size());
-  weights_ = Eigen::VectorXd::Constant(n, params_.initial_value / coder_.tiles_per_point());
+  double initial = params_.initial_value / coder_.tiles_per_point();
+  if (params_.float_weights) initial = static_cast<float>(initial);
+  weights_ = Eigen::VectorXd::Constant(n, initial);
   traces_ = Eigen::VectorXd::Zero(n);
   is_active_.assign(static_cast<std::size_t>(n), 0);
 }
@@ -77,6 +79,8 @@ double LinearSarsaLambda::update(const double* s, int a, double reward, const do
   }
   const double step = params_.alpha / coder_.tiles_per_point();
   weights_(active_) += (step * delta) * traces_(active_);
+  if (params_.float_weights)
+    for (Eigen::Index i : active_) weights_[i] = static_cast<float>(weights_[i]);
   const double decay = discount * params_.lambda;
   if (terminal || decay == 0.0)
     begin_episode();  // every trace 0 (lambda 0: they would be 0 after this step anyway)

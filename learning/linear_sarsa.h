@@ -21,6 +21,10 @@ struct LinearSarsaParams {
   double gamma = 1.0;          ///< discount per unit of the decision's duration, in [0, 1]
   double lambda = 0.0;         ///< trace decay, in [0, 1]
   double initial_value = 0.0;  ///< initial Q of every (s, a): each weight is this / tiles
+  /// Round every weight an update changes to float (computing in double as before): the
+  /// precision of the project's Q tables, so that unit tiles over a tabular world hold exactly
+  /// the float table SARSA would (lambda = 0: bit for bit) and their table file is the weights.
+  bool float_weights = false;
 
   friend bool operator==(const LinearSarsaParams&, const LinearSarsaParams&) = default;
 };
@@ -56,7 +60,8 @@ class LinearSarsaLambda {
   /// gamma^duration; 1 for an ordinary step) and was followed by (s2, a2), or ended the episode
   /// (`terminal`: bootstrap 0, traces cut; s2 and a2 are then not read). Returns the TD error.
   /// delta = r + gamma^d Q(s2, a2) - Q(s, a); e(tiles of s, a) = 1 (replacing);
-  /// w += alpha / tiles * delta * e; e *= gamma^d lambda. Both vector operations run on the
+  /// w += alpha / tiles * delta * e (then rounded to float if float_weights);
+  /// e *= gamma^d lambda. Both vector operations run on the
   /// Eigen indexed view of the tiles whose trace is non-zero (the rest of e is 0, so the
   /// result is the dense one bit for bit, at the cost of the episode's tiles, not the table's).
   double update(const double* s, int a, double reward, const double* s2, int a2, bool terminal,

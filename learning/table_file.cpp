@@ -235,7 +235,7 @@ TableHeader parse_header(Reader& r) {
   th.actions = get<std::uint64_t>(h, kOffActions);
   th.rows = get<std::uint64_t>(h, kOffRows);
   const std::uint32_t algo = get<std::uint32_t>(h, kOffAlgorithm);
-  if (algo > static_cast<std::uint32_t>(Algorithm::Td0))
+  if (algo > static_cast<std::uint32_t>(Algorithm::SarsaLambda))
     r.fail("corrupt header: unknown algorithm " + std::to_string(algo));
   th.info.algorithm = static_cast<Algorithm>(algo);
   // Files from before this field held 0 here (reserved): one actor.

@@ -9,6 +9,7 @@
 #include <type_traits>
 
 #include "learning/policy.h"
+#include "learning/tabular_features.h"
 
 namespace pitch::learning {
 
@@ -70,6 +71,10 @@ Trainer::Trainer(const LearnerConfig& config, const EnvironmentFactory& factory,
     : config_(config), seed_(seed) {
   validate(config_);
   if (!factory) throw std::invalid_argument("Trainer: the environment factory is empty");
+  if (config_.algo == Algorithm::SarsaLambda) {
+    build_unit_tile_actor(factory);
+    return;
+  }
   const int k = entity_count(config_);
   for (int i = 0; i < k; ++i) {
     std::unique_ptr<Environment> env = factory();
@@ -127,7 +132,12 @@ Trainer::Trainer(const LearnerConfig& config, const FeatureEnvironmentFactory& f
   if (coding.num_variables != feature_env_->num_variables() ||
       coding.num_actions != static_cast<int>(actions_))
     throw std::invalid_argument("Trainer: the tile coding does not fit the environment");
+  build_linear_learner(coding, false);
+}
+
+void Trainer::build_linear_learner(const TileCodingSpec& coding, bool float_weights) {
   LinearSarsaParams params;
+  params.float_weights = float_weights;
   params.alpha = config_.alpha.at(0);
   params.gamma = config_.gamma;
   params.lambda = config_.lambda;
@@ -135,6 +145,42 @@ Trainer::Trainer(const LearnerConfig& config, const FeatureEnvironmentFactory& f
   linear_ = std::make_unique<LinearSarsaLambda>(coding, params);
   algos_.push_back(Algorithm::SarsaLambda);
   rngs_.emplace_back(derive_seed(seed_, kFirstActorStream));
+}
+
+void Trainer::build_unit_tile_actor(const EnvironmentFactory& factory) {
+  if (config_.alpha.needs_visits())
+    throw std::invalid_argument("Trainer: sarsa-lambda has no visit counts (alpha 1/n)");
+  std::unique_ptr<Environment> env = factory();
+  if (!env) throw std::invalid_argument("Trainer: the environment factory returned null");
+  states_ = env->num_states();
+  actions_ = env->num_actions();
+  if (states_ == 0 || actions_ == 0)
+    throw std::invalid_argument("Trainer: the environment has no states or no actions");
+  // Weights and traces (doubles) and the float Q table they are copied into: checked together
+  // against the one table limit before anything is allocated.
+  const std::uint64_t bytes = unit_tile_bytes(states_, actions_);
+  if (bytes > config_.max_table_bytes)
+    throw TableTooLarge("sarsa-lambda unit-tile weights, traces and Q", states_, actions_, bytes,
+                        config_.max_table_bytes);
+  const TileCodingSpec coding = unit_tile_coding(states_, actions_);
+  envs_.push_back(std::move(env));
+  feature_env_ = std::make_unique<TabularFeatures>(*envs_.back());
+  build_linear_learner(coding, true);
+  q_.emplace_back(std::in_place_type<QTable>, states_, actions_, config_.initial_q,
+                  config_.max_table_bytes);
+  q_visits_.emplace_back();
+  table_of_.push_back(0);
+  v_visits_.emplace_back();
+}
+
+// The weights are float values (float_weights): the copy is exact.
+void Trainer::copy_weights_to_table() {
+  QTable& q = std::get<QTable>(q_[0]);
+  const Eigen::VectorXd& w = linear_->weights();
+  for (std::uint32_t a = 0; a < actions_; ++a) {
+    const double* column = w.data() + unit_tile_index(states_, 0, a);
+    for (std::uint32_t s = 0; s < states_; ++s) q.at(s, a) = static_cast<float>(column[s]);
+  }
 }
 
 LinearSarsaLambda& Trainer::linear_learner() {
@@ -155,6 +201,7 @@ FeatureEnvironment& Trainer::feature_environment() {
 EpisodeRecord Trainer::run_linear_episode() {
   LinearSarsaLambda& learner = *linear_;
   FeatureEnvironment& env = *feature_env_;
+  const bool tabular = !q_.empty();  // a tabular world through unit tiles
   Rng& rng = rngs_[0];
   const double epsilon = config_.epsilon.at(episode_);
   learner.set_alpha(config_.alpha.at(episode_));
@@ -175,14 +222,18 @@ EpisodeRecord Trainer::run_linear_episode() {
     const bool cut = st.truncated || (max_steps != 0 && rec.steps >= max_steps);
     if (st.terminal) {
       learner.update(s.data(), static_cast<int>(a), st.reward, nullptr, 0, true, st.duration);
-    } else if (!cut) {
+    } else if (!cut || tabular) {
+      // A tabular world's cut decision is learned from as the tabular actors do: the next
+      // action is drawn and bootstrapped from (so the Rng advances as theirs).
       learner.values(s2.data(), q);
       const std::uint32_t a2 = epsilon_greedy(q.data(), actions_, epsilon, rng);
       learner.update(s.data(), static_cast<int>(a), st.reward, s2.data(), static_cast<int>(a2),
                      false, st.duration);
-      s.swap(s2);
-      a = a2;
-      continue;
+      if (!cut) {
+        s.swap(s2);
+        a = a2;
+        continue;
+      }
     }
     rec.success = st.success;
     rec.truncated = !st.terminal;
@@ -197,6 +248,7 @@ EpisodeRecord Trainer::run_linear_episode() {
   rec.extra_mean = rec.extra;
   total_steps_ += rec.steps;
   ++episode_;
+  if (tabular) copy_weights_to_table();
   return rec;
 }
 
@@ -278,7 +330,7 @@ Trainer::~Trainer() = default;
 
 Environment& Trainer::environment(int entity) {
   if (multi_) throw std::logic_error("Trainer::environment: a multi-agent trainer");
-  if (linear_) throw std::logic_error("Trainer::environment: a linear trainer");
+  if (envs_.empty()) throw std::logic_error("Trainer::environment: a feature environment");
   return *envs_[static_cast<std::size_t>(entity)];
 }
 

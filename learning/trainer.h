@@ -27,6 +27,16 @@
 // and traces Eigen vectors; alpha per episode from the schedule, epsilon-greedy on its values,
 // Rng derive_seed(seed, kFirstActorStream) for both). It has no Q table (num_tables() 0); a
 // truncated decision (time limit, fault) is not learned from, and traces are cut at every end.
+//
+// Unit-tile actor: the single-agent constructor with algo SarsaLambda runs the linear actor over
+// the tabular environment itself (TabularFeatures, unit_tile_coding: one weight per (s, a), so
+// it is tabular SARSA(lambda) with replacing traces, and SARSA for lambda = 0). Its Rng, draws
+// and order are those of a SARSA actor, a cut decision included (the next action is drawn and
+// bootstrapped from, as the tabular actors do). Its weights are kept at float precision
+// (LinearSarsaParams::float_weights: computed in double, stored rounded, as a QTable's values),
+// so lambda = 0 is the SARSA actor bit for bit; after every episode they are copied (exactly)
+// into one dense Q table (q(0), num_tables() 1), which greedy evaluations and table files read:
+// the values the learner acted on. environment(0) is the tabular environment.
 #pragma once
 
 #include <cstdint>
@@ -133,7 +143,9 @@ class Trainer {
  public:
   /// Validates `config`, builds entity_count(config) environments with `factory` (all must
   /// agree on num_states/num_actions) and their tables; throws TableTooLarge when a table does
-  /// not fit max_table_bytes.
+  /// not fit max_table_bytes. With config.algo SarsaLambda: one unit-tile actor over one
+  /// environment (see above; alpha not 1/n; TableTooLarge when unit_tile_bytes exceeds
+  /// max_table_bytes).
   Trainer(const LearnerConfig& config, const EnvironmentFactory& factory, std::uint64_t seed);
   /// Validates `config` and builds one multi-agent environment with one actor per agent
   /// (config.entities does not apply); throws TableTooLarge as above.
@@ -207,11 +219,15 @@ class Trainer {
   MultiAgentEnvironment& multi_environment();
   /// Whether the one actor is the linear learner over a feature environment.
   bool linear() const { return linear_ != nullptr; }
+  /// Whether the linear actor learns a tabular environment through unit tiles (its float-valued
+  /// weights are q(0) after every episode).
+  bool unit_tiles() const { return linear_ != nullptr && !q_.empty(); }
   /// The linear learner (std::logic_error unless linear()).
   LinearSarsaLambda& linear_learner();
   /// The linear learner.
   const LinearSarsaLambda& linear_learner() const;
-  /// The feature environment (std::logic_error unless linear()).
+  /// The feature environment (std::logic_error unless linear(); TabularFeatures for
+  /// unit_tiles()).
   FeatureEnvironment& feature_environment();
   /// Actor i's algorithm.
   Algorithm algorithm(int entity) const;
@@ -236,6 +252,9 @@ class Trainer {
   template <class Q>
   EpisodeRecord run_episode_with();
   EpisodeRecord run_linear_episode();
+  void build_linear_learner(const TileCodingSpec& coding, bool float_weights);
+  void build_unit_tile_actor(const EnvironmentFactory& factory);
+  void copy_weights_to_table();
 
   LearnerConfig config_;
   std::uint64_t seed_;

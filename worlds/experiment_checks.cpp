@@ -16,6 +16,7 @@
 #include "agents/possession_state.h"
 #include "agents/shoot_actions.h"
 #include "learning/gridworld.h"
+#include "learning/tabular_features.h"
 #include "learning/trainer.h"
 #include "sim/field.h"
 #include "worlds/learner_config.h"
@@ -115,12 +116,21 @@ TableShape table_shape(const World& w) {
   return t;
 }
 
-/// A dense table is allocated whole at the start of training: it must fit max_table_mb.
+/// Whether the world's learner is sarsa-lambda over the unit tiles of a tabular kind.
+bool unit_tiles(const World& w) {
+  return w.learning.algo == learning::Algorithm::SarsaLambda &&
+         (w.kind == ExperimentKind::kGridworld || w.kind == ExperimentKind::kBallFinding);
+}
+
+/// A dense table is allocated whole at the start of training: it must fit max_table_mb (the
+/// unit-tile actor of sarsa-lambda: its weights, traces and float Q table together).
 void check_table_size(const World& w, const Value& tree) {
   const TableShape t = table_shape(w);
-  if (t.states == 0 || w.learning.table != learning::TableKind::Dense) return;
+  const bool linear = unit_tiles(w);
+  if (t.states == 0 || (w.learning.table != learning::TableKind::Dense && !linear)) return;
   // states <= 2^41 and actions <= 5: no overflow.
-  const std::uint64_t bytes = t.states * t.actions * sizeof(float);
+  const std::uint64_t bytes = linear ? learning::unit_tile_bytes(t.states, t.actions)
+                                     : t.states * t.actions * sizeof(float);
   const std::uint64_t limit = static_cast<std::uint64_t>(w.learning.max_table_mb) << 20;
   if (bytes <= limit) return;
   const Value* experiment = at_path(tree, {"experiment"});
@@ -132,10 +142,37 @@ void check_table_size(const World& w, const Value& tree) {
   throw ConfigError(
       where.mark, where.path,
       "a " + t.grid + " has " + std::to_string(t.states) + " states x " +
-          std::to_string(t.actions) + " actions: its dense Q table needs " + std::to_string(bytes) +
-          " bytes (" + mib(bytes) +
-          "), over learning.max_table_mb = " + std::to_string(w.learning.max_table_mb) +
-          " MiB (use a smaller grid, a larger max_table_mb or table: sparse)");
+          std::to_string(t.actions) + " actions: its " +
+          (linear ? "sarsa-lambda weights and traces (doubles) and Q table (floats) need "
+                  : "dense Q table needs ") +
+          std::to_string(bytes) + " bytes (" + mib(bytes) + "), over learning.max_table_mb = " +
+          std::to_string(w.learning.max_table_mb) + " MiB (use a smaller grid, a larger " +
+          (linear ? "max_table_mb or a tabular algorithm with table: sparse)"
+                  : "max_table_mb or table: sparse)"));
+}
+
+/// What the unit-tile actor cannot do, refused at the key: alpha 1/n (it keeps no visit
+/// counts) and a tile index over 32 bits.
+void check_unit_tiles(const World& w, const Value& tree) {
+  if (!unit_tiles(w)) return;
+  if (w.learning.alpha.decay == learning::ScheduleDecay::Visits) {
+    const Blame b =
+        blame(tree, {{"learning.alpha", {"learning", "alpha"}}}, {tree.mark, "learning.alpha"});
+    throw ConfigError(b.mark, b.path,
+                      "sarsa-lambda keeps no visit counts: alpha 'visits' (1/n) is for the "
+                      "tabular algorithms (give a number or {start, end, decay, episodes})");
+  }
+  const TableShape t = table_shape(w);
+  if (t.states * t.actions > 0xFFFFFFFFULL) {
+    const Blame b = blame(
+        tree,
+        {{"experiment.grid", {"experiment", "grid"}}, {"experiment.rows", {"experiment", "rows"}}},
+        {tree.mark, "experiment"});
+    throw ConfigError(b.mark, b.path,
+                      "a " + t.grid + " has " + std::to_string(t.states) + " states x " +
+                          std::to_string(t.actions) +
+                          " actions: over the 32-bit tile index of sarsa-lambda's unit tiles");
+  }
 }
 
 /// What BallFindingEnv refuses at construction or at its first reset, refused here with marks.
@@ -279,6 +316,7 @@ void check_keepaway(const World& w, const Value& tree) {
 
 void check_experiment(const World& w, const Value& tree) {
   check_table_size(w, tree);
+  check_unit_tiles(w, tree);
   switch (w.kind) {
     case ExperimentKind::kNone:
       break;
@@ -306,15 +344,16 @@ void check_experiment(const World& w, const Value& tree) {
     const bool opponent = w.kind == ExperimentKind::kConfrontation &&
                           w.confrontation.opponent_learns &&
                           w.confrontation.opponent_algo == learning::Algorithm::SarsaLambda;
-    if (w.learning.algo == learning::Algorithm::SarsaLambda || opponent) {
+    if ((w.learning.algo == learning::Algorithm::SarsaLambda && !unit_tiles(w)) || opponent) {
       const Blame b =
           opponent ? blame(tree, {{"experiment.opponent.algo", {"experiment", "opponent", "algo"}}},
                            {tree.mark, "experiment.opponent.algo"})
                    : blame(tree, {{"learning.algo", {"learning", "algo"}}},
                            {tree.mark, "learning.algo"});
       throw ConfigError(b.mark, b.path,
-                        "sarsa-lambda learns over real state variables (tile coding): only "
-                        "kind 'keepaway' has them; kind '" +
+                        "sarsa-lambda learns over tile-coded state variables: kind "
+                        "'keepaway' (real variables) and kinds 'gridworld' and 'ball_finding' "
+                        "(the state index over unit tiles) have them; kind '" +
                             std::string(kind_name(w.kind)) + "' learns tables");
     }
   }

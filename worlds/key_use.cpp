@@ -102,25 +102,33 @@ const std::vector<Rule>& rules() {
        }},
       {"learning.table",
        [](const World& w) -> std::string {
-         return w.learning.algo == learning::Algorithm::SarsaLambda
-                    ? "not used by " + algo_text(w) +
-                          " (it learns tile weights, sized by experiment.tiles.table_size)"
-                    : "";
+         if (w.learning.algo != learning::Algorithm::SarsaLambda) return "";
+         if (w.kind == ExperimentKind::kKeepaway)
+           return "not used by " + algo_text(w) +
+                  " (it learns tile weights, sized by experiment.tiles.table_size)";
+         return "not used by " + algo_text(w) +
+                " (its unit-tile weights are one dense vector of every (state, action), and "
+                "its q.qtable is dense)";
        }},
       {"learning.max_table_mb",
        [](const World& w) -> std::string {
-         return w.learning.algo == learning::Algorithm::SarsaLambda
+         return w.learning.algo == learning::Algorithm::SarsaLambda &&
+                        w.kind == ExperimentKind::kKeepaway
                     ? "not used by " + algo_text(w) +
                           " (it learns tile weights, sized by experiment.tiles.table_size)"
                     : "";
        }},
       {"training.checkpoint_every",
        [](const World& w) -> std::string {
-         return w.kind == ExperimentKind::kKeepaway
-                    ? "not used by " + kind_text(w) +
-                          " (the linear learner's weights are not checkpointed: a keepaway run "
-                          "cannot be resumed)"
-                    : "";
+         if (w.kind == ExperimentKind::kKeepaway)
+           return "not used by " + kind_text(w) +
+                  " (the linear learner's weights are not checkpointed: a keepaway run "
+                  "cannot be resumed)";
+         // 0 (no checkpoints) is what a sarsa-lambda run does; a positive interval is refused.
+         if (w.learning.algo == learning::Algorithm::SarsaLambda && w.training.checkpoint_every > 0)
+           return "not used by " + algo_text(w) +
+                  " (its weights are not checkpointed: the run cannot be resumed; set 0)";
+         return "";
        }},
       {"experiment.opponent.keeper",
        [](const World& w) -> std::string {

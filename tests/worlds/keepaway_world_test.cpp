@@ -83,11 +83,15 @@ TEST(KeepawayWorld, RefusesWhatDoesNotFitWithItsLocation) {
 
 TEST(KeepawayWorld, SarsaLambdaAndLambdaOnlyWhereTheyApply) {
   const std::string windy = std::string(PITCH_SOURCE_DIR) + "/worlds/gridworld/windy.yaml";
+  const std::string shoot = std::string(PITCH_SOURCE_DIR) + "/worlds/shoot_vs_keeper.yaml";
+  // The gridworlds and ball finding learn it over unit tiles (tests/tools/sarsa_lambda_cli_test).
+  EXPECT_EQ(load_world(windy, {"learning.algo=sarsa-lambda"}).learning.algo,
+            learning::Algorithm::SarsaLambda);
   try {
-    load_world(windy, {"learning.algo=sarsa-lambda"});
-    FAIL() << "sarsa-lambda accepted on a gridworld";
+    load_world(shoot, {"learning.algo=sarsa-lambda"});
+    FAIL() << "sarsa-lambda accepted on kind shoot";
   } catch (const ConfigError& e) {
-    EXPECT_NE(std::string(e.what()).find("only kind 'keepaway' has them"), std::string::npos)
+    EXPECT_NE(std::string(e.what()).find("kind 'shoot' learns tables"), std::string::npos)
         << e.what();
   }
   try {

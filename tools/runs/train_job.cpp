@@ -89,6 +89,13 @@ RunResult train_world(const worlds::World& world, const TrainJob& job) {
     throw InputError(world.path + ": learning.max_table_mb: " + e.what());
   }
 
+  // The linear learner's weights are not in the checkpoint format (the world's
+  // training.checkpoint_every is refused by the loader; this is the flag's check).
+  if (trainer->linear() && opt.checkpoint_every > 0 && !opt.resume)
+    throw InputError(
+        "--checkpoint-every: not used by learning.algo 'sarsa-lambda' (its weights "
+        "are not checkpointed: the run cannot be resumed)");
+
   const auto episodes = static_cast<std::uint64_t>(world.training.episodes);
   const learning::TableInfo info = learning::make_table_info(config, world.content_hash);
   std::uint64_t successes = 0;
@@ -135,6 +142,11 @@ RunResult train_world(const worlds::World& world, const TrainJob& job) {
     const std::uint64_t done = trainer->episode();
     const int sig = opt.stop ? opt.stop() : 0;
     if (sig != 0 && done < episodes) {
+      if (trainer->linear())  // no checkpoint to write: say so rather than write a wrong one
+        throw Interrupted(sig, "stopped by " + stop_name(sig) + " after episode " +
+                                   std::to_string(done) + " of " + std::to_string(episodes) +
+                                   "; learning.algo 'sarsa-lambda' is not checkpointed: " +
+                                   dir.string() + " is incomplete (no summary.json)");
       checkpoint();
       throw Interrupted(sig, "stopped by " + stop_name(sig) + " after episode " +
                                  std::to_string(done) + " of " + std::to_string(episodes) +
@@ -172,6 +184,7 @@ RunResult train_world(const worlds::World& world, const TrainJob& job) {
   // A linear trainer has no table: its experiment sets table_bytes (weights and traces).
   if (trainer->num_tables() > 0)
     result.table_bytes = std::visit([](const auto& q) { return q.memory_bytes(); }, trainer->q(0));
+  if (trainer->unit_tiles()) result.table_bytes += trainer->linear_learner().memory_bytes();
   experiment->finish(*trainer, result, dir);
   write_json(dir / "summary.json", to_json(result));
   remove_checkpoint_files(dir, false);  // the run is complete: summary.json is its mark
