@@ -246,6 +246,7 @@ const std::vector<Gap>& known_gaps() {
       // command (docs/world_format.md).
       {"ball_finding", "teams.home.robots.0.start", kStartWhy},
       {"ball_finding+optimized", "teams.home.robots.0.start", kStartWhy},
+      {"ball_finding+sarsa-lambda", "teams.home.robots.0.start", kStartWhy},
       {"shoot", "teams.home.robots.0.start", kStartWhy},
       {"shoot", "teams.away.robots.0.start", kStartWhy},
       {"confrontation", "teams.home.robots.0.start", kStartWhy},
@@ -284,6 +285,9 @@ const std::vector<Base>& bases() {
       {"cliff", "worlds/gridworld/cliff.yaml", {}},
       {"ball_finding", "worlds/ball_finding_402.yaml", {}},
       {"ball_finding+optimized", "worlds/ball_finding_402.yaml", {"learning.algo=optimized-sarsa"}},
+      // sarsa-lambda over unit tiles (learning/tabular_features.h)
+      {"windy+sarsa-lambda", "worlds/gridworld/windy.yaml", {"learning.algo=sarsa-lambda"}},
+      {"ball_finding+sarsa-lambda", "worlds/ball_finding_402.yaml", {"learning.algo=sarsa-lambda"}},
       {"shoot", "worlds/shoot_vs_keeper.yaml", {}},
       {"confrontation", "worlds/confrontation_2v2.yaml", {}},
       {"confrontation+learning",
