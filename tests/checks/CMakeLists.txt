@@ -12,6 +12,11 @@ add_test(NAME check_ball_finding_unshaped
          COMMAND pitch check ${CMAKE_SOURCE_DIR}/tests/checks/ball_finding_unshaped.yaml --jobs 2
                  --quiet --out ${PITCH_CHECK_DIR}/ball_finding_unshaped)
 set_tests_properties(check_ball_finding_unshaped PROPERTIES TIMEOUT 300)
+# sarsa-lambda over unit tiles (learning/tabular_features.h): figures only, no goldens.
+add_test(NAME check_ball_finding_sarsa_lambda
+         COMMAND pitch check ${CMAKE_SOURCE_DIR}/tests/checks/ball_finding_sarsa_lambda.yaml
+                 --jobs 2 --quiet --out ${PITCH_CHECK_DIR}/ball_finding_sarsa_lambda)
+set_tests_properties(check_ball_finding_sarsa_lambda PROPERTIES TIMEOUT 300)
 # The JUnit XML read back by a parser (python3's xml.etree).
 find_package(Python3 COMPONENTS Interpreter)
 if(Python3_Interpreter_FOUND)
