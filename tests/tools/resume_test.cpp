@@ -231,6 +231,32 @@ TEST(Resume, SigintAndSigtermCheckpointThenExit130And143) {
 
 /// checkpoint.json's /checksum as pitch computes it: FNV-1a 64 (hex) of the compact dump
 /// without /checksum. Lets a test forge a "consistent" hostile checkpoint.
+TEST(Resume, ASarsaLambdaRunStoppedBySigintHasNoCheckpointToResume) {
+  // The linear learner's weights are not in the checkpoint format: the signal stops the run
+  // after its episode, says so, and writes no checkpoint that would resume it wrongly.
+  TempDir tmp("resume_sarsa_lambda");
+  const fs::path run = tmp.path() / "run";
+  const fs::path log = tmp.path() / "log.txt";
+  Child child(words("train " + kBall +
+                    " --episodes 5000 --record-episodes none --quiet --set "
+                    "learning.algo=sarsa-lambda --set learning.lambda=0.5 --out " +
+                    run.string()),
+              log);
+  child.wait_for_handler(SIGINT);
+  child.signal(SIGINT);
+  const int code = child.wait();
+  if (code == 0) GTEST_SKIP() << "training finished before SIGINT arrived";
+  ASSERT_EQ(code, 130) << slurp(log);
+  EXPECT_NE(slurp(log).find("stopped by SIGINT after episode"), std::string::npos) << slurp(log);
+  EXPECT_NE(slurp(log).find("learning.algo 'sarsa-lambda' is not checkpointed"), std::string::npos)
+      << slurp(log);
+  EXPECT_FALSE(fs::exists(run / "checkpoint.json"));
+  EXPECT_FALSE(fs::exists(run / "summary.json"));
+  const CommandResult again = run_pitch("train --resume " + run.string());
+  EXPECT_EQ(again.exit_code, 2);
+  EXPECT_NE(again.err.find("no checkpoint to resume from"), std::string::npos) << again.err;
+}
+
 std::string checksum_of(nlohmann::json j) {
   j.erase("checksum");
   const std::string text = j.dump();
