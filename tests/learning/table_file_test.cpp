@@ -165,6 +165,22 @@ TEST_F(TableFileTest, RefusesAFlippedByte) {
   expect_refused([&] { load_q_table(path("a.qtable"), 10, 4); }, path("a.qtable"), "truncated");
 }
 
+TEST_F(TableFileTest, EveryAlgorithmRoundTripsAndAnUnknownOneIsRefused) {
+  // sarsa-lambda (4) included: the unit-tile weights of a gridworld or ball-finding run.
+  for (Algorithm a : {Algorithm::Sarsa, Algorithm::QLearning, Algorithm::OptimizedSarsa,
+                      Algorithm::Td0, Algorithm::SarsaLambda}) {
+    TableInfo i = info();
+    i.algorithm = a;
+    save_table(path("q.qtable"), sample(), i);
+    EXPECT_EQ(read_table_header(path("q.qtable")).info.algorithm, a) << to_string(a);
+  }
+  std::vector<char> bytes = read_all(path("q.qtable"));
+  bytes[40] = 5;  // the u32 algorithm field, past the last algorithm
+  write_all(path("u.qtable"), bytes);
+  expect_refused([&] { read_table_header(path("u.qtable")); }, path("u.qtable"),
+                 "corrupt header: unknown algorithm 5");
+}
+
 TEST_F(TableFileTest, RefusesWrongMagic) {
   save_table(path("q.qtable"), sample(), info());
   std::vector<char> bytes = read_all(path("q.qtable"));
