@@ -173,14 +173,18 @@ void Trainer::build_unit_tile_actor(const EnvironmentFactory& factory) {
   v_visits_.emplace_back();
 }
 
-// The weights are float values (float_weights): the copy is exact.
+// The weights are float values (float_weights): the copy is exact. Only the tiles of this
+// episode's decisions can have changed (the traces are non-zero on them alone), so only their
+// states' rows are copied (on 1602 areas a whole copy would cost 12.8 M values an episode).
 void Trainer::copy_weights_to_table() {
   QTable& q = std::get<QTable>(q_[0]);
   const Eigen::VectorXd& w = linear_->weights();
-  for (std::uint32_t a = 0; a < actions_; ++a) {
-    const double* column = w.data() + unit_tile_index(states_, 0, a);
-    for (std::uint32_t s = 0; s < states_; ++s) q.at(s, a) = static_cast<float>(column[s]);
-  }
+  std::sort(touched_.begin(), touched_.end());
+  touched_.erase(std::unique(touched_.begin(), touched_.end()), touched_.end());
+  for (std::uint32_t s : touched_)
+    for (std::uint32_t a = 0; a < actions_; ++a)
+      q.at(s, a) = static_cast<float>(w[static_cast<Eigen::Index>(unit_tile_index(states_, s, a))]);
+  touched_.clear();
 }
 
 LinearSarsaLambda& Trainer::linear_learner() {
@@ -216,6 +220,7 @@ EpisodeRecord Trainer::run_linear_episode() {
   learner.values(s.data(), q);
   std::uint32_t a = epsilon_greedy(q.data(), actions_, epsilon, rng);
   for (;;) {
+    if (tabular) touched_.push_back(static_cast<std::uint32_t>(s[0]));
     const FeatureStep st = env.step(a, rng, s2);
     ++rec.steps;
     rec.ret += st.reward;

@@ -276,6 +276,7 @@ class Trainer {
   std::vector<Rng> rngs_;
   std::unique_ptr<FeatureEnvironment> feature_env_;
   std::unique_ptr<LinearSarsaLambda> linear_;
+  std::vector<std::uint32_t> touched_;  ///< unit tiles: the states decided in this episode
   std::uint64_t episode_ = 0;
   std::uint64_t total_steps_ = 0;
 };
