@@ -14,7 +14,8 @@ std::uint64_t unit_tile_bytes(std::uint64_t states, std::uint64_t actions) {
 
 TileCodingSpec unit_tile_coding(std::uint32_t states, std::uint32_t actions) {
   const std::uint64_t size = static_cast<std::uint64_t>(states) * actions;
-  if (states == 0 || actions == 0 || size > std::numeric_limits<std::uint32_t>::max())
+  if (states == 0 || actions == 0 || size > std::numeric_limits<std::uint32_t>::max() ||
+      states > static_cast<std::uint32_t>(std::numeric_limits<int>::max()))  // TileGroup::counts
     throw std::invalid_argument("unit tiles: " + std::to_string(states) + " states x " +
                                 std::to_string(actions) +
                                 " actions do not fit a 32-bit tile index");

@@ -24,7 +24,7 @@ std::uint64_t unit_tile_bytes(std::uint64_t states, std::uint64_t actions);
 
 /// One group over variable 0, one tiling of width 1, counts {states}: dense, collision free,
 /// tile (s, a) at index a * states + s, table_size states * actions. std::invalid_argument when
-/// states * actions does not fit the 32-bit tile index.
+/// states * actions does not fit the 32-bit tile index (or states an int tile count).
 TileCodingSpec unit_tile_coding(std::uint32_t states, std::uint32_t actions);
 
 /// The weight index of (state, action) under unit_tile_coding(states, ...).

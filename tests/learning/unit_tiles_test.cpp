@@ -63,6 +63,7 @@ TEST(UnitTiles, TheCodingIsOneDenseTilePerStateAndAction) {
       EXPECT_EQ(tiles[0], unit_tile_index(70, s, static_cast<std::uint32_t>(a)));
     }
   EXPECT_THROW(unit_tile_coding(1u << 31, 4), std::invalid_argument);
+  EXPECT_THROW(unit_tile_coding(1u << 31, 1), std::invalid_argument);  // a count over int
   EXPECT_EQ(unit_tile_bytes(70, 4), 280u * 20u);
 }
 
