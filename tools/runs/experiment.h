@@ -21,7 +21,8 @@ class Experiment {
   /// Builds one environment copy (one per learning entity) of a single-agent experiment.
   virtual learning::EnvironmentFactory factory() const = 0;
   /// The trainer of this experiment under `config` (the default: a single-agent Trainer over
-  /// factory()); throws learning::TableTooLarge when a table does not fit.
+  /// factory(), which with sarsa-lambda is the unit-tile linear actor; learning/trainer.h);
+  /// throws learning::TableTooLarge when a table does not fit.
   virtual std::unique_ptr<learning::Trainer> make_trainer(const learning::LearnerConfig& config,
                                                           std::uint64_t seed) const {
     return std::make_unique<learning::Trainer>(config, factory(), seed);
