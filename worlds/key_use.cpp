@@ -102,14 +102,18 @@ const std::vector<Rule>& rules() {
        }},
       {"learning.table",
        [](const World& w) -> std::string {
-         return w.learning.algo == learning::Algorithm::SarsaLambda
-                    ? "not used by " + algo_text(w) +
-                          " (it learns tile weights, sized by experiment.tiles.table_size)"
-                    : "";
+         if (w.learning.algo != learning::Algorithm::SarsaLambda) return "";
+         if (w.kind == ExperimentKind::kKeepaway)
+           return "not used by " + algo_text(w) +
+                  " (it learns tile weights, sized by experiment.tiles.table_size)";
+         return "not used by " + algo_text(w) +
+                " (its unit-tile weights are one dense vector of every (state, action), and "
+                "its q.qtable is dense)";
        }},
       {"learning.max_table_mb",
        [](const World& w) -> std::string {
-         return w.learning.algo == learning::Algorithm::SarsaLambda
+         return w.learning.algo == learning::Algorithm::SarsaLambda &&
+                        w.kind == ExperimentKind::kKeepaway
                     ? "not used by " + algo_text(w) +
                           " (it learns tile weights, sized by experiment.tiles.table_size)"
                     : "";

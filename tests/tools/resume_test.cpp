@@ -229,6 +229,33 @@ TEST(Resume, SigintAndSigtermCheckpointThenExit130And143) {
   EXPECT_NE(again.err.find("the run is finished"), std::string::npos) << again.err;
 }
 
+TEST(Resume, ASarsaLambdaRunStoppedBySigintResumesToTheSameFiles) {
+  // The unit-tile learner's weights are checkpointed (beside the table they are copied into):
+  // the resumed run equals the uninterrupted one byte for byte.
+  TempDir tmp("resume_sarsa_lambda");
+  const std::string train = "train " + kBall +
+                            " --episodes 1500 --seed 3 --record-episodes none --quiet --set "
+                            "learning.algo=sarsa-lambda --set learning.lambda=0.5 --out ";
+  ASSERT_EQ(run_pitch(train + (tmp.path() / "ref").string()).exit_code, 0);
+  const fs::path run = tmp.path() / "run";
+  const fs::path log = tmp.path() / "log.txt";
+  Child child(words(train + run.string()), log);
+  child.wait_for_handler(SIGINT);
+  child.signal(SIGINT);
+  const int code = child.wait();
+  if (code == 0) GTEST_SKIP() << "training finished before SIGINT arrived";
+  ASSERT_EQ(code, 130) << slurp(log);
+  EXPECT_NE(slurp(log).find("checkpoint written"), std::string::npos) << slurp(log);
+  ASSERT_TRUE(fs::exists(run / "checkpoint.json"));
+  const nlohmann::json manifest = nlohmann::json::parse(slurp(run / "checkpoint.json"));
+  int weights = 0;
+  for (const auto& f : manifest.at("files")) weights += f.at("role") == "weights";
+  EXPECT_EQ(weights, 1);
+  const CommandResult r = run_pitch("train --resume " + run.string() + " --quiet");
+  ASSERT_EQ(r.exit_code, 0) << r.err;
+  expect_same_run(tmp.path() / "ref", run);
+}
+
 /// checkpoint.json's /checksum as pitch computes it: FNV-1a 64 (hex) of the compact dump
 /// without /checksum. Lets a test forge a "consistent" hostile checkpoint.
 std::string checksum_of(nlohmann::json j) {

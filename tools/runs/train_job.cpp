@@ -175,6 +175,7 @@ RunResult train_world(const worlds::World& world, const TrainJob& job) {
   // A linear trainer has no table: its experiment sets table_bytes (weights and traces).
   if (trainer->num_tables() > 0)
     result.table_bytes = std::visit([](const auto& q) { return q.memory_bytes(); }, trainer->q(0));
+  if (trainer->unit_tiles()) result.table_bytes += trainer->linear_learner().memory_bytes();
   experiment->finish(*trainer, result, dir);
   write_json(dir / "summary.json", to_json(result));
   remove_checkpoint_files(dir, false);  // the run is complete: summary.json is its mark
