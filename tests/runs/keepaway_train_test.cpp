@@ -10,6 +10,7 @@
 #include "agents/keepaway.h"
 #include "learning/weights_file.h"
 #include "tests/runs/run_test_files.h"
+#include "tests/tools/metrics_csv.h"
 #include "tools/runs/run_reader.h"
 #include "tools/runs/train_job.h"
 #include "worlds/world_loader.h"
@@ -30,22 +31,7 @@ worlds::World keepaway(int episodes, std::vector<std::string> extra = {}) {
 
 /// The values of metrics.csv column `name`.
 std::vector<double> column(const fs::path& dir, const std::string& name) {
-  std::istringstream in(slurp(dir / "metrics.csv"));
-  std::string line;
-  std::getline(in, line);
-  int index = -1, i = 0;
-  std::istringstream header(line);
-  for (std::string cell; std::getline(header, cell, ','); ++i)
-    if (cell == name) index = i;
-  EXPECT_GE(index, 0) << "no column " << name;
-  std::vector<double> out;
-  while (std::getline(in, line)) {
-    std::istringstream row(line);
-    std::string cell;
-    for (int c = 0; c <= index; ++c) std::getline(row, cell, ',');
-    out.push_back(std::stod(cell));
-  }
-  return out;
+  return pitch::testing::csv_column(slurp(dir / "metrics.csv"), name);
 }
 
 TEST(KeepawayTraining, WritesTheRunFilesWithEpisodeSecondsAndSimulatedHours) {

@@ -10,6 +10,7 @@
 #include <vector>
 
 #include "cli_runner.h"
+#include "tests/tools/metrics_csv.h"
 
 namespace pitch::testing {
 namespace {
@@ -27,22 +28,7 @@ nlohmann::json summary_of(const fs::path& run) {
 
 /// The values of metrics.csv column `name`.
 std::vector<double> column(const fs::path& run, const std::string& name) {
-  std::istringstream in(slurp(run / "metrics.csv"));
-  std::string line;
-  std::getline(in, line);
-  int index = -1, i = 0;
-  std::istringstream header(line);
-  for (std::string cell; std::getline(header, cell, ','); ++i)
-    if (cell == name) index = i;
-  EXPECT_GE(index, 0) << "no column " << name;
-  std::vector<double> out;
-  while (std::getline(in, line)) {
-    std::istringstream row(line);
-    std::string cell;
-    for (int c = 0; c <= index; ++c) std::getline(row, cell, ',');
-    out.push_back(std::stod(cell));
-  }
-  return out;
+  return pitch::testing::csv_column(slurp(run / "metrics.csv"), name);
 }
 
 /// A table file's values: the bytes after the 96-byte header, before the 8-byte checksum.
