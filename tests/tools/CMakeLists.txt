@@ -14,7 +14,7 @@ add_dependencies(resume_test pitch)
 gtest_discover_tests(resume_test PROPERTIES TIMEOUT 600)
 # Sweep, report and statistics tests (docs/sweep_and_report.md).
 add_executable(report_tests png_file_test.cpp stats_test.cpp robust_stats_test.cpp
-  comparisons_test.cpp curve_bands_test.cpp)
+  comparisons_test.cpp curve_bands_test.cpp evidence_text_test.cpp)
 target_link_libraries(report_tests PRIVATE pitch_report GTest::gtest_main)
 gtest_discover_tests(report_tests PROPERTIES TIMEOUT 120)
 add_executable(sweep_report_tests sweep_cli_test.cpp report_cli_test.cpp cli_runner.cpp)

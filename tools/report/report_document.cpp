@@ -12,6 +12,7 @@
 #include "render/render.h"
 #include "tools/report/bootstrap.h"
 #include "tools/report/comparisons.h"
+#include "tools/report/evidence_text.h"
 #include "tools/report/report_data.h"
 #include "tools/report/report_images.h"
 #include "tools/report/report_replays.h"
@@ -27,32 +28,6 @@ using namespace pitch::runs;  // NOLINT(google-build-using-namespace): the run f
 namespace {
 
 namespace fs = std::filesystem;
-
-/// Numbers as the report prints them: integers plainly, others with 4 significant digits.
-std::string num(double x) {
-  if (std::isnan(x)) return "n/a";
-  if (std::isinf(x)) return x > 0 ? "inf" : "-inf";
-  char buf[64];
-  if (std::fabs(x) < 1e9 && x == std::round(x))
-    std::snprintf(buf, sizeof buf, "%.0f", x);
-  else
-    std::snprintf(buf, sizeof buf, "%.4g", x);
-  return buf;
-}
-
-std::string pval(double p) {
-  if (std::isnan(p)) return "n/a";
-  if (p < 0.001) return "< 0.001";
-  char buf[32];
-  std::snprintf(buf, sizeof buf, "%.3f", p);
-  return buf;
-}
-
-/// "= 0.012" or "< 0.001", to follow a "p".
-std::string p_relation(double p) {
-  const std::string v = pval(p);
-  return v.rfind("<", 0) == 0 ? v : "= " + v;
-}
 
 std::string html_escape(const std::string& s) {
   std::string o;
@@ -352,13 +327,7 @@ std::string comparison_sentence(const Figure& f, const report::FactorComparison&
     t += "Evidence: **" + strength + "** for **" + (a_better ? c.level_a : c.level_b) + "**.";
   } else {
     t += "Evidence: **" + strength + "**";
-    // Power figures are about means, which the placeholders of censored runs would distort.
-    if (!f.censored && std::isfinite(c.mdd))
-      t += "; at these seeds only a difference of about " + num(c.mdd) +
-           " would be detected with 80% power";
-    if (!f.censored && std::isfinite(c.seeds_needed))
-      t +=
-          "; the observed one would need about " + num(c.seeds_needed) + " seeds per configuration";
+    t += power_note(c, f.censored);
     t += ".";
   }
   return t;
