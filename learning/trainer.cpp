@@ -206,7 +206,7 @@ FeatureEnvironment& Trainer::feature_environment() {
 EpisodeRecord Trainer::run_linear_episode() {
   LinearSarsaLambda& learner = *linear_;
   FeatureEnvironment& env = *feature_env_;
-  const bool tabular = !q_.empty();  // a tabular world through unit tiles
+  const bool tabular = unit_tiles();  // a tabular world through unit tiles
   Rng& rng = rngs_[0];
   const double epsilon = config_.epsilon.at(episode_);
   learner.set_alpha(config_.alpha.at(episode_));

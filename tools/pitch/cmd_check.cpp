@@ -94,9 +94,7 @@ void add_check(CLI::App& app, CliContext& ctx) {
   CLI::App* sub = app.add_subcommand(
       "check", "Train the checks of check files and test their expectations (exit 1 on a failure)");
   sub->add_option("checks", opt->files, "Check files (YAML)")->required();
-  sub->add_option("--jobs", opt->run.jobs, "Worker threads (default: the number of cores)")
-      ->check(kDecimal)
-      ->check(CLI::Range(1, 1024));
+  add_jobs_option(sub, opt->run.jobs);
   sub->add_option("--junit", opt->junit, "Write JUnit XML here (one test case per expectation)");
   sub->add_flag("--update-golden", opt->run.update_golden,
                 "Rewrite the golden files from today's runs (names the changed files)");

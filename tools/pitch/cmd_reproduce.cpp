@@ -108,9 +108,7 @@ void add_reproduce(CLI::App& app, CliContext& ctx) {
   sub->add_flag("--quick", opt->quick, "Fewer seeds and episodes (each sweep's quick: section)");
   sub->add_option("--out", opt->out, "Output folder (sweeps and report/)")->capture_default_str();
   sub->add_option("--sweeps", opt->sweeps, "Folder of the sweep files (default worlds/sweeps)");
-  sub->add_option("--jobs", opt->jobs, "Worker threads (default: the number of cores)")
-      ->check(kDecimal)
-      ->check(CLI::Range(1, 1024));
+  add_jobs_option(sub, opt->jobs);
   sub->add_flag("--quiet", opt->quiet, "No progress output");
   sub->callback([opt, &ctx] { run_reproduce(*opt, ctx); });
 }

@@ -45,9 +45,7 @@ void add_sweep(CLI::App& app, CliContext& ctx) {
   CLI::App* sub = app.add_subcommand(
       "sweep", "Train every (configuration, seed) job of a sweep file into one sweep directory");
   sub->add_option("sweep", opt->file, "Sweep file (YAML)")->required();
-  sub->add_option("--jobs", opt->run.jobs, "Worker threads (default: the number of cores)")
-      ->check(kDecimal)
-      ->check(CLI::Range(1, 1024));
+  add_jobs_option(sub, opt->run.jobs);
   sub->add_option("--out", opt->out, "Sweep directory (default runs/sweep-<name>)");
   sub->add_flag("--resume", opt->run.resume,
                 "Continue an interrupted sweep, skipping finished jobs");

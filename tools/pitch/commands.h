@@ -31,6 +31,13 @@ inline const CLI::Validator kDecimal(
     },
     "INT");
 
+/// `--jobs N` (1 to 1024 worker threads) of the commands that run many trainings.
+inline CLI::Option* add_jobs_option(CLI::App* sub, int& jobs) {
+  return sub->add_option("--jobs", jobs, "Worker threads (default: the number of cores)")
+      ->check(kDecimal)
+      ->check(CLI::Range(1, 1024));
+}
+
 /// What every subcommand shares: the exit code it sets and the command line it records.
 struct CliContext {
   int exit_code = 0;

@@ -76,11 +76,9 @@ std::string get_string(const nlohmann::json& j, const char* key, std::size_t max
 std::uint64_t parse_hex64(const nlohmann::json& v, const fs::path& path, const std::string& at) {
   if (!v.is_string()) bad(path, at, "must be a string of 16 hex digits");
   const std::string& s = v.get_ref<const std::string&>();
-  std::uint64_t x = 0;
-  const auto [ptr, ec] = std::from_chars(s.data(), s.data() + s.size(), x, 16);
-  if (s.size() != 16 || ec != std::errc() || ptr != s.data() + s.size())
-    bad(path, at, "'" + s.substr(0, 40) + "' is not 16 hex digits");
-  return x;
+  const std::optional<std::uint64_t> x = runs::parse_hex64(s);
+  if (!x) bad(path, at, "'" + s.substr(0, 40) + "' is not 16 hex digits");
+  return *x;
 }
 
 /// "q3" -> 3 for roles q<i> / v<i>; -1 otherwise.

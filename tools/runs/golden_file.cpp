@@ -26,21 +26,6 @@ std::string fixed4(double x) {
   return std::string(buf) == "-0.0000" ? "0.0000" : buf;
 }
 
-template <class T>
-bool parse_whole(const std::string& text, T& out) {
-  const char* end = text.data() + text.size();
-  const auto [ptr, ec] = std::from_chars(text.data(), end, out);
-  return !text.empty() && ec == std::errc() && ptr == end;
-}
-
-std::uint64_t parse_hex(const std::string& text, bool& ok) {
-  std::uint64_t v = 0;
-  const char* end = text.data() + text.size();
-  const auto [ptr, ec] = std::from_chars(text.data(), end, v, 16);
-  ok = text.size() == 16 && ec == std::errc() && ptr == end;
-  return v;
-}
-
 }  // namespace
 
 const char* golden_type_name(GoldenType type) {
@@ -117,11 +102,13 @@ Golden read_golden(const std::filesystem::path& file, GoldenType type) {
     fail("holds a golden " + t + ", not a golden " + golden_type_name(type));
   g.pitch_version = header("pitch_version");
   g.world = header("world");
-  bool ok = false;
-  g.world_hash = parse_hex(header("world_hash"), ok);
-  if (!ok) fail("world_hash: expected 16 hex digits");
-  g.run_hash = parse_hex(header("run_hash"), ok);
-  if (!ok) fail("run_hash: expected 16 hex digits");
+  const auto hash = [&](const std::string& key) {
+    const std::optional<std::uint64_t> h = parse_hex64(header(key));
+    if (!h) fail(key + ": expected 16 hex digits");
+    return h.value_or(0);
+  };
+  g.world_hash = hash("world_hash");
+  g.run_hash = hash("run_hash");
   g.seed = count("seed");
   g.source = header("source");
   auto row = [&](std::uint64_t i, std::uint64_t n) {

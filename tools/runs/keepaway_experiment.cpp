@@ -4,7 +4,6 @@
 // benchmark policies (random, always hold, hand-coded) play the same evaluation kick-offs.
 // Checkpoints hold the weights (runs/checkpoint.h) and the simulated play so far.
 #include <bit>
-#include <charconv>
 #include <cmath>
 
 #include "agents/keepaway.h"
@@ -88,12 +87,10 @@ class KeepawayExperiment : public Experiment {
 
   void restore_state(const nlohmann::json& state) override {
     try {
-      const std::string bits = state.at("seconds_bits").get<std::string>();
-      std::uint64_t v = 0;
-      const auto [ptr, ec] = std::from_chars(bits.data(), bits.data() + bits.size(), v, 16);
-      const double seconds = std::bit_cast<double>(v);
-      if (bits.size() != 16 || ec != std::errc() || ptr != bits.data() + bits.size() ||
-          !std::isfinite(seconds) || seconds < 0)
+      const std::optional<std::uint64_t> bits =
+          parse_hex64(state.at("seconds_bits").get<std::string>());
+      const double seconds = std::bit_cast<double>(bits.value_or(0));
+      if (!bits || !std::isfinite(seconds) || seconds < 0)
         throw InputError(
             "keepaway checkpoint state: seconds_bits: expected 16 hex digits of a "
             "finite, non-negative double");

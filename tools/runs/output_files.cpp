@@ -186,6 +186,14 @@ std::string format_double(double x) {
   return ec == std::errc() ? std::string(buf, ptr) : std::string("nan");
 }
 
+std::optional<std::uint64_t> parse_hex64(std::string_view text) {
+  std::uint64_t x = 0;
+  const char* end = text.data() + text.size();
+  const auto [ptr, ec] = std::from_chars(text.data(), end, x, 16);
+  if (text.size() != 16 || ec != std::errc() || ptr != end) return std::nullopt;
+  return x;
+}
+
 std::string hex64(std::uint64_t x) {
   char buf[17];
   std::snprintf(buf, sizeof buf, "%016llx", static_cast<unsigned long long>(x));

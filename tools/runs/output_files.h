@@ -4,8 +4,10 @@
 // half-written file behind and never deletes a file of the user's.
 #pragma once
 
+#include <charconv>
 #include <cstdint>
 #include <filesystem>
+#include <optional>
 #include <string>
 #include <string_view>
 
@@ -74,5 +76,17 @@ std::string format_double(double x);
 
 /// A 64-bit value as 16 hex digits.
 std::string hex64(std::uint64_t x);
+
+/// The inverse of hex64: exactly 16 hex digits, else nullopt.
+std::optional<std::uint64_t> parse_hex64(std::string_view text);
+
+/// Whether `text` is a whole number of type T in plain digits and nothing else (std::from_chars
+/// over the whole text; no sign for unsigned T, no spaces); the value into `out`.
+template <class T>
+bool parse_whole(std::string_view text, T& out) {
+  const char* end = text.data() + text.size();
+  const auto [ptr, ec] = std::from_chars(text.data(), end, out);
+  return !text.empty() && ec == std::errc() && ptr == end;
+}
 
 }  // namespace pitch::runs

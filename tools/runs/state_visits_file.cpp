@@ -13,12 +13,6 @@ constexpr const char* kHeader = "state,visits";
 /// A table of 2^32 states has at most that many rows of about 20 bytes.
 constexpr std::uint64_t kMaxBytes = std::uint64_t{1} << 36;
 
-bool parse_u64(const std::string& text, std::uint64_t& out) {
-  const char* end = text.data() + text.size();
-  const auto [ptr, ec] = std::from_chars(text.data(), end, out);
-  return !text.empty() && ec == std::errc() && ptr == end;
-}
-
 }  // namespace
 
 std::string state_visits_name(const std::string& table_name) {
@@ -57,8 +51,8 @@ std::map<std::uint64_t, std::uint64_t> read_state_visits(const std::filesystem::
     }
     const std::size_t comma = line.find(',');
     std::uint64_t state = 0, n = 0;
-    if (comma == std::string::npos || !parse_u64(line.substr(0, comma), state) ||
-        !parse_u64(line.substr(comma + 1), n))
+    if (comma == std::string::npos || !parse_whole(line.substr(0, comma), state) ||
+        !parse_whole(line.substr(comma + 1), n))
       bad("expected 'state,visits' (two unsigned integers), got '" + line + "'");
     if (state >= states)
       bad("state " + std::to_string(state) + " outside the table's " + std::to_string(states) +
