@@ -1,7 +1,7 @@
 # One test executable per module; tests/<module>/ mirrors <module>/.
 # PITCH_SOURCE_DIR lets tests find the shipped worlds and tests/golden.
 add_compile_definitions(PITCH_SOURCE_DIR="${CMAKE_SOURCE_DIR}")
-foreach(module learning sim render agents worlds runs tools)
+foreach(module learning sim render agents worlds runs stats report check cli)
   if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/${module}/CMakeLists.txt)
     add_subdirectory(${module})
   endif()
@@ -21,3 +21,10 @@ if(PITCH_BUILD_PYTHON)
 endif()
 # replay.html and report.html in headless Chromium (tests/browser/README.md).
 add_subdirectory(browser)
+# The include rules of docs/architecture.md, derived from the sources and the CMake links.
+find_package(Python3 COMPONENTS Interpreter)
+if(Python3_Interpreter_FOUND)
+  add_test(NAME include_rules COMMAND ${Python3_EXECUTABLE}
+                                      ${CMAKE_CURRENT_SOURCE_DIR}/layers/include_rules.py
+                                      ${CMAKE_SOURCE_DIR})
+endif()

@@ -1,7 +1,9 @@
-# The run engine and report libraries, the `pitch` command line, the Python module and the
+# The run engine, statistics, report and check libraries, the `pitch` command line, the Python module and the
 # `pitch-bench` benchmark program.
 add_subdirectory(runs)
+add_subdirectory(stats)
 add_subdirectory(report)
+add_subdirectory(check)
 add_subdirectory(pitch)
 if(PITCH_BUILD_PYTHON)
   add_subdirectory(python)

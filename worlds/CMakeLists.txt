@@ -21,4 +21,4 @@ add_library(pitch::worlds ALIAS pitch_worlds)
 target_include_directories(pitch_worlds PUBLIC ${CMAKE_SOURCE_DIR})
 # pitch_agents: the load-time checks use the environments' own geometry (agents/area_grid.h) and
 # validators, so that the loader refuses exactly what they would refuse at train time.
-target_link_libraries(pitch_worlds PUBLIC pitch_learning PRIVATE pitch_agents yaml-cpp)
+target_link_libraries(pitch_worlds PUBLIC pitch_learning pitch_agents PRIVATE yaml-cpp)

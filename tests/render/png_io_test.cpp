@@ -1,4 +1,4 @@
-// Tests of PNG encoding and reading (render writes no files; tests/tools/png_file_test.cpp
+// Tests of PNG encoding and reading (render writes no files; tests/cli/png_file_test.cpp
 // covers the PNG files pitch writes).
 #include "render/png_io.h"
 

@@ -1,7 +1,7 @@
 # In-process tests of pitch::runs (no binary spawned): training jobs of every experiment kind,
 # checkpoints, stop requests and resume, key use, typed results, simulation.
 add_executable(pitch_runs_tests train_job_test.cpp results_test.cpp simulate_test.cpp
-  key_effect_test.cpp path_compare_test.cpp sweeps_locally_test.cpp keepaway_train_test.cpp
+  key_effect_test.cpp sweeps_locally_test.cpp keepaway_train_test.cpp
   unit_tiles_train_test.cpp)
 target_link_libraries(pitch_runs_tests PRIVATE pitch::runs GTest::gtest_main)
 target_include_directories(pitch_runs_tests PRIVATE ${CMAKE_SOURCE_DIR})

@@ -10,7 +10,7 @@
 #include "agents/keepaway.h"
 #include "learning/weights_file.h"
 #include "tests/runs/run_test_files.h"
-#include "tests/tools/metrics_csv.h"
+#include "tests/cli/metrics_csv.h"
 #include "tools/runs/run_reader.h"
 #include "tools/runs/train_job.h"
 #include "worlds/world_loader.h"

@@ -14,7 +14,7 @@
 #include "learning/tabular_features.h"
 #include "tests/runs/run_test_files.h"
 #include "tools/runs/experiment.h"
-#include "tools/runs/table_policy.h"
+#include "tools/check/table_policy.h"
 #include "tools/runs/train_job.h"
 #include "worlds/learner_config.h"
 #include "worlds/world_loader.h"

@@ -83,7 +83,7 @@ TEST(KeepawayWorld, RefusesWhatDoesNotFitWithItsLocation) {
 TEST(KeepawayWorld, SarsaLambdaAndLambdaOnlyWhereTheyApply) {
   const std::string windy = std::string(PITCH_SOURCE_DIR) + "/worlds/gridworld/windy.yaml";
   const std::string shoot = std::string(PITCH_SOURCE_DIR) + "/worlds/shoot_vs_keeper.yaml";
-  // The gridworlds and ball finding learn it over unit tiles (tests/tools/sarsa_lambda_cli_test).
+  // The gridworlds and ball finding learn it over unit tiles (tests/cli/sarsa_lambda_cli_test).
   EXPECT_EQ(load_world(windy, {"learning.algo=sarsa-lambda"}).learning.algo,
             learning::Algorithm::SarsaLambda);
   try {

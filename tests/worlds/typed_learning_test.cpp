@@ -46,7 +46,7 @@ TEST(TypedLearning, EveryAlgorithmSpellingLoadsAsItsEnum) {
     EXPECT_EQ(learning::algorithm_from_string(name), algo);
   }
   // sarsa-lambda (the linear learner) loads in keepaway (real-valued state) and, over unit
-  // tiles, in the gridworlds and ball finding (tests/tools/sarsa_lambda_cli_test.cpp).
+  // tiles, in the gridworlds and ball finding (tests/cli/sarsa_lambda_cli_test.cpp).
   const World k = load_world(kSource + "/worlds/keepaway_3v2.yaml", {"learning.algo=sarsa-lambda"});
   EXPECT_EQ(k.learning.algo, Algorithm::SarsaLambda);
   EXPECT_EQ(to_learner_config(k.learning).algo, Algorithm::SarsaLambda);

@@ -17,7 +17,7 @@ target_link_libraries(fuzz_checkpoint PRIVATE pitch_runs)
 # The report's readers without its renderer (no OSMesa in the sanitizer build).
 foreach(target fuzz_summary fuzz_metrics)
   target_sources(${target} PRIVATE ${CMAKE_SOURCE_DIR}/tools/report/report_data.cpp
-                                   ${CMAKE_SOURCE_DIR}/tools/report/stats.cpp)
+                                   ${CMAKE_SOURCE_DIR}/tools/stats/stats.cpp)
   target_link_libraries(${target} PRIVATE pitch_runs Boost::headers)
 endforeach()
 

@@ -11,7 +11,7 @@
 
 #include "tools/fuzz/fuzz_common.h"
 #include "tools/report/report_data.h"
-#include "tools/report/stats.h"
+#include "tools/stats/stats.h"
 #include "tools/runs/errors.h"
 #include "worlds/config_error.h"
 

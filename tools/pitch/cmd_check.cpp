@@ -11,8 +11,8 @@
 
 #include "tools/pitch/cli_error.h"
 #include "tools/pitch/commands.h"
-#include "tools/report/check_run.h"
-#include "tools/report/junit.h"
+#include "tools/check/check_run.h"
+#include "tools/check/junit.h"
 #include "tools/runs/output_files.h"
 #include "worlds/check_loader.h"
 

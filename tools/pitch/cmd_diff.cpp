@@ -4,7 +4,7 @@
 
 #include "tools/pitch/cli_error.h"
 #include "tools/pitch/commands.h"
-#include "tools/report/run_diff.h"
+#include "tools/check/run_diff.h"
 
 namespace pitch::cli {
 

@@ -26,7 +26,7 @@ set_target_properties(pitch_python PROPERTIES
   LIBRARY_OUTPUT_DIRECTORY ${CMAKE_CURRENT_BINARY_DIR}/pitch
   POSITION_INDEPENDENT_CODE ON)
 target_include_directories(pitch_python PRIVATE ${CMAKE_SOURCE_DIR})
-target_link_libraries(pitch_python PRIVATE pitch_runs pitch_report pitch_render)
+target_link_libraries(pitch_python PRIVATE pitch_runs pitch_report pitch_check pitch_render)
 
 # The package's Python files beside the extension (configure_file: re-copied when they change).
 foreach(f __init__.py spaces.py envs.py parallel.py registration.py tables.py)

@@ -1,12 +1,9 @@
-# pitch::report: statistics (Boost.Math distributions), report data and documents, and the
-# images of runs (trajectories, team renders, plots) drawn with pitch::render.
+# pitch::report: the decision report (report data, document, images), the images of runs
+# (trajectories, team renders, plots) drawn with pitch::render, and the browser replays
+# (tools/report/README.md). Statistics come from pitch::stats.
 include(${CMAKE_CURRENT_SOURCE_DIR}/embed_replay_assets.cmake)
 pitch_embed_replay_assets(${CMAKE_CURRENT_BINARY_DIR}/replay_assets.cpp)
 add_library(pitch_report STATIC
-  stats.cpp
-  bootstrap.cpp
-  survival.cpp
-  comparisons.cpp
   report_data.cpp
   png_file.cpp
   report_images.cpp
@@ -18,12 +15,7 @@ add_library(pitch_report STATIC
   replay_data.cpp
   replay_html.cpp
   report_replays.cpp
-  path_overlay.cpp
-  greedy_policy.cpp
-  check_run.cpp
-  junit.cpp
-  run_diff.cpp
   ${CMAKE_CURRENT_BINARY_DIR}/replay_assets.cpp)
 add_library(pitch::report ALIAS pitch_report)
 target_include_directories(pitch_report PUBLIC ${CMAKE_SOURCE_DIR})
-target_link_libraries(pitch_report PUBLIC pitch_runs pitch_render Boost::headers)
+target_link_libraries(pitch_report PUBLIC pitch_runs pitch_stats pitch_render)

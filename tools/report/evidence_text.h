@@ -5,7 +5,7 @@
 
 #include <string>
 
-#include "tools/report/comparisons.h"
+#include "tools/stats/comparisons.h"
 
 namespace pitch::report {
 

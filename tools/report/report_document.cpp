@@ -10,14 +10,14 @@
 #include <sstream>
 
 #include "render/render.h"
-#include "tools/report/bootstrap.h"
-#include "tools/report/comparisons.h"
+#include "tools/stats/bootstrap.h"
+#include "tools/stats/comparisons.h"
 #include "tools/report/evidence_text.h"
 #include "tools/report/report_data.h"
 #include "tools/report/report_images.h"
 #include "tools/report/report_replays.h"
-#include "tools/report/stats.h"
-#include "tools/report/survival.h"
+#include "tools/stats/stats.h"
+#include "tools/stats/survival.h"
 #include "tools/runs/errors.h"
 #include "tools/runs/output_files.h"
 #include "tools/runs/run_files.h"

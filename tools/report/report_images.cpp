@@ -9,15 +9,14 @@
 #include "learning/rng.h"
 #include "learning/table_file.h"
 #include "render/render.h"
-#include "tools/report/bootstrap.h"
-#include "tools/report/greedy_policy.h"
 #include "tools/report/png_file.h"
 #include "tools/report/run_render.h"
-#include "tools/report/stats.h"
 #include "tools/runs/errors.h"
 #include "tools/runs/kinds.h"
 #include "tools/runs/output_files.h"
 #include "tools/runs/trajectory_file.h"
+#include "tools/stats/bootstrap.h"
+#include "tools/stats/stats.h"
 
 namespace pitch::report {
 
@@ -321,7 +320,7 @@ bool draw_visit_heat_map(render::Renderer& r, const ReportConfig& config, const 
   std::uint64_t decisions = 0;
   std::size_t seeds = 0;
   for (const ReportRun* run : config.runs) {
-    const auto counts = run_state_visits(run->files);
+    const auto counts = runs::run_state_visits(run->files);
     if (counts.empty()) continue;
     ++seeds;
     for (const auto& [state, n] : counts) {

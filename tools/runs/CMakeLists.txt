@@ -20,9 +20,6 @@ add_library(pitch_runs STATIC
   simulate.cpp
   sweep_cluster.cpp
   sweep_run.cpp
-  path_compare.cpp
-  golden_file.cpp
-  table_policy.cpp
   state_visits_file.cpp)
 add_library(pitch::runs ALIAS pitch_runs)
 target_include_directories(pitch_runs PUBLIC ${CMAKE_SOURCE_DIR})

@@ -8,6 +8,7 @@
 #include "tools/runs/errors.h"
 #include "tools/runs/experiment.h"
 #include "tools/runs/output_files.h"
+#include "tools/runs/state_visits_file.h"
 #include "worlds/world_loader.h"
 
 namespace pitch::runs {
@@ -210,6 +211,12 @@ MetricsColumns read_metrics(const fs::path& path) {
     }
   }
   return m;
+}
+
+std::map<std::uint64_t, std::uint64_t> run_state_visits(const RunFiles& run) {
+  const fs::path file = run.dir / state_visits_name("q.qtable");
+  if (!fs::exists(file)) return {};
+  return read_state_visits(file, run.result.states);
 }
 
 }  // namespace pitch::runs

@@ -56,4 +56,8 @@ MetricsColumns read_metrics(const std::filesystem::path& path);
 nlohmann::json read_json(const std::filesystem::path& path,
                          std::uint64_t max_bytes = std::uint64_t{64} << 20);
 
+/// Decisions a run made in each state of its q.qtable (its q.visits.csv, read_state_visits);
+/// empty when the run has none (a run of a pitch before it was written).
+std::map<std::uint64_t, std::uint64_t> run_state_visits(const RunFiles& run);
+
 }  // namespace pitch::runs

@@ -1,0 +1,11 @@
+# `pitch check` and `pitch diff` (docs/checks.md).
+add_executable(check_cli_test check_cli_test.cpp ${CMAKE_SOURCE_DIR}/tests/cli/cli_runner.cpp)
+target_link_libraries(check_cli_test PRIVATE GTest::gtest_main nlohmann_json::nlohmann_json)
+target_include_directories(check_cli_test PRIVATE ${CMAKE_SOURCE_DIR})
+target_compile_definitions(check_cli_test PRIVATE PITCH_BINARY="$<TARGET_FILE:pitch>")
+add_dependencies(check_cli_test pitch)
+gtest_discover_tests(check_cli_test PROPERTIES TIMEOUT 300)
+# Golden files and path comparison in-process (first divergence, edit and Frechet distances).
+add_executable(pitch_check_tests path_compare_test.cpp)
+target_link_libraries(pitch_check_tests PRIVATE pitch::check GTest::gtest_main)
+gtest_discover_tests(pitch_check_tests PROPERTIES TIMEOUT 120)

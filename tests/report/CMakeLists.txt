@@ -1,0 +1,12 @@
+# pitch::report in-process: the PNG writer, curve bands, evidence text.
+add_executable(report_tests png_file_test.cpp curve_bands_test.cpp evidence_text_test.cpp)
+target_link_libraries(report_tests PRIVATE pitch_report GTest::gtest_main)
+gtest_discover_tests(report_tests PROPERTIES TIMEOUT 120)
+# `pitch report` through the binary (docs/sweep_and_report.md).
+add_executable(report_cli_tests report_cli_test.cpp ${CMAKE_SOURCE_DIR}/tests/cli/cli_runner.cpp)
+target_link_libraries(report_cli_tests PRIVATE pitch_render GTest::gtest_main
+                                               nlohmann_json::nlohmann_json)
+target_include_directories(report_cli_tests PRIVATE ${CMAKE_SOURCE_DIR})
+target_compile_definitions(report_cli_tests PRIVATE PITCH_BINARY="$<TARGET_FILE:pitch>")
+add_dependencies(report_cli_tests pitch)
+gtest_discover_tests(report_cli_tests PROPERTIES TIMEOUT 120)

@@ -1,0 +1,336 @@
+// `pitch report`: every section, valid non-blank images, numbers equal to the runs' own.
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <fstream>
+#include <map>
+#include <set>
+
+#include <nlohmann/json.hpp>
+
+#include "render/png_io.h"
+#include "tests/cli/cli_runner.h"
+
+namespace pitch::testing {
+namespace {
+
+namespace fs = std::filesystem;
+
+class ReportCli : public ::testing::Test {
+ protected:
+  static void SetUpTestSuite() {
+    tmp_ = new TempDir("report_cli");
+    std::ofstream(tmp_->path() / "s.yaml")
+        << "name: r\nworld: " PITCH_SOURCE_DIR
+           "/worlds/ball_finding_402.yaml\n"
+           "set: {training.episodes: 12, learning.table: sparse}\n"
+           "vary:\n  algo:\n    key: learning.algo\n    values: [sarsa, optimized-sarsa]\n"
+           "  areas:\n    values:\n      \"402\": {experiment.grid.cols: 20}\n"
+           "      \"100\": {experiment.grid.cols: 10, experiment.grid.rows: 10}\n"
+           "seeds: [1, 2, 3]\n";
+    sweep_ = run_pitch("sweep " + (tmp_->path() / "s.yaml").string() + " --quiet --out " +
+                       (tmp_->path() / "sweep").string());
+    report_ = run_pitch("report " + (tmp_->path() / "sweep").string() + " --quiet --out " +
+                        (tmp_->path() / "report").string());
+  }
+  static void TearDownTestSuite() { delete tmp_; }
+  static fs::path dir() { return tmp_->path() / "report"; }
+  static inline TempDir* tmp_ = nullptr;
+  static inline CommandResult sweep_, report_;
+};
+
+TEST_F(ReportCli, HasEverySection) {
+  ASSERT_EQ(sweep_.exit_code, 0) << sweep_.err;
+  ASSERT_EQ(report_.exit_code, 0) << report_.err;
+  const std::string md = slurp(dir() / "report.md");
+  const std::string html = slurp(dir() / "report.html");
+  for (const char* s : {"# pitch decision report",
+                        "## Experiment: ball_finding",
+                        "### Learning curves",
+                        "### Performance profiles",
+                        "performance profile of converged_episode",
+                        "performance profile of decisions_to_convergence",
+                        "### Comparison",
+                        "### Comparisons, one factor at a time",
+                        "### Trajectories, policy maps",
+                        "### Recommendation",
+                        "## Runs",
+                        "P(A better)",
+                        "p (test)",
+                        "Wilcoxon signed-rank",
+                        "Holm p",
+                        "min. detectable diff.",
+                        "IQM",
+                        "bootstrap",
+                        "Kaplan-Meier",
+                        "fastest convergence, per episode",
+                        "fastest convergence, per environment step",
+                        "best final figure, after equal episodes (not equal data)",
+                        "Budgets differ",
+                        "Evidence:"})
+    EXPECT_NE(md.find(s), std::string::npos) << s;
+  for (const char* s : {"<h3>Recommendation</h3>", "data:image/png;base64,", "<table>"})
+    EXPECT_NE(html.find(s), std::string::npos) << s;
+  EXPECT_EQ(html.find("src=\"images/"), std::string::npos) << "images are embedded";
+  // Every run finds the ball in every episode: a constant series is a sentence, not a plot.
+  EXPECT_NE(md.find("success: every episode of every run gives 1 (not drawn)."), std::string::npos);
+  EXPECT_EQ(md.find("curve_success.png"), std::string::npos);
+  // Optimized SARSA spends K = 4 copies of every episode: the curves are drawn per environment
+  // step too.
+  for (const char* s : {"curve_steps.png", "curve_steps_per_env_step.png", "policy_map.png",
+                        "_visits.png", "episodes_overlay.png"})
+    EXPECT_NE(md.find(s), std::string::npos) << s;
+}
+
+TEST_F(ReportCli, EveryImageIsAValidNonBlankPng) {
+  ASSERT_EQ(report_.exit_code, 0) << report_.err;
+  int images = 0;
+  for (const auto& entry : fs::recursive_directory_iterator(dir() / "images")) {
+    if (entry.path().extension() != ".png") continue;
+    const render::Image img = render::read_png(entry.path());
+    ASSERT_GT(img.width, 100);
+    std::set<std::uint32_t> colours;
+    for (std::size_t i = 0; i + 3 < img.rgba.size() && colours.size() < 10; i += 4 * 97)
+      colours.insert(std::uint32_t(img.rgba[i]) << 16 | img.rgba[i + 1] << 8 | img.rgba[i + 2]);
+    EXPECT_GE(colours.size(), 3u) << entry.path();
+    ++images;
+  }
+  EXPECT_GE(images, 4 + 4 * 3);  // curves; per configuration trajectories, policy map, visits
+}
+
+TEST_F(ReportCli, NumbersEqualTheRunsSummaries) {
+  ASSERT_EQ(report_.exit_code, 0) << report_.err;
+  const auto report = nlohmann::json::parse(slurp(dir() / "report.json"));
+  const auto index = nlohmann::json::parse(slurp(tmp_->path() / "sweep" / "index.json"));
+  ASSERT_EQ(report["runs"].size(), 12u);
+  const std::string md = slurp(dir() / "report.md");
+  for (const auto& job : index["jobs"]) {
+    const auto summary = nlohmann::json::parse(
+        slurp(tmp_->path() / "sweep" / job["dir"].get<std::string>() / "summary.json"));
+    bool found = false;
+    for (const auto& run : report["runs"])
+      if (run["id"] == job["id"]) {
+        found = true;
+        EXPECT_EQ(run["greedy_steps"], summary["greedy_steps"]);
+        EXPECT_EQ(run["converged_episode"], summary["converged_episode"]);
+        EXPECT_EQ(run["wall_seconds"], summary["wall_seconds"]);
+      }
+    EXPECT_TRUE(found) << job["id"];
+    EXPECT_NE(md.find("| " + job["id"].get<std::string>() + " |"), std::string::npos);
+  }
+  // Each configuration's mean greedy_steps is the mean of its runs' summary values (a run
+  // whose greedy path never reaches the ball, -1, has no value to average).
+  for (const auto& c : report["experiments"][0]["configs"]) {
+    double sum = 0;
+    int n = 0, jobs = 0;
+    for (const auto& job : index["jobs"])
+      if (job["config"] == c["label"]) {
+        ++jobs;
+        if (job["summary"]["greedy_steps"].get<double>() < 0) continue;
+        sum += job["summary"]["greedy_steps"].get<double>();
+        ++n;
+      }
+    ASSERT_EQ(jobs, 3);
+    if (n == 0) continue;
+    EXPECT_DOUBLE_EQ(c["figures"]["greedy_steps"]["mean"].get<double>(), sum / n);
+  }
+}
+
+TEST_F(ReportCli, ComparesOnlyConfigurationsThatDifferInOneFactor) {
+  ASSERT_EQ(report_.exit_code, 0) << report_.err;
+  const auto report = nlohmann::json::parse(slurp(dir() / "report.json"));
+  const auto& e = report["experiments"][0];
+  std::map<std::string, nlohmann::json> values;
+  for (const auto& c : e["configs"]) values[c["label"]] = c["values"];
+  ASSERT_EQ(values.size(), 4u);  // 2 algorithms x 2 grids
+  ASSERT_FALSE(e["comparisons"].empty());
+  std::set<std::string> factors;
+  for (const auto& cmp : e["comparisons"]) {
+    const auto& a = values.at(cmp["a"]);
+    const auto& b = values.at(cmp["b"]);
+    int differ = 0;
+    for (const auto& [k, v] : a.items()) differ += b.at(k) != v;
+    EXPECT_EQ(differ, 1) << cmp.dump();
+    EXPECT_NE(a.at(cmp["factor"].get<std::string>()), b.at(cmp["factor"].get<std::string>()));
+    factors.insert(cmp["factor"]);
+    const double lo = cmp["p_improvement_ci"][0], hi = cmp["p_improvement_ci"][1];
+    EXPECT_GE(lo, 0.0);
+    EXPECT_LE(hi, 1.0);
+    EXPECT_GE(cmp["holm_p"].get<double>(), cmp["p_value"].get<double>() - 1e-12);
+    // The sweep gives every configuration the same seeds: uncensored figures pair by seed.
+    const bool censored = cmp["figure"] == "converged_episode" ||
+                          cmp["figure"] == "decisions_to_convergence" ||
+                          cmp["figure"] == "seconds_to_convergence";
+    EXPECT_EQ(cmp["paired"].get<bool>(), !censored) << cmp.dump();
+    if (cmp["paired"].get<bool>()) {
+      EXPECT_EQ(cmp["test"], "wilcoxon_signed_rank");
+      EXPECT_LE(cmp["mean_difference_ci"][0].get<double>(), cmp["mean_difference"].get<double>());
+      EXPECT_GE(cmp["mean_difference_ci"][1].get<double>(), cmp["mean_difference"].get<double>());
+    }
+  }
+  EXPECT_EQ(factors, (std::set<std::string>{"algo", "areas"}));
+  for (const auto& r : e["recommendations"]) {
+    if (r.contains("a")) {
+      EXPECT_NE(values.at(r["a"]), values.at(r["b"]));
+    }
+  }
+  // Counts stay counts: no interval of a figure reaches below zero.
+  for (const auto& c : e["configs"]) {
+    for (const auto& [name, f] : c["figures"].items()) {
+      if (f.contains("ci_low") && name != "final return") {
+        EXPECT_GE(f["ci_low"].get<double>(), 0.0) << name;
+      }
+    }
+  }
+}
+
+/// Writes `sweep_yaml` as s.yaml in `tmp`, sweeps it (2 jobs) and reports on it; report.json,
+/// or null with a test failure naming the command that failed.
+nlohmann::json sweep_and_report(const TempDir& tmp, const std::string& sweep_yaml) {
+  std::ofstream(tmp.path() / "s.yaml") << sweep_yaml;
+  const CommandResult sweep =
+      run_pitch("sweep " + (tmp.path() / "s.yaml").string() + " --quiet --jobs 2 --out " +
+                (tmp.path() / "sweep").string());
+  if (sweep.exit_code != 0) {
+    ADD_FAILURE() << "pitch sweep: " << sweep.err;
+    return nullptr;
+  }
+  const CommandResult report = run_pitch("report " + (tmp.path() / "sweep").string() +
+                                         " --quiet --out " + (tmp.path() / "report").string());
+  if (report.exit_code != 0) {
+    ADD_FAILURE() << "pitch report: " << report.err;
+    return nullptr;
+  }
+  return nlohmann::json::parse(slurp(tmp.path() / "report" / "report.json"));
+}
+
+TEST(ReportCliTd0, PredictionIsNotComparedWithControl) {
+  // A gridworld sweep over sarsa, q-learning and td0: sarsa vs q-learning is an algorithm
+  // comparison; td0 (state-value prediction) is compared with neither and the report says why.
+  TempDir tmp("report_td0");
+  const auto j =
+      sweep_and_report(tmp, "name: t\nworld: " PITCH_SOURCE_DIR
+                            "/worlds/gridworld/cliff.yaml\n"
+                            "set: {training.episodes: 30}\n"
+                            "vary:\n  algo:\n    key: learning.algo\n    values: [sarsa, "
+                            "q-learning, td0]\n"
+                            "seeds: [1, 2, 3]\n");
+  ASSERT_FALSE(j.is_null());
+  std::size_t compared = 0;
+  for (const auto& e : j["experiments"])
+    for (const auto& cmp : e["comparisons"]) {
+      ++compared;
+      EXPECT_EQ(cmp["a"].get<std::string>().find("td0"), std::string::npos) << cmp.dump();
+      EXPECT_EQ(cmp["b"].get<std::string>().find("td0"), std::string::npos) << cmp.dump();
+    }
+  EXPECT_GT(compared, 0u);  // sarsa vs q-learning still compared
+  EXPECT_NE(slurp(tmp.path() / "report" / "report.md").find("TD(0) (td0) learns state values"),
+            std::string::npos);
+}
+
+TEST(ReportCliProblems, TwoSweepsAreTwoProblems) {
+  // Two sweeps of one kind with the same factor and labels but other settings (other rewards,
+  // here the cliff's fall reward): two experiments, each configuration with its own 3 runs, and
+  // no comparison across them.
+  TempDir tmp("report_problems");
+  for (const char* name : {"a", "b"}) {
+    std::ofstream(tmp.path() / (std::string(name) + ".yaml"))
+        << "name: " << name << "\nworld: " PITCH_SOURCE_DIR "/worlds/gridworld/cliff.yaml\n"
+        << "set: {training.episodes: 20"
+        << (name[0] == 'b' ? ", experiment.rewards.cliff: -50" : "")
+        << "}\nvary:\n  algo:\n    key: learning.algo\n    values: [sarsa, q-learning]\n"
+           "seeds: [1, 2, 3]\n";
+    const CommandResult sweep =
+        run_pitch("sweep " + (tmp.path() / (std::string(name) + ".yaml")).string() +
+                  " --quiet --out " + (tmp.path() / name).string());
+    ASSERT_EQ(sweep.exit_code, 0) << sweep.err;
+  }
+  const CommandResult report =
+      run_pitch("report " + (tmp.path() / "a").string() + " " + (tmp.path() / "b").string() +
+                " --quiet --out " + (tmp.path() / "report").string());
+  ASSERT_EQ(report.exit_code, 0) << report.err;
+  const auto j = nlohmann::json::parse(slurp(tmp.path() / "report" / "report.json"));
+  ASSERT_EQ(j["experiments"].size(), 2u);
+  std::set<std::string> problems;
+  for (const auto& e : j["experiments"]) {
+    problems.insert(e["problem"].get<std::string>());
+    for (const auto& c : e["configs"]) EXPECT_EQ(c["n"].get<int>(), 3) << c.dump();
+    EXPECT_FALSE(e["comparisons"].empty());
+  }
+  EXPECT_EQ(problems, (std::set<std::string>{"a", "b"}));
+}
+
+TEST(ReportCliBaselines, FixedPoliciesAreShownNotCompared) {
+  // The shooter's random and scripted goal rates are the same for every configuration by
+  // design: the report shows them beside the learned one and compares only the learned figures.
+  TempDir tmp("report_baselines");
+  const auto j =
+      sweep_and_report(tmp, "name: b\nworld: " PITCH_SOURCE_DIR
+                            "/worlds/shoot_vs_keeper.yaml\n"
+                            "set: {training.episodes: 10, experiment.eval_episodes: 4}\n"
+                            "vary:\n  algo:\n    key: learning.algo\n    values: [sarsa, "
+                            "q-learning]\n"
+                            "seeds: [1, 2, 3]\n");
+  ASSERT_FALSE(j.is_null());
+  std::set<std::string> compared;
+  for (const auto& cmp : j["experiments"][0]["comparisons"]) compared.insert(cmp["figure"]);
+  EXPECT_TRUE(compared.count("goal_rate_greedy"));
+  EXPECT_FALSE(compared.count("goal_rate_random"));
+  EXPECT_FALSE(compared.count("goal_rate_scripted"));
+  EXPECT_TRUE(j["experiments"][0]["configs"][0]["figures"].contains("goal_rate_random"));
+}
+
+TEST(ReportCliProfiles, ThresholdShareCountsTheRunsPastIt) {
+  // Team play's goal difference has a natural threshold, 0 (the home team wins): the report
+  // quotes the share of runs above it, which must be the count of the runs' own figures.
+  TempDir tmp("report_profiles");
+  const auto j =
+      sweep_and_report(tmp, "name: p\nworld: " PITCH_SOURCE_DIR
+                            "/worlds/confrontation_2v2.yaml\n"
+                            "set: {training.episodes: 3, experiment.eval_episodes: 3}\n"
+                            "vary:\n  algo:\n    key: learning.algo\n    values: [sarsa, "
+                            "optimized-sarsa]\n"
+                            "seeds: [1, 2, 3, 4]\n");
+  ASSERT_FALSE(j.is_null());
+  const auto& e = j["experiments"][0];
+  ASSERT_TRUE(e["profiles"].contains("goal_difference")) << e["profiles"].dump();
+  std::map<std::string, std::pair<int, int>> above;  // config -> (runs above 0, runs)
+  for (const auto& run : j["runs"]) {
+    const auto summary =
+        nlohmann::json::parse(slurp(fs::path(run["dir"].get<std::string>()) / "summary.json"));
+    auto& [k, n] = above[run["config"].get<std::string>()];
+    k += summary["goal_difference"].get<double>() > 0.0;
+    ++n;
+  }
+  ASSERT_EQ(above.size(), 2u);
+  for (const auto& [config, kn] : above) {
+    const auto& p = e["profiles"]["goal_difference"][config];
+    EXPECT_DOUBLE_EQ(p["share"].get<double>(), double(kn.first) / kn.second) << config;
+    EXPECT_EQ(p["threshold"].get<double>(), 0.0);
+    EXPECT_LE(p["ci"][0].get<double>(), p["share"].get<double>());
+    EXPECT_GE(p["ci"][1].get<double>(), p["share"].get<double>());
+    EXPECT_GE(p["ci"][0].get<double>(), 0.0);
+    EXPECT_LE(p["ci"][1].get<double>(), 1.0);
+  }
+  EXPECT_NE(
+      slurp(tmp.path() / "report" / "report.md").find("Share of runs with goal_difference above 0"),
+      std::string::npos);
+}
+
+TEST(ReportCliErrors, BadInputsAreOneLineExitTwo) {
+  TempDir tmp("report_bad");
+  fs::create_directories(tmp.path() / "empty");
+  CommandResult r = run_pitch("report " + (tmp.path() / "empty").string() + " --out " +
+                              (tmp.path() / "o").string());
+  EXPECT_EQ(r.exit_code, 2);
+  EXPECT_NE(r.err.find("not a run directory"), std::string::npos) << r.err;
+  std::ofstream(tmp.path() / "empty" / "index.json") << "{not json";
+  r = run_pitch("report " + (tmp.path() / "empty").string() + " --out " +
+                (tmp.path() / "o").string());
+  EXPECT_EQ(r.exit_code, 2) << r.err;
+  EXPECT_NE(r.err.find("index.json"), std::string::npos) << r.err;
+  EXPECT_EQ(std::count(r.err.begin(), r.err.end(), '\n'), 1) << r.err;
+}
+
+}  // namespace
+}  // namespace pitch::testing

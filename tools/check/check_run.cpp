@@ -1,0 +1,609 @@
+#include "tools/check/check_run.h"
+
+#include <chrono>
+#include <cmath>
+#include <map>
+#include <mutex>
+#include <optional>
+#include <set>
+#include <sstream>
+#include <tuple>
+
+#include "tools/check/golden_file.h"
+#include "tools/check/greedy_policy.h"
+#include "tools/check/path_compare.h"
+#include "tools/check/path_overlay.h"
+#include "tools/check/table_policy.h"
+#include "tools/report/replay_html.h"
+#include "tools/runs/errors.h"
+#include "tools/runs/kinds.h"
+#include "tools/runs/output_files.h"
+#include "tools/runs/run_reader.h"
+#include "tools/runs/sweep_run.h"
+#include "tools/runs/trajectory_file.h"
+#include "tools/stats/stats.h"
+#include "worlds/world_loader.h"
+
+namespace pitch::report {
+namespace {
+
+namespace fs = std::filesystem;
+using runs::format_double;
+using worlds::AcrossSeeds;
+using worlds::Comparison;
+using worlds::ExpectKind;
+using worlds::ExperimentKind;
+
+/// The world of one seed of a check, as its job trains it.
+worlds::World world_of(const worlds::Check& c, std::uint64_t seed) {
+  for (const runs::SweepJob& job : runs::plan_jobs(c.sweep))
+    if (job.seed == seed) return worlds::load_world(c.sweep.world, job.overrides);
+  throw std::logic_error("seed not in the check");
+}
+
+/// The world a check names for one seed, without the check's `set`: what a golden is of.
+std::uint64_t world_file_hash(const worlds::Check& c, std::uint64_t seed) {
+  return worlds::load_world(c.sweep.world, {"seed=" + std::to_string(seed)}).content_hash;
+}
+
+/// The scalar figures summary.json holds for runs of `kind` (numbers, booleans, null).
+std::set<std::string> figure_names(ExperimentKind kind) {
+  runs::RunResult r;
+  switch (kind) {
+    case ExperimentKind::kGridworld:
+      r.kind = runs::GridworldResult{};
+      break;
+    case ExperimentKind::kBallFinding: {
+      runs::BallFindingResult b;
+      b.converged_episode = 1;
+      r.kind = b;
+      break;
+    }
+    case ExperimentKind::kShoot:
+      r.kind = runs::ShootResult{};
+      break;
+    case ExperimentKind::kConfrontation: {
+      runs::ConfrontationResult t;
+      t.final_figures = t.random_figures = t.scripted_figures = runs::TeamFigures{};
+      r.kind = t;
+      break;
+    }
+    case ExperimentKind::kKeepaway:
+      r.kind = runs::KeepawayResult{};
+      break;
+    case ExperimentKind::kNone:
+      return {};
+  }
+  std::set<std::string> names;
+  const nlohmann::json summary = runs::to_json(r);  // bound: items() of a temporary dangles
+  for (const auto& [k, v] : summary.items())
+    if (v.is_number() || v.is_boolean() || v.is_null()) names.insert(k);
+  return names;
+}
+
+std::string list_names(const std::set<std::string>& names) {
+  std::string out;
+  for (const auto& n : names) out += (out.empty() ? "" : ", ") + n;
+  return out;
+}
+
+runs::GoldenType golden_type(ExpectKind kind) {
+  return kind == ExpectKind::kGoldenPath         ? runs::GoldenType::kPath
+         : kind == ExpectKind::kGoldenTrajectory ? runs::GoldenType::kTrajectory
+                                                 : runs::GoldenType::kTable;
+}
+
+bool is_golden(ExpectKind kind) {
+  return kind == ExpectKind::kGoldenPath || kind == ExpectKind::kGoldenTrajectory ||
+         kind == ExpectKind::kGoldenTable;
+}
+
+std::string op_text(Comparison c) {
+  return c == Comparison::kAtLeast ? ">=" : c == Comparison::kAtMost ? "<=" : "==";
+}
+
+std::string seeds_text(const worlds::Expectation& e, std::size_t n) {
+  return e.across == AcrossSeeds::kAtLeast ? " in at least " + std::to_string(e.seeds_at_least) +
+                                                 " of " + std::to_string(n) + " seeds"
+                                           : " in every seed (" + std::to_string(n) + ")";
+}
+
+std::string statement(const worlds::Expectation& e, std::size_t seeds, std::uint64_t seed) {
+  const std::string file = fs::path(worlds::golden_file_for(e, seed)).filename().string();
+  switch (e.kind) {
+    case ExpectKind::kFigure:
+      if (e.across == AcrossSeeds::kIntervalLow || e.across == AcrossSeeds::kIntervalHigh)
+        return std::string(e.across == AcrossSeeds::kIntervalLow ? "lower" : "upper") +
+               " end of the " + format_double(std::round(e.level * 1e6) / 1e4) +
+               "% interval of the mean of " + e.figure + " " + op_text(e.comparison) + " " +
+               format_double(e.bound);
+      return e.figure + " " + op_text(e.comparison) + " " +
+             (e.bound_figure.empty() ? format_double(e.bound) : e.bound_figure) +
+             seeds_text(e, seeds);
+    case ExpectKind::kConverged:
+      return "converged by episode " + std::to_string(e.episode) + seeds_text(e, seeds);
+    case ExpectKind::kGoldenPath:
+      return "greedy path equals golden " + file + " (seed " + std::to_string(seed) + ")";
+    case ExpectKind::kGoldenTrajectory:
+      return "greedy trajectory within " + format_double(e.within) + " m (Frechet) of golden " +
+             file + " (seed " + std::to_string(seed) + ")";
+    case ExpectKind::kGoldenTable:
+      return (e.max_visit_share >= 0
+                  ? "states whose greedy action differs from golden " + file + " hold at most " +
+                        format_double(e.max_visit_share) + " of the decisions"
+                  : "at most " + std::to_string(e.max_differing) +
+                        " states' greedy action differ from golden " + file) +
+             " (seed " + std::to_string(seed) + ")";
+  }
+  return "";
+}
+
+/// A figure of a finished run: booleans as 0/1; nullopt for null or the kind's "no
+/// measurement" value (greedy_steps -1).
+std::optional<double> figure_value(const runs::RunFiles& run, const std::string& name) {
+  if (!run.summary.contains(name)) return std::nullopt;
+  const auto& v = run.summary[name];
+  double x = 0.0;
+  if (v.is_boolean())
+    x = v.get<bool>() ? 1.0 : 0.0;
+  else if (v.is_number())
+    x = v.get<double>();
+  else
+    return std::nullopt;
+  const double missing = runs::missing_value(run.world.kind, name);
+  if (!std::isnan(missing) && x == missing) return std::nullopt;
+  return x;
+}
+
+bool compare(double x, Comparison c, double bound) {
+  return c == Comparison::kAtLeast  ? x >= bound
+         : c == Comparison::kAtMost ? x <= bound
+                                    : x == bound;
+}
+
+runs::Golden golden_of(runs::GoldenType type, const runs::RunFiles& run, std::uint64_t world_hash,
+                       const std::string& source) {
+  runs::Golden g;
+  g.type = type;
+  g.pitch_version = run.manifest.value("pitch_version", std::string("?"));
+  g.world = run.world.name;
+  g.world_hash = world_hash;
+  g.run_hash = run.world.content_hash;
+  g.seed = run.world.seed;
+  g.source = source;
+  switch (type) {
+    case runs::GoldenType::kPath:
+      g.path = greedy_areas(run);
+      std::tie(g.grid_cols, g.grid_rows) = area_grid_of(run.world);
+      break;
+    case runs::GoldenType::kTrajectory:
+      g.trajectory = greedy_points(run);
+      break;
+    case runs::GoldenType::kTable:
+      g.states = run.result.states;
+      g.actions = run.result.actions;
+      g.greedy_actions = run_greedy_actions(run);
+      break;
+  }
+  return g;
+}
+
+/// Refuses a golden that was not made from this world content and seed.
+void check_golden_origin(const runs::Golden& g, const fs::path& file, const worlds::Check& c,
+                         std::uint64_t seed) {
+  if (g.seed != seed)
+    throw runs::InputError(file.string() + ": a golden of seed " + std::to_string(g.seed) +
+                           ", compared in seed " + std::to_string(seed) +
+                           ": refusing to compare (name the file with {seed}, or set `seed`)");
+  const std::uint64_t hash = world_file_hash(c, seed);
+  if (g.world_hash != hash)
+    throw runs::InputError(
+        file.string() + ": made from another world content (world " + g.world + ", hash " +
+        runs::hex64(g.world_hash) + "); this check's world " + c.sweep.world + " for seed " +
+        std::to_string(seed) + " hashes to " + runs::hex64(hash) +
+        ": refusing to compare; if the world's change is intended, re-record it with pitch check "
+        "--update-golden");
+}
+
+void validate_expectation(const worlds::Check& c, const worlds::Expectation& e,
+                          const worlds::World& world, bool update_golden) {
+  const ExperimentKind kind = world.kind;
+  const std::set<std::string> names = figure_names(kind);
+  auto refuse = [&](const std::string& why) { throw worlds::ConfigError(e.mark, e.path, why); };
+  switch (e.kind) {
+    case ExpectKind::kFigure:
+      for (const std::string& f : {e.figure, e.bound_figure})
+        if (!f.empty() && !names.count(f))
+          refuse("'" + f + "' is not a figure of " + worlds::kind_name(kind) +
+                 " runs (summary.json: " + list_names(names) + ")");
+      return;
+    case ExpectKind::kConverged:
+      if (kind != ExperimentKind::kBallFinding)
+        refuse("converged_by needs a ball_finding world (converged_episode)");
+      return;
+    case ExpectKind::kGoldenPath:
+      if (kind != ExperimentKind::kBallFinding && kind != ExperimentKind::kGridworld)
+        refuse("golden_path needs a ball_finding or gridworld world (a greedy path)");
+      break;
+    case ExpectKind::kGoldenTrajectory:
+      if (kind != ExperimentKind::kBallFinding)
+        refuse("golden_trajectory needs a ball_finding world (a physical greedy trajectory)");
+      break;
+    case ExpectKind::kGoldenTable:
+      if (kind == ExperimentKind::kConfrontation || world.learning.algo == learning::Algorithm::Td0)
+        refuse("golden_table needs a world with one Q table (q.qtable): not team play or td0");
+      break;
+  }
+  if (update_golden) return;
+  for (std::uint64_t seed : e.golden_seeds) {
+    const fs::path file = worlds::golden_file_for(e, seed);
+    if (!fs::exists(file))
+      throw worlds::ConfigError(
+          e.golden_mark, e.path,
+          "no golden file " + file.string() + " (record it with pitch check --update-golden)");
+    const runs::Golden g = runs::read_golden(file, golden_type(e.kind));
+    check_golden_origin(g, file, c, seed);
+  }
+}
+
+struct RunData {
+  std::uint64_t seed = 0;
+  std::optional<runs::RunFiles> files;
+  std::string problem;
+};
+
+class CheckRunner {
+ public:
+  CheckRunner(const worlds::CheckFile& file, const worlds::Check& check, const CheckOptions& o,
+              CheckReport& report)
+      : file_(file), c_(check), o_(o), report_(report) {}
+
+  /// Decides every expectation on the check's finished sweep (`outcome` of run_sweeps_locally).
+  void decide_all(const runs::SweepOutcome& outcome) {
+    const fs::path dir = o_.out / c_.name;
+    seconds_ = outcome.wall_seconds;
+    report_.failed_jobs += outcome.failed;
+    for (const runs::SweepJob& job : runs::plan_jobs(c_.sweep)) {
+      RunData d;
+      d.seed = job.seed;
+      try {
+        d.files = runs::read_run(dir / "runs" / job.id);
+      } catch (const std::exception& e) {
+        d.problem = e.what();
+      }
+      runs_.push_back(std::move(d));
+    }
+    for (std::size_t i = 0; i < c_.expect.size(); ++i) decide(i, c_.expect[i]);
+  }
+
+ private:
+  ExpectationOutcome outcome(const worlds::Expectation& e, std::uint64_t seed) const {
+    ExpectationOutcome out;
+    out.file = file_.path;
+    out.check = c_.name;
+    out.statement = statement(e, c_.sweep.seeds.size(), seed);
+    out.seconds = seconds_;
+    return out;
+  }
+
+  const RunData& run_of(std::uint64_t seed) const {
+    for (const auto& r : runs_)
+      if (r.seed == seed) return r;
+    throw std::logic_error("no run of seed");
+  }
+
+  void decide(std::size_t index, const worlds::Expectation& e) {
+    if (is_golden(e.kind)) {
+      for (std::uint64_t seed : e.golden_seeds) {
+        ExpectationOutcome out = outcome(e, seed);
+        const RunData& run = run_of(seed);
+        if (!run.files) {
+          out.measured = "no finished run of seed " + std::to_string(seed);
+          out.details.push_back(run.problem);
+        } else if (o_.update_golden) {
+          update(e, seed, *run.files, out);
+        } else {
+          compare_golden(index, e, seed, *run.files, out);
+        }
+        report_.outcomes.push_back(std::move(out));
+      }
+      return;
+    }
+    ExpectationOutcome out = outcome(e, c_.sweep.seeds.front());
+    if (e.kind == ExpectKind::kFigure &&
+        (e.across == AcrossSeeds::kIntervalLow || e.across == AcrossSeeds::kIntervalHigh))
+      decide_interval(e, out);
+    else
+      decide_per_seed(e, out);
+    report_.outcomes.push_back(std::move(out));
+  }
+
+  void decide_per_seed(const worlds::Expectation& e, ExpectationOutcome& out) {
+    const std::size_t n = runs_.size();
+    const std::size_t need =
+        e.across == AcrossSeeds::kAtLeast ? static_cast<std::size_t>(e.seeds_at_least) : n;
+    std::size_t held = 0;
+    for (const RunData& r : runs_) {
+      const std::string seed = "seed " + std::to_string(r.seed) + ": ";
+      if (!r.files) {
+        out.details.push_back(seed + "no finished run: " + r.problem);
+        continue;
+      }
+      if (e.kind == ExpectKind::kConverged) {
+        const auto& b = std::get<runs::BallFindingResult>(r.files->result.kind);
+        if (b.converged_episode && static_cast<std::int64_t>(*b.converged_episode) <= e.episode)
+          ++held;
+        else
+          out.details.push_back(
+              seed + (b.converged_episode
+                          ? "converged at episode " + std::to_string(*b.converged_episode)
+                          : "did not converge in " + std::to_string(r.files->result.episodes) +
+                                " episodes"));
+        continue;
+      }
+      const std::optional<double> x = figure_value(*r.files, e.figure);
+      const std::optional<double> bound = e.bound_figure.empty()
+                                              ? std::optional<double>(e.bound)
+                                              : figure_value(*r.files, e.bound_figure);
+      if (!x || !bound) {
+        out.details.push_back(seed + (!x ? e.figure : e.bound_figure) + " has no measurement");
+        continue;
+      }
+      if (compare(*x, e.comparison, *bound))
+        ++held;
+      else
+        out.details.push_back(
+            seed + e.figure + " = " + format_double(*x) +
+            (e.bound_figure.empty() ? "" : ", " + e.bound_figure + " = " + format_double(*bound)));
+    }
+    out.passed = held >= need;
+    out.measured = "holds in " + std::to_string(held) + " of " + std::to_string(n) + " seeds";
+    out.bound = "at least " + std::to_string(need);
+  }
+
+  void decide_interval(const worlds::Expectation& e, ExpectationOutcome& out) {
+    std::vector<double> xs;
+    for (const RunData& r : runs_) {
+      const std::string seed = "seed " + std::to_string(r.seed) + ": ";
+      std::optional<double> x;
+      if (r.files) x = figure_value(*r.files, e.figure);
+      if (!x)
+        out.details.push_back(
+            seed + (r.files ? e.figure + " has no measurement" : "no finished run: " + r.problem));
+      else
+        xs.push_back(*x);
+    }
+    out.bound = op_text(e.comparison) + " " + format_double(e.bound);
+    if (xs.size() != runs_.size() || xs.size() < 2) {
+      out.measured = "no interval: " + std::to_string(xs.size()) + " of " +
+                     std::to_string(runs_.size()) + " seeds measured";
+      return;
+    }
+    const Interval ci = mean_ci(xs, e.level);
+    const double end = e.across == AcrossSeeds::kIntervalLow ? ci.lo : ci.hi;
+    out.passed = compare(end, e.comparison, e.bound);
+    out.measured = format_double(end) + " (mean " + format_double(mean(xs)) + ", interval [" +
+                   format_double(ci.lo) + ", " + format_double(ci.hi) + "], " +
+                   std::to_string(xs.size()) + " seeds)";
+  }
+
+  std::string source() const { return fs::path(file_.path).filename().string() + " " + c_.name; }
+
+  void update(const worlds::Expectation& e, std::uint64_t seed, const runs::RunFiles& run,
+              ExpectationOutcome& out) {
+    const fs::path file = worlds::golden_file_for(e, seed);
+    const runs::Golden g = golden_of(golden_type(e.kind), run, world_file_hash(c_, seed), source());
+    bool same = false;
+    if (fs::exists(file)) {
+      try {
+        same = runs::same_golden_content(runs::read_golden(file, g.type), g);
+      } catch (const std::exception&) {
+        same = false;  // unreadable or another type: rewritten
+      }
+    }
+    out.passed = true;
+    out.bound = "--update-golden";
+    if (same) {
+      out.measured = "golden unchanged: " + file.string();
+      return;
+    }
+    if (!file.parent_path().empty()) fs::create_directories(file.parent_path());
+    runs::write_file_atomic(file, runs::golden_text(g));
+    report_.updated_goldens.push_back(file);
+    out.measured = "golden written: " + file.string();
+  }
+
+  fs::path image_path(std::size_t index, std::uint64_t seed) const {
+    return o_.out / "images" /
+           (c_.name + "_expect" + std::to_string(index) + "_s" + std::to_string(seed) + ".png");
+  }
+
+  void compare_golden(std::size_t index, const worlds::Expectation& e, std::uint64_t seed,
+                      const runs::RunFiles& run, ExpectationOutcome& out) {
+    const fs::path file = worlds::golden_file_for(e, seed);
+    const runs::Golden g = runs::read_golden(file, golden_type(e.kind));
+    check_golden_origin(g, file, c_, seed);
+    if (g.run_hash != run.world.content_hash)
+      out.details.push_back("the check's overrides changed since the golden was made (run hash " +
+                            runs::hex64(g.run_hash) + " then, " +
+                            runs::hex64(run.world.content_hash) + " now)");
+    const std::string run_note = "run: " + run.dir.string();
+    switch (e.kind) {
+      case ExpectKind::kGoldenPath: {
+        const std::vector<std::int64_t> today = greedy_areas(run);
+        const auto [cols, rows] = area_grid_of(run.world);
+        const std::string unit = run.world.kind == ExperimentKind::kGridworld ? " cells" : " m";
+        // A format 1 golden did not record its grid: its areas are taken as today's.
+        const int g_cols = g.grid_cols ? g.grid_cols : cols,
+                  g_rows = g.grid_cols ? g.grid_rows : rows;
+        const std::vector<sim::Vec2> golden_points =
+            area_centres(run.world, g.path, g_cols, g_rows);
+        const OverlayPath golden{"golden path (" + g.pitch_version + ", " + std::to_string(g_cols) +
+                                     " x " + std::to_string(g_rows) + " grid)",
+                                 golden_points};
+        out.bound = "equal";
+        if (g_cols != cols || g_rows != rows) {
+          // The check's `set` changed the grid: area numbers of two grids name different places.
+          out.passed = false;
+          const double frechet =
+              runs::frechet_distance(golden_points, area_centres(run.world, today));
+          out.measured = "the golden numbers areas of a " + std::to_string(g_cols) + " x " +
+                         std::to_string(g_rows) + " grid, today's path a " + std::to_string(cols) +
+                         " x " + std::to_string(rows) + " grid: not compared area by area; " +
+                         "Frechet " + format_double(std::round(frechet * 1e4) / 1e4) + unit +
+                         " between their area centres";
+          draw(index, seed, run, golden, out);
+          break;
+        }
+        const std::int64_t at = runs::first_divergence(g.path, today);
+        out.passed = at < 0;
+        if (out.passed) {
+          out.measured = "equal (" + std::to_string(today.size()) + " areas)";
+          return;
+        }
+        const auto area = [](const std::vector<std::int64_t>& p, std::int64_t i) {
+          return i < static_cast<std::int64_t>(p.size()) ? std::to_string(p[i]) : "end";
+        };
+        const double frechet =
+            runs::frechet_distance(golden_points, area_centres(run.world, today));
+        out.measured = "differs at decision " + std::to_string(at) + " (golden " +
+                       area(g.path, at) + ", today " + area(today, at) + "), edit distance " +
+                       std::to_string(runs::edit_distance(g.path, today)) + " areas, Frechet " +
+                       format_double(std::round(frechet * 1e4) / 1e4) + unit;
+        draw(index, seed, run, golden, out);
+        break;
+      }
+      case ExpectKind::kGoldenTrajectory: {
+        const std::vector<sim::Vec2> today = greedy_points(run);
+        const double d = runs::frechet_distance(g.trajectory, today);
+        out.bound = "<= " + format_double(e.within) + " m";
+        out.passed = d <= e.within;
+        out.measured = "Frechet " + format_double(std::round(d * 1e4) / 1e4) + " m";
+        if (!out.passed)
+          draw(index, seed, run, {"golden trajectory (" + g.pitch_version + ")", g.trajectory},
+               out);
+        break;
+      }
+      case ExpectKind::kGoldenTable: {
+        const bool by_visits = e.max_visit_share >= 0;
+        out.bound = "<= " + (by_visits ? format_double(e.max_visit_share) + " of the decisions"
+                                       : std::to_string(e.max_differing));
+        if (g.states != run.result.states || g.actions != run.result.actions) {
+          // The check's `set` changed the table's dimensions: nothing state by state to compare.
+          out.measured = "a table of " + std::to_string(run.result.states) + " x " +
+                         std::to_string(run.result.actions) + ", the golden's is " +
+                         std::to_string(g.states) + " x " + std::to_string(g.actions);
+          break;
+        }
+        const auto diff = differing_states(g.greedy_actions, run_greedy_actions(run));
+        out.passed = static_cast<std::int64_t>(diff.size()) <= e.max_differing;
+        out.measured = std::to_string(diff.size()) + " states differ (of " +
+                       std::to_string(g.greedy_actions.size()) + " in the golden)";
+        const auto visits = runs::run_state_visits(run);
+        if (by_visits && visits.empty()) {
+          out.passed = false;
+          out.measured += "; the run has no state visits (q.visits.csv) to weigh them by";
+        } else if (!visits.empty()) {
+          // Today's decisions made in the differing states: how much of what the agent does
+          // the change touches.
+          const VisitShare share = visit_share(visits, diff);
+          if (by_visits) out.passed = share.share() <= e.max_visit_share;
+          out.measured += "; they hold " + std::to_string(share.in) + " of today's " +
+                          std::to_string(share.total) + " decisions (" +
+                          format_double(std::round(share.share() * 1e4) / 1e4) + ")";
+        }
+        if (!diff.empty()) {
+          std::string first;
+          for (std::size_t i = 0; i < diff.size() && i < 10; ++i)
+            first += (i ? ", " : "") + std::to_string(diff[i]);
+          out.details.push_back("first differing states: " + first);
+        }
+        break;
+      }
+      default:
+        break;
+    }
+    if (!out.passed) out.details.push_back(run_note);
+  }
+
+  void draw(std::size_t index, std::uint64_t seed, const runs::RunFiles& run,
+            const OverlayPath& golden, ExpectationOutcome& out) {
+    const fs::path file = image_path(index, seed);
+    const OverlayPath today{"today's greedy path", greedy_points(run)};
+    write_path_overlay(run.world, golden, today,
+                       c_.name + " seed " + std::to_string(seed) + ": golden vs today", file);
+    out.images.push_back(file);
+    // The run's recorded training episodes in the browser (docs/replays.md), beside the image.
+    fs::path replay = file;
+    replay.replace_extension(".html");
+    write_replay(run.dir, "", replay);
+    out.replays.push_back(replay);
+  }
+
+  const worlds::CheckFile& file_;
+  const worlds::Check& c_;
+  const CheckOptions& o_;
+  CheckReport& report_;
+  double seconds_ = 0.0;
+  std::vector<RunData> runs_;
+};
+
+}  // namespace
+
+void validate_checks(const std::vector<worlds::CheckFile>& files, bool update_golden) {
+  std::set<std::string> names;
+  for (const auto& f : files)
+    for (const auto& c : f.checks) {
+      if (!names.insert(c.name).second)
+        throw worlds::ConfigError(c.mark, "name",
+                                  "check '" + c.name + "' is named in two check files (each " +
+                                      "check's runs go to <out>/<name>)");
+      runs::check_sweep_names(c.sweep);
+      const worlds::World world = world_of(c, c.sweep.seeds.front());
+      if (world.kind == ExperimentKind::kNone)
+        throw worlds::ConfigError(c.mark, "world", c.sweep.world + " has no experiment to train");
+      for (const auto& e : c.expect) validate_expectation(c, e, world, update_golden);
+    }
+}
+
+CheckReport run_checks(const std::vector<worlds::CheckFile>& files, const CheckOptions& o) {
+  validate_checks(files, o.update_golden);
+  runs::prepare_output_dir(o.out, "check");
+  // One sweep per check, every job of every check on one pool of threads.
+  std::vector<std::pair<const worlds::CheckFile*, const worlds::Check*>> checks;
+  std::vector<worlds::Sweep> sweeps;
+  std::vector<runs::SweepOptions> options;
+  std::mutex log_mutex;
+  for (const auto& f : files)
+    for (const auto& c : f.checks) {
+      checks.emplace_back(&f, &c);
+      sweeps.push_back(c.sweep);
+      runs::SweepOptions so;
+      so.out = o.out / c.name;
+      so.command = o.command;
+      if (o.log)
+        so.log = [&o, &log_mutex, name = c.name](const std::string& line) {
+          std::lock_guard<std::mutex> lock(log_mutex);
+          o.log(name + ": " + line);
+        };
+      options.push_back(std::move(so));
+    }
+  CheckReport report;
+  const auto t0 = std::chrono::steady_clock::now();
+  const std::vector<runs::SweepOutcome> outcomes =
+      runs::run_sweeps_locally(sweeps, options, o.jobs);
+  for (std::size_t i = 0; i < checks.size(); ++i)
+    CheckRunner(*checks[i].first, *checks[i].second, o, report).decide_all(outcomes[i]);
+  report.wall_seconds =
+      std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+  return report;
+}
+
+std::string outcome_line(const ExpectationOutcome& o) {
+  std::string line =
+      std::string(o.passed ? "PASS " : "FAIL ") + o.check + ": " + o.statement + ": " + o.measured;
+  if (!o.bound.empty()) line += " (bound " + o.bound + ")";
+  return line;
+}
+
+}  // namespace pitch::report
