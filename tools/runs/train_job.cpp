@@ -2,6 +2,8 @@
 // `pitch sweep`). Everything is validated before the run directory is touched.
 #include "tools/runs/train_job.h"
 
+#include "learning/format_value.h"
+
 #include <chrono>
 #include <csignal>
 
@@ -131,8 +133,9 @@ RunResult train_world(const worlds::World& world, const TrainJob& job) {
     metrics.add(r);
     successes += r.success;
     if (opt.progress)
-      opt.progress(static_cast<std::int64_t>(r.episode + 1), static_cast<std::int64_t>(episodes),
-                   "steps " + std::to_string(r.steps) + " return " + format_double(r.ret));
+      opt.progress(
+          static_cast<std::int64_t>(r.episode + 1), static_cast<std::int64_t>(episodes),
+          "steps " + std::to_string(r.steps) + " return " + learning::format_figure(r.ret));
     const std::uint64_t done = trainer->episode();
     const int sig = opt.stop ? opt.stop() : 0;
     if (sig != 0 && done < episodes) {
