@@ -10,13 +10,29 @@ endforeach()
 add_subdirectory(hostile)
 # Golden-path checks through `pitch check` (tests/checks).
 add_subdirectory(checks)
-# The Python module's pytest suite (tests/python), with Debian's interpreter (docs/python.md).
+# The Python module's pytest suite (tests/python), with Debian's interpreter (docs/python.md), as
+# three tests: the module, the conformance with the real Gymnasium and PettingZoo (the user's or
+# ../shared/pydeps, found by tests/python/conftest.py), the examples' smoke runs (PyTorch).
 if(PITCH_BUILD_PYTHON)
+  set(pitch_py_conformance test_gymnasium.py test_pettingzoo.py)
+  set(pitch_py_examples test_examples.py)
+  set(pitch_py_ignore)
+  foreach(f ${pitch_py_conformance} ${pitch_py_examples})
+    list(APPEND pitch_py_ignore --ignore=${CMAKE_SOURCE_DIR}/tests/python/${f})
+  endforeach()
+  list(TRANSFORM pitch_py_conformance PREPEND ${CMAKE_SOURCE_DIR}/tests/python/)
+  list(TRANSFORM pitch_py_examples PREPEND ${CMAKE_SOURCE_DIR}/tests/python/)
   add_test(NAME python_module
-           COMMAND ${Python3_EXECUTABLE} -m pytest -q -p no:cacheprovider
+           COMMAND ${Python3_EXECUTABLE} -m pytest -q -p no:cacheprovider ${pitch_py_ignore}
                    ${CMAKE_SOURCE_DIR}/tests/python
            WORKING_DIRECTORY ${CMAKE_BINARY_DIR})
-  set_tests_properties(python_module PROPERTIES ENVIRONMENT
+  add_test(NAME python_conformance
+           COMMAND ${Python3_EXECUTABLE} -m pytest -q -p no:cacheprovider ${pitch_py_conformance}
+           WORKING_DIRECTORY ${CMAKE_BINARY_DIR})
+  add_test(NAME python_examples
+           COMMAND ${Python3_EXECUTABLE} -m pytest -q -p no:cacheprovider ${pitch_py_examples}
+           WORKING_DIRECTORY ${CMAKE_BINARY_DIR})
+  set_tests_properties(python_module python_conformance python_examples PROPERTIES ENVIRONMENT
     "PYTHONPATH=${CMAKE_BINARY_DIR}/tools/python;PITCH_BIN=$<TARGET_FILE:pitch>;PYTHONDONTWRITEBYTECODE=1")
 endif()
 # replay.html and report.html in headless Chromium (tests/browser/README.md).

@@ -12,7 +12,7 @@ packages=(
   libcli11-dev nlohmann-json3-dev libboost-math-dev
   libopenmpi-dev openmpi-bin
   clang-14 libclang-rt-14-dev clang-format
-  pybind11-dev python3-dev python3-numpy python3-pytest
+  pybind11-dev python3-dev python3-numpy python3-pytest python3-torch
   chromium nodejs
 )
 

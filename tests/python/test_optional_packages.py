@@ -1,8 +1,8 @@
-"""The branches taken when an optional package is importable, without installing it: pandas
-(Run.metrics as a DataFrame) and gymnasium (the registration of the shipped worlds), each
-tested with a minimal fake module put into sys.modules, and the paths without them."""
+"""The optional packages: pandas (Run.metrics as a DataFrame, tested with a minimal fake module
+in sys.modules: pandas is not installed here) and the path with neither gymnasium nor
+pettingzoo (pitch's own spaces and base classes). Gymnasium and PettingZoo themselves are
+tested for real (test_gymnasium.py, test_pettingzoo.py)."""
 
-import importlib
 import sys
 import types
 
@@ -47,43 +47,41 @@ def test_metrics_with_pandas_are_a_dataframe_of_the_same_columns(run, monkeypatc
         assert np.array_equal(frame.data[name], col)
 
 
-class FakeGymnasium(types.ModuleType):
-    """gymnasium.registry and gymnasium.register as pitch.registration uses them."""
+NOTHING_INSTALLED = """
+import sys
+sys.modules["gymnasium"] = None   # import gymnasium raises ImportError
+sys.modules["pettingzoo"] = None
+import numpy as np
+import pitch
+assert pitch.GYMNASIUM_IDS == [] and pitch.registration.register() == []
+assert pitch.Env.__mro__[1] is object and pitch.ParallelEnv.__mro__[1] is object
+assert pitch.Box.__module__ == "pitch.spaces"
+env = pitch.make("BallFinding402", observation="coordinates")
+assert env.observation_space == pitch.MultiDiscrete([402, 402])
+obs, info = env.reset(seed=3)
+assert obs in env.observation_space and env.np_random is not None
+cont = pitch.make("ShootVsKeeper", mode="continuous")
+obs, _ = cont.reset(seed=1)
+assert obs in cont.observation_space and cont.action_space == pitch.Box(-1, 1, (2,))
+obs, r, term, trunc, info = cont.step(cont.action_space.sample())
+venv = pitch.VectorEnv("CliffWalking", num_envs=3)
+assert venv.metadata["autoreset_mode"] is pitch.AutoresetMode.NEXT_STEP
+venv.reset(seed=0)
+venv.step(np.zeros(3, dtype=np.int64))
+par = pitch.parallel_env("Confrontation2v2")
+obs, _ = par.reset(seed=0)
+print("ok")
+"""
 
-    def __init__(self):
-        super().__init__("gymnasium")
-        self.registry = {}
-        self.calls = 0
 
-    def register(self, id, entry_point, kwargs):
-        self.calls += 1
-        self.registry[id] = (entry_point, kwargs)
+def test_nothing_installed_path():
+    """Without gymnasium and pettingzoo pitch uses its own spaces and bases, registers nothing,
+    and every environment works (a fresh interpreter: the suite's has both imported)."""
+    import os
+    import subprocess
 
-    def make(self, env_id):
-        entry_point, kwargs = self.registry[env_id]
-        module, attr = entry_point.split(":")
-        return getattr(importlib.import_module(module), attr)(**kwargs)
-
-
-def test_without_gymnasium_nothing_is_registered(monkeypatch):
-    monkeypatch.setitem(sys.modules, "gymnasium", None)
-    assert pitch.registration.register() == []
-
-
-def test_with_gymnasium_every_shipped_world_is_registered_once(monkeypatch):
-    gym = FakeGymnasium()
-    monkeypatch.setitem(sys.modules, "gymnasium", gym)
-    ids = pitch.registration.register()
-    want = [f"pitch/{n}-v0" for n in pitch.WORLDS]
-    want += [f"pitch/{n}Continuous-v0" for n in pitch.envs.CONTINUOUS_WORLDS]
-    assert ids == want and sorted(gym.registry) == sorted(want)
-    assert pitch.registration.register() == want and gym.calls == len(want)  # no re-register
-    env = gym.make("pitch/BallFinding1602-v0")
-    assert isinstance(env, pitch.Env) and env.mode == "discrete"
-    assert env.observation_space == pitch.Discrete(1602 * 1602)
-    env = gym.make("pitch/ShootVsKeeperContinuous-v0")
-    assert env.mode == "continuous" and env.observation_space.shape == (16,)
-    obs, _ = env.reset(seed=1)
-    assert env.observation_space.contains(obs)
-    cliff = gym.make("pitch/CliffWalking-v0")
-    assert cliff.kind == "gridworld"
+    env = dict(os.environ)
+    out = subprocess.run([sys.executable, "-c", NOTHING_INSTALLED], env=env, capture_output=True,
+                         text=True, timeout=120)
+    assert out.returncode == 0, out.stderr
+    assert out.stdout.strip() == "ok"

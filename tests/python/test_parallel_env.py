@@ -59,23 +59,25 @@ def check_parallel_env(env, expected_agents):
 
 
 def test_team_play_against_the_scripted_team():
-    env = pitch.parallel_env(world("confrontation_2v2.yaml"), experiment__max_decisions=12)
+    env = pitch.parallel_env(world("confrontation_2v2.yaml"), experiment__max_decisions=12,
+                             observation="index")
     check_parallel_env(env, ["home_0", "home_1"])
 
 
 def test_head_to_head_3v3():
     env = pitch.parallel_env(world("confrontation_3v3.yaml"), experiment__max_decisions=12,
+                             observation="index",
                              experiment__opponent__kind="learning")
     check_parallel_env(env, ["home_0", "home_1", "home_2", "away_0", "away_1", "away_2"])
 
 
 def test_single_agent_world_is_refused():
     with pytest.raises(pitch.ConfigError, match="pitch.make"):
-        pitch.parallel_env("BallFinding402")
+        pitch.parallel_env("BallFinding402", observation="index")
 
 
 def test_render_team_play():
-    env = pitch.parallel_env(world("confrontation_2v2.yaml"))
+    env = pitch.parallel_env(world("confrontation_2v2.yaml"), observation="index")
     env.reset(seed=2)
     first = env.render()
     assert first.shape == (560, 800, 3) and first.dtype == np.uint8 and first.std() > 0

@@ -1,13 +1,35 @@
-"""pitch's spaces behave as Gymnasium's: contains, seeded sample, seed(), shape, dtype, ==."""
+"""pitch's own spaces (used when Gymnasium is not importable) behave as Gymnasium's: contains,
+seeded sample, seed(), shape, dtype, ==. The suite runs with Gymnasium imported, so the module
+is loaded a second time here with `import gymnasium` failing."""
+
+import importlib.util
+import sys
 
 import numpy as np
 import pytest
 
-import pitch
+import pitch.spaces
+
+
+def _own_spaces():
+    names = ("gymnasium", "gymnasium.spaces")
+    saved = {n: sys.modules.get(n) for n in names}
+    sys.modules.update(dict.fromkeys(names))  # None: importing them raises ImportError
+    try:
+        spec = importlib.util.spec_from_file_location("pitch_own_spaces", pitch.spaces.__file__)
+        module = importlib.util.module_from_spec(spec)
+        spec.loader.exec_module(module)
+    finally:
+        sys.modules.update(saved)
+    assert not module.GYMNASIUM
+    return module
+
+
+S = _own_spaces()
 
 
 def test_discrete():
-    d = pitch.Discrete(5)
+    d = S.Discrete(5)
     assert d.shape == () and d.dtype == np.int64 and d.n == 5
     assert all(x in d for x in (0, 4, np.int64(3), np.array(2)))
     assert not any(d.contains(x) for x in (-1, 5, 1.0, True, "1", np.array([1]), None))
@@ -18,15 +40,15 @@ def test_discrete():
     assert set(int(x) for x in a) == set(range(5)) and all(d.contains(x) for x in a)
     d.seed(5)
     assert a != [d.sample() for _ in range(50)]
-    assert pitch.Discrete(3, start=2).contains(4) and not pitch.Discrete(3, start=2).contains(1)
+    assert S.Discrete(3, start=2).contains(4) and not S.Discrete(3, start=2).contains(1)
     assert int(d.sample(mask=np.array([0, 0, 1, 0, 0], dtype=np.int8))) == 2
-    assert d == pitch.Discrete(5) and d != pitch.Discrete(4)
+    assert d == S.Discrete(5) and d != S.Discrete(4)
     with pytest.raises(ValueError):
-        pitch.Discrete(0)
+        S.Discrete(0)
 
 
 def test_box():
-    b = pitch.Box(-1.0, 2.0, shape=(3,), seed=1)
+    b = S.Box(-1.0, 2.0, shape=(3,), seed=1)
     assert b.shape == (3,) and b.dtype == np.float32 and b.is_bounded()
     x = b.sample()
     assert x.dtype == np.float32 and b.contains(x)
@@ -36,14 +58,14 @@ def test_box():
     s = [b.sample() for _ in range(5)]
     b.seed(9)
     assert all(np.array_equal(u, v) for u, v in zip(s, [b.sample() for _ in range(5)]))
-    u = pitch.Box(np.array([0.0, -np.inf]), np.array([1.0, 0.0]), seed=2)
+    u = S.Box(np.array([0.0, -np.inf]), np.array([1.0, 0.0]), seed=2)
     assert u.shape == (2,) and not u.is_bounded() and u.contains(u.sample())
     with pytest.raises(ValueError):
-        pitch.Box(1.0, 0.0, shape=(1,))
+        S.Box(1.0, 0.0, shape=(1,))
 
 
 def test_multi_discrete():
-    m = pitch.MultiDiscrete([3, 3, 3], seed=0)
+    m = S.MultiDiscrete([3, 3, 3], seed=0)
     x = m.sample()
     assert x.shape == (3,) and m.contains(x)
     assert not m.contains(np.array([0, 3, 0])) and not m.contains(np.array([0, 1]))

@@ -12,6 +12,7 @@ pybind11_add_module(pitch_python MODULE NO_EXTRAS
   module.cpp
   world_args.cpp
   env_core.cpp
+  egocentric.cpp
   render_state.cpp
   single_env.cpp
   thread_pool.cpp
@@ -20,6 +21,7 @@ pybind11_add_module(pitch_python MODULE NO_EXTRAS
   multi_env_core.cpp
   parallel_env.cpp
   runs.cpp
+  tools_api.cpp
   bench_loop.cpp)
 set_target_properties(pitch_python PROPERTIES
   OUTPUT_NAME _pitch
@@ -29,7 +31,7 @@ target_include_directories(pitch_python PRIVATE ${CMAKE_SOURCE_DIR})
 target_link_libraries(pitch_python PRIVATE pitch_runs pitch_report pitch_render)
 
 # The package's Python files beside the extension (configure_file: re-copied when they change).
-foreach(f __init__.py spaces.py envs.py parallel.py registration.py tables.py)
+foreach(f __init__.py spaces.py envs.py parallel.py registration.py tables.py tools.py)
   configure_file(pitch/${f} ${CMAKE_CURRENT_BINARY_DIR}/pitch/${f} COPYONLY)
 endforeach()
 configure_file(pitch/_build_info.py.in ${CMAKE_CURRENT_BINARY_DIR}/pitch/_build_info.py @ONLY)

@@ -25,9 +25,10 @@ void bind_bench_loop(py::module_& m) {
   m.def(
       "cpp_loop_seconds",
       [](const std::string& path, const py::array& actions, std::uint64_t seed,
-         const py::object& overrides, const std::string& mode, std::optional<int> steps_per_action,
+         const py::object& overrides, const std::string& mode,
+         const std::optional<std::string>& observation, std::optional<int> steps_per_action,
          const py::kwargs& kwargs) {
-        const EnvOptions options = env_options(mode, steps_per_action);
+        const EnvOptions options = env_options(mode, observation, steps_per_action);
         const bool continuous = options.mode == Mode::kContinuous;
         const auto index =
             py::array_t<std::int64_t, py::array::c_style | py::array::forcecast>::ensure(actions);
@@ -73,7 +74,7 @@ void bind_bench_loop(py::module_& m) {
       },
       py::arg("world_path"), py::arg("actions"), py::arg("seed") = 1,
       py::arg("overrides") = py::none(), py::arg("mode") = "discrete",
-      py::arg("steps_per_action") = py::none(),
+      py::arg("observation") = py::none(), py::arg("steps_per_action") = py::none(),
       "Seconds the plain C++ loop takes over actions (steps, num_envs), or wheel speeds "
       "(steps, num_envs, 2) with mode='continuous' (benchmarks only).");
 }

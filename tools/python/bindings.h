@@ -16,6 +16,8 @@ void bind_vector_env(pybind11::module_& m);
 void bind_parallel_env(pybind11::module_& m);
 /// cpp_loop_seconds, the benchmark's C++ reference loop (bench_loop.cpp).
 void bind_bench_loop(pybind11::module_& m);
+/// simulate, sweep and report (tools_api.cpp).
+void bind_tools(pybind11::module_& m);
 /// train, load_run, render_run and Run (runs.cpp).
 void bind_runs(pybind11::module_& m);
 

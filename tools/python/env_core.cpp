@@ -1,21 +1,52 @@
 // pitch Python module: the environment core (env_core.h).
 #include "tools/python/env_core.h"
 
+#include <algorithm>
 #include <cmath>
 #include <stdexcept>
 #include <string>
 
+#include "tools/python/egocentric.h"
 #include "tools/runs/errors.h"
 #include "tools/runs/experiment.h"
 
 namespace pitch::python {
 
-EnvOptions env_options(const std::string& mode, std::optional<int> steps_per_action) {
+const char* observation_name(Observation o) {
+  switch (o) {
+    case Observation::kIndex:
+      return "index";
+    case Observation::kCoordinates:
+      return "coordinates";
+    case Observation::kWorld:
+      return "world";
+    case Observation::kEgocentric:
+      return "egocentric";
+  }
+  return "index";
+}
+
+EnvOptions env_options(const std::string& mode, const std::optional<std::string>& observation,
+                       std::optional<int> steps_per_action) {
   EnvOptions o;
   if (mode == "continuous")
     o.mode = Mode::kContinuous;
   else if (mode != "discrete")
     throw std::invalid_argument("mode '" + mode + "': expected 'discrete' or 'continuous'");
+  const bool discrete = o.mode == Mode::kDiscrete;
+  const std::string obs = observation.value_or(discrete ? "index" : "egocentric");
+  if (discrete && obs == "index")
+    o.observation = Observation::kIndex;
+  else if (discrete && obs == "coordinates")
+    o.observation = Observation::kCoordinates;
+  else if (!discrete && obs == "world")
+    o.observation = Observation::kWorld;
+  else if (!discrete && obs == "egocentric")
+    o.observation = Observation::kEgocentric;
+  else
+    throw std::invalid_argument(
+        "observation '" + obs + "': mode='" + mode + "' takes " +
+        (discrete ? "'index' or 'coordinates'" : "'egocentric' or 'world'"));
   if (steps_per_action) {
     if (*steps_per_action < 1)
       throw std::invalid_argument("steps_per_action must be at least 1 (got " +
@@ -39,6 +70,18 @@ EnvCore::EnvCore(const worlds::World& world, std::uint64_t seed, const EnvOption
                            ": experiment.kind: the world has no experiment (no environment)");
   env_ = runs::make_experiment(world_)->factory()();
   mode_ = options.mode;
+  observation_ = options.observation;
+  if (world.kind == worlds::ExperimentKind::kGridworld) {
+    coordinate_sizes_ = {world.gridworld.rows, world.gridworld.cols};
+  } else if (world.kind == worlds::ExperimentKind::kBallFinding) {
+    const auto areas = static_cast<std::int64_t>(std::llround(std::sqrt(env_->num_states())));
+    if (areas * areas == static_cast<std::int64_t>(env_->num_states()))
+      coordinate_sizes_ = {areas, areas};
+  }
+  if (observation_ == Observation::kCoordinates && coordinate_sizes_.empty())
+    throw std::invalid_argument(std::string("observation='coordinates': experiment.kind ") +
+                                worlds::kind_name(world.kind) +
+                                " has no state coordinates (use observation='index')");
   if (options.physics_steps < 0)
     throw std::invalid_argument("steps_per_action must be at least 1 (got " +
                                 std::to_string(options.physics_steps) + ")");
@@ -56,7 +99,7 @@ EnvCore::EnvCore(const worlds::World& world, std::uint64_t seed, const EnvOption
                                 " has no continuous mode (ball_finding and shoot have)");
   physics_steps_ =
       options.physics_steps != 0 ? options.physics_steps : wheels_->default_physics_steps();
-  wheel_bound_ = static_cast<float>(wheels_->max_wheel_speed());
+  wheel_bound_ = wheels_->max_wheel_speed();
 }
 
 const agents::WheelControl& EnvCore::wheels() const {
@@ -65,9 +108,51 @@ const agents::WheelControl& EnvCore::wheels() const {
   return *wheels_;
 }
 
+int EnvCore::observation_size() const {
+  if (observation_ == Observation::kEgocentric)
+    return egocentric_size(static_cast<int>(wheels().observed_robots().size()));
+  return wheels().observation_size();
+}
+
 void EnvCore::observation_bounds(float* low, float* high) const {
-  agents::observation_bounds(wheels().controlled_match().def(),
-                             static_cast<int>(wheels().observed_robots().size()), low, high);
+  const agents::WheelControl& w = wheels();
+  const int n = observation_size();
+  if (observation_ == Observation::kEgocentric) {
+    std::fill(low, low + n, -1.0f);
+    std::fill(high, high + n, 1.0f);
+    return;
+  }
+  agents::observation_bounds(w.controlled_match().def(),
+                             static_cast<int>(w.observed_robots().size()), low, high);
+  // The physics leaves angular velocity unbounded; a robot turns in place at most at
+  // 2 max_wheel_speed / wheel_base, and a collision that spins it faster is clamped to that.
+  const auto robots = w.observed_robots();
+  for (std::size_t k = 0; k < robots.size(); ++k) {
+    const sim::RobotDef& def = w.controlled_match().robot_def(robots[k]);
+    const auto i = k * agents::kRobotObservationSize + agents::kRobotObservationSize - 1;
+    high[i] = static_cast<float>(2 * def.max_wheel_speed / def.wheel_base);
+    low[i] = -high[i];
+  }
+}
+
+void EnvCore::observe(float* out) const {
+  const agents::WheelControl& w = wheels();
+  if (observation_ == Observation::kEgocentric) {
+    observe_egocentric(w.controlled_match(), w.observed_robots(), out);
+    return;
+  }
+  w.observe(out);
+  float low[agents::kMaxObservationSize], high[agents::kMaxObservationSize];
+  observation_bounds(low, high);
+  for (int i = 0, n = observation_size(); i < n; ++i) out[i] = std::clamp(out[i], low[i], high[i]);
+}
+
+void EnvCore::coordinates(std::uint32_t state, std::int64_t* out) const {
+  std::int64_t rest = state;
+  for (std::size_t k = coordinate_sizes_.size(); k-- > 0;) {
+    out[k] = rest % coordinate_sizes_[k];
+    rest /= coordinate_sizes_[k];
+  }
 }
 
 void EnvCore::check_running() const {
@@ -108,12 +193,12 @@ StepResult EnvCore::step_wheels(double left, double right) {
   if (mode_ != Mode::kContinuous)
     throw std::invalid_argument("mode='discrete': the action is a macro-action index");
   check_running();
-  const double bound = wheel_bound_;
-  if (!(std::abs(left) <= bound) || !(std::abs(right) <= bound))
+  if (!(std::abs(left) <= 1.0) || !(std::abs(right) <= 1.0))
     throw std::invalid_argument("action [" + std::to_string(left) + ", " + std::to_string(right) +
-                                "] outside Box(-" + std::to_string(bound) + ", " +
-                                std::to_string(bound) + ", (2,)): wheel speeds in m/s");
-  return finish(wheels_->step_wheels({left, right, false}, physics_steps_));
+                                "] outside Box(-1.0, 1.0, (2,)): wheel speeds as fractions of "
+                                "max_wheel_speed");
+  const double v = wheel_bound_;
+  return finish(wheels_->step_wheels({left * v, right * v, false}, physics_steps_));
 }
 
 learning::Metrics EnvCore::episode_metrics() const {

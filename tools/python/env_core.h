@@ -10,6 +10,7 @@
 #include <memory>
 #include <optional>
 #include <string>
+#include <vector>
 
 #include "agents/wheel_control.h"
 #include "learning/environment.h"
@@ -33,16 +34,30 @@ enum class Mode : std::uint8_t {
   kContinuous  ///< float32 poses and velocities; two wheel speeds held for physics_steps steps
 };
 
+/// What an observation is.
+enum class Observation : std::uint8_t {
+  kIndex,        ///< discrete: the state index (tabular learners)
+  kCoordinates,  ///< discrete: the state index as coordinates (MultiDiscrete(coordinate_sizes))
+  kWorld,        ///< continuous: poses and velocities in world coordinates, SI units
+  kEgocentric    ///< continuous: the match in the robot's frame, normalised (egocentric.h)
+};
+
+/// "index", "coordinates", "world" or "egocentric".
+const char* observation_name(Observation o);
+
 /// How an environment is driven.
 struct EnvOptions {
   Mode mode = Mode::kDiscrete;
+  Observation observation = Observation::kIndex;
   int physics_steps = 0;  ///< continuous: physics steps per decision (0: the world's default)
 };
 
-/// The options of the Python arguments mode ("discrete" / "continuous") and steps_per_action
-/// (none: the world's default; else at least 1, continuous only); std::invalid_argument for
-/// anything else.
-EnvOptions env_options(const std::string& mode, std::optional<int> steps_per_action);
+/// The options of the Python arguments mode ("discrete" / "continuous"), observation ("index"
+/// or "coordinates" for the discrete mode, "world" or "egocentric" for the continuous one; none:
+/// "index" / "egocentric") and steps_per_action (none: the world's default; else at least 1,
+/// continuous only); std::invalid_argument for anything else.
+EnvOptions env_options(const std::string& mode, const std::optional<std::string>& observation,
+                       std::optional<int> steps_per_action);
 
 /// One single-agent environment with its Rng. Not thread-safe; distinct cores are independent.
 class EnvCore {
@@ -60,24 +75,33 @@ class EnvCore {
   /// One decision; std::invalid_argument for an action out of range, std::logic_error before
   /// the first reset or after the episode ended.
   StepResult step(std::int64_t action);
-  /// Continuous mode: one decision of wheel speeds (m/s) for physics_steps() physics steps;
-  /// std::invalid_argument for a speed that is not finite or outside +-max_wheel_speed() (as a
-  /// float32 bound), std::logic_error as step(). StepResult::obs is the state index.
+  /// Continuous mode: one decision of wheel speeds as fractions of max_wheel_speed() (the
+  /// action Box(-1, 1, (2,))) for physics_steps() physics steps; std::invalid_argument for a
+  /// value that is not finite or outside [-1, 1], std::logic_error as step(). StepResult::obs
+  /// is the state index.
   StepResult step_wheels(double left, double right);
 
   /// The mode.
   Mode mode() const { return mode_; }
-  /// Continuous mode: observation length, observation (observation_size() floats), bounds,
-  /// the action bound (the learning robot's max_wheel_speed, m/s) and physics steps per decision.
-  /// std::invalid_argument in the discrete mode.
-  int observation_size() const { return wheels().observation_size(); }
-  void observe(float* out) const { wheels().observe(out); }
+  /// The observation kind.
+  Observation observation() const { return observation_; }
+  /// Continuous mode: observation length, observation (observation_size() floats), its finite
+  /// bounds, the action scale (the learning robot's max_wheel_speed, m/s) and physics steps per
+  /// decision. std::invalid_argument in the discrete mode.
+  int observation_size() const;
+  void observe(float* out) const;
   void observation_bounds(float* low, float* high) const;
   double max_wheel_speed() const { return wheels().max_wheel_speed(); }
   int physics_steps() const {
     (void)wheels();
     return physics_steps_;
   }
+
+  /// The sizes of the coordinates of a state index (their product is num_states()): ball
+  /// finding [agent area, ball area], the gridworlds [row, col]; empty for a kind without them.
+  const std::vector<std::int64_t>& coordinate_sizes() const { return coordinate_sizes_; }
+  /// The coordinates of state index `state` (coordinate_sizes().size() values) into out.
+  void coordinates(std::uint32_t state, std::int64_t* out) const;
 
   /// Number of observations (states).
   std::uint32_t num_states() const { return env_->num_states(); }
@@ -102,9 +126,11 @@ class EnvCore {
   worlds::World world_;
   std::unique_ptr<learning::Environment> env_;
   Mode mode_ = Mode::kDiscrete;
+  Observation observation_ = Observation::kIndex;
+  std::vector<std::int64_t> coordinate_sizes_;
   agents::WheelControl* wheels_ = nullptr;  ///< env_ as WheelControl in the continuous mode
   int physics_steps_ = 0;
-  float wheel_bound_ = 0.0f;
+  double wheel_bound_ = 0.0;
   learning::Rng rng_;
   std::uint64_t default_seed_ = 0;
   bool seeded_ = false;

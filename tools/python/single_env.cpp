@@ -94,7 +94,12 @@ class PyEnv {
  private:
   /// The discrete state index as an int, or a fresh float32 array of the continuous observation.
   py::object observation(std::uint32_t state) const {
-    if (core_.mode() == Mode::kDiscrete) return py::int_(state);
+    if (core_.observation() == Observation::kIndex) return py::int_(state);
+    if (core_.observation() == Observation::kCoordinates) {
+      py::array_t<std::int64_t> coords(static_cast<py::ssize_t>(core_.coordinate_sizes().size()));
+      core_.coordinates(state, coords.mutable_data());
+      return coords;
+    }
     py::array_t<float> obs(core_.observation_size());
     core_.observe(obs.mutable_data());
     return obs;
@@ -135,12 +140,14 @@ void bind_single_env(py::module_& m) {
                     "One single-agent environment of a world file (use pitch.make).")
       .def(py::init([](const std::string& path, std::optional<std::uint64_t> seed,
                        const py::object& overrides, const std::string& mode,
+                       const std::optional<std::string>& observation,
                        std::optional<int> steps_per_action, const py::kwargs& kwargs) {
              return std::make_unique<PyEnv>(path, seed, override_assignments(overrides, kwargs),
-                                            env_options(mode, steps_per_action));
+                                            env_options(mode, observation, steps_per_action));
            }),
            py::arg("world_path"), py::arg("seed") = py::none(), py::arg("overrides") = py::none(),
-           py::arg("mode") = "discrete", py::arg("steps_per_action") = py::none())
+           py::arg("mode") = "discrete", py::arg("observation") = py::none(),
+           py::arg("steps_per_action") = py::none())
       .def("reset", &PyEnv::reset, py::kw_only(), py::arg("seed") = py::none(),
            py::arg("options") = py::none(),
            "Starts an episode -> (obs, info). A seed restarts the environment's random stream: "
@@ -155,6 +162,10 @@ void bind_single_env(py::module_& m) {
                                return e.core().mode() == Mode::kDiscrete ? "discrete"
                                                                          : "continuous";
                              })
+      .def_property_readonly(
+          "observation", [](const PyEnv& e) { return observation_name(e.core().observation()); })
+      .def_property_readonly("coordinate_sizes",
+                             [](const PyEnv& e) { return e.core().coordinate_sizes(); })
       .def_property_readonly("observation_bounds", &PyEnv::observation_bounds,
                              "Continuous mode: (low, high) float32 arrays of the observation.")
       .def_property_readonly("max_wheel_speed",

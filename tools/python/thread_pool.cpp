@@ -1,13 +1,14 @@
 // pitch Python module: the VectorEnv thread pool (thread_pool.h).
 #include "tools/python/thread_pool.h"
 
+#include <algorithm>
 #include <stdexcept>
 
 namespace pitch::python {
 
 ThreadPool::ThreadPool(int threads) {
   if (threads < 1) throw std::invalid_argument("num_threads must be at least 1");
-  for (int i = 1; i < threads; ++i) workers_.emplace_back([this, i] { work(i); });
+  for (int i = 1; i < threads; ++i) workers_.emplace_back([this] { work(); });
 }
 
 ThreadPool::~ThreadPool() {
@@ -19,14 +20,18 @@ ThreadPool::~ThreadPool() {
   for (auto& t : workers_) t.join();
 }
 
-void ThreadPool::chunk(int index, int n, const std::function<void(int, int)>& fn) {
-  const int t = threads();
-  const int begin = static_cast<int>(static_cast<long long>(n) * index / t);
-  const int end = static_cast<int>(static_cast<long long>(n) * (index + 1) / t);
-  if (begin < end) fn(begin, end);
+void ThreadPool::blocks(int n, const std::function<void(int, int)>& fn) {
+  // About 8 blocks per thread: small enough to even out, large enough that the counter is
+  // touched rarely.
+  const int size = std::max(1, n / (8 * threads()));
+  for (;;) {
+    const int begin = next_.fetch_add(size, std::memory_order_relaxed);
+    if (begin >= n) return;
+    fn(begin, std::min(n, begin + size));
+  }
 }
 
-void ThreadPool::work(int index) {
+void ThreadPool::work() {
   std::uint64_t seen = 0;
   for (;;) {
     const std::function<void(int, int)>* fn = nullptr;
@@ -41,7 +46,7 @@ void ThreadPool::work(int index) {
     }
     std::exception_ptr error;
     try {
-      chunk(index, n, *fn);
+      blocks(n, *fn);
     } catch (...) {
       error = std::current_exception();
     }
@@ -64,12 +69,13 @@ void ThreadPool::run(int n, const std::function<void(int, int)>& fn) {
     n_ = n;
     pending_ = static_cast<int>(workers_.size());
     error_ = nullptr;
+    next_.store(0, std::memory_order_relaxed);
     ++generation_;
   }
   start_.notify_all();
   std::exception_ptr error;
   try {
-    chunk(0, n, fn);
+    blocks(n, fn);
   } catch (...) {
     error = std::current_exception();
   }

@@ -1,8 +1,12 @@
 // pitch Python module, a fixed thread pool for VectorEnv: run(n, fn) calls fn(begin, end) on
-// T contiguous chunks of [0, n) at once (the calling thread takes chunk 0) and returns when all
-// are done. Workers persist between calls, so a call costs two wake-ups, not thread creation.
+// contiguous blocks of [0, n) on T threads at once (the calling thread is one of them) and
+// returns when all are done. Threads take the next block from a shared counter, so one thread's
+// slow environments (an episode's reset, a long macro-action) do not leave the other idle; each
+// index is in exactly one block, so the results do not depend on which thread ran it. Workers
+// persist between calls, so a call costs two wake-ups, not thread creation.
 #pragma once
 
+#include <atomic>
 #include <condition_variable>
 #include <cstdint>
 #include <exception>
@@ -24,18 +28,19 @@ class ThreadPool {
 
   /// Threads, the caller included.
   int threads() const { return static_cast<int>(workers_.size()) + 1; }
-  /// Calls fn(begin, end) over chunks of [0, n); rethrows the first exception a chunk threw.
+  /// Calls fn(begin, end) over blocks of [0, n); rethrows the first exception a block threw.
   void run(int n, const std::function<void(int, int)>& fn);
 
  private:
-  void work(int index);
-  void chunk(int index, int n, const std::function<void(int, int)>& fn);
+  void work();
+  void blocks(int n, const std::function<void(int, int)>& fn);
 
   std::vector<std::thread> workers_;
   std::mutex mutex_;
   std::condition_variable start_, done_;
   const std::function<void(int, int)>* fn_ = nullptr;
   int n_ = 0;
+  std::atomic<int> next_{0};  ///< the first index no thread has taken yet
   std::uint64_t generation_ = 0;
   int pending_ = 0;
   bool stop_ = false;

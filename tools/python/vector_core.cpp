@@ -1,7 +1,9 @@
 // pitch Python module: the vectorised environment core (vector_core.h).
 #include "tools/python/vector_core.h"
 
+#include <cmath>
 #include <stdexcept>
+#include <string>
 
 namespace pitch::python {
 namespace {
@@ -23,8 +25,11 @@ VectorCore::VectorCore(const worlds::World& world, int num_envs, int num_threads
 
 void VectorCore::write_obs(int i, std::uint32_t state, const BatchOut& out) const {
   const EnvCore& env = envs_[static_cast<std::size_t>(i)];
-  if (env.mode() == Mode::kDiscrete) {
+  if (env.observation() == Observation::kIndex) {
     out.obs[i] = state;
+  } else if (env.observation() == Observation::kCoordinates) {
+    const auto row = env.coordinate_sizes().size();
+    env.coordinates(state, out.obs_coords + static_cast<std::size_t>(i) * row);
   } else {
     const auto row = static_cast<std::size_t>(env.observation_size());
     env.observe(out.obs_vec + static_cast<std::size_t>(i) * row);
@@ -45,6 +50,21 @@ void VectorCore::reset(std::optional<std::uint64_t> seed, const BatchOut& out) {
 
 void VectorCore::step(const std::int64_t* actions, const double* wheels, const BatchOut& out) {
   if (!started_) throw std::logic_error("step() before reset()");
+  // Every action is checked before any environment steps, so a bad one changes nothing.
+  const bool discrete = envs_.front().mode() == Mode::kDiscrete;
+  const auto num_actions = static_cast<std::int64_t>(envs_.front().num_actions());
+  for (int i = 0; i < num_envs(); ++i) {
+    if (autoreset_[static_cast<std::size_t>(i)]) continue;  // ignored: the env resets
+    const auto u = static_cast<std::size_t>(i);
+    if (discrete ? (actions[i] < 0 || actions[i] >= num_actions)
+                 : !(std::abs(wheels[2 * u]) <= 1.0 && std::abs(wheels[2 * u + 1]) <= 1.0))
+      throw std::invalid_argument("actions[" + std::to_string(i) + "]: " +
+                                  (discrete ? std::to_string(actions[i]) + " outside Discrete(" +
+                                                  std::to_string(num_actions) + ")"
+                                            : "[" + std::to_string(wheels[2 * u]) + ", " +
+                                                  std::to_string(wheels[2 * u + 1]) +
+                                                  "] outside Box(-1.0, 1.0, (2,))"));
+  }
   pool_.run(num_envs(), [&](int begin, int end) {
     for (int i = begin; i < end; ++i) {
       const auto u = static_cast<std::size_t>(i);

@@ -19,8 +19,9 @@ namespace pitch::python {
 
 /// Where one batched step writes (each array has num_envs() entries).
 struct BatchOut {
-  std::uint32_t* obs = nullptr;  ///< discrete mode: the state indices
-  float* obs_vec = nullptr;      ///< continuous mode: num_envs x observation_size, row-major
+  std::uint32_t* obs = nullptr;        ///< discrete mode, observation "index": the state indices
+  std::int64_t* obs_coords = nullptr;  ///< "coordinates": num_envs x coordinates, row-major
+  float* obs_vec = nullptr;            ///< continuous mode: num_envs x observation_size, row-major
   double* reward = nullptr;
   bool* terminated = nullptr;
   bool* truncated = nullptr;
@@ -39,9 +40,9 @@ class VectorCore {
   /// or out.obs_vec (continuous); the other outputs are not written.
   void reset(std::optional<std::uint64_t> seed, const BatchOut& out);
   /// One step of every environment (auto-reset as above): discrete, actions[i] for environment
-  /// i; continuous, wheels[2i], wheels[2i + 1] (left, right, m/s). std::logic_error before
-  /// reset(); std::invalid_argument for an action out of range (the environments before it in
-  /// its chunk have stepped: reset() after such an error).
+  /// i; continuous, wheels[2i], wheels[2i + 1] (left, right, fractions of max_wheel_speed in
+  /// [-1, 1]). std::logic_error before reset(); std::invalid_argument for an action out of range
+  /// (checked before any environment steps: nothing changes).
   void step(const std::int64_t* actions, const double* wheels, const BatchOut& out);
 
   /// Environments.

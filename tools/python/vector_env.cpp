@@ -11,7 +11,9 @@
 #include <pybind11/pybind11.h>
 #include <pybind11/stl.h>
 
+#include "render/renderer.h"
 #include "tools/python/bindings.h"
+#include "tools/python/render_state.h"
 #include "tools/python/vector_core.h"
 #include "tools/python/world_args.h"
 
@@ -72,6 +74,21 @@ class PyVectorEnv {
     return py::make_tuple(obs, reward, terminated, truncated, info);
   }
 
+  /// Environment i's current state as an RGB array (one renderer, made on first use).
+  py::array_t<std::uint8_t> render(int i) {
+    if (i < 0 || i >= core_.num_envs())
+      throw py::index_error("render(): environment " + std::to_string(i) + " of " +
+                            std::to_string(core_.num_envs()));
+    {
+      py::gil_scoped_release release;
+      if (!renderer_) renderer_ = std::make_unique<render::Renderer>();
+      render_state(core_.env(i), *renderer_, frame_);
+    }
+    py::array_t<std::uint8_t> rgb({frame_.height, frame_.width, 3});
+    copy_rgb(frame_, rgb.mutable_data());
+    return rgb;
+  }
+
   bool continuous() const { return core_.env(0).mode() == Mode::kContinuous; }
   const VectorCore& core() const { return core_; }
   const worlds::World& world() const { return world_; }
@@ -83,6 +100,12 @@ class PyVectorEnv {
     if (continuous()) {
       py::array_t<float> obs({n, static_cast<py::ssize_t>(core_.env(0).observation_size())});
       out.obs_vec = obs.mutable_data();
+      return obs;
+    }
+    if (core_.env(0).observation() == Observation::kCoordinates) {
+      py::array_t<std::int64_t> obs(
+          {n, static_cast<py::ssize_t>(core_.env(0).coordinate_sizes().size())});
+      out.obs_coords = obs.mutable_data();
       return obs;
     }
     py::array_t<std::uint32_t> obs(n);
@@ -98,6 +121,8 @@ class PyVectorEnv {
 
   worlds::World world_;
   VectorCore core_;
+  std::unique_ptr<render::Renderer> renderer_;
+  render::Image frame_;
 };
 
 }  // namespace
@@ -108,9 +133,9 @@ void bind_vector_env(py::module_& m) {
                           "threads; environment i is seeded seed + i.")
       .def(py::init([](const std::string& path, int num_envs, int num_threads,
                        std::optional<std::uint64_t> seed, const py::object& overrides,
-                       const std::string& mode, std::optional<int> steps_per_action,
-                       const py::kwargs& kwargs) {
-             const EnvOptions options = env_options(mode, steps_per_action);
+                       const std::string& mode, const std::optional<std::string>& observation,
+                       std::optional<int> steps_per_action, const py::kwargs& kwargs) {
+             const EnvOptions options = env_options(mode, observation, steps_per_action);
              const worlds::World world =
                  load_world_args(path, override_assignments(overrides, kwargs));
              return std::make_unique<PyVectorEnv>(world, num_envs, num_threads,
@@ -118,19 +143,28 @@ void bind_vector_env(py::module_& m) {
            }),
            py::arg("world_path"), py::arg("num_envs") = 8, py::arg("num_threads") = 1,
            py::arg("seed") = py::none(), py::arg("overrides") = py::none(),
-           py::arg("mode") = "discrete", py::arg("steps_per_action") = py::none())
+           py::arg("mode") = "discrete", py::arg("observation") = py::none(),
+           py::arg("steps_per_action") = py::none())
       .def("reset", &PyVectorEnv::reset, py::kw_only(), py::arg("seed") = py::none(),
            py::arg("options") = py::none(),
            "Resets every environment (i with seed + i) -> (obs, info).")
       .def("step", &PyVectorEnv::step, py::arg("actions"),
            "One step of every environment -> (obs, rewards, terminations, truncations, info); "
            "auto-reset in NEXT_STEP mode.")
+      .def("render", &PyVectorEnv::render, py::arg("index"),
+           "Environment index's current state as an RGB array (height, width, 3).")
       .def("close", [](PyVectorEnv&) {})
       .def_property_readonly("num_envs", [](const PyVectorEnv& e) { return e.core().num_envs(); })
       .def_property_readonly("num_threads",
                              [](const PyVectorEnv& e) { return e.core().num_threads(); })
       .def_property_readonly(
           "mode", [](const PyVectorEnv& e) { return e.continuous() ? "continuous" : "discrete"; })
+      .def_property_readonly(
+          "observation",
+          [](const PyVectorEnv& e) { return observation_name(e.core().env(0).observation()); })
+      .def_property_readonly(
+          "coordinate_sizes",
+          [](const PyVectorEnv& e) { return e.core().env(0).coordinate_sizes(); })
       .def_property_readonly("observation_bounds",
                              [](const PyVectorEnv& e) {
                                const EnvCore& c = e.core().env(0);

@@ -4,16 +4,18 @@
     env = pitch.make("BallFinding402")          # or a world file path; overrides as --set
     obs, info = env.reset(seed=3)
     obs, reward, terminated, truncated, info = env.step(env.action_space.sample())
-    env = pitch.make("BallFinding402", mode="continuous")   # float32 poses, wheel speeds
+    env = pitch.make("BallFinding402", mode="continuous")   # egocentric features, wheels in [-1, 1]
+    env = gymnasium.make("pitch/BallFinding402Continuous-v0")   # with gymnasium importable
 
 See docs/python.md."""
 
 from . import _pitch
 from ._pitch import ConfigError, Run, load_run, render_run
-from .envs import WORLDS, Env, VectorEnv, make, world_path
+from .envs import PARALLEL_WORLDS, WORLDS, AutoresetMode, Env, VectorEnv, make, world_path
 from .parallel import ParallelEnv, parallel_env
 from .registration import register
 from .spaces import Box, Discrete, MultiDiscrete
+from .tools import report, simulate, sweep
 
 GYMNASIUM_IDS = register()
 
@@ -28,6 +30,7 @@ def train(world, **kwargs):
         raise TypeError(f"progress: expected a bool or a callable, got {progress!r}")
     return _pitch.train(world_path(world), **kwargs)
 
-__all__ = ["ConfigError", "Run", "load_run", "render_run", "train", "WORLDS", "Env",
+__all__ = ["ConfigError", "Run", "load_run", "render_run", "train", "WORLDS", "PARALLEL_WORLDS",
+           "AutoresetMode", "Env",
            "VectorEnv", "make", "world_path", "ParallelEnv", "parallel_env", "Box", "Discrete",
-           "MultiDiscrete", "GYMNASIUM_IDS"]
+           "MultiDiscrete", "GYMNASIUM_IDS", "simulate", "sweep", "report"]
