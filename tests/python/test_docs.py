@@ -12,7 +12,7 @@ from conftest import EXTRA_PATHS
 from pitch._build_info import SOURCE_DIR
 
 DOC = os.path.join(SOURCE_DIR, "docs", "python.md")
-PAIR = re.compile(r"```python\n(.*?)```\n\n```\n(.*?)```", re.S)
+PAIR = re.compile(r"```python\n((?:(?!```).)*)```\n\n```\n((?:(?!```).)*)```", re.S)
 
 
 def snippets():
