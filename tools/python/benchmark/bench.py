@@ -72,10 +72,10 @@ def vector(path, actions, threads, seed, mode):
 
 
 def actions_for(rng, mode, shape):
-    """Random macro-actions, or random wheel speeds (float32, within +-1.5 m/s)."""
+    """Random macro-actions, or random wheel speeds (float32 in [-1, 1]: fractions of max_wheel_speed)."""
     if mode == "discrete":
         return rng.integers(0, 5, size=shape)
-    return rng.uniform(-1.5, 1.5, size=shape + (2,)).astype(np.float32)
+    return rng.uniform(-1.0, 1.0, size=shape + (2,)).astype(np.float32)
 
 
 def main():
