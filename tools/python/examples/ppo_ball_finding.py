@@ -7,7 +7,9 @@ wheel speeds in [-1, 1]; the robot and the ball placed at random cell centres ea
 --minutes of wall time, then runs the greedy policy (the Gaussian's mean) on --eval-placements
 held-out random placements (reset seeds no training environment uses) and prints
 `success_rate: X` as its last line: the share of them in which the robot found the ball within
---max-decisions decisions. Needs torch (Debian: python3-torch) and numpy; not gymnasium.
+--max-decisions decisions. Needs torch (Debian: python3-torch) and numpy; not gymnasium. The
+learning rate falls linearly to 0 over the budget; with --updates the run repeats exactly for a
+--seed, with the time budget alone the number of updates depends on the machine.
 
 Auto-reset is Gymnasium's NEXT_STEP mode: the step after an episode ends only resets that
 environment, so it is left out of the loss; the observation returned with a truncation is the
@@ -108,6 +110,14 @@ def train(args):
     update = episodes = successes = 0
     while time.monotonic() < deadline and (args.updates is None or update < args.updates):
         update += 1
+        # The learning rate falls linearly to 0 over the budget (CleanRL's annealing): over
+        # --updates when given (the run then repeats exactly for a seed), else over the minutes.
+        if args.updates is not None:
+            left = 1.0 - (update - 1) / args.updates
+        else:
+            left = max(0.0, (deadline - time.monotonic()) / (60 * args.minutes))
+        for group in opt.param_groups:
+            group["lr"] = args.lr * left
         for t in range(T):
             with torch.no_grad():
                 d = agent.dist(obs)
