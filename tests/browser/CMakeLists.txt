@@ -27,11 +27,15 @@ add_test(NAME browser_runs
          COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/make_runs.sh $<TARGET_FILE:pitch> ${runs_dir})
 set_tests_properties(browser_runs PROPERTIES FIXTURES_SETUP browser_runs TIMEOUT 600)
 
-foreach(name replay report)
+# The replay page of a run with hostile text in its title (hostile.test.js).
+add_executable(hostile_replay hostile_replay.cpp)
+target_link_libraries(hostile_replay PRIVATE pitch::report)
+
+foreach(name replay report hostile)
   add_test(NAME browser_${name}
            COMMAND ${PITCH_NODE} --test ${CMAKE_CURRENT_SOURCE_DIR}/${name}.test.js)
   set_tests_properties(browser_${name} PROPERTIES
     FIXTURES_REQUIRED "browser_npm;browser_runs"
     TIMEOUT 600
-    ENVIRONMENT "NODE_PATH=${node_dir}/node_modules;PITCH_CHROMIUM=${PITCH_CHROMIUM};PITCH_BROWSER_RUNS=${runs_dir};PITCH_BROWSER_SHOTS=${shots_dir}")
+    ENVIRONMENT "NODE_PATH=${node_dir}/node_modules;PITCH_CHROMIUM=${PITCH_CHROMIUM};PITCH_BROWSER_RUNS=${runs_dir};PITCH_BROWSER_SHOTS=${shots_dir};PITCH_HOSTILE_REPLAY=$<TARGET_FILE:hostile_replay>")
 endforeach()

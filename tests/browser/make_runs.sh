@@ -21,4 +21,10 @@ cd "$out"
 "$pitch" simulate "$worlds/msrs_field.yaml" --seconds 8 --quiet --out sim >/dev/null
 for run in bf1 team1 shoot sim; do "$pitch" render "$run" --html --quiet; done
 "$pitch" report bf1 bf2 team1 team2 --out report --quiet
+# A run directory named with hostile text (tests/browser/hostile.test.js): a quote that would end
+# an attribute, an event handler, "<!--" and "<script"; no '/', so it is a directory name.
+hostile='x" onload="window.pwned=1;document.title=1337" y="<!--<script>window.pwned=2<img src=z onerror="window.pwned=3">'
+printf '%s' "$hostile" > hostile_name.txt
+cp -r bf2 "$hostile"
+"$pitch" report bf1 "$hostile" --out report_hostile --quiet
 echo "browser runs: $out"

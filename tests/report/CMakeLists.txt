@@ -1,5 +1,6 @@
-# pitch::report in-process: the PNG writer, curve bands, evidence text.
-add_executable(report_tests png_file_test.cpp curve_bands_test.cpp evidence_text_test.cpp)
+# pitch::report in-process: the PNG writer, curve bands, evidence text, HTML escaping.
+add_executable(report_tests png_file_test.cpp curve_bands_test.cpp evidence_text_test.cpp
+  html_test.cpp)
 target_link_libraries(report_tests PRIVATE pitch_report GTest::gtest_main)
 gtest_discover_tests(report_tests PROPERTIES TIMEOUT 120)
 # `pitch report` through the binary (docs/sweep_and_report.md).

@@ -13,6 +13,7 @@ add_library(pitch_report STATIC
   confrontation_render.cpp
   keepaway_render.cpp
   replay_data.cpp
+  html.cpp
   replay_html.cpp
   report_replays.cpp
   ${CMAKE_CURRENT_BINARY_DIR}/replay_assets.cpp)

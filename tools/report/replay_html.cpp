@@ -10,6 +10,7 @@
 
 #include "render/palette.h"
 #include "render/scene_builders.h"
+#include "tools/report/html.h"
 #include "tools/report/replay_assets.h"
 #include "tools/runs/output_files.h"
 
@@ -80,29 +81,6 @@ const char* event_name(ReplayEventKind k) {
       return "possession";
   }
   return "possession";
-}
-
-std::string html_escape(const std::string& s) {
-  std::string o;
-  for (char c : s) {
-    switch (c) {
-      case '&':
-        o += "&amp;";
-        break;
-      case '<':
-        o += "&lt;";
-        break;
-      case '>':
-        o += "&gt;";
-        break;
-      case '"':
-        o += "&quot;";
-        break;
-      default:
-        o += c;
-    }
-  }
-  return o;
 }
 
 }  // namespace
@@ -183,18 +161,14 @@ std::string replay_json(const Replay& replay, const ReplayPageOptions& options) 
                         {"events", events}});
   }
   j["episodes"] = episodes;
-  std::string text = j.dump();
-  // Inside a <script> element: no "</" may appear (JSON allows "\/").
-  for (std::size_t at = text.find("</"); at != std::string::npos; at = text.find("</", at))
-    text.replace(at, 2, "<\\/");
-  return text;
+  return json_for_script(j);  // inside a <script> element: html.h's rule
 }
 
 std::string replay_html(const Replay& replay, const ReplayPageOptions& options) {
   const std::string w = std::to_string(options.width), h = std::to_string(options.height);
   std::string page;
   page += "<!DOCTYPE html>\n<html lang=\"en\"><head><meta charset=\"utf-8\">\n<title>";
-  page += html_escape(replay.title) + " - pitch replay</title>\n<style>\n";
+  page += html_text(replay.title) + " - pitch replay</title>\n<style>\n";
   page += kReplayPlayerCss;
   page += "</style></head>\n<body>\n<main id=\"replay\">\n";
   page += "<header><h1 id=\"title\"></h1><span id=\"caption\"></span></header>\n";

@@ -13,6 +13,7 @@
 #include "tools/stats/bootstrap.h"
 #include "tools/stats/comparisons.h"
 #include "tools/report/evidence_text.h"
+#include "tools/report/html.h"
 #include "tools/report/report_data.h"
 #include "tools/report/report_images.h"
 #include "tools/report/report_replays.h"
@@ -28,21 +29,6 @@ using namespace pitch::runs;  // NOLINT(google-build-using-namespace): the run f
 namespace {
 
 namespace fs = std::filesystem;
-
-std::string html_escape(const std::string& s) {
-  std::string o;
-  for (char c : s) {
-    if (c == '<')
-      o += "&lt;";
-    else if (c == '>')
-      o += "&gt;";
-    else if (c == '&')
-      o += "&amp;";
-    else
-      o += c;
-  }
-  return o;
-}
 
 std::string base64(const std::string& bytes) {
   static const char* k = "ABCDEFGHIJKLMNOPQRSTUVWXYZabcdefghijklmnopqrstuvwxyz0123456789+/";
@@ -114,19 +100,19 @@ class Doc {
   void image(const fs::path& file, const std::string& caption) {
     const std::string rel = fs::relative(file, dir_).generic_string();
     md_ << "![" << caption << "](" << rel << ")\n\n";
-    html_ << "<figure><img alt=\"" << html_escape(caption) << "\" src=\"data:image/png;base64,"
-          << base64(read_file(file)) << "\"><figcaption>" << html_escape(caption)
+    html_ << "<figure><img alt=\"" << html_attribute(caption) << "\" src=\"data:image/png;base64,"
+          << base64(read_file(file)) << "\"><figcaption>" << html_text(caption)
           << "</figcaption></figure>\n";
   }
   /// A link to a file inside the report directory (a relative path, so it opens from disk).
   void link(const fs::path& file, const std::string& text) {
     const std::string rel = fs::relative(file, dir_).generic_string();
     md_ << "- [" << text << "](" << rel << ")\n";
-    html_ << "<p><a href=\"" << html_escape(rel) << "\">" << html_escape(text) << "</a></p>\n";
+    html_ << "<p><a href=\"" << html_attribute(rel) << "\">" << html_text(text) << "</a></p>\n";
   }
   std::string markdown() const { return md_.str(); }
   std::string html(const std::string& title) const {
-    return "<!DOCTYPE html>\n<html><head><meta charset=\"utf-8\"><title>" + html_escape(title) +
+    return "<!DOCTYPE html>\n<html><head><meta charset=\"utf-8\"><title>" + html_text(title) +
            "</title><style>body{font-family:sans-serif;max-width:1100px;margin:auto;padding:1em}"
            "table{border-collapse:collapse;margin:1em 0}td,th{border:1px solid #bbb;padding:"
            "3px 8px;text-align:right}th{background:#eee}img{max-width:100%}figure{margin:1em 0}"
@@ -136,7 +122,7 @@ class Doc {
 
  private:
   static std::string inline_html(const std::string& s) {
-    std::string e = html_escape(s), o;
+    std::string e = html_text(s), o;
     bool open = false;
     for (std::size_t i = 0; i < e.size(); ++i) {
       if (e.compare(i, 2, "**") == 0) {
