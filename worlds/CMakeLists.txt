@@ -1,6 +1,7 @@
 # pitch::worlds — the world-file format: strict YAML loading into plain config structs.
 add_library(pitch_worlds
   config_error.cpp
+  name_rule.cpp
   yaml_tree.cpp
   map_reader.cpp
   sim_reader.cpp

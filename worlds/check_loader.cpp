@@ -5,6 +5,7 @@
 #include <set>
 
 #include "worlds/map_reader.h"
+#include "worlds/name_rule.h"
 #include "worlds/world_loader.h"
 
 namespace pitch::worlds {
@@ -15,15 +16,9 @@ namespace fs = std::filesystem;
 constexpr const char* kSeedPattern = "{seed}";
 
 std::string check_name(const std::string& name, const Mark& mark, const std::string& path) {
-  if (name.empty() || name.size() > 100)
-    throw ConfigError(mark, path, "a check name has 1 to 100 characters");
-  for (char c : name)
-    if (!(std::isalnum(static_cast<unsigned char>(c)) || c == '.' || c == '-' || c == '+' ||
-          c == '_'))
-      throw ConfigError(mark, path,
-                        "check name '" + excerpt(name) +
-                            "' names a directory: use letters, digits, '.', '_', '-' or '+'");
-  if (name[0] == '.') throw ConfigError(mark, path, "a check name does not start with '.'");
+  if (const std::string why = name_problem(name); !why.empty())
+    throw ConfigError(mark, path,
+                      "check name '" + shown_name(name) + "' cannot name a check: " + why);
   return name;
 }
 

@@ -5,6 +5,7 @@
 #include <set>
 
 #include "worlds/map_reader.h"
+#include "worlds/name_rule.h"
 #include "worlds/section_readers.h"
 #include "worlds/world_loader.h"
 
@@ -224,8 +225,9 @@ Sweep read_sweep(const Value& root, const std::string& name, const std::string& 
   r.require("seeds");
   const std::string stem = fs::path(name).stem().string();
   s.name = r.text("name", stem.empty() ? "sweep" : stem);
-  if (s.name.empty() || s.name.find_first_of("/\\ ") != std::string::npos)
-    throw ConfigError(r.mark_of("name"), "name", "a sweep name has no '/', '\\' or spaces");
+  if (const std::string why = name_problem(s.name); !why.empty())
+    throw ConfigError(r.has("name") ? r.mark_of("name") : Mark{name, 0, 0}, "name",
+                      "'" + shown_name(s.name) + "' cannot name a sweep: " + why);
   const std::string world = r.text("world", "");
   if (world.empty() || world.find('\0') != std::string::npos)
     throw ConfigError(r.mark_of("world"), "world", "expected the path of a world file");

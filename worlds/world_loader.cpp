@@ -4,6 +4,7 @@
 #include <filesystem>
 
 #include "worlds/key_use.h"
+#include "worlds/name_rule.h"
 #include "worlds/section_readers.h"
 
 namespace pitch::worlds {
@@ -73,39 +74,11 @@ void restamp(Value& v, const Mark& where) {
   for (auto& item : v.seq) restamp(item, where);
 }
 
-/// The world's name becomes a directory name (runs/<name>-<algo>-<seed>) and a JSON string:
-/// one plain path component of printable UTF-8, at most 128 bytes.
+/// The world's name becomes a directory name (runs/<name>-<algo>-<seed>), a JSON string and
+/// page text: the one name rule (name_rule.h).
 void check_name(const std::string& name, const Mark& mark) {
-  auto refuse = [&](const std::string& why) {
-    std::string shown;  // printable ASCII as is, every other byte as \xNN: one line, valid text
-    for (const char ch : name.substr(0, 64)) {
-      const auto c = static_cast<unsigned char>(ch);
-      if (c >= 0x20 && c < 0x7f) {
-        shown += ch;
-      } else {
-        static const char* kHex = "0123456789abcdef";
-        shown += std::string("\\x") + kHex[c >> 4] + kHex[c & 15];
-      }
-    }
-    throw ConfigError(mark, "name", "'" + shown + "' cannot name a run directory: " + why);
-  };
-  if (name.empty()) refuse("it is empty");
-  if (name.size() > 128) refuse("longer than 128 bytes");
-  if (name[0] == '.') refuse("it starts with a dot");
-  if (name.find_first_of("/\\") != std::string::npos) refuse("it holds a path separator");
-  for (std::size_t i = 0; i < name.size();) {
-    const auto c = static_cast<unsigned char>(name[i]);
-    if (c < 0x20 || c == 0x7f) refuse("it holds a control character");
-    const std::size_t len = c < 0x80           ? 1
-                            : (c >> 5) == 0x6  ? 2
-                            : (c >> 4) == 0xe  ? 3
-                            : (c >> 3) == 0x1e ? 4
-                                               : 0;
-    if (len == 0 || i + len > name.size()) refuse("it is not valid UTF-8");
-    for (std::size_t k = 1; k < len; ++k)
-      if ((static_cast<unsigned char>(name[i + k]) >> 6) != 0x2) refuse("it is not valid UTF-8");
-    i += len;
-  }
+  if (const std::string why = name_problem(name); !why.empty())
+    throw ConfigError(mark, "name", "'" + shown_name(name) + "' cannot name a world: " + why);
 }
 
 World read_world(Value tree, const std::string& path, const std::vector<Override>& overrides) {

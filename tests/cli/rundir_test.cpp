@@ -134,7 +134,7 @@ TEST(OutputDir, NamesThatBecomePathsCannotEscapeRuns) {
   put(tmp.path() / "s.yaml",
       "name: \"..\"\nworld: " + kWindy + "\nset: {training.episodes: 2}\nseeds: [1]\n");
   expect_refusal(run_pitch("sweep " + (tmp.path() / "s.yaml").string() + " --quiet", cwd),
-                 {"s.yaml", "cannot name a directory"});
+                 {"s.yaml", "cannot name a sweep"});
   EXPECT_FALSE(fs::exists(tmp.path() / "a" / "sweep-.."));
 }
 

@@ -208,18 +208,24 @@ TEST(HostileInput, DeepNestingIsRefusedAtTheLevelPastTheLimit) {
   std::string unclosed;
   EXPECT_LT(seconds([&] { unclosed = text_error("a: " + std::string((1 << 20) - 10, '[')); }), 1.0);
   EXPECT_EQ(unclosed, "w.yaml:1:68: maps and lists nested deeper than 64 levels");
-  // Brackets in quotes, comments, block scalars and plain text do not count.
+  // Brackets in quotes, comments, block scalars and plain text do not count: such a name
+  // reaches the name rule (worlds/name_rule.h), which refuses the '[' itself, not the nesting.
   std::string brackets(70, '[');  // past the nesting limit, within a name's 128 bytes
-  EXPECT_NO_THROW(load_world_text("name: \"" + brackets + "\"\n# " + brackets +
+  EXPECT_NO_THROW(load_world_text("name: w\n# " + brackets +
                                       "\nexperiment: {kind: gridworld, rows: 2, cols: 2, start: "
                                       "[0, 0], goal: [1, 1], rewards: {step: -1}} # " +
                                       brackets + "\n",
                                   "w.yaml"));
+  const auto name_refusal = [&](const std::string& text) {
+    const std::string m = text_error(text);
+    EXPECT_NE(m.find("cannot name a world: it holds '['"), std::string::npos) << m;
+    EXPECT_EQ(m.find("nested deeper"), std::string::npos) << m;
+  };
   const std::string b60(60, '[');  // a name holds no line break: a folded block scalar
-  EXPECT_EQ(load_world_text("name: >-\n  " + b60 + "\n  " + b60 + "\nseed: 3\n", "w").name,
-            b60 + " " + b60);
-  EXPECT_EQ(load_world_text("name: a" + brackets + "\n", "w").name, "a" + brackets);
-  EXPECT_EQ(load_world_text("name: '" + brackets + "''s'\n", "w").name, brackets + "'s");
+  name_refusal("name: \"" + brackets + "\"\n");
+  name_refusal("name: >-\n  " + b60 + "\n  " + b60 + "\nseed: 3\n");
+  name_refusal("name: a" + brackets + "\n");
+  name_refusal("name: '" + brackets + "''s'\n");
   // An alias may not carry the nesting past the limit either.
   std::string anchored = "a: &a ";
   std::string nested = "b: ";
@@ -524,9 +530,14 @@ TEST(HostileInput, SweepValuesReachTheWorldUnchanged) {
       "s.yaml", dir.path().string());
   ASSERT_EQ(s.factors.size(), 1u);
   EXPECT_EQ(s.factors[0].values[0].overrides[0].assignment, "name=\"x y\"");
-  EXPECT_EQ(
-      load_world_text("name: w\n", "w", {s.factors[0].values[1].overrides[0].assignment}).name,
-      "p, q: r");
+  // The value arrives whole (the name rule then refuses its spaces, quoting it entire).
+  try {
+    (void)load_world_text("name: w\n", "w", {s.factors[0].values[1].overrides[0].assignment});
+    ADD_FAILURE() << "a name with spaces was accepted";
+  } catch (const ConfigError& e) {
+    EXPECT_NE(std::string(e.what()).find("'p, q: r' cannot name a world"), std::string::npos)
+        << e.what();
+  }
   EXPECT_EQ(flow_yaml(parse_yaml("[a b, 'c', {d: e f}]", "t")), "[\"a b\", \"c\", {d: \"e f\"}]");
 }
 
