@@ -3,6 +3,7 @@
 add_library(pitch_learning
   algorithm.cpp
   atomic_file.cpp
+  input_file.cpp
   gridworld.cpp
   schedule.cpp
   table_errors.cpp

@@ -2,6 +2,7 @@
 #include "learning/atomic_file.h"
 
 #include <fcntl.h>
+#include <sys/stat.h>
 #include <unistd.h>
 
 #include <atomic>
@@ -41,6 +42,11 @@ FileWriteError::FileWriteError(const std::string& path, const std::string& reaso
 
 AtomicFile::AtomicFile(std::filesystem::path path)
     : path_(std::move(path)), tmp_(temporary_beside(path_)) {
+  // The backstop of the writing rule (tools/runs/output_files.h): the rename would replace a
+  // device, FIFO, socket or directory entry (as root, /dev/null itself), so none is a target.
+  struct stat st {};
+  if (::lstat(path_.c_str(), &st) == 0 && !S_ISREG(st.st_mode) && !S_ISLNK(st.st_mode))
+    throw FileWriteError(path_.string(), "will not replace something that is not a regular file");
   fd_ = ::open(tmp_.c_str(), O_WRONLY | O_CREAT | O_EXCL | O_CLOEXEC, 0644);
   if (fd_ < 0) {
     const int err = errno;

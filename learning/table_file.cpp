@@ -14,6 +14,7 @@
 #include <vector>
 
 #include "learning/atomic_file.h"
+#include "learning/input_file.h"
 
 namespace pitch::learning {
 
@@ -78,40 +79,22 @@ std::uint64_t file_bytes(TableFileKind kind, std::uint64_t actions, std::uint64_
 
 // --- writing -------------------------------------------------------------------------------
 
-/// The one atomic writer (learning/atomic_file.h) plus the running checksum; its errors become
-/// TableFileError naming the table file.
+/// The one atomic writer (learning/atomic_file.h) plus the running checksum. Its errors stay
+/// FileWriteError: the machine refused (a full disk, no permission), not the input.
 class ChecksummedWriter {
  public:
-  explicit ChecksummedWriter(const std::filesystem::path& path) : file_(open(path)) {}
+  explicit ChecksummedWriter(const std::filesystem::path& path) : file_(path) {}
   void write(const void* data, std::size_t n) {
     hash_ = fnv1a64(data, n, hash_);
-    guarded([&] { file_.write(data, n); });
+    file_.write(data, n);
   }
   void commit() {
     const std::uint64_t sum = hash_;
-    guarded([&] {
-      file_.write(&sum, sizeof(sum));
-      file_.commit();
-    });
+    file_.write(&sum, sizeof(sum));
+    file_.commit();
   }
 
  private:
-  static AtomicFile open(const std::filesystem::path& path) {
-    try {
-      return AtomicFile(path);
-    } catch (const FileWriteError& e) {
-      throw TableFileError(e.path(), e.reason());
-    }
-  }
-  template <class F>
-  void guarded(F&& f) {
-    try {
-      f();
-    } catch (const FileWriteError& e) {
-      throw TableFileError(e.path(), e.reason());
-    }
-  }
-
   AtomicFile file_;
   std::uint64_t hash_ = fnv1a64(nullptr, 0);
 };
@@ -158,7 +141,10 @@ void write_dense(const std::filesystem::path& path, TableFileKind kind, std::uin
 class Reader {
  public:
   explicit Reader(const std::filesystem::path& path) : path_(path.string()) {
-    fd_ = ::open(path_.c_str(), O_RDONLY | O_CLOEXEC);
+    // The reader rule (input_file.h): refused before the open unless a regular file, opened
+    // without blocking so that a FIFO swapped in cannot hang it; the size is bounded below.
+    if (const std::string why = input_file_problem(path, UINT64_MAX); !why.empty()) fail(why);
+    fd_ = ::open(path_.c_str(), O_RDONLY | O_NONBLOCK | O_CLOEXEC);
     if (fd_ < 0) fail("cannot open: " + errno_text());
     struct stat st {};
     if (::fstat(fd_, &st) != 0) fail("cannot stat: " + errno_text());

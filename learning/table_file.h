@@ -61,8 +61,8 @@ struct TableHeader {
 std::uint64_t fnv1a64(const void* data, std::size_t n, std::uint64_t hash = 0xcbf29ce484222325ULL);
 
 /// Writes `q` to `path` by the one atomic writer's rule (learning/atomic_file.h: temporary file
-/// beside it, fsync, rename, directory fsync); TableFileError on any I/O failure (the temporary
-/// file is removed, an old file at `path` is kept).
+/// beside it, fsync, rename, directory fsync); FileWriteError on any I/O failure (the machine's
+/// refusal, e.g. a full disk: the temporary file is removed, an old file at `path` is kept).
 void save_table(const std::filesystem::path& path, const QTable& q, const TableInfo& info);
 /// Writes a sparse table (its stored rows) atomically.
 void save_table(const std::filesystem::path& path, const SparseQTable& q, const TableInfo& info);

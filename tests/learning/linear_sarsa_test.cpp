@@ -2,9 +2,15 @@
 // hashed indices inside the table, and the linear learner against tabular SARSA(lambda) (and
 // SARSA for lambda = 0) on the windy gridworld, step for step.
 #include <gtest/gtest.h>
+#include <sys/stat.h>
+#include <unistd.h>
 
 #include <algorithm>
 #include <cmath>
+#include <cstring>
+#include <filesystem>
+#include <fstream>
+#include <iterator>
 #include <set>
 #include <vector>
 
@@ -12,11 +18,10 @@
 #include "learning/linear_sarsa.h"
 #include "learning/rng.h"
 #include "learning/table_errors.h"
+#include "learning/table_file.h"
 #include "learning/tile_coding.h"
 #include "learning/trainer.h"
 #include "learning/weights_file.h"
-
-#include <filesystem>
 
 namespace pitch::learning {
 namespace {
@@ -367,6 +372,76 @@ TEST(WeightsFile, RoundTripsAndRefusesAnotherCoding) {
   LinearSarsaLambda other(one_variable(4, 512), {});
   EXPECT_THROW(load_weights(dir / "w.lweights", other), TableFileError);
   EXPECT_THROW(load_weights(dir / "missing.lweights", b), TableFileError);
+  std::filesystem::remove_all(dir);
+}
+
+/// The bytes of a file.
+std::string bytes_of(const std::filesystem::path& p) {
+  std::ifstream in(p, std::ios::binary);
+  return {std::istreambuf_iterator<char>(in), std::istreambuf_iterator<char>()};
+}
+
+/// Writes `bytes` to `p`, with the FNV-1a checksum of all but the last 8 bytes put right.
+void put_with_checksum(const std::filesystem::path& p, std::string bytes) {
+  const std::uint64_t sum = fnv1a64(bytes.data(), bytes.size() - 8);
+  std::memcpy(bytes.data() + bytes.size() - 8, &sum, 8);
+  std::ofstream(p, std::ios::binary) << bytes;
+}
+
+/// Expects load_weights to throw TableFileError naming `p` with `fragment`, `into` unchanged.
+void expect_refused(const std::filesystem::path& p, const std::string& fragment) {
+  LinearSarsaLambda into(one_variable(4, 256), {});
+  into.weights().setConstant(7.0);
+  try {
+    (void)load_weights(p, into);
+    ADD_FAILURE() << "loaded; expected: " << fragment;
+  } catch (const TableFileError& e) {
+    EXPECT_NE(std::string(e.what()).find(p.string()), std::string::npos) << e.what();
+    EXPECT_NE(std::string(e.what()).find(fragment), std::string::npos) << e.what();
+  }
+  EXPECT_TRUE((into.weights().array() == 7.0).all()) << "weights changed by a refused file";
+}
+
+TEST(WeightsFile, RefusesCorruptNonFiniteOldAndSpecialFiles) {
+  const auto dir =
+      std::filesystem::temp_directory_path() / ("pitch_weights_bad_" + std::to_string(::getpid()));
+  std::filesystem::create_directories(dir);
+  LinearSarsaLambda a(one_variable(4, 256), {.alpha = 0.1, .lambda = 0.5});
+  const double x = 0.3, y = 2.7;
+  a.update(&x, 0, 1.5, &y, 0, false);
+  save_weights(dir / "w.lweights", a, 1);
+  const std::string good = bytes_of(dir / "w.lweights");
+  ASSERT_EQ(good.size(), 32u + 256 * 8 + 8);
+  EXPECT_EQ(good.substr(0, 8), "PITCHLW2");
+
+  std::string flipped = good;
+  flipped[100] ^= 1;  // one bit of a weight
+  std::ofstream(dir / "flipped.lweights", std::ios::binary) << flipped;
+  expect_refused(dir / "flipped.lweights", "checksum mismatch");
+
+  for (const double bad : {std::nan(""), INFINITY, -INFINITY}) {
+    std::string b = good;
+    std::memcpy(b.data() + 32 + 8 * 5, &bad, 8);
+    put_with_checksum(dir / "nonfinite.lweights", b);
+    expect_refused(dir / "nonfinite.lweights", "weight 5 is not a finite number");
+  }
+
+  std::string v1 = good.substr(0, good.size() - 8);  // version 1: no checksum
+  v1[7] = '1';
+  std::ofstream(dir / "v1.lweights", std::ios::binary) << v1;
+  expect_refused(dir / "v1.lweights", "weights format version 1");
+
+  std::ofstream(dir / "long.lweights", std::ios::binary) << good << std::string(8, 'x');
+  expect_refused(dir / "long.lweights", "more than the");
+  std::ofstream(dir / "short.lweights", std::ios::binary) << good.substr(0, good.size() - 1);
+  expect_refused(dir / "short.lweights", "bytes, expected");
+
+  std::filesystem::create_directories(dir / "dir.lweights");
+  expect_refused(dir / "dir.lweights", "is a directory");
+  ASSERT_EQ(::mkfifo((dir / "fifo.lweights").c_str(), 0644), 0);
+  expect_refused(dir / "fifo.lweights", "a FIFO");  // refused, not a blocked open
+  std::filesystem::create_symlink("/dev/zero", dir / "zero.lweights");
+  expect_refused(dir / "zero.lweights", "character device");
   std::filesystem::remove_all(dir);
 }
 

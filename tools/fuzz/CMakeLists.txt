@@ -3,7 +3,7 @@
 # the targets themselves link -fsanitize=fuzzer.
 
 set(PITCH_FUZZ_TARGETS fuzz_world_loader fuzz_table_file fuzz_run_files fuzz_checkpoint
-                       fuzz_summary fuzz_metrics)
+                       fuzz_summary fuzz_metrics fuzz_weights_file)
 foreach(target ${PITCH_FUZZ_TARGETS})
   add_executable(${target} ${target}.cpp)
   target_include_directories(${target} PRIVATE ${CMAKE_SOURCE_DIR})
@@ -12,6 +12,7 @@ foreach(target ${PITCH_FUZZ_TARGETS})
 endforeach()
 target_link_libraries(fuzz_world_loader PRIVATE pitch_worlds)
 target_link_libraries(fuzz_table_file PRIVATE pitch_learning)
+target_link_libraries(fuzz_weights_file PRIVATE pitch_learning)
 target_link_libraries(fuzz_run_files PRIVATE pitch_runs)
 target_link_libraries(fuzz_checkpoint PRIVATE pitch_runs)
 # The report's readers without its renderer (no OSMesa in the sanitizer build).
@@ -27,3 +28,6 @@ add_executable(make_checkpoint_seeds make_checkpoint_seeds.cpp)
 target_include_directories(make_checkpoint_seeds PRIVATE ${CMAKE_SOURCE_DIR})
 target_compile_definitions(make_checkpoint_seeds PRIVATE PITCH_SOURCE_DIR="${CMAKE_SOURCE_DIR}")
 target_link_libraries(make_checkpoint_seeds PRIVATE pitch_runs)
+add_executable(make_weights_seeds make_weights_seeds.cpp)
+target_include_directories(make_weights_seeds PRIVATE ${CMAKE_SOURCE_DIR})
+target_link_libraries(make_weights_seeds PRIVATE pitch_learning)

@@ -12,17 +12,20 @@ seconds="${1:-300}"
 shift || true
 targets=("$@")
 [ ${#targets[@]} -gt 0 ] ||
-  targets=(fuzz_world_loader fuzz_table_file fuzz_run_files fuzz_checkpoint fuzz_summary fuzz_metrics)
+  targets=(fuzz_world_loader fuzz_table_file fuzz_run_files fuzz_checkpoint fuzz_summary fuzz_metrics
+    fuzz_weights_file)
 build=build/fuzz
 flags="-fsanitize=fuzzer-no-link,address,undefined -fno-sanitize-recover=undefined -fno-omit-frame-pointer -g"
 cmake -S . -B "$build" -DCMAKE_CXX_COMPILER=clang++-14 -DCMAKE_BUILD_TYPE=RelWithDebInfo \
   -DPITCH_FUZZ=ON -DPITCH_BUILD_TESTS=OFF -DPITCH_BUILD_BENCH=OFF \
   -DCMAKE_CXX_FLAGS="$flags" >/dev/null
-cmake --build "$build" -j "${JOBS:-2}" --target "${targets[@]}" make_table_seeds make_checkpoint_seeds
+cmake --build "$build" -j "${JOBS:-2}" --target "${targets[@]}" make_table_seeds make_checkpoint_seeds \
+  make_weights_seeds
 
 # Seed corpora: the shipped worlds (also with overrides), small generated tables, run files.
 corpus="$build/corpus"
-for t in fuzz_world_loader fuzz_table_file fuzz_run_files fuzz_checkpoint fuzz_summary fuzz_metrics; do
+for t in fuzz_world_loader fuzz_table_file fuzz_run_files fuzz_checkpoint fuzz_summary fuzz_metrics \
+  fuzz_weights_file; do
   mkdir -p "$corpus/$t"
 done
 for w in $(find worlds -name '*.yaml'); do
@@ -32,6 +35,7 @@ for w in $(find worlds -name '*.yaml'); do
     >"$corpus/fuzz_world_loader/$name.set"
 done
 "$build/tools/fuzz/make_table_seeds" "$corpus/fuzz_table_file"
+"$build/tools/fuzz/make_weights_seeds" "$corpus/fuzz_weights_file"
 cp tools/fuzz/seeds/run_files/* "$corpus/fuzz_run_files/"
 # Real checkpoints of three small trainings; summary.json and metrics.csv of the seed run
 # without fuzz_run_files' selector byte, plus the hand-written variants in seeds/summary.

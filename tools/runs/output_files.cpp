@@ -5,6 +5,9 @@
 #include <fstream>
 #include <sstream>
 
+#include <sys/stat.h>
+
+#include "learning/input_file.h"
 #include "tools/runs/errors.h"
 
 namespace pitch::runs {
@@ -19,21 +22,68 @@ std::string shown(const fs::path& dir) {
 }  // namespace
 
 std::string read_file(const fs::path& path, std::uint64_t max_bytes) {
-  std::error_code ec;
-  const fs::file_status st = fs::status(path, ec);
-  if (!fs::exists(st)) throw InputError(path.string() + ": cannot open file (it does not exist)");
-  if (fs::is_directory(st)) throw InputError(path.string() + ": is a directory, not a file");
-  if (!fs::is_regular_file(st))
-    throw InputError(path.string() + ": not a regular file (a device, FIFO or socket)");
-  const auto size = fs::file_size(path, ec);
-  if (!ec && size > max_bytes)
-    throw InputError(path.string() + ": " + std::to_string(size) + " bytes, more than the " +
-                     std::to_string(max_bytes) + " a pitch file of this kind may have");
-  std::ifstream in(path, std::ios::binary);
-  if (!in) throw InputError(path.string() + ": cannot open file");
-  std::ostringstream s;
-  s << in.rdbuf();
-  return s.str();
+  try {
+    return learning::read_input_file(path, max_bytes);
+  } catch (const learning::InputFileError& e) {
+    throw InputError(e.what());
+  }
+}
+
+std::string output_file_problem(const fs::path& path, std::string_view signature) {
+  struct stat st {};
+  if (::lstat(path.c_str(), &st) != 0) {
+    // Absent: the parent must be a directory (or absent, to be created by the caller).
+    struct stat ps {};
+    const fs::path parent = path.parent_path();
+    if (!parent.empty() && ::stat(parent.c_str(), &ps) == 0 && !S_ISDIR(ps.st_mode))
+      return parent.string() + " is not a directory";
+    return "";
+  }
+  if (S_ISLNK(st.st_mode)) {
+    struct stat target {};
+    if (::stat(path.c_str(), &target) == 0 && !S_ISREG(target.st_mode))
+      return "it is a symlink to something that is not a regular file";
+    return "it is a symlink (pitch writes none; it would replace the link)";
+  }
+  if (S_ISDIR(st.st_mode)) return "it is a directory";
+  if (S_ISCHR(st.st_mode)) return "it is a character device";
+  if (S_ISBLK(st.st_mode)) return "it is a block device";
+  if (S_ISFIFO(st.st_mode)) return "it is a FIFO";
+  if (S_ISSOCK(st.st_mode)) return "it is a socket";
+  if (!S_ISREG(st.st_mode)) return "it is not a regular file";
+  if (signature.empty()) return "";
+  // The proof: the first bytes of the existing file are the signature of pitch's file type.
+  std::string head;
+  try {
+    head = learning::read_input_file(path, UINT64_MAX).substr(0, signature.size());
+  } catch (const learning::InputFileError& e) {
+    return "it exists and cannot be read (" + e.reason() + ")";
+  }
+  if (head != signature)
+    return "it exists and is not a file pitch wrote (it does not begin with the pitch "
+           "signature of its kind); remove it or choose another path";
+  return "";
+}
+
+void check_output_file(const fs::path& path, std::string_view signature) {
+  if (const std::string why = output_file_problem(path, signature); !why.empty())
+    throw InputError(path.string() + ": will not write: " + why);
+}
+
+void write_output_file(const fs::path& path, std::string_view content, std::string_view signature) {
+  if (content.substr(0, signature.size()) != signature)
+    throw std::logic_error(path.string() + ": content does not begin with its signature");
+  check_output_file(path, signature);
+  learning::write_file_atomic(path, content);
+}
+
+void write_file_atomic(const fs::path& path, std::string_view content) {
+  write_output_file(path, content);
+}
+
+void write_file_atomic(const fs::path& path, std::span<const std::uint8_t> content) {
+  check_output_file(path);
+  learning::write_file_atomic(path, content);
 }
 
 bool is_pitch_temporary(const std::string& name) {

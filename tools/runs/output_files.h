@@ -8,6 +8,7 @@
 #include <cstdint>
 #include <filesystem>
 #include <optional>
+#include <span>
 #include <string>
 #include <string_view>
 
@@ -22,14 +23,36 @@ inline constexpr const char* kManifestFile = "manifest.json";
 /// manifest.json's "format" value.
 inline constexpr const char* kManifestFormat = "pitch-manifest";
 
-/// The one atomic writer (learning/atomic_file.h), for text and bytes: a temporary file beside
-/// `path`, fsync, rename, directory fsync; learning::FileWriteError (a std::runtime_error)
-/// naming the path on failure.
-using learning::write_file_atomic;
+/// Why pitch may not write the file `path` ("" when it may): the one writing rule for files.
+/// Refused, without opening anything: a directory, character or block device, FIFO or socket
+/// (behind a symlink too), a symlink of any kind (pitch writes none, and the rename would
+/// replace the user's link), a parent that is not a directory, and an existing regular file
+/// that does not begin with `signature`: the bytes every file of its type pitch writes begins
+/// with (a JUnit file's or a golden file's first line), which is what proves the file is
+/// pitch's. An empty signature is for files inside a directory pitch prepared
+/// (prepare_output_dir), whose manifest already proves that every regular file in it is pitch's.
+/// An absent file may be written.
+std::string output_file_problem(const std::filesystem::path& path, std::string_view signature = {});
 
-/// Reads a whole regular file; throws InputError naming the path when it cannot, when it is
-/// not a regular file (a device would never end) or when it is larger than `max_bytes`
-/// (checked before reading).
+/// InputError "<path>: will not write: <why>" when output_file_problem says no: before
+/// anything is trained or written, for front ends that check their output paths first.
+void check_output_file(const std::filesystem::path& path, std::string_view signature = {});
+
+/// check_output_file(path, signature), then the one atomic writer (learning/atomic_file.h): a
+/// temporary file beside `path`, fsync, rename, directory fsync. InputError when the rule
+/// refuses; learning::FileWriteError (a std::runtime_error, exit 1) naming the path when the
+/// machine does (a full disk). `content` must itself begin with `signature`.
+void write_output_file(const std::filesystem::path& path, std::string_view content,
+                       std::string_view signature = {});
+
+/// write_output_file without a signature: for the files of a directory pitch prepared.
+void write_file_atomic(const std::filesystem::path& path, std::string_view content);
+/// The same for bytes (an encoded PNG).
+void write_file_atomic(const std::filesystem::path& path, std::span<const std::uint8_t> content);
+
+/// Reads a whole regular file by the one reader rule (learning/input_file.h); throws InputError
+/// naming the path when it cannot, when it is not a regular file (a device would never end, a
+/// FIFO never opens) or when it is larger than `max_bytes` (checked before allocating).
 std::string read_file(const std::filesystem::path& path,
                       std::uint64_t max_bytes = std::uint64_t{1} << 32);
 
