@@ -28,6 +28,9 @@ std::uint64_t tile_hash(int group, int tiling, int action, const std::int64_t* c
   return h;
 }
 
+/// The largest tile coordinate, in magnitude (2^52: exact in a double, far inside int64).
+constexpr double kMaxCoord = 4503599627370496.0;
+
 void validate(const TileCodingSpec& spec) {
   if (spec.num_variables < 1) bad("num_variables " + std::to_string(spec.num_variables) + " < 1");
   if (spec.num_actions < 1) bad("num_actions " + std::to_string(spec.num_actions) + " < 1");
@@ -92,10 +95,12 @@ void TileCoder::tiles(const double* state, int action, std::vector<std::uint32_t
       // (Miller and Glanz's asymmetric offsets), modulo one tile.
       for (int i = 0; i < n; ++i) {
         const double offset = std::fmod(static_cast<double>(t) * (2 * i + 1) / group.tilings, 1.0);
-        coords_[static_cast<std::size_t>(i)] = static_cast<std::int64_t>(
-            std::floor(state[group.variables[static_cast<std::size_t>(i)]] /
-                           group.widths[static_cast<std::size_t>(i)] +
-                       offset));
+        // Clamped before the cast: a huge or non-finite quotient would be undefined behaviour.
+        const double c = std::floor(state[group.variables[static_cast<std::size_t>(i)]] /
+                                        group.widths[static_cast<std::size_t>(i)] +
+                                    offset);
+        coords_[static_cast<std::size_t>(i)] =
+            std::isnan(c) ? 0 : static_cast<std::int64_t>(std::clamp(c, -kMaxCoord, kMaxCoord));
       }
       std::uint64_t index = 0;
       if (dense_) {

@@ -301,6 +301,17 @@ void check_keepaway(const World& w, const Value& tree) {
                           std::to_string(w.sim.field.length) + " x " +
                           std::to_string(w.sim.field.width) + " m field");
   }
+  if (!(d.start_jitter < d.region / 4)) {
+    // Blamed on the key that gave it, in whichever file or --set it came from.
+    const Blame b = blame(tree,
+                          {{"experiment.start_jitter", {"experiment", "start_jitter"}},
+                           {"experiment.region", {"experiment", "region"}}},
+                          {here, "experiment.start_jitter"});
+    throw ConfigError(b.mark, b.path,
+                      "start_jitter " + std::to_string(d.start_jitter) +
+                          " m is not below a quarter of the " + std::to_string(d.region) +
+                          " m region (robots would start outside it)");
+  }
   backstop(tree, "experiment", [&] { agents::validate(d); });
   if (w.learning.algo != learning::Algorithm::SarsaLambda) {
     const Blame b =
@@ -309,6 +320,13 @@ void check_keepaway(const World& w, const Value& tree) {
                       "not used by kind 'keepaway' (its state is real-valued: it learns with "
                       "sarsa-lambda over tile coding, not with the table of " +
                           std::string(learning::to_string(w.learning.algo)) + ")");
+  }
+  if (w.learning.alpha.decay == learning::ScheduleDecay::Visits) {
+    const Blame b =
+        blame(tree, {{"learning.alpha", {"learning", "alpha"}}}, {tree.mark, "learning.alpha"});
+    throw ConfigError(b.mark, b.path,
+                      "keepaway's sarsa-lambda keeps no visit counts: alpha 'visits' (1/n) is for "
+                      "the tabular algorithms (give a number or {start, end, decay, episodes})");
   }
 }
 

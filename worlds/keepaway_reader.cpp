@@ -32,9 +32,11 @@ void read_keepaway(MapReader& e, const sim::WorldDef& sim, agents::KeepawayDef& 
   d.eval_episodes = static_cast<int>(e.integer("eval_episodes", d.eval_episodes, 1, 100'000));
   MapReader tiles = e.child("tiles");
   d.tiles.tilings = static_cast<int>(tiles.integer("tilings", d.tiles.tilings, 1, 256));
-  d.tiles.distance = tiles.number("distance", d.tiles.distance, {0.0, 100.0, true, false});
+  // Tile widths from 1 mm and 0.1 degree: a narrower tile is no finer learning, only tile
+  // coordinates past any integer (1e-300 would collapse every tile).
+  d.tiles.distance = tiles.number("distance", d.tiles.distance, {0.001, 100.0, false, false});
   const double deg =
-      tiles.number("angle_deg", d.tiles.angle * 180 / std::numbers::pi, {0.0, 360.0, true, false});
+      tiles.number("angle_deg", d.tiles.angle * 180 / std::numbers::pi, {0.1, 360.0, false, false});
   d.tiles.angle = deg * std::numbers::pi / 180;
   d.tiles.table_size = static_cast<unsigned>(
       tiles.integer("table_size", d.tiles.table_size, 1, std::int64_t{1} << 26));

@@ -169,6 +169,32 @@ void sort_events(ReplayEpisode& ep) {
                    [](const ReplayEvent& a, const ReplayEvent& b) { return a.row < b.row; });
 }
 
+/// What a recording read from `file` must be to be replayed: ticks from 0 that never go back
+/// and step by less than 2^31 (the page packs tick steps into 32 bits), and every position
+/// inside the walls' reach (the field and its goals, with a metre to spare): a coordinate of
+/// 1e308 or a tick jump past int32 is a forged or corrupt file, refused at its line (row r is
+/// line r + 2, after the header).
+void check_recording(const fs::path& file, const ReplayEpisode& ep, const sim::FieldDef& f) {
+  const double reach_x = 0.5 * f.length + f.goal.depth + 1.0, reach_y = 0.5 * f.width + 1.0;
+  const auto at = [&](std::size_t r) { return file.string() + ":" + std::to_string(r + 2) + ": "; };
+  const auto check_point = [&](std::size_t r, double x, double y, const char* what) {
+    if (!(std::abs(x) <= reach_x && std::abs(y) <= reach_y))
+      throw InputError(at(r) + what + " at (" + runs::format_double(x) + ", " +
+                       runs::format_double(y) + ") is outside the field's walls");
+  };
+  for (std::size_t r = 0; r < ep.ticks.size(); ++r) {
+    const std::int64_t t = ep.ticks[r];
+    if (t < 0) throw InputError(at(r) + "tick " + std::to_string(t) + " is negative");
+    if (r > 0 && t < ep.ticks[r - 1])
+      throw InputError(at(r) + "tick " + std::to_string(t) + " goes back from " +
+                       std::to_string(ep.ticks[r - 1]));
+    if (t - (r > 0 ? ep.ticks[r - 1] : 0) > std::numeric_limits<std::int32_t>::max())
+      throw InputError(at(r) + "tick " + std::to_string(t) + " jumps by 2^31 ticks or more");
+    check_point(r, ep.ball[r].x, ep.ball[r].y, "the ball");
+    for (const auto& robot : ep.robots) check_point(r, robot[r].x, robot[r].y, "a robot");
+  }
+}
+
 /// The columns of tick, ball and every robot's pose in a team or snapshot file.
 struct PoseColumns {
   std::size_t tick = 0, bx = 0, by = 0;
@@ -187,7 +213,11 @@ PoseColumns pose_columns(const Csv& csv, int robots) {
 /// Appends row `r`'s tick, ball and robot poses to `ep` (ep.robots sized to the robots).
 void append_poses(const Csv& csv, const PoseColumns& c, std::size_t r, ReplayEpisode& ep) {
   const auto& v = csv.rows[r];
-  ep.ticks.push_back(static_cast<std::int64_t>(v[c.tick]));
+  const double tick = v[c.tick];
+  if (!(std::abs(tick) < 9e15) || tick != std::floor(tick))  // a whole number an int64 holds
+    throw InputError(csv.path.string() + ":" + std::to_string(r + 2) + ": tick " +
+                     runs::format_double(tick) + " is not a whole number of ticks");
+  ep.ticks.push_back(static_cast<std::int64_t>(tick));
   ep.ball.push_back({v[c.bx], v[c.by]});
   for (std::size_t k = 0; k < c.robots.size(); ++k)
     ep.robots[k].push_back({v[c.robots[k][0]], v[c.robots[k][1]], v[c.robots[k][2]]});
@@ -240,11 +270,21 @@ Replay read_simulation(const fs::path& dir, const std::string& episodes) {
   replay.title = replay.world.name + ": pitch simulate";
   const Csv csv = read_csv(snapshots, {"fault"});
   const int n = robot_columns(csv);
+  const std::size_t world_robots =
+      replay.world.teams[0].robots.size() + replay.world.teams[1].robots.size();
+  if (static_cast<std::size_t>(n) != world_robots)
+    throw InputError(snapshots.string() + ":1: " + std::to_string(n) + " robots' columns, the " +
+                     "simulated world has " + std::to_string(world_robots));
+  int on_team[2] = {0, 0};
   for (int k = 0; k < n; ++k) {
     const std::size_t c = csv.column("r" + std::to_string(k) + "_team");
     const int team =
         csv.rows.empty() ? 0 : csv.team(0, c, ("r" + std::to_string(k) + "_team").c_str());
     if (team < 0) throw InputError(snapshots.string() + ":2: robot without a team");
+    if (++on_team[team] >
+        static_cast<int>(replay.world.teams[static_cast<std::size_t>(team)].robots.size()))
+      throw InputError(snapshots.string() + ":2: r" + std::to_string(k) + "_team: more robots " +
+                       "on team " + std::to_string(team) + " than the simulated world has");
     const auto& defs = replay.world.teams[static_cast<std::size_t>(team)].robots;
     replay.robots.push_back(
         {"r" + std::to_string(k), team, defs.empty() ? 0.075 : defs.front().size, kTeamRgb[team]});
@@ -271,6 +311,7 @@ Replay read_simulation(const fs::path& dir, const std::string& episodes) {
       score[t] = now;
     }
   }
+  check_recording(snapshots, ep, replay.world.field);
   possession_events(ep, false);
   sort_events(ep);
   replay.episodes.push_back(std::move(ep));
@@ -318,6 +359,7 @@ Replay read_replay(const fs::path& dir, const std::string& episodes) {
       ep.ticks = t.ticks;
       ep.ball = t.ball;
       ep.robots.push_back(t.agent);
+      check_recording(dir / "trajectories" / runs::episode_file_name(e), ep, replay.world.field);
       replay.episodes.push_back(std::move(ep));
     }
     const fs::path greedy = dir / "trajectories" / "greedy.csv";
@@ -352,6 +394,7 @@ Replay read_replay(const fs::path& dir, const std::string& episodes) {
     std::string name = runs::episode_file_name(e);
     name = name.substr(0, name.size() - 4) + "_team.csv";
     ReplayEpisode ep = read_team_episode(dir / "trajectories" / name, replay);
+    check_recording(dir / "trajectories" / name, ep, replay.world.field);
     ep.episode = e;
     ep.caption = "episode " + std::to_string(e);
     replay.episodes.push_back(std::move(ep));

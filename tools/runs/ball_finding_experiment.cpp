@@ -88,16 +88,16 @@ class BallFindingExperiment : public Experiment {
 
   void restore_state(const nlohmann::json& state) override {
     try {
-      converged_episode_ = state.at("converged_episode").get<std::uint64_t>();
-      streak_ = state.at("streak").get<std::uint64_t>();
-      streak_start_ = state.at("streak_start").get<std::uint64_t>();
-      moves_ = state.at("moves").get<std::uint64_t>();
-      moves_reached_ = state.at("moves_reached").get<std::uint64_t>();
+      converged_episode_ = state_count(state, "converged_episode");
+      streak_ = state_count(state, "streak");
+      streak_start_ = state_count(state, "streak_start");
+      moves_ = state_count(state, "moves");
+      moves_reached_ = state_count(state, "moves_reached");
       // The environments restart their totals at 0: these are added in finish().
-      base_physics_steps_ = state.at("physics_steps").get<std::uint64_t>();
-      base_faults_ = state.at("faults").get<std::uint64_t>();
+      base_physics_steps_ = state_count(state, "physics_steps");
+      base_faults_ = state_count(state, "faults");
     } catch (const nlohmann::json::exception& e) {
-      throw InputError(std::string("ball-finding checkpoint state: ") + e.what());
+      throw InputError(std::string("/experiment: ") + e.what());
     }
   }
 

@@ -118,7 +118,7 @@ class ConfrontationExperiment : public Experiment {
 
   void restore_state(const nlohmann::json& state) override {
     try {
-      physics_steps_ = state.at("physics_steps").get<std::uint64_t>();
+      physics_steps_ = state_count(state, "physics_steps");
       const nlohmann::json& curve = state.at("curve");
       if (!curve.is_array()) throw InputError("team-play checkpoint state: curve is not a list");
       curve_.clear();
@@ -126,7 +126,7 @@ class ConfrontationExperiment : public Experiment {
         curve_.push_back(curve_point_from_json(
             curve[i], "team-play checkpoint state: curve point " + std::to_string(i)));
     } catch (const nlohmann::json::exception& e) {
-      throw InputError(std::string("team-play checkpoint state: ") + e.what());
+      throw InputError(std::string("/experiment: ") + e.what());
     }
   }
 

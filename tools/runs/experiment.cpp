@@ -52,4 +52,14 @@ std::vector<std::uint64_t> parse_episode_list(const std::string& list, std::uint
   return out;
 }
 
+std::uint64_t state_count(const nlohmann::json& state, const char* key) {
+  const std::string at = std::string("/experiment/") + key;
+  if (!state.is_object() || !state.contains(key))
+    throw InputError(at + ": missing from the checkpoint state");
+  const nlohmann::json& v = state[key];
+  if (!v.is_number_unsigned() || v.get<std::uint64_t>() > (std::uint64_t{1} << 53))
+    throw InputError(at + ": expected a whole number from 0 to 2^53, not " + v.dump());
+  return v.get<std::uint64_t>();
+}
+
 }  // namespace pitch::runs

@@ -89,4 +89,9 @@ std::unique_ptr<Experiment> make_keepaway_experiment(const worlds::World& world,
 std::vector<std::uint64_t> parse_episode_list(const std::string& list, std::uint64_t total,
                                               bool drop_past_end = false);
 
+/// A whole count (episodes, goals, physics steps) of an experiment's checkpoint state: InputError
+/// "/experiment/<key>: ..." when it is missing, negative, not a whole number or past 2^53 (a
+/// forged checkpoint would resume into a different result). Train_world adds the file.
+std::uint64_t state_count(const nlohmann::json& state, const char* key);
+
 }  // namespace pitch::runs

@@ -87,18 +87,20 @@ class KeepawayExperiment : public Experiment {
 
   void restore_state(const nlohmann::json& state) override {
     try {
+      if (!state.is_object() || !state.contains("seconds_bits") ||
+          !state["seconds_bits"].is_string())
+        throw InputError("/experiment/seconds_bits: missing, or not a string of 16 hex digits");
       const std::optional<std::uint64_t> bits =
-          parse_hex64(state.at("seconds_bits").get<std::string>());
+          parse_hex64(state["seconds_bits"].get<std::string>());
       const double seconds = std::bit_cast<double>(bits.value_or(0));
       if (!bits || !std::isfinite(seconds) || seconds < 0)
         throw InputError(
-            "keepaway checkpoint state: seconds_bits: expected 16 hex digits of a "
-            "finite, non-negative double");
+            "/experiment/seconds_bits: expected 16 hex digits of a finite, non-negative double");
       seconds_ = seconds;
       // The environment restarts its total at 0: this is added in finish().
-      base_physics_steps_ = state.at("physics_steps").get<std::uint64_t>();
+      base_physics_steps_ = state_count(state, "physics_steps");
     } catch (const nlohmann::json::exception& e) {
-      throw InputError(std::string("keepaway checkpoint state: ") + e.what());
+      throw InputError(std::string("/experiment: ") + e.what());
     }
   }
 

@@ -76,11 +76,11 @@ class ShootExperiment : public Experiment {
 
   void restore_state(const nlohmann::json& state) override {
     try {
-      goals_ = state.at("training_goals").get<std::uint64_t>();
+      goals_ = state_count(state, "training_goals");
       // The environments restart their totals at 0: this is added in finish().
-      base_physics_steps_ = state.at("physics_steps").get<std::uint64_t>();
+      base_physics_steps_ = state_count(state, "physics_steps");
     } catch (const nlohmann::json::exception& e) {
-      throw InputError(std::string("shooting checkpoint state: ") + e.what());
+      throw InputError(std::string("/experiment: ") + e.what());
     }
   }
 

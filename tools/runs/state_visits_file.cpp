@@ -42,6 +42,8 @@ std::map<std::uint64_t, std::uint64_t> read_state_visits(const std::filesystem::
   };
   bool has_last = false;
   std::uint64_t last = 0;
+  constexpr std::uint64_t kMaxDecisions = std::uint64_t{1} << 53;
+  std::uint64_t total = 0;
   while (std::getline(in, line)) {
     ++number;
     if (number == 1) {
@@ -59,6 +61,11 @@ std::map<std::uint64_t, std::uint64_t> read_state_visits(const std::filesystem::
           " states");
     if (has_last && state <= last) bad("states must be ascending, each once");
     if (n == 0) bad("a zero count (only visited states are listed)");
+    // The counts sum to the run's decisions: past 2^53 (no run makes so many, and a double no
+    // longer holds it) they are forged, and a wrapped sum would read as a few decisions.
+    if (n > kMaxDecisions - total)
+      bad("the visit counts sum past 2^53 decisions (corrupt or forged counts)");
+    total += n;
     out.emplace(state, n);
     has_last = true;
     last = state;

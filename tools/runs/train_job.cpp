@@ -58,6 +58,19 @@ RunResult train_world(const worlds::World& world, const TrainJob& job) {
                        (std::filesystem::exists(dir / "summary.json") ? "the run is finished"
                                                                       : "checkpoint.json missing") +
                        ")");
+    // The run directory must still be pitch's: a resume into a directory whose manifest.json was
+    // emptied or replaced would train on and leave a run that eval refuses.
+    {
+      const std::filesystem::path manifest = dir / kManifestFile;
+      nlohmann::json m;
+      try {
+        m = nlohmann::json::parse(read_file(manifest, 1 << 20));
+      } catch (const nlohmann::json::exception&) {
+        throw InputError(manifest.string() + ": cannot resume: not JSON (empty or damaged)");
+      }
+      if (const std::string why = manifest_problem(m, "run"); !why.empty())
+        throw InputError(manifest.string() + ": cannot resume: " + why);
+    }
     resumed = read_checkpoint(dir);
     if (resumed.meta.world_hash != world.content_hash)
       throw InputError((dir / "config.yaml").string() +
@@ -99,7 +112,12 @@ RunResult train_world(const worlds::World& world, const TrainJob& job) {
                        std::to_string(resumed.meta.episodes) + " episodes, config.yaml says " +
                        std::to_string(episodes));
     restore_checkpoint(dir, resumed, *trainer);
-    experiment->restore_state(resumed.meta.experiment);
+    try {
+      experiment->restore_state(resumed.meta.experiment);
+    } catch (const InputError& e) {
+      // The experiments say which key (a JSON pointer); the file is the checkpoint's.
+      throw InputError((dir / kCheckpointFile).string() + ": " + e.what());
+    }
     successes = resumed.meta.successes;
     remove_checkpoint_files(dir, true);  // half-written files of the interrupted run
   } else {
