@@ -35,17 +35,16 @@ GreedyEvaluation evaluate_greedy(BallFindingEnv& env, const learning::AnyQTable&
   return out;
 }
 
-std::vector<GreedyEvaluation> evaluate_greedy_placements(const sim::WorldDef& world,
-                                                         const BallFindingDef& def,
-                                                         const learning::AnyQTable& q,
-                                                         int placements, std::uint64_t seed,
-                                                         std::size_t max_steps) {
+std::vector<GreedyEvaluation> evaluate_greedy_placements(
+    const sim::WorldDef& world, const BallFindingDef& def, const learning::AnyQTable& q,
+    int placements, std::uint64_t seed, std::size_t max_steps, const std::function<bool()>& stop) {
   BallFindingDef random = def;
   random.agent_random = true;
   random.ball_random = true;
   BallFindingEnv env(world, random);
   std::vector<GreedyEvaluation> out;
   for (int i = 0; i < placements; ++i) {
+    if (stop && stop()) break;
     learning::Rng rng(
         learning::derive_seed(seed, learning::kFirstEpisodeStream + static_cast<std::uint64_t>(i)));
     out.push_back(evaluate_greedy(env, q, rng, max_steps));

@@ -3,6 +3,7 @@
 #pragma once
 
 #include <cstdint>
+#include <functional>
 #include <vector>
 
 #include "agents/ball_finding.h"
@@ -44,12 +45,13 @@ GreedyEvaluation evaluate_greedy(BallFindingEnv& env, const learning::AnyQTable&
                                  learning::Rng& rng, std::size_t max_steps = 0);
 
 /// Greedy episodes from `placements` random placements (agent and ball both random, whatever
-/// def says); placement i is drawn from Rng(derive_seed(seed, i)).
-std::vector<GreedyEvaluation> evaluate_greedy_placements(const sim::WorldDef& world,
-                                                         const BallFindingDef& def,
-                                                         const learning::AnyQTable& q,
-                                                         int placements, std::uint64_t seed,
-                                                         std::size_t max_steps = 0);
+/// def says); placement i is drawn from Rng(derive_seed(seed, i)). `stop`, when given, is asked
+/// before every placement: once it says true the evaluation ends early with the placements
+/// done so far (a stop request during a long evaluation).
+std::vector<GreedyEvaluation> evaluate_greedy_placements(
+    const sim::WorldDef& world, const BallFindingDef& def, const learning::AnyQTable& q,
+    int placements, std::uint64_t seed, std::size_t max_steps = 0,
+    const std::function<bool()>& stop = nullptr);
 
 /// The summary of a set of evaluations.
 GreedySummary summarize(const std::vector<GreedyEvaluation>& runs);

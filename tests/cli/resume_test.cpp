@@ -229,6 +229,29 @@ TEST(Resume, SigintAndSigtermCheckpointThenExit130And143) {
   EXPECT_NE(again.err.find("the run is finished"), std::string::npos) << again.err;
 }
 
+TEST(Resume, SigtermAndSigintStopALongPlacementsEvaluation) {
+  TempDir tmp("eval_signal");
+  const fs::path run = tmp.path() / "run";
+  ASSERT_EQ(run_pitch("train " + kBall + " --episodes 3 --record-episodes none --quiet --out " +
+                      run.string())
+                .exit_code,
+            0);
+  for (const int sig : {SIGTERM, SIGINT}) {
+    const fs::path out = tmp.path() / ("ev" + std::to_string(sig));
+    const fs::path log = tmp.path() / "eval_log.txt";
+    // 100,000 placements take minutes: the handlers are installed when the placements begin.
+    Child child({"eval", run.string(), "--placements", "100000", "--quiet", "--out", out.string()},
+                log);
+    child.wait_for_handler(sig);
+    child.signal(sig);
+    EXPECT_EQ(child.wait(), 128 + sig) << slurp(log);
+    EXPECT_NE(slurp(log).find(sig == SIGTERM ? "stopped by SIGTERM" : "stopped by SIGINT"),
+              std::string::npos)
+        << slurp(log);
+    EXPECT_FALSE(fs::exists(out / "eval.json")) << "an evaluation stopped early wrote results";
+  }
+}
+
 TEST(Resume, ASarsaLambdaRunStoppedBySigintResumesToTheSameFiles) {
   // The unit-tile learner's weights are checkpointed (beside the table they are copied into):
   // the resumed run equals the uninterrupted one byte for byte.

@@ -1,6 +1,7 @@
 // `pitch eval RUN [--placements K] [--seed S] [--out DIR] [--quiet]`
 // Loads a run's learned table and follows its greedy policy from the run's start (and from K
 // seeded random placements); reports steps against the optimum and writes eval.json.
+#include <csignal>
 #include <cstdio>
 #include <iostream>
 
@@ -11,6 +12,7 @@
 #include "learning/weights_file.h"
 #include "tools/pitch/cli_error.h"
 #include "tools/pitch/commands.h"
+#include "tools/pitch/signals.h"
 #include "tools/runs/confrontation_eval.h"
 #include "tools/runs/output_files.h"
 #include "tools/runs/run_files.h"
@@ -58,9 +60,20 @@ void run_eval(const EvalOptions& opt, CliContext& ctx) {
                   start.success ? (start.optimal ? "optimal" : "found") : "ball not reached");
     report += line;
     if (opt.placements > 0) {
-      const auto runs =
-          agents::evaluate_greedy_placements(run.world.sim, run.world.ball_finding, q,
-                                             opt.placements, static_cast<std::uint64_t>(opt.seed));
+      // SIGINT / SIGTERM end a long evaluation between placements: nothing is written, exit
+      // 130 / 143 (docs/cli.md), as a stopped training does.
+      install_stop_handlers();
+      const auto runs = agents::evaluate_greedy_placements(
+          run.world.sim, run.world.ball_finding, q, opt.placements,
+          static_cast<std::uint64_t>(opt.seed), 0, [] { return stop_signal().load() != 0; });
+      remove_stop_handlers();
+      if (const int sig = stop_signal().load(); sig != 0) {
+        std::cerr << "pitch: eval stopped by " << (sig == SIGINT ? "SIGINT" : "SIGTERM")
+                  << " after " << runs.size() << " of " << opt.placements
+                  << " placements; nothing written\n";
+        ctx.exit_code = exit_code_for_signal(sig);
+        return;
+      }
       const agents::GreedySummary s = agents::summarize(runs);
       nlohmann::json each = nlohmann::json::array();
       for (const auto& r : runs) each.push_back(eval_json(r));

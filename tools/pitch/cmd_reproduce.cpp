@@ -3,6 +3,7 @@
 #include <chrono>
 #include <filesystem>
 #include <iostream>
+#include <map>
 #include <vector>
 
 #include "tools/pitch/cli_error.h"
@@ -44,7 +45,12 @@ fs::path sweeps_dir(const ReproduceOptions& o) {
 void run_reproduce(const ReproduceOptions& o, CliContext& ctx) {
   const auto start = std::chrono::steady_clock::now();
   const fs::path dir = sweeps_dir(o);
-  if (!fs::is_directory(dir)) throw UsageError(dir.string() + ": no sweep folder (use --sweeps)");
+  std::error_code ec;
+  const fs::file_status dir_status = fs::status(dir, ec);  // a symlink loop: an error code
+  if (ec && ec != std::errc::no_such_file_or_directory)
+    throw UsageError(dir.string() + ": cannot read the sweep folder: " + ec.message());
+  if (!fs::is_directory(dir_status))
+    throw UsageError(dir.string() + ": no sweep folder (use --sweeps)");
   const fs::path out(o.out);
   ReportOptions report;
   report.out = out / "report";
@@ -53,7 +59,12 @@ void run_reproduce(const ReproduceOptions& o, CliContext& ctx) {
   std::vector<worlds::Sweep> sweeps;
   for (const char* name : kReproduceSweeps) {
     const fs::path file = dir / name;
-    if (!fs::is_regular_file(file)) {
+    const fs::file_status st = fs::status(file, ec);
+    if (ec && ec != std::errc::no_such_file_or_directory)
+      throw UsageError(file.string() + ": cannot read the sweep file: " + ec.message());
+    if (fs::exists(st) && !fs::is_regular_file(st))
+      throw UsageError(file.string() + ": not a regular file (a sweep file is needed)");
+    if (!fs::exists(st)) {
       if (!o.quiet) std::cout << "reproduce: " << file.string() << " not found, skipped\n";
       continue;
     }
@@ -63,6 +74,20 @@ void run_reproduce(const ReproduceOptions& o, CliContext& ctx) {
     sweeps.push_back(std::move(sweep));
   }
   if (sweeps.empty()) throw UsageError(dir.string() + ": none of the paper's sweep files");
+  // Every output name found before the first job runs: two sweeps of one name would share a
+  // folder, and one named like the report's folder would collide with it.
+  std::map<std::string, std::string> folder_of;  // output folder name -> sweep file
+  for (const worlds::Sweep& sweep : sweeps) {
+    const std::string folder = sweep.name + (o.quick ? "-quick" : "");
+    if (folder == report.out.filename().string())
+      throw UsageError(sweep.path + ": name '" + sweep.name + "' would write into " +
+                       (out / folder).string() + ", the report's folder; rename the sweep");
+    const auto [it, fresh] = folder_of.emplace(folder, sweep.path);
+    if (!fresh)
+      throw UsageError(sweep.path + ": name '" + sweep.name + "' is also the name of " +
+                       it->second + " (both would write into " + (out / folder).string() +
+                       "); rename one");
+  }
   for (const worlds::Sweep& sweep : sweeps) {
     const fs::path sweep_out = out / (sweep.name + (o.quick ? "-quick" : ""));
     const std::string why = output_dir_problem(sweep_out, "sweep");
