@@ -15,6 +15,7 @@
 #include <pybind11/stl.h>
 
 #include "learning/algorithm.h"
+#include "learning/learner_defaults.h"
 #include "learning/names.h"
 #include "learning/table_file.h"
 #include "tools/python/bindings.h"
@@ -153,6 +154,14 @@ std::unique_ptr<Run> train(const std::string& path, const std::optional<std::str
     job.experiment.record_episodes = *record_episodes;
     job.experiment.record_strict = true;
   }
+  // The CLI's limits (tools/pitch/cmd_train.cpp), refused as pitch.ConfigError.
+  if (placements < 0 || placements > 100000)
+    throw runs::InputError("placements: " + std::to_string(placements) +
+                           " is outside [0, 100000] (pitch train --placements)");
+  if (checkpoint_every && (*checkpoint_every < 0 || *checkpoint_every > learning::kMaxEpisodes))
+    throw runs::InputError("checkpoint_every: " + std::to_string(*checkpoint_every) +
+                           " is outside [0, " + std::to_string(learning::kMaxEpisodes) +
+                           "] (pitch train --checkpoint-every)");
   job.experiment.placements = placements;
   job.command = "pitch.train(" + path + ")";
   if (checkpoint_every) job.checkpoint_every = *checkpoint_every;

@@ -2,12 +2,27 @@
 #include "tools/python/thread_pool.h"
 
 #include <stdexcept>
+#include <string>
+#include <system_error>
 
 namespace pitch::python {
 
 ThreadPool::ThreadPool(int threads) {
   if (threads < 1) throw std::invalid_argument("num_threads must be at least 1");
-  for (int i = 1; i < threads; ++i) workers_.emplace_back([this, i] { work(i); });
+  try {
+    for (int i = 1; i < threads; ++i) workers_.emplace_back([this, i] { work(i); });
+  } catch (const std::system_error& e) {
+    // Thread creation refused (an address-space or process limit): stop and join the workers
+    // already started, then report it, instead of terminating or waiting forever.
+    {
+      std::lock_guard<std::mutex> lock(mutex_);
+      stop_ = true;
+    }
+    start_.notify_all();
+    for (auto& t : workers_) t.join();
+    throw std::runtime_error("num_threads=" + std::to_string(threads) + ": cannot start thread " +
+                             std::to_string(workers_.size() + 1) + " (" + e.what() + ")");
+  }
 }
 
 ThreadPool::~ThreadPool() {

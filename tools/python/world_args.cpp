@@ -5,6 +5,7 @@
 
 #include <stdexcept>
 
+#include "learning/table_errors.h"
 #include "tools/runs/errors.h"
 #include "worlds/config_error.h"
 
@@ -73,6 +74,8 @@ void bind_errors(py::module_& m) {
     } catch (const worlds::ConfigError& e) {
       config_error(e.what());
     } catch (const runs::InputError& e) {
+      config_error(e.what());
+    } catch (const learning::TableFileError& e) {  // a corrupt table or weights file
       config_error(e.what());
     } catch (const std::logic_error& e) {
       if (dynamic_cast<const std::invalid_argument*>(&e) ||
