@@ -172,6 +172,13 @@ def make_fixtures(pitch, base):
     _, err = ck.communicate(timeout=60)
     if ck.returncode != 130 or not os.path.exists(os.path.join(fx, "ck", "checkpoint.json")):
         raise SystemExit(f"fixture checkpointed run failed ({ck.returncode}): {err}")
+    # A simulation (snapshots.csv, as the replay reads it).
+    run_checked([pitch, "simulate", "msrs_field.yaml", "--seconds", "0.2", "--quiet", "--out",
+                 "simrun"], fx, "simulate")
+    # A keepaway run (weights.lweights, the binary weights file).
+    shutil.copy(os.path.join(SOURCE, "worlds", "keepaway_3v2.yaml"), os.path.join(fx, "ka.yaml"))
+    run_checked([pitch, "train", "ka.yaml", "--episodes", "3", "--quiet", "--out", "karun"], fx,
+                "train keepaway")
     # A finished sweep: 2 gridworld jobs.
     with open(os.path.join(fx, "sweep.yaml"), "w") as f:
         f.write("name: tiny\nworld: grid.yaml\nset: {training.episodes: 5}\n"
