@@ -81,8 +81,12 @@ TEST(KeepawayCli, TrainEvalAndRenderAShortRun) {
                 "training.checkpoint_every=5");
   ASSERT_EQ(r.exit_code, 0) << r.err;
   EXPECT_EQ(slurp(ck / "metrics.csv"), slurp(run / "metrics.csv"));
-  // The weights file's 32-byte header holds the world hash, which the checkpoint key changes.
-  EXPECT_EQ(slurp(ck / "weights.lweights").substr(32), slurp(run / "weights.lweights").substr(32));
+  // The weights file's 32-byte header holds the world hash, which the checkpoint key changes,
+  // and so does its checksum (the last 8 bytes): the weights between them are the same.
+  const std::string wc = slurp(ck / "weights.lweights"), wr = slurp(run / "weights.lweights");
+  ASSERT_EQ(wc.size(), wr.size());
+  ASSERT_GT(wc.size(), 40u);
+  EXPECT_EQ(wc.substr(32, wc.size() - 40), wr.substr(32, wr.size() - 40));
   EXPECT_FALSE(fs::exists(ck / "checkpoint.json"));
 }
 

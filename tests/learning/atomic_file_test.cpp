@@ -112,14 +112,27 @@ TEST_F(AtomicFileTest, AMissingDirectoryOrAFileAsParentThrowsNamingTheTarget) {
 }
 
 TEST_F(AtomicFileTest, ARefusedRenameKeepsTheOldTargetAndRemovesTheTemporaryFile) {
-  // A non-empty directory cannot be replaced by a file, whoever runs the test.
+  // A directory is never a target (the writing rule's backstop), whoever runs the test.
   const fs::path target = dir_ / "busy";
   fs::create_directories(target);
   write_file_atomic(target / "inside.txt", "kept");
-  expect_refused([&] { write_file_atomic(target, "new"); }, target, "cannot rename into place");
+  expect_refused([&] { write_file_atomic(target, "new"); }, target,
+                 "will not replace something that is not a regular file");
   EXPECT_TRUE(fs::is_directory(target));
   EXPECT_EQ(slurp(target / "inside.txt"), "kept");
   EXPECT_EQ(names(dir_), std::vector<std::string>{"busy"});
+  // A non-empty directory that appears while the file is written: the rename is refused.
+  const fs::path late = dir_ / "late";
+  expect_refused(
+      [&] {
+        AtomicFile f(late);
+        f.write("new");
+        fs::create_directories(late / "x");
+        f.commit();
+      },
+      late, "cannot rename into place");
+  EXPECT_TRUE(fs::is_directory(late / "x"));
+  EXPECT_EQ(names(dir_), (std::vector<std::string>{"busy", "late"}));
 }
 
 TEST_F(AtomicFileTest, ARefusedWriteKeepsTheOldContentAndRemovesTheTemporaryFile) {

@@ -419,7 +419,7 @@ TEST(WeightsFile, RefusesCorruptNonFiniteOldAndSpecialFiles) {
   std::ofstream(dir / "flipped.lweights", std::ios::binary) << flipped;
   expect_refused(dir / "flipped.lweights", "checksum mismatch");
 
-  for (const double bad : {std::nan(""), INFINITY, -INFINITY}) {
+  for (const double bad : {std::nan(""), HUGE_VAL, -HUGE_VAL}) {
     std::string b = good;
     std::memcpy(b.data() + 32 + 8 * 5, &bad, 8);
     put_with_checksum(dir / "nonfinite.lweights", b);

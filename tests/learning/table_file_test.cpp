@@ -1,5 +1,6 @@
 // Table files: round trips, and each kind of bad file refused with a message that says which.
 #include "learning/table_file.h"
+#include "learning/atomic_file.h"
 
 #include <gtest/gtest.h>
 #include <unistd.h>
@@ -122,8 +123,14 @@ TEST_F(TableFileTest, WritesAtomicallyAndReplaces) {
     EXPECT_EQ(e.path().filename(), "q.qtable");  // no temp file left behind
   }
   EXPECT_EQ(files, 1);
-  expect_refused([&] { save_table(path("missing/dir/q.qtable"), other, info()); },
-                 path("missing/dir/q.qtable"), "cannot create");
+  // A write the machine refuses is a FileWriteError (the CLI's exit 1), not a bad input.
+  try {
+    save_table(path("missing/dir/q.qtable"), other, info());
+    ADD_FAILURE() << "wrote into a missing directory";
+  } catch (const FileWriteError& e) {
+    EXPECT_EQ(e.path(), path("missing/dir/q.qtable").string());
+    EXPECT_NE(std::string(e.what()).find("cannot create"), std::string::npos) << e.what();
+  }
 }
 
 TEST_F(TableFileTest, RefusesAMissingFile) {

@@ -15,6 +15,7 @@
 
 #include "learning/atomic_file.h"
 #include "render/png_io.h"
+#include "tools/runs/errors.h"
 
 namespace pitch::report {
 namespace {
@@ -72,14 +73,30 @@ TEST_F(PngFileTest, ARefusedPathThrowsARuntimeErrorNamingItAndKeepsTheOldFile) {
   const fs::path p = dir_ / "a.png";
   write_png(p, pattern(5, 4));
   const std::vector<std::uint8_t> old = slurp(p);
-  // A non-empty directory in the way: the rename is refused, whoever runs the test.
+  // A directory in the way: refused by the writing rule before anything is written (exit 2).
   fs::create_directories(dir_ / "busy" / "x");
   try {
     write_png(dir_ / "busy", pattern(3, 3));
-    FAIL() << "expected FileWriteError";
-  } catch (const learning::FileWriteError& e) {  // a std::runtime_error: the CLI's exit 1
-    EXPECT_EQ(e.path(), (dir_ / "busy").string());
+    FAIL() << "expected InputError";
+  } catch (const runs::InputError& e) {
+    EXPECT_NE(std::string(e.what()).find((dir_ / "busy").string() + ": will not write: it is a "
+                                                                    "directory"),
+              std::string::npos)
+        << e.what();
   }
+  // A directory that cannot take the temporary file: the machine refuses (exit 1).
+  fs::create_directories(dir_ / "ro");
+  fs::permissions(dir_ / "ro", fs::perms::owner_read | fs::perms::owner_exec);
+  if (::geteuid() != 0) {  // root writes anyway
+    try {
+      write_png(dir_ / "ro" / "c.png", pattern(3, 3));
+      FAIL() << "expected FileWriteError";
+    } catch (const learning::FileWriteError& e) {  // a std::runtime_error: the CLI's exit 1
+      EXPECT_EQ(e.path(), (dir_ / "ro" / "c.png").string());
+    }
+  }
+  fs::permissions(dir_ / "ro", fs::perms::owner_all);
+  fs::remove_all(dir_ / "ro");
   EXPECT_THROW(write_png(dir_ / "a.png" / "b.png", pattern(3, 3)), std::runtime_error);
   EXPECT_EQ(slurp(p), old);
   auto left = names();

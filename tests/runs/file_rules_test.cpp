@@ -15,6 +15,7 @@
 #include "learning/input_file.h"
 #include "tests/runs/run_test_files.h"
 #include "tools/runs/errors.h"
+#include "tools/runs/experiment.h"
 #include "tools/runs/output_files.h"
 
 namespace pitch::runs {
@@ -49,8 +50,9 @@ void expect_refused(const fs::path& p, const std::string& why) {
     EXPECT_NE(std::string(e.what()).find(p.string()), std::string::npos) << e.what();
     EXPECT_NE(std::string(e.what()).find(why), std::string::npos) << e.what();
   }
-  if (why.find("not a file pitch wrote") == std::string::npos)
+  if (why.find("not a file pitch wrote") == std::string::npos) {
     EXPECT_THROW(write_file_atomic(p, std::string("x")), InputError) << p;
+  }
   EXPECT_EQ(type_of(p), before) << p << " changed type";
 }
 
@@ -121,6 +123,22 @@ TEST(FileRules, ReadersBoundTheSizeBeforeReading) {
   // /dev/zero behind a symlink: refused by type, never read.
   fs::create_symlink("/dev/zero", dir / "zero");
   EXPECT_THROW((void)read_file(dir / "zero"), InputError);
+}
+
+TEST(CheckpointState, CountsAreWholeNumbersFromZeroTo2p53) {
+  EXPECT_EQ(state_count({{"physics_steps", 12}}, "physics_steps"), 12u);
+  for (const nlohmann::json& bad :
+       {nlohmann::json(-5), nlohmann::json(1.5), nlohmann::json("7"), nlohmann::json(1e300),
+        nlohmann::json(std::uint64_t{1} << 60)}) {
+    try {
+      (void)state_count({{"physics_steps", bad}}, "physics_steps");
+      ADD_FAILURE() << "accepted " << bad.dump();
+    } catch (const InputError& e) {
+      EXPECT_NE(std::string(e.what()).find("/experiment/physics_steps"), std::string::npos)
+          << e.what();
+    }
+  }
+  EXPECT_THROW((void)state_count(nlohmann::json::object(), "goals"), InputError);
 }
 
 }  // namespace

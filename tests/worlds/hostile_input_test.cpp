@@ -524,19 +524,20 @@ TEST(HostileInput, SweepValuesReachTheWorldUnchanged) {
                                "      a: {name: \"x\\ny\"}\n",
                                "s.yaml", dir.path().string()),
                ConfigError);
-  const Sweep s = load_sweep_text(
-      "world: w.yaml\nseeds: [1]\nvary:\n  n:\n    values:\n      a: {name: \"x y\"}\n"
-      "      b: {name: \"p, q: r\"}\n",
-      "s.yaml", dir.path().string());
-  ASSERT_EQ(s.factors.size(), 1u);
-  EXPECT_EQ(s.factors[0].values[0].overrides[0].assignment, "name=\"x y\"");
-  // The value arrives whole (the name rule then refuses its spaces, quoting it entire).
-  try {
-    (void)load_world_text("name: w\n", "w", {s.factors[0].values[1].overrides[0].assignment});
-    ADD_FAILURE() << "a name with spaces was accepted";
-  } catch (const ConfigError& e) {
-    EXPECT_NE(std::string(e.what()).find("'p, q: r' cannot name a world"), std::string::npos)
-        << e.what();
+  // Each value arrives whole: the name rule (worlds/name_rule.h) then refuses its space or
+  // comma, quoting the value entire at its line of the sweep file.
+  for (const std::string value : {"x y", "p, q: r"}) {
+    try {
+      (void)load_sweep_text(
+          "world: w.yaml\nseeds: [1]\nvary:\n  n:\n    values:\n      a: {name: \"" + value +
+              "\"}\n",
+          "s.yaml", dir.path().string());
+      ADD_FAILURE() << "a name '" << value << "' was accepted";
+    } catch (const ConfigError& e) {
+      EXPECT_NE(std::string(e.what()).find("'" + value + "' cannot name a world"),
+                std::string::npos)
+          << e.what();
+    }
   }
   EXPECT_EQ(flow_yaml(parse_yaml("[a b, 'c', {d: e f}]", "t")), "[\"a b\", \"c\", {d: \"e f\"}]");
 }
