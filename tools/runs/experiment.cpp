@@ -57,7 +57,9 @@ std::uint64_t state_count(const nlohmann::json& state, const char* key) {
   if (!state.is_object() || !state.contains(key))
     throw InputError(at + ": missing from the checkpoint state");
   const nlohmann::json& v = state[key];
-  if (!v.is_number_unsigned() || v.get<std::uint64_t>() > (std::uint64_t{1} << 53))
+  const bool whole =
+      v.is_number_unsigned() || (v.is_number_integer() && v.get<std::int64_t>() >= 0);
+  if (!whole || v.get<std::uint64_t>() > (std::uint64_t{1} << 53))
     throw InputError(at + ": expected a whole number from 0 to 2^53, not " + v.dump());
   return v.get<std::uint64_t>();
 }
