@@ -14,6 +14,7 @@ packages=(
   clang-14 libclang-rt-14-dev clang-format
   pybind11-dev python3-dev python3-numpy python3-pytest
   chromium nodejs
+  libxml2-utils python3-junitparser
 )
 
 missing=()

@@ -80,6 +80,15 @@ void read_golden(MapReader& r, const std::string& key, const Check& c, const std
   e.golden_seeds = {static_cast<std::uint64_t>(seed)};
 }
 
+/// `allow: exact` (the default) or `allow: equal_cost` of a path or trajectory expectation.
+bool read_allow(MapReader& r) {
+  const std::string allow = r.text("allow", "exact");
+  if (allow != "exact" && allow != "equal_cost")
+    throw ConfigError(r.mark_of("allow"), r.path_of("allow"),
+                      "expected exact or equal_cost, not '" + excerpt(allow) + "'");
+  return allow == "equal_cost";
+}
+
 Expectation read_expectation(const Value& v, const std::string& path, const Check& c,
                              const std::string& base_dir) {
   if (!v.is_map())
@@ -142,14 +151,20 @@ Expectation read_expectation(const Value& v, const std::string& path, const Chec
   } else if (kind == "golden_path") {
     e.kind = ExpectKind::kGoldenPath;
     read_golden(r, kind, c, base_dir, e);
+    e.allow_equal_cost = read_allow(r);
   } else if (kind == "golden_trajectory") {
     e.kind = ExpectKind::kGoldenTrajectory;
     r.require("within");
     read_golden(r, kind, c, base_dir, e);
     e.within = r.number("within", 0.0, kNonNegative);
+    e.allow_equal_cost = read_allow(r);
   } else {
     e.kind = ExpectKind::kGoldenTable;
     read_golden(r, kind, c, base_dir, e);
+    if (r.has("allow"))
+      throw ConfigError(r.mark_of("allow"), r.path_of("allow"),
+                        "a table has no cost to compare: a tolerance on a table is "
+                        "max_differing or max_visit_share");
     if (r.has("max_visit_share")) {
       if (r.has("max_differing"))
         throw ConfigError(r.mark_of("max_visit_share"), r.path_of("max_visit_share"),
@@ -236,6 +251,33 @@ std::string golden_file_for(const Expectation& e, std::uint64_t seed) {
        at = file.find(kSeedPattern, at))
     file.replace(at, std::char_traits<char>::length(kSeedPattern), std::to_string(seed));
   return file;
+}
+
+std::vector<SweepOverride> command_line_set(const std::vector<std::string>& assignments) {
+  std::vector<SweepOverride> out;
+  for (std::size_t i = 0; i < assignments.size(); ++i) {
+    const Mark mark{"--set", static_cast<int>(i + 1), 1};
+    const std::string& a = assignments[i];
+    const std::size_t eq = a.find('=');
+    if (eq == std::string::npos || eq == 0)
+      throw ConfigError(mark, "", "expected key.path=value, not '" + excerpt(a) + "'");
+    const std::string key = a.substr(0, eq);
+    if (key == "seed" || key == "extends")
+      throw ConfigError(
+          mark, key,
+          key == "seed" ? "seeds come from each check's `seeds`" : "cannot be overridden");
+    out.push_back({a, mark});
+  }
+  return out;
+}
+
+void add_overrides(std::vector<CheckFile>& files, const std::vector<SweepOverride>& extra) {
+  if (extra.empty()) return;
+  for (auto& f : files)
+    for (auto& c : f.checks) {
+      c.sweep.set.insert(c.sweep.set.end(), extra.begin(), extra.end());
+      validate_sweep(c.sweep);
+    }
 }
 
 CheckFile load_checks(const std::string& path) {

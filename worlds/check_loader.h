@@ -61,6 +61,9 @@ struct Expectation {
   /// Tables: when >= 0, the bound is instead on the share of the run's decisions made in
   /// states whose greedy action differs (max_visit_share, in [0, 1]); -1: not given.
   double max_visit_share = -1.0;
+  /// Paths and trajectories (`allow: equal_cost`): a differing path or trajectory passes as
+  /// DRIFT when today's greedy path is no worse (docs/checks.md, "Drift"); false: exact.
+  bool allow_equal_cost = false;
 };
 
 /// One check: a sweep without factors (one configuration, its seeds) and its expectations.
@@ -87,5 +90,14 @@ CheckFile load_checks(const std::string& path);
 /// Reads a check file from YAML text; `name` labels errors and `base_dir` resolves paths.
 CheckFile load_checks_text(const std::string& text, const std::string& name,
                            const std::string& base_dir);
+
+/// The `--set key.path=value` flags of `pitch check` as overrides blamed on `--set:N:1` (N
+/// counts the flags from 1); `seed` and `extends` are refused. Throws ConfigError.
+std::vector<SweepOverride> command_line_set(const std::vector<std::string>& assignments);
+
+/// Appends `extra` to the `set` of every check of `files` (after each check's own) and loads
+/// every check's world for every seed again, so that a bad value fails at its `--set`. Throws
+/// ConfigError.
+void add_overrides(std::vector<CheckFile>& files, const std::vector<SweepOverride>& extra);
 
 }  // namespace pitch::worlds

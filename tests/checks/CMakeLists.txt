@@ -17,11 +17,10 @@ add_test(NAME check_ball_finding_sarsa_lambda
          COMMAND pitch check ${CMAKE_SOURCE_DIR}/tests/checks/ball_finding_sarsa_lambda.yaml
                  --jobs 2 --quiet --out ${PITCH_CHECK_DIR}/ball_finding_sarsa_lambda)
 set_tests_properties(check_ball_finding_sarsa_lambda PROPERTIES TIMEOUT 300)
-# The JUnit XML read back by a parser (python3's xml.etree).
-find_package(Python3 COMPONENTS Interpreter)
-if(Python3_Interpreter_FOUND)
-  add_test(NAME check_junit_xml
-           COMMAND ${Python3_EXECUTABLE} ${CMAKE_CURRENT_SOURCE_DIR}/junit_test.py
-                   $<TARGET_FILE:pitch> ${CMAKE_SOURCE_DIR} ${PITCH_CHECK_DIR}/junit)
-  set_tests_properties(check_junit_xml PROPERTIES TIMEOUT 120)
-endif()
+# The JUnit XML validated against the Ant/Jenkins schema (tests/check/junit.xsd, xmllint of
+# libxml2-utils) and read back by a JUnit consumer (python3-junitparser): Debian's python3,
+# where tools/install-deps.sh installs it.
+add_test(NAME check_junit_xml
+         COMMAND /usr/bin/python3 ${CMAKE_CURRENT_SOURCE_DIR}/junit_test.py
+                 $<TARGET_FILE:pitch> ${CMAKE_SOURCE_DIR} ${PITCH_CHECK_DIR}/junit)
+set_tests_properties(check_junit_xml PROPERTIES TIMEOUT 120)

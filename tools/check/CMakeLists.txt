@@ -2,6 +2,8 @@
 # sweep, golden files and path comparison, a table's greedy policy, JUnit XML, run differences
 # and their overlay images (tools/check/README.md, docs/checks.md).
 add_library(pitch_check STATIC
+  file_guard.cpp
+  name_filter.cpp
   golden_file.cpp
   path_compare.cpp
   table_policy.cpp

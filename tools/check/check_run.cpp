@@ -9,6 +9,7 @@
 #include <sstream>
 #include <tuple>
 
+#include "tools/check/file_guard.h"
 #include "tools/check/golden_file.h"
 #include "tools/check/greedy_policy.h"
 #include "tools/check/path_compare.h"
@@ -22,6 +23,7 @@
 #include "tools/runs/sweep_run.h"
 #include "tools/runs/trajectory_file.h"
 #include "tools/stats/stats.h"
+#include "worlds/map_reader.h"
 #include "worlds/world_loader.h"
 
 namespace pitch::report {
@@ -76,8 +78,11 @@ std::set<std::string> figure_names(ExperimentKind kind) {
   }
   std::set<std::string> names;
   const nlohmann::json summary = runs::to_json(r);  // bound: items() of a temporary dangles
-  for (const auto& [k, v] : summary.items())
-    if (v.is_number() || v.is_boolean() || v.is_null()) names.insert(k);
+  for (const auto& [k, v] : summary.items()) {
+    const runs::FigureSpec* spec = runs::figure_spec(kind, k);
+    if ((v.is_number() || v.is_boolean() || v.is_null()) && !(spec && spec->wall_clock))
+      names.insert(k);
+  }
   return names;
 }
 
@@ -123,10 +128,12 @@ std::string statement(const worlds::Expectation& e, std::size_t seeds, std::uint
     case ExpectKind::kConverged:
       return "converged by episode " + std::to_string(e.episode) + seeds_text(e, seeds);
     case ExpectKind::kGoldenPath:
-      return "greedy path equals golden " + file + " (seed " + std::to_string(seed) + ")";
+      return "greedy path equals golden " + file + (e.allow_equal_cost ? " or is no worse" : "") +
+             " (seed " + std::to_string(seed) + ")";
     case ExpectKind::kGoldenTrajectory:
       return "greedy trajectory within " + format_double(e.within) + " m (Frechet) of golden " +
-             file + " (seed " + std::to_string(seed) + ")";
+             file + (e.allow_equal_cost ? " or optimal" : "") + " (seed " + std::to_string(seed) +
+             ")";
     case ExpectKind::kGoldenTable:
       return (e.max_visit_share >= 0
                   ? "states whose greedy action differs from golden " + file + " hold at most " +
@@ -175,6 +182,8 @@ runs::Golden golden_of(runs::GoldenType type, const runs::RunFiles& run, std::ui
     case runs::GoldenType::kPath:
       g.path = greedy_areas(run);
       std::tie(g.grid_cols, g.grid_rows) = area_grid_of(run.world);
+      if (const auto* gw = std::get_if<runs::GridworldResult>(&run.result.kind))
+        g.greedy_return = gw->greedy_return;
       break;
     case runs::GoldenType::kTrajectory:
       g.trajectory = greedy_points(run);
@@ -212,10 +221,21 @@ void validate_expectation(const worlds::Check& c, const worlds::Expectation& e,
   auto refuse = [&](const std::string& why) { throw worlds::ConfigError(e.mark, e.path, why); };
   switch (e.kind) {
     case ExpectKind::kFigure:
-      for (const std::string& f : {e.figure, e.bound_figure})
-        if (!f.empty() && !names.count(f))
-          refuse("'" + f + "' is not a figure of " + worlds::kind_name(kind) +
-                 " runs (summary.json: " + list_names(names) + ")");
+      for (const std::string& f : {e.figure, e.bound_figure}) {
+        if (f.empty()) continue;
+        const runs::FigureSpec* spec = runs::figure_spec(kind, f);
+        if (spec && spec->wall_clock)
+          refuse("'" + f + "' is measured on the machine's clock: it changes with the " +
+                 "machine and its load, so a bound on it passes on one machine and fails on " +
+                 "another; bound a figure of what was learned instead");
+        if (!names.count(f)) {
+          const std::string guess =
+              worlds::closest_match(f, std::vector<std::string>(names.begin(), names.end()));
+          refuse("'" + f + "' is not a figure of " + worlds::kind_name(kind) + " runs" +
+                 (guess.empty() ? "" : " (did you mean '" + guess + "'?)") +
+                 "; summary.json: " + list_names(names));
+        }
+      }
       return;
     case ExpectKind::kConverged:
       if (kind != ExperimentKind::kBallFinding)
@@ -234,16 +254,66 @@ void validate_expectation(const worlds::Check& c, const worlds::Expectation& e,
         refuse("golden_table needs a world with one Q table (q.qtable): not team play or td0");
       break;
   }
-  if (update_golden) return;
   for (std::uint64_t seed : e.golden_seeds) {
     const fs::path file = worlds::golden_file_for(e, seed);
-    if (!fs::exists(file))
+    if (update_golden) {
+      if (const std::string p = golden_write_problem(file, c.sweep.path); !p.empty())
+        throw worlds::ConfigError(e.golden_mark, e.path,
+                                  "--update-golden: " + file.string() + " " + p);
+      continue;
+    }
+    std::error_code ec;
+    if (fs::symlink_status(file, ec).type() == fs::file_type::not_found)
       throw worlds::ConfigError(
           e.golden_mark, e.path,
           "no golden file " + file.string() + " (record it with pitch check --update-golden)");
+    if (const std::string p = input_file_problem(file); !p.empty())
+      throw runs::InputError(file.string() + ": " + p + " (a golden is a regular file)");
     const runs::Golden g = runs::read_golden(file, golden_type(e.kind));
     check_golden_origin(g, file, c, seed);
+    if (e.kind != ExpectKind::kGoldenPath) continue;
+    const auto [cols, rows] = area_grid_of(world);
+    if (g.grid_cols == 0) {
+      // A format 1 path numbers today's grid: an area beyond it names no place.
+      for (std::int64_t a : g.path)
+        if (a >= std::int64_t{cols} * rows)
+          throw runs::InputError(file.string() + ": area " + std::to_string(a) +
+                                 " is beyond this check's " + std::to_string(cols) + " x " +
+                                 std::to_string(rows) + " grid (a format 1 golden numbers " +
+                                 "today's grid): refusing to compare");
+    }
+    if (e.allow_equal_cost && kind == ExperimentKind::kGridworld && !g.greedy_return)
+      throw worlds::ConfigError(e.golden_mark, e.path,
+                                "allow: equal_cost compares a gridworld path's return, and " +
+                                    file.string() +
+                                    " records none (recorded before pitch wrote it): re-record "
+                                    "it with pitch check --update-golden");
   }
+}
+
+/// Whether today's greedy path is no worse than a golden path of `golden_areas` areas: it
+/// reaches the ball (the goal), without a loop, in no more decisions than the golden; for a
+/// gridworld also with no lower return. "no worse: ..." or "worse: ..." with the figures.
+std::string no_worse_path(const runs::RunFiles& run, const runs::Golden& g,
+                          std::size_t today_areas) {
+  const std::size_t golden_decisions = g.path.empty() ? 0 : g.path.size() - 1;
+  const std::size_t decisions = today_areas ? today_areas - 1 : 0;
+  const std::string counts =
+      std::to_string(decisions) + " decisions, the golden's " + std::to_string(golden_decisions);
+  if (const auto* b = std::get_if<runs::BallFindingResult>(&run.result.kind)) {
+    if (b->greedy_loop) return "worse: today's greedy path loops";
+    if (!b->greedy_success) return "worse: today's greedy path does not reach the ball";
+    if (decisions > golden_decisions) return "worse: longer, " + counts;
+    return "no worse: reaches the ball in " + counts;
+  }
+  const auto& gw = std::get<runs::GridworldResult>(run.result.kind);
+  if (!gw.greedy_success) return "worse: today's greedy path does not reach the goal";
+  if (decisions > golden_decisions) return "worse: longer, " + counts;
+  const double golden_return = g.greedy_return.value_or(0.0);
+  const std::string returns = "return " + format_double(gw.greedy_return) + ", the golden's " +
+                              format_double(golden_return);
+  if (gw.greedy_return < golden_return) return "worse: " + returns;
+  return "no worse: reaches the goal in " + counts + ", " + returns;
 }
 
 struct RunData {
@@ -273,7 +343,22 @@ class CheckRunner {
       }
       runs_.push_back(std::move(d));
     }
-    for (std::size_t i = 0; i < c_.expect.size(); ++i) decide(i, c_.expect[i]);
+    const std::size_t first = report_.outcomes.size();
+    for (std::size_t i = 0; i < c_.expect.size(); ++i) {
+      const auto t0 = std::chrono::steady_clock::now();
+      const std::size_t before = report_.outcomes.size();
+      decide(i, c_.expect[i]);
+      // An expectation of several seeds made several outcomes: its decision time is theirs.
+      const double took =
+          std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+      const std::size_t made = report_.outcomes.size() - before;
+      for (std::size_t k = before; k < report_.outcomes.size(); ++k)
+        report_.outcomes[k].seconds = took / static_cast<double>(made);
+    }
+    // The training time shared out over the check's outcomes.
+    const std::size_t n = report_.outcomes.size() - first;
+    for (std::size_t k = first; k < report_.outcomes.size(); ++k)
+      report_.outcomes[k].seconds += seconds_ / static_cast<double>(n);
   }
 
  private:
@@ -282,7 +367,6 @@ class CheckRunner {
     out.file = file_.path;
     out.check = c_.name;
     out.statement = statement(e, c_.sweep.seeds.size(), seed);
-    out.seconds = seconds_;
     return out;
   }
 
@@ -402,15 +486,14 @@ class CheckRunner {
       }
     }
     out.passed = true;
-    out.bound = "--update-golden";
     if (same) {
-      out.measured = "golden unchanged: " + file.string();
+      out.measured = "golden unchanged (--update-golden): " + file.string();
       return;
     }
     if (!file.parent_path().empty()) fs::create_directories(file.parent_path());
     runs::write_file_atomic(file, runs::golden_text(g));
     report_.updated_goldens.push_back(file);
-    out.measured = "golden written: " + file.string();
+    out.measured = "golden written (--update-golden): " + file.string();
   }
 
   fs::path image_path(std::size_t index, std::uint64_t seed) const {
@@ -452,7 +535,8 @@ class CheckRunner {
                          " x " + std::to_string(rows) + " grid: not compared area by area; " +
                          "Frechet " + format_double(std::round(frechet * 1e4) / 1e4) + unit +
                          " between their area centres";
-          draw(index, seed, run, golden, out);
+          draw(index, seed, run, golden,
+               {"today's greedy path (area centres)", area_centres(run.world, today)}, out);
           break;
         }
         const std::int64_t at = runs::first_divergence(g.path, today);
@@ -464,13 +548,22 @@ class CheckRunner {
         const auto area = [](const std::vector<std::int64_t>& p, std::int64_t i) {
           return i < static_cast<std::int64_t>(p.size()) ? std::to_string(p[i]) : "end";
         };
-        const double frechet =
-            runs::frechet_distance(golden_points, area_centres(run.world, today));
+        const std::vector<sim::Vec2> today_points = area_centres(run.world, today);
+        const double frechet = runs::frechet_distance(golden_points, today_points);
         out.measured = "differs at decision " + std::to_string(at) + " (golden " +
                        area(g.path, at) + ", today " + area(today, at) + "), edit distance " +
                        std::to_string(runs::edit_distance(g.path, today)) + " areas, Frechet " +
                        format_double(std::round(frechet * 1e4) / 1e4) + unit;
-        draw(index, seed, run, golden, out);
+        if (e.allow_equal_cost) {
+          out.bound = "equal, or no worse";
+          const std::string cost = no_worse_path(run, g, today.size());
+          out.passed = out.drift = cost.rfind("no worse", 0) == 0;
+          out.measured += "; " + cost;
+        }
+        // Like with like: both paths as the centres of their areas (the golden holds no
+        // physics trajectory).
+        draw(index, seed, run, golden, {"today's greedy path (area centres)", today_points}, out);
+        if (out.drift) out.details.push_back(run_note);
         break;
       }
       case ExpectKind::kGoldenTrajectory: {
@@ -479,9 +572,26 @@ class CheckRunner {
         out.bound = "<= " + format_double(e.within) + " m";
         out.passed = d <= e.within;
         out.measured = "Frechet " + format_double(std::round(d * 1e4) / 1e4) + " m";
-        if (!out.passed)
+        if (!out.passed && e.allow_equal_cost) {
+          // The golden holds no decision count: no worse means today's path is optimal.
+          const auto& b = std::get<runs::BallFindingResult>(run.result.kind);
+          out.bound += ", or an optimal greedy path";
+          out.passed = out.drift = b.greedy_optimal && b.greedy_success && !b.greedy_loop;
+          out.measured +=
+              out.drift
+                  ? "; no worse: today's greedy path is optimal (" +
+                        std::to_string(b.greedy_steps) + " decisions)"
+                  : "; worse: today's greedy path " +
+                        (b.greedy_success
+                             ? "takes " + std::to_string(b.greedy_steps) +
+                                   " decisions, the optimum " + std::to_string(b.optimal_steps)
+                             : std::string(b.greedy_loop ? "loops" : "misses the ball"));
+        }
+        if (!out.passed || out.drift) {
           draw(index, seed, run, {"golden trajectory (" + g.pitch_version + ")", g.trajectory},
-               out);
+               {"today's greedy trajectory", greedy_points(run)}, out);
+          if (out.drift) out.details.push_back(run_note);
+        }
         break;
       }
       case ExpectKind::kGoldenTable: {
@@ -496,9 +606,12 @@ class CheckRunner {
           break;
         }
         const auto diff = differing_states(g.greedy_actions, run_greedy_actions(run));
+        // Counted over the states either table learned about.
         out.passed = static_cast<std::int64_t>(diff.size()) <= e.max_differing;
-        out.measured = std::to_string(diff.size()) + " states differ (of " +
-                       std::to_string(g.greedy_actions.size()) + " in the golden)";
+        const auto today_actions = run_greedy_actions(run);
+        out.measured = std::to_string(diff.size()) + " states' greedy action differ (the golden " +
+                       "learned about " + std::to_string(g.greedy_actions.size()) +
+                       " states, today's run " + std::to_string(today_actions.size()) + ")";
         const auto visits = runs::run_state_visits(run);
         if (by_visits && visits.empty()) {
           out.passed = false;
@@ -527,9 +640,8 @@ class CheckRunner {
   }
 
   void draw(std::size_t index, std::uint64_t seed, const runs::RunFiles& run,
-            const OverlayPath& golden, ExpectationOutcome& out) {
+            const OverlayPath& golden, const OverlayPath& today, ExpectationOutcome& out) {
     const fs::path file = image_path(index, seed);
-    const OverlayPath today{"today's greedy path", greedy_points(run)};
     write_path_overlay(run.world, golden, today,
                        c_.name + " seed " + std::to_string(seed) + ": golden vs today", file);
     out.images.push_back(file);
@@ -600,8 +712,10 @@ CheckReport run_checks(const std::vector<worlds::CheckFile>& files, const CheckO
 }
 
 std::string outcome_line(const ExpectationOutcome& o) {
-  std::string line =
-      std::string(o.passed ? "PASS " : "FAIL ") + o.check + ": " + o.statement + ": " + o.measured;
+  std::string line = std::string(o.drift    ? "DRIFT "
+                                 : o.passed ? "PASS "
+                                            : "FAIL ") +
+                     o.check + ": " + o.statement + ": " + o.measured;
   if (!o.bound.empty()) line += " (bound " + o.bound + ")";
   return line;
 }

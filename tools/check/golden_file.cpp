@@ -50,6 +50,7 @@ std::string golden_text(const Golden& g) {
       out << "areas:";
       for (auto a : g.path) out << " " << a;
       out << "\n";
+      if (g.greedy_return) out << "return: " << format_double(*g.greedy_return) << "\n";
       break;
     case GoldenType::kTrajectory:
       out << "points: " << g.trajectory.size() << "\n";
@@ -130,17 +131,38 @@ Golden read_golden(const std::filesystem::path& file, GoldenType type) {
           fail("grid: expected `cols rows` (two whole numbers from 1 to 100000)");
       }
       std::istringstream areas(header("areas"));
+      const std::int64_t cells = std::int64_t{g.grid_cols} * g.grid_rows;
       for (std::string word; areas >> word;) {
         std::int64_t a = 0;
         if (!parse_whole(word, a) || a < 0) fail("areas: '" + word + "' is not an area number");
+        if (cells > 0 && a >= cells)
+          fail("areas: area " + word + " is beyond the " + std::to_string(g.grid_cols) + " x " +
+               std::to_string(g.grid_rows) + " grid (areas 0 to " + std::to_string(cells - 1) +
+               ")");
         g.path.push_back(a);
       }
       if (g.path.empty()) fail("areas: empty");
+      // Optional: the return of a gridworld's path.
+      const std::streampos at = in.tellg();
+      const int at_number = number;
+      if (std::getline(in, line) && line.rfind("return:", 0) == 0) {
+        ++number;
+        std::string value = line.substr(7);
+        if (!value.empty() && value[0] == ' ') value.erase(0, 1);
+        double r = 0.0;
+        if (!parse_whole(value, r) || !std::isfinite(r)) fail("return: expected a number");
+        g.greedy_return = r;
+      } else {
+        in.clear();
+        in.seekg(at);
+        number = at_number;
+      }
       break;
     }
     case GoldenType::kTrajectory: {
       const std::uint64_t n = count("points");
       if (n > kMaxGoldenBytes / 4) fail("points: too many");
+      if (n == 0) fail("points: a trajectory of no points (nothing to compare with)");
       for (std::uint64_t i = 0; i < n; ++i) {
         std::istringstream ls(row(i, n));
         std::string xs, ys, extra;
@@ -148,6 +170,9 @@ Golden read_golden(const std::filesystem::path& file, GoldenType type) {
         if (!(ls >> xs >> ys) || (ls >> extra) || !parse_whole(xs, p.x) || !parse_whole(ys, p.y) ||
             !std::isfinite(p.x) || !std::isfinite(p.y))
           fail("expected two numbers `x y` (metres)");
+        if (std::abs(p.x) > kMaxGoldenCoordinate || std::abs(p.y) > kMaxGoldenCoordinate)
+          fail("point " + xs + " " + ys + " lies beyond " + format_double(kMaxGoldenCoordinate) +
+               " m of the origin: no field is that large");
         g.trajectory.push_back(p);
       }
       break;

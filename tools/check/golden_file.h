@@ -5,6 +5,7 @@
 
 #include <cstdint>
 #include <filesystem>
+#include <optional>
 #include <string>
 #include <utility>
 #include <vector>
@@ -12,6 +13,9 @@
 #include "sim/types.h"
 
 namespace pitch::runs {
+
+/// The largest |x| or |y| of a golden trajectory's point, metres: no field is larger.
+inline constexpr double kMaxGoldenCoordinate = 1000.0;
 
 /// What a golden holds.
 enum class GoldenType { kPath, kTrajectory, kTable };
@@ -35,6 +39,9 @@ struct Golden {
   std::vector<std::int64_t> path;  ///< kPath: areas (gridworld: row * cols + col)
   /// kPath: the cols x rows grid its areas number (0 x 0 in format 1 files: not recorded).
   int grid_cols = 0, grid_rows = 0;
+  /// kPath of a gridworld: the greedy path's return (the `return:` line; what `allow:
+  /// equal_cost` compares), absent in ball finding and in goldens recorded before it existed.
+  std::optional<double> greedy_return;
   std::vector<sim::Vec2> trajectory;      ///< kTrajectory: the agent's positions, metres
   std::uint64_t states = 0, actions = 0;  ///< kTable: its dimensions
   std::vector<std::pair<std::uint64_t, int>> greedy_actions;  ///< kTable: (state, action)
@@ -44,7 +51,8 @@ struct Golden {
 std::string golden_text(const Golden& golden);
 
 /// Reads a golden of `type`; InputError naming the file and line for anything malformed, for
-/// another type or another format version.
+/// another type or another format version, a trajectory of no points or with a point beyond
+/// kMaxGoldenCoordinate, an empty path or an area beyond the path's grid.
 Golden read_golden(const std::filesystem::path& path, GoldenType type);
 
 /// Whether `a` and `b` hold the same content (headers' version and source aside).

@@ -51,29 +51,45 @@ std::string junit_xml(const CheckReport& report, const std::string& timestamp,
     if (!suites.count(o.check)) order.push_back(o.check);
     suites[o.check].push_back(&o);
   }
-  std::size_t failures = 0;
-  for (const auto& o : report.outcomes) failures += !o.passed;
   std::ostringstream x;
   x << "<?xml version=\"1.0\" encoding=\"UTF-8\"?>\n";
-  x << "<testsuites name=\"pitch check\" tests=\"" << report.outcomes.size() << "\" failures=\""
-    << failures << "\" errors=\"0\" time=\"" << seconds(report.wall_seconds) << "\">\n";
+  x << kJunitMarker << " (docs/checks.md): one testsuite per check, one testcase per "
+    << "expectation -->\n";
+  // The Ant schema's <testsuites> has no attributes: the totals are the suites' sums.
+  x << "<testsuites>\n";
   int id = 0;
   for (const std::string& name : order) {
     const auto& cases = suites[name];
     std::size_t failed = 0;
-    for (const auto* o : cases) failed += !o->passed;
+    double time = 0.0;
+    for (const auto* o : cases) {
+      failed += !o->passed;
+      time += o->seconds;
+    }
     const std::string package = xml_escape(cases.front()->file);
     x << "  <testsuite name=\"" << xml_escape(name) << "\" package=\"" << package << "\" id=\""
       << id++ << "\" tests=\"" << cases.size() << "\" failures=\"" << failed
-      << "\" errors=\"0\" skipped=\"0\" time=\"" << seconds(cases.front()->seconds)
-      << "\" timestamp=\"" << xml_escape(timestamp) << "\" hostname=\"" << xml_escape(hostname)
-      << "\">\n";
+      << "\" errors=\"0\" skipped=\"0\" time=\"" << seconds(time) << "\" timestamp=\""
+      << xml_escape(timestamp) << "\" hostname=\"" << xml_escape(hostname) << "\">\n";
     x << "    <properties>\n";
     x << "      <property name=\"check_file\" value=\"" << package << "\"/>\n";
+    // A drift passed, but is worth seeing: a property per drifted test case (the Ant schema
+    // gives a testcase no output of its own) and its lines in the suite's system-out.
+    std::string drift_out;
+    for (std::size_t i = 0; i < cases.size(); ++i) {
+      const ExpectationOutcome& o = *cases[i];
+      if (!o.drift) continue;
+      x << "      <property name=\"drift." << i << "\" value=\""
+        << xml_escape(o.statement + ": " + o.measured) << "\"/>\n";
+      drift_out += outcome_line(o) + "\n";
+      for (const auto& d : o.details) drift_out += "     " + d + "\n";
+      for (const auto& im : o.images) drift_out += "     image: " + im.string() + "\n";
+      for (const auto& r : o.replays) drift_out += "     replay: " + r.string() + "\n";
+    }
     x << "    </properties>\n";
     for (const auto* o : cases) {
       x << "    <testcase name=\"" << xml_escape(o->statement) << "\" classname=\""
-        << xml_escape(name) << "\" time=\"0.000\"";
+        << xml_escape(name) << "\" time=\"" << seconds(o->seconds) << "\"";
       if (o->passed) {
         x << "/>\n";
         continue;
@@ -86,7 +102,11 @@ std::string junit_xml(const CheckReport& report, const std::string& timestamp,
       for (const auto& r : o->replays) body += "replay: " + r.string() + "\n";
       x << xml_escape(body) << "</failure>\n    </testcase>\n";
     }
-    x << "    <system-out/>\n    <system-err/>\n  </testsuite>\n";
+    if (drift_out.empty())
+      x << "    <system-out/>\n";
+    else
+      x << "    <system-out>" << xml_escape(drift_out) << "</system-out>\n";
+    x << "    <system-err/>\n  </testsuite>\n";
   }
   x << "</testsuites>\n";
   return x.str();

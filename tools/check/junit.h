@@ -1,6 +1,8 @@
 // pitch::report JUnit XML of a `pitch check`: one <testsuite> per check, one <testcase> per
-// expectation, a <failure> with the measured value and the bound for each that failed, in the
-// shape CI systems read (the Ant JUnit schema's required elements and attributes).
+// expectation (its time: its share of the check's training plus its own decision), a <failure>
+// with the measured value and the bound for each that failed, a drift (`allow: equal_cost`) as
+// a suite property and system-out lines; valid against the Ant JUnit schema
+// (tests/check/junit.xsd) that Jenkins, GitLab and other CI systems read.
 #pragma once
 
 #include <string>
@@ -8,6 +10,10 @@
 #include "tools/check/check_run.h"
 
 namespace pitch::report {
+
+/// The comment that opens every JUnit file pitch writes: what proves a file is one of pitch's
+/// (`--junit` replaces no other file).
+inline constexpr const char* kJunitMarker = "<!-- pitch check JUnit XML";
 
 /// The XML document (UTF-8); `timestamp` is ISO 8601 ("2026-12-21T20:00:00"), `hostname` the
 /// machine's name.

@@ -73,7 +73,13 @@ void write_path_overlay(const worlds::World& w, const OverlayPath& first, const 
   render::add_trajectory(scene, second.points, b);
   if (w.kind == worlds::ExperimentKind::kBallFinding)
     render::add_ball(scene, w.ball_finding.ball_position, w.sim.ball.radius);
-  const render::LegendEntry legend[] = {{a.color, first.label}, {b.color, second.label}};
+  // The markers add_trajectory puts at both ends of each path, explained beside the paths.
+  const render::Color grey = render::rgb(0x404040);
+  const render::LegendEntry legend[] = {
+      {a.color, first.label},
+      {b.color, second.label},
+      {grey, "ring: where a path starts", render::Swatch::kMarker, render::MarkerShape::kRing},
+      {grey, "square: where it ends", render::Swatch::kMarker, render::MarkerShape::kSquare}};
   render::add_legend(scene, legend, render::Corner::kBottomRight);
   render::add_title(scene, title);
   render::Renderer renderer;

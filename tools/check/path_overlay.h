@@ -19,7 +19,8 @@ struct OverlayPath {
 };
 
 /// Draws `first` (blue) and `second` (orange) over the field of `world` (its area grid for ball
-/// finding; the grid of a gridworld) with a legend and `title`, and writes `file` atomically.
+/// finding; the grid of a gridworld) with a legend (both labels, and the start ring and end
+/// square of each path) and `title`, and writes `file` atomically.
 void write_path_overlay(const worlds::World& world, const OverlayPath& first,
                         const OverlayPath& second, const std::string& title,
                         const std::filesystem::path& file);

@@ -105,13 +105,53 @@ void diff_summary(const runs::RunFiles& a, const runs::RunFiles& b, RunDiff& d) 
   }
 }
 
-void diff_paths(const runs::RunFiles& a, const runs::RunFiles& b, const fs::path& out, RunDiff& d) {
+/// The two runs' directories as the legend names them: the trailing path components that tell
+/// them apart (default_s1 of two checks: "check_a/bf/runs/default_s1", "check_b/...").
+std::pair<std::string, std::string> run_labels(const fs::path& a, const fs::path& b) {
+  std::error_code ec;
+  const fs::path fa = fs::weakly_canonical(fs::absolute(a), ec);
+  const fs::path fb = fs::weakly_canonical(fs::absolute(b), ec);
+  std::vector<std::string> ca, cb;
+  for (const auto& p : fa) ca.push_back(p.string());
+  for (const auto& p : fb) cb.push_back(p.string());
+  std::size_t k = 1;
+  while (k < ca.size() && k < cb.size() && ca[ca.size() - k] == cb[cb.size() - k]) ++k;
+  if (fa == fb) k = 1;
+  auto tail = [k](const std::vector<std::string>& c) {
+    std::string out;
+    for (std::size_t i = c.size() - std::min(k, c.size()); i < c.size(); ++i)
+      out += (out.empty() || out == "/" ? "" : "/") + c[i];
+    return out;
+  };
+  return {tail(ca), tail(cb)};
+}
+
+/// The overlay to draw once everything was compared (nothing is written before).
+struct PendingOverlay {
+  std::vector<sim::Vec2> a, b;
+  bool wanted = false;
+};
+
+void diff_paths(const runs::RunFiles& a, const runs::RunFiles& b, PendingOverlay& overlay,
+                RunDiff& d) {
   const auto pa = greedy_areas(a), pb = greedy_areas(b);
   if (pa.empty() && pb.empty()) return;
   const auto ta = greedy_points(a), tb = greedy_points(b);
+  overlay = {ta, tb, true};
   const double frechet = runs::frechet_distance(ta, tb);
-  const std::int64_t at = runs::first_divergence(pa, pb);
   const std::string unit = a.world.kind == worlds::ExperimentKind::kGridworld ? " cells" : " m";
+  const auto ga = area_grid_of(a.world), gb = area_grid_of(b.world);
+  if (ga != gb) {
+    // Area numbers of two grids name different places: only the trajectories compare.
+    d.lines.push_back("greedy path: A numbers areas of a " + std::to_string(ga.first) + " x " +
+                      std::to_string(ga.second) + " grid, B of a " + std::to_string(gb.first) +
+                      " x " + std::to_string(gb.second) + " grid: not compared area by area; A " +
+                      std::to_string(pa.size()) + " areas, B " + std::to_string(pb.size()) +
+                      ", Frechet " + format_double(std::round(frechet * 1e4) / 1e4) + unit +
+                      " between their trajectories");
+    return;
+  }
+  const std::int64_t at = runs::first_divergence(pa, pb);
   if (at >= 0) {
     auto area = [](const std::vector<std::int64_t>& p, std::int64_t i) {
       return i < static_cast<std::int64_t>(p.size()) ? std::to_string(p[i]) : "end";
@@ -123,12 +163,6 @@ void diff_paths(const runs::RunFiles& a, const runs::RunFiles& b, const fs::path
   } else if (frechet > 0) {
     d.lines.push_back("greedy path: the same areas; trajectories " +
                       format_double(std::round(frechet * 1e4) / 1e4) + unit + " apart (Frechet)");
-  }
-  if (!out.empty()) {
-    const fs::path file = out / "greedy_overlay.png";
-    write_path_overlay(a.world, {"A: " + a.dir.filename().string(), ta},
-                       {"B: " + b.dir.filename().string(), tb}, "greedy paths: A vs B", file);
-    d.images.push_back(file);
   }
 }
 
@@ -189,14 +223,30 @@ RunDiff diff_runs(const fs::path& dir_a, const fs::path& dir_b, const fs::path& 
     throw runs::InputError(dir_b.string() + ": a " + worlds::kind_name(b.world.kind) + " run, " +
                            dir_a.string() + " is a " + worlds::kind_name(a.world.kind) +
                            " run: pitch diff compares runs of one kind");
-  if (!out.empty()) runs::prepare_output_dir(out, "diff");
+  if (!out.empty()) {
+    // Refused now, before the comparison reads the tables: a bad --out costs nothing.
+    if (const std::string p = runs::output_dir_problem(out, "diff"); !p.empty())
+      throw runs::InputError(out.string() + ": " + p);
+  }
   RunDiff d;
+  PendingOverlay overlay;
   diff_config(a, b, d);
   diff_metrics(a, b, d);
   diff_summary(a, b, d);
-  diff_paths(a, b, out, d);
+  diff_paths(a, b, overlay, d);
   diff_tables(a, b, d);
   d.identical = d.lines.empty();
+  // Everything of both runs was read and compared: only now is anything written.
+  if (!out.empty()) {
+    runs::prepare_output_dir(out, "diff");
+    if (overlay.wanted) {
+      const fs::path file = out / "greedy_overlay.png";
+      const auto [la, lb] = run_labels(dir_a, dir_b);
+      write_path_overlay(a.world, {"A: " + la, overlay.a}, {"B: " + lb, overlay.b},
+                         "greedy paths: A vs B", file);
+      d.images.push_back(file);
+    }
+  }
   return d;
 }
 

@@ -4,6 +4,7 @@
 #include <variant>
 
 #include "learning/table_file.h"
+#include "tools/check/file_guard.h"
 
 namespace pitch::runs {
 
@@ -30,6 +31,9 @@ std::vector<std::pair<std::uint64_t, int>> greedy_actions(const learning::AnyQTa
 learning::AnyQTable load_run_table(const std::filesystem::path& file, std::uint64_t states,
                                    std::uint64_t actions) {
   constexpr std::uint64_t kMax = std::numeric_limits<std::uint32_t>::max();
+  // A FIFO or a device would block the reader or never end.
+  if (const std::string p = report::input_file_problem(file); !p.empty())
+    throw learning::TableFileError(file.string(), p + " (a table is a regular file)");
   if (states == 0 || actions == 0 || states > kMax || actions > kMax)
     throw learning::TableFileError(
         file.string(), "no table of " + std::to_string(states) + " x " + std::to_string(actions));

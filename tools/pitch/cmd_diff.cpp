@@ -2,9 +2,9 @@
 // identical, 1 when they differ, 2 for bad input.
 #include <iostream>
 
+#include "tools/check/run_diff.h"
 #include "tools/pitch/cli_error.h"
 #include "tools/pitch/commands.h"
-#include "tools/check/run_diff.h"
 
 namespace pitch::cli {
 
