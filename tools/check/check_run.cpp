@@ -30,6 +30,11 @@ namespace pitch::report {
 namespace {
 
 namespace fs = std::filesystem;
+
+/// "1 area", "3 areas".
+std::string count_of(std::int64_t n, const std::string& noun) {
+  return std::to_string(n) + " " + noun + (n == 1 ? "" : "s");
+}
 using runs::format_double;
 using worlds::AcrossSeeds;
 using worlds::Comparison;
@@ -552,7 +557,7 @@ class CheckRunner {
         const double frechet = runs::frechet_distance(golden_points, today_points);
         out.measured = "differs at decision " + std::to_string(at) + " (golden " +
                        area(g.path, at) + ", today " + area(today, at) + "), edit distance " +
-                       std::to_string(runs::edit_distance(g.path, today)) + " areas, Frechet " +
+                       count_of(runs::edit_distance(g.path, today), "area") + ", Frechet " +
                        format_double(std::round(frechet * 1e4) / 1e4) + unit;
         if (e.allow_equal_cost) {
           out.bound = "equal, or no worse";

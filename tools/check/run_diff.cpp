@@ -18,6 +18,11 @@ namespace pitch::report {
 namespace {
 
 namespace fs = std::filesystem;
+
+/// "1 area", "3 areas".
+std::string count_of(std::int64_t n, const std::string& noun) {
+  return std::to_string(n) + " " + noun + (n == 1 ? "" : "s");
+}
 using runs::format_double;
 
 /// Every leaf of a YAML tree as key.path -> flow text (lists are leaves).
@@ -158,7 +163,7 @@ void diff_paths(const runs::RunFiles& a, const runs::RunFiles& b, PendingOverlay
     };
     d.lines.push_back("greedy path: first diverges at decision " + std::to_string(at) + " (A " +
                       area(pa, at) + ", B " + area(pb, at) + "), edit distance " +
-                      std::to_string(runs::edit_distance(pa, pb)) + " areas, Frechet " +
+                      count_of(runs::edit_distance(pa, pb), "area") + ", Frechet " +
                       format_double(std::round(frechet * 1e4) / 1e4) + unit);
   } else if (frechet > 0) {
     d.lines.push_back("greedy path: the same areas; trajectories " +
