@@ -119,6 +119,38 @@ TEST_F(CheckCi, AnEqualCostRouteDriftsALongerPathFails) {
   EXPECT_EQ(r.out.find("DRIFT"), std::string::npos) << r.out;
 }
 
+TEST_F(CheckCi, AGridworldPathDriftsOnlyWithNoLowerReturn) {
+  write(dir_.path() / "g.yaml",
+        "checks:\n  - name: cliff\n    world: " + std::string(PITCH_SOURCE_DIR) +
+            "/worlds/gridworld/cliff.yaml\n    seeds: [1]\n    expect:\n"
+            "      - {golden_path: g.path, allow: equal_cost}\n");
+  // SARSA at alpha 0.5: a 17-move path, return -17 (recorded in the golden).
+  CommandResult r = pitch("check g.yaml --update-golden --quiet --out o");
+  ASSERT_EQ(r.exit_code, 0) << r.out << r.err;
+  EXPECT_TRUE(contains(slurp(dir_.path() / "g.path"), "\nreturn: -17\n"));
+  // Alpha 0.1: a shorter route with a higher return: DRIFT.
+  r = pitch("check g.yaml --quiet --out o --set learning.alpha=0.1");
+  EXPECT_EQ(r.exit_code, 0) << r.out << r.err;
+  EXPECT_TRUE(contains(r.out, "DRIFT cliff: ")) << r.out;
+  EXPECT_TRUE(contains(r.out, "return -15, the golden's -17")) << r.out;
+  EXPECT_TRUE(fs::exists(dir_.path() / "o/images/cliff_expect0_s1.png"));
+  // Alpha 0.9: the greedy path never reaches the goal: FAIL.
+  r = pitch("check g.yaml --quiet --out o --set learning.alpha=0.9");
+  EXPECT_EQ(r.exit_code, 1) << r.out << r.err;
+  EXPECT_TRUE(contains(r.out, "worse: today's greedy path does not reach the goal")) << r.out;
+  // A gridworld golden that records no return cannot be compared at equal cost.
+  std::string golden = slurp(dir_.path() / "g.path");
+  golden.erase(golden.find("return: -17\n"));
+  write(dir_.path() / "g.path", golden);
+  r = pitch("check g.yaml --quiet --out o2");
+  EXPECT_EQ(r.exit_code, 2) << r.out << r.err;
+  EXPECT_TRUE(contains(r.err,
+                       "g.yaml:6:24: checks.0.expect.0: allow: equal_cost compares a "
+                       "gridworld path's return"))
+      << r.err;
+  EXPECT_FALSE(fs::exists(dir_.path() / "o2"));
+}
+
 TEST_F(CheckCi, SetAndKChangeExactlyWhatTheySay) {
   std::string checks = "checks:\n";
   for (const char* name : {"alpha_one", "alpha_two", "beta"})

@@ -296,28 +296,35 @@ void validate_expectation(const worlds::Check& c, const worlds::Expectation& e,
   }
 }
 
-/// Whether today's greedy path is no worse than a golden path of `golden_areas` areas: it
-/// reaches the ball (the goal), without a loop, in no more decisions than the golden; for a
-/// gridworld also with no lower return. "no worse: ..." or "worse: ..." with the figures.
+/// Whether today's greedy path `today` is no worse than the golden's: it reaches the ball (the
+/// goal) without a loop and, when the golden reached it too, in no more decisions; for a
+/// gridworld also with no lower return. A golden that did not get there (it ends elsewhere than
+/// today's successful path, which ends at the ball or goal) is beaten by any path that does.
+/// "no worse: ..." or "worse: ..." with the figures.
 std::string no_worse_path(const runs::RunFiles& run, const runs::Golden& g,
-                          std::size_t today_areas) {
+                          const std::vector<std::int64_t>& today) {
   const std::size_t golden_decisions = g.path.empty() ? 0 : g.path.size() - 1;
-  const std::size_t decisions = today_areas ? today_areas - 1 : 0;
+  const std::size_t decisions = today.empty() ? 0 : today.size() - 1;
   const std::string counts =
       std::to_string(decisions) + " decisions, the golden's " + std::to_string(golden_decisions);
+  const bool ball = run.world.kind == ExperimentKind::kBallFinding;
+  const std::string target = ball ? "the ball" : "the goal";
   if (const auto* b = std::get_if<runs::BallFindingResult>(&run.result.kind)) {
     if (b->greedy_loop) return "worse: today's greedy path loops";
     if (!b->greedy_success) return "worse: today's greedy path does not reach the ball";
-    if (decisions > golden_decisions) return "worse: longer, " + counts;
-    return "no worse: reaches the ball in " + counts;
+  } else if (!std::get<runs::GridworldResult>(run.result.kind).greedy_success) {
+    return "worse: today's greedy path does not reach the goal";
   }
-  const auto& gw = std::get<runs::GridworldResult>(run.result.kind);
-  if (!gw.greedy_success) return "worse: today's greedy path does not reach the goal";
+  if (g.path.empty() || today.empty() || g.path.back() != today.back())
+    return "no worse: reaches " + target + " in " + std::to_string(decisions) +
+           " decisions, the golden's path did not";
   if (decisions > golden_decisions) return "worse: longer, " + counts;
+  if (ball) return "no worse: reaches the ball in " + counts;
+  const double today_return = std::get<runs::GridworldResult>(run.result.kind).greedy_return;
   const double golden_return = g.greedy_return.value_or(0.0);
-  const std::string returns = "return " + format_double(gw.greedy_return) + ", the golden's " +
-                              format_double(golden_return);
-  if (gw.greedy_return < golden_return) return "worse: " + returns;
+  const std::string returns =
+      "return " + format_double(today_return) + ", the golden's " + format_double(golden_return);
+  if (today_return < golden_return) return "worse: " + returns;
   return "no worse: reaches the goal in " + counts + ", " + returns;
 }
 
@@ -561,7 +568,7 @@ class CheckRunner {
                        format_double(std::round(frechet * 1e4) / 1e4) + unit;
         if (e.allow_equal_cost) {
           out.bound = "equal, or no worse";
-          const std::string cost = no_worse_path(run, g, today.size());
+          const std::string cost = no_worse_path(run, g, today);
           out.passed = out.drift = cost.rfind("no worse", 0) == 0;
           out.measured += "; " + cost;
         }
@@ -650,7 +657,9 @@ class CheckRunner {
     write_path_overlay(run.world, golden, today,
                        c_.name + " seed " + std::to_string(seed) + ": golden vs today", file);
     out.images.push_back(file);
-    // The run's recorded training episodes in the browser (docs/replays.md), beside the image.
+    // The run's recorded training episodes in the browser (docs/replays.md), beside the image;
+    // a gridworld records no trajectories to replay (the overlay shows its cells).
+    if (run.world.kind != ExperimentKind::kBallFinding) return;
     fs::path replay = file;
     replay.replace_extension(".html");
     write_replay(run.dir, "", replay);
