@@ -145,7 +145,7 @@ TEST_F(CheckCi, AGridworldPathDriftsOnlyWithNoLowerReturn) {
   r = pitch("check g.yaml --quiet --out o2");
   EXPECT_EQ(r.exit_code, 2) << r.out << r.err;
   EXPECT_TRUE(contains(r.err,
-                       "g.yaml:6:24: checks.0.expect.0: allow: equal_cost compares a "
+                       "g.yaml:6:23: checks.0.expect.0: allow: equal_cost compares a "
                        "gridworld path's return"))
       << r.err;
   EXPECT_FALSE(fs::exists(dir_.path() / "o2"));
