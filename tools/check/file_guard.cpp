@@ -1,36 +1,18 @@
 #include "tools/check/file_guard.h"
 
+#include "learning/input_file.h"
+#include "tools/runs/output_files.h"
+
 #include <fcntl.h>
 #include <unistd.h>
 
+#include <cstdint>
 #include <system_error>
 
 namespace pitch::report {
 namespace {
 
 namespace fs = std::filesystem;
-
-std::string type_problem(const fs::file_status& st) {
-  switch (st.type()) {
-    case fs::file_type::regular:
-    case fs::file_type::not_found:
-      return "";
-    case fs::file_type::directory:
-      return "is a directory";
-    case fs::file_type::symlink:
-      return "is a symbolic link (name the file itself)";
-    case fs::file_type::character:
-      return "is a character device";
-    case fs::file_type::block:
-      return "is a block device";
-    case fs::file_type::fifo:
-      return "is a FIFO";
-    case fs::file_type::socket:
-      return "is a socket";
-    default:
-      return "is not a regular file";
-  }
-}
 
 /// The first `n` bytes of a regular file (opened without blocking, not following a link).
 std::string head(const fs::path& path, std::size_t n) {
@@ -57,11 +39,12 @@ bool same_file(const fs::path& a, const fs::path& b) {
 
 std::string replace_problem(const fs::path& path, const std::vector<std::string>& markers,
                             const std::string& what, const std::vector<fs::path>& protected_files) {
+  // The one writing rule of pitch (tools/runs/output_files.h) decides the file types: no
+  // device, FIFO, socket, directory or symlink, a parent that is a directory.
+  if (std::string p = runs::output_file_problem(path); !p.empty())
+    return (p.rfind("it ", 0) == 0 ? p.substr(3) : p) + ": refusing to replace it";
   std::error_code ec;
-  const fs::file_status st = fs::symlink_status(path, ec);
-  if (ec && st.type() != fs::file_type::not_found) return "cannot be examined: " + ec.message();
-  if (std::string p = type_problem(st); !p.empty()) return p + ": refusing to replace it";
-  if (st.type() == fs::file_type::not_found) return "";
+  if (fs::symlink_status(path, ec).type() == fs::file_type::not_found) return "";
   for (const fs::path& f : protected_files)
     if (same_file(path, f)) return "is the check file " + f.string() + ": refusing to replace it";
   const std::string start = head(path, 4096);
@@ -86,14 +69,8 @@ std::string golden_write_problem(const fs::path& golden, const fs::path& check_f
 }
 
 std::string input_file_problem(const fs::path& path) {
-  std::error_code ec;
-  const fs::file_status st = fs::status(path, ec);
-  if (st.type() == fs::file_type::not_found) return "does not exist";
-  if (st.type() != fs::file_type::regular) {
-    const std::string p = type_problem(st);
-    return p.empty() ? "is not a regular file" : p;
-  }
-  return "";
+  // The one reader rule (learning/input_file.h); size bounds are the reader's own.
+  return learning::input_file_problem(path, UINT64_MAX);
 }
 
 }  // namespace pitch::report

@@ -1,8 +1,9 @@
 // pitch::report files `pitch check` may replace: a JUnit file or a golden is rewritten only when
 // it is absent or a regular file that pitch can prove it wrote (its own marker in its first
 // bytes), never a device, a FIFO, a symbolic link, a directory or the check file itself; a
-// golden only inside its check file's folder. Check-local until the run engine's general
-// writing rule (tools/runs/output_files.h) covers these files.
+// golden only inside its check file's folder. The file types are the run engine's one writing
+// rule (runs::output_file_problem); this adds what only checks know (markers found anywhere in
+// the first 4 KB, the check file itself, the check's folder).
 #pragma once
 
 #include <filesystem>
