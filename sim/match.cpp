@@ -30,9 +30,14 @@ const WorldDef& validated(const WorldDef& def) {
   for (int t = 0; t < 2; ++t) {
     require(def.teams[t].robots.size() <= static_cast<std::size_t>(kMaxRobotsPerTeam),
             "a team has more than " + std::to_string(kMaxRobotsPerTeam) + " robots");
-    for (const RobotDef& r : def.teams[t].robots)
+    for (const RobotDef& r : def.teams[t].robots) {
       require(r.size > 0.0 && r.mass > 0.0 && r.wheel_base > 0.0,
               "robot size, mass and wheel_base must be positive");
+      const DribblerDef& d = r.dribbler;
+      require(std::isfinite(d.hold_force) && d.hold_force >= 0.0 && std::isfinite(d.reach) &&
+                  d.reach >= 0.0 && std::isfinite(d.release_time) && d.release_time >= 0.0,
+              "dribbler hold_force, reach and release_time must be finite and not negative");
+    }
   }
   return def;
 }
@@ -76,6 +81,7 @@ void Match::reset(std::uint64_t noise_seed) {
   physics_.reset();
   physics_ = detail::build_physics(def_);
   wheels_.assign(robot_defs_.size(), {});
+  release_ticks_.assign(robot_defs_.size(), 0);
   referee_.reset();
   noise_ = NoiseRng(noise_seed);
   placed_ = false;
@@ -135,9 +141,21 @@ bool Match::apply_commands(std::span<const WheelCommand> commands) {
     }
     wheels_[i] = detail::slew_wheels(robot, wheels_[i], command, dt);
     detail::apply_drive(body, robot, wheels_[i], dt);
+    bool kicked = false;
     if (commands[i].kick && robot.kicker.enabled &&
-        detail::ball_at_front(body, robot, ball.GetPosition(), def_.ball.radius))
-      detail::kick(body, robot, ball);
+        detail::ball_at_front(body, robot, ball.GetPosition(), def_.ball.radius)) {
+      detail::kick(body, robot, ball, commands[i].kick_power);
+      kicked = true;
+    }
+    state_.robots[i].holding = false;
+    if (!robot.dribbler.enabled) continue;
+    if (kicked)
+      release_ticks_[i] = static_cast<int>(std::ceil(robot.dribbler.release_time / dt - 1e-9));
+    if (release_ticks_[i] > 0) {
+      --release_ticks_[i];
+    } else if (commands[i].dribble) {
+      state_.robots[i].holding = detail::dribble(body, robot, ball, def_.ball.radius, dt);
+    }
   }
   detail::apply_rolling_resistance(ball, def_.ball, dt);
   return true;

@@ -76,6 +76,7 @@ class Match {
   std::vector<const RobotDef*> robot_defs_;  ///< point into def_
   std::unique_ptr<detail::Physics> physics_;
   std::vector<detail::WheelState> wheels_;
+  std::vector<int> release_ticks_;  ///< per robot: steps left before its dribbler grips again
   Referee referee_;
   NoiseRng noise_;
   MatchState state_;

@@ -65,6 +65,8 @@ std::uint64_t hash_state(const MatchState& s) {
     h.add(r.pose.heading);
     h.add(r.velocity);
     h.add(r.angular_velocity);
+    // Only a grip is hashed, so worlds without a dribbler keep the hashes they had.
+    if (r.holding) h.add(std::uint64_t{0x4452494242});
   }
   h.add(s.score[0]);
   h.add(s.score[1]);

@@ -33,6 +33,7 @@ struct RobotState {
   Pose pose;     ///< heading wrapped to [-pi, pi]
   Vec2 velocity;
   double angular_velocity = 0.0;  ///< rad/s, counter-clockwise
+  bool holding = false;           ///< its dribbler gripped the ball in this step
 };
 
 /// The ball in a snapshot.

@@ -47,14 +47,36 @@ void Referee::kick_off(MatchState& state) {
 int Referee::choose_owner(const MatchState& state, int eligible_teams) const {
   const auto eligible = [&](int i) { return in_range_ticks_[i] >= min_ticks_; };
   if (eligible_teams == 0) return -1;
+  const bool contested = eligible_teams == 3;
+  if (contested && rules_.contest_by_dribbler) return contest_winner(state);
   if (owner_ >= 0 && eligible(owner_)) return owner_;
   // Contested: only the owning team may take over (a teammate), otherwise nothing changes.
-  const bool contested = eligible_teams == 3;
   if (contested && owner_ < 0) return -1;
   const int team = contested ? state.robots[owner_].team : (eligible_teams == 1 ? 0 : 1);
   int best = -1;
   for (int i = 0; i < state.robot_count; ++i) {
     if (state.robots[i].team != team || !eligible(i)) continue;
+    if (best < 0 || gaps_[i] < gaps_[best]) best = i;
+  }
+  return best;
+}
+
+int Referee::contest_winner(const MatchState& state) const {
+  // Both teams in range: the ball belongs to the side whose dribbler grips it; when both or
+  // neither grip it, nobody holds it (the physics decides who comes away with it).
+  int holders = 0;
+  for (int i = 0; i < state.robot_count; ++i)
+    if (state.robots[i].holding && in_range_ticks_[i] >= min_ticks_)
+      holders |= 1 << state.robots[i].team;
+  if (holders != 1 && holders != 2) return -1;
+  const int team = holders == 1 ? 0 : 1;
+  if (owner_ >= 0 && state.robots[owner_].team == team && state.robots[owner_].holding &&
+      in_range_ticks_[owner_] >= min_ticks_)
+    return owner_;
+  int best = -1;
+  for (int i = 0; i < state.robot_count; ++i) {
+    if (state.robots[i].team != team || !state.robots[i].holding || in_range_ticks_[i] < min_ticks_)
+      continue;
     if (best < 0 || gaps_[i] < gaps_[best]) best = i;
   }
   return best;

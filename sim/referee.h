@@ -24,9 +24,10 @@ struct RefereeRecord {
 double ball_gap(const Pose& robot, double robot_size, Vec2 ball, double radius);
 
 /// Judges each step. A robot controls the ball after it has stayed within possession_gap for
-/// possession_min_time; if both teams are in control range the last owner keeps it. Regaining
-/// the ball within steal_max_free_time continues the same team possession; taking it from the
-/// other team within that time is a steal.
+/// possession_min_time; if both teams are in control range the last owner keeps it, or, with
+/// contest_by_dribbler, the robot whose dribbler grips it when only one team's do (else free).
+/// Regaining the ball within steal_max_free_time continues the same team possession; taking it from
+/// the other team within that time is a steal.
 class Referee {
  public:
   /// A referee for def's field, ball, robots and rules.
@@ -47,6 +48,7 @@ class Referee {
 
  private:
   int choose_owner(const MatchState& state, int eligible_teams) const;
+  int contest_winner(const MatchState& state) const;
 
   FieldDef field_;
   double ball_radius_;

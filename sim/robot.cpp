@@ -57,9 +57,41 @@ bool ball_at_front(const b2Body& body, const RobotDef& robot, b2Vec2 ball_positi
   return local.x >= half && std::abs(local.y) <= half && gap <= kKickReach * kUnitsPerMetre;
 }
 
-void kick(const b2Body& body, const RobotDef& robot, b2Body& ball) {
+void kick(const b2Body& body, const RobotDef& robot, b2Body& ball, double power) {
   const b2Vec2 forward = body.GetWorldVector(b2Vec2(1.0f, 0.0f));
-  ball.ApplyLinearImpulseToCenter(to_units(robot.kicker.impulse) * forward, true);
+  // Full power multiplies by exactly 1, so kicks made before the power existed are unchanged.
+  const double impulse =
+      power >= 1.0 ? robot.kicker.impulse : robot.kicker.impulse * std::max(power, 0.0);
+  ball.ApplyLinearImpulseToCenter(to_units(impulse) * forward, true);
+}
+
+bool dribble(b2Body& body, const RobotDef& robot, b2Body& ball, double ball_radius, double dt) {
+  const b2Vec2 local = body.GetLocalPoint(ball.GetPosition());
+  const double half = robot.size / 2 * kUnitsPerMetre;
+  const double radius = ball_radius * kUnitsPerMetre;
+  const double gap = local.x - half - radius;
+  if (local.x < half || std::abs(local.y) > half || gap > robot.dribbler.reach * kUnitsPerMetre)
+    return false;
+  // A soft constraint (Baumgarte-style, as Box2D's own joints): the velocity change that would
+  // carry the ball to the hold point with the face in this step, a fifth of the position error
+  // corrected per step, cut to what the bar can give.
+  constexpr double kPositionGain = 0.2;
+  const b2Vec2 hold = body.GetWorldPoint(b2Vec2(static_cast<float>(half + radius), 0.0f));
+  const b2Vec2 hold_velocity = body.GetLinearVelocityFromWorldPoint(hold);
+  const b2Vec2 error = hold - ball.GetPosition();
+  const double mass = ball.GetMass();
+  double jx = mass * (hold_velocity.x - ball.GetLinearVelocity().x + kPositionGain * error.x / dt);
+  double jy = mass * (hold_velocity.y - ball.GetLinearVelocity().y + kPositionGain * error.y / dt);
+  const double limit = robot.dribbler.hold_force * kUnitsPerMetre * dt;
+  const double size = std::hypot(jx, jy);
+  if (size > limit) {
+    jx *= limit / size;
+    jy *= limit / size;
+  }
+  const b2Vec2 impulse(static_cast<float>(jx), static_cast<float>(jy));
+  ball.ApplyLinearImpulseToCenter(impulse, true);
+  body.ApplyLinearImpulse(-impulse, hold, true);
+  return true;
 }
 
 }  // namespace pitch::sim::detail

@@ -33,7 +33,12 @@ void apply_drive(b2Body& body, const RobotDef& robot, WheelState wheels, double 
 bool ball_at_front(const b2Body& body, const RobotDef& robot, b2Vec2 ball_position,
                    double ball_radius);
 
-/// Gives the ball the kicker's impulse along the robot's heading.
-void kick(const b2Body& body, const RobotDef& robot, b2Body& ball);
+/// Gives the ball power (clamped to [0, 1]) times the kicker's impulse along the robot's heading.
+void kick(const b2Body& body, const RobotDef& robot, b2Body& ball, double power);
+
+/// One step of the dribbler: if the ball (radius in metres) is within the dribbler's reach of
+/// the front face, an impulse of at most hold_force * dt moves it toward the middle of the face
+/// at the face's velocity, and the opposite impulse acts on the robot. Returns whether it gripped.
+bool dribble(b2Body& body, const RobotDef& robot, b2Body& ball, double ball_radius, double dt);
 
 }  // namespace pitch::sim::detail

@@ -60,6 +60,21 @@ struct KickerDef {
   friend bool operator==(const KickerDef&, const KickerDef&) = default;
 };
 
+/// The optional dribbler: a spinning bar on the front face that grips a touching ball and pulls
+/// it to the middle of the face. Its one strength, hold_force, fixes every limit: the grip is
+/// lost when keeping the ball would need more than hold_force, i.e. when the robot turns faster
+/// than sqrt(hold_force / (m_ball * d)) (d = centre-to-ball distance), accelerates the ball
+/// sideways or backward by more than hold_force / m_ball, or an opponent pushes the ball with
+/// more than hold_force; a kick releases it for release_time (sim/README.md).
+struct DribblerDef {
+  bool enabled = false;
+  double hold_force = 0.15;   ///< most force the bar exerts on the ball, N
+  double reach = 0.01;        ///< largest ball-face gap at which the bar grips, m
+  double release_time = 0.1;  ///< after the kicker fires, seconds without grip
+
+  friend bool operator==(const DribblerDef&, const DribblerDef&) = default;
+};
+
 /// A differential-drive robot (a cube with two wheels).
 struct RobotDef {
   double size = 0.075;           ///< side of the square body, metres
@@ -69,6 +84,7 @@ struct RobotDef {
   double max_wheel_accel = 6.0;  ///< m/s^2, commanded wheel speed slew limit
   double traction = 0.8;         ///< wheel-ground friction coefficient (limits drive force)
   KickerDef kicker;
+  DribblerDef dribbler;
   Pose start;  ///< kick-off pose
 
   friend bool operator==(const RobotDef&, const RobotDef&) = default;
@@ -88,6 +104,10 @@ struct RefereeDef {
   double steal_max_free_time = 1.0;  ///< longest free-ball gap for a change to count as steal, s
   bool reset_on_goal = true;         ///< kick-off reset after a goal
   double max_speed = 20.0;           ///< any body faster than this (m/s) is a fault
+  /// Who holds a contested ball (robots of both teams in control range): false keeps it with
+  /// its last owner; true gives it to the robot whose dribbler grips it when only one team's
+  /// dribblers do, and otherwise leaves it free until the physics separates the robots.
+  bool contest_by_dribbler = false;
 
   friend bool operator==(const RefereeDef&, const RefereeDef&) = default;
 };

@@ -1,6 +1,7 @@
 add_executable(pitch_sim_tests
   ball_test.cpp
   determinism_test.cpp
+  dribbler_test.cpp
   drive_test.cpp
   fault_test.cpp
   field_test.cpp
