@@ -10,6 +10,7 @@ add_library(pitch_agents
   shoot.cpp
   shoot_actions.cpp
   shoot_eval.cpp
+  with_ball.cpp
   keepaway.cpp
   confrontation.cpp
   macro_action.cpp
