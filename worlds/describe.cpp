@@ -82,7 +82,7 @@ std::string describe(const World& w) {
       const auto& r = s.teams[0].robots.empty() ? s.teams[1].robots[0] : s.teams[0].robots[0];
       o << "robot      " << r.size << " m cube, " << r.mass << " kg, wheel base " << r.wheel_base
         << " m, max wheel speed " << r.max_wheel_speed << " m/s, kicker "
-        << (r.kicker.enabled ? "on" : "off") << "\n";
+        << (r.kicker.enabled ? "on" : "off") << (r.dribbler.enabled ? ", dribbler on" : "") << "\n";
     }
     o << "physics    dt " << fixed(s.physics.dt, 5) << " s, iterations "
       << s.physics.velocity_iterations << "/" << s.physics.position_iterations << "\n";

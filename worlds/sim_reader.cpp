@@ -38,6 +38,14 @@ void read_robot_keys(MapReader& r, sim::RobotDef& robot) {
   robot.kicker.enabled = kicker.boolean("enabled", robot.kicker.enabled);
   robot.kicker.impulse = kicker.number("impulse", robot.kicker.impulse, kNonNegative);
   kicker.finish();
+  MapReader dribbler = r.child("dribbler");
+  robot.dribbler.enabled = dribbler.boolean("enabled", robot.dribbler.enabled);
+  robot.dribbler.hold_force =
+      dribbler.number("hold_force", robot.dribbler.hold_force, {0.0, 100.0, false, false});
+  robot.dribbler.reach = dribbler.number("reach", robot.dribbler.reach, {0.0, 0.1, false, false});
+  robot.dribbler.release_time =
+      dribbler.number("release_time", robot.dribbler.release_time, {0.0, 10.0, false, false});
+  dribbler.finish();
   if (robot.wheel_base > robot.size * 1.5)
     throw ConfigError(r.mark_of("wheel_base"), r.path_of("wheel_base"),
                       "wider than 1.5 x the robot size (" + std::to_string(robot.size) + ")");
@@ -148,6 +156,8 @@ void read_sim(MapReader& root, sim::WorldDef& def) {
       referee.number("steal_max_free_time", def.referee.steal_max_free_time, kNonNegative);
   def.referee.reset_on_goal = referee.boolean("reset_on_goal", def.referee.reset_on_goal);
   def.referee.max_speed = referee.number("max_speed", def.referee.max_speed, kPositive);
+  def.referee.contest_by_dribbler =
+      referee.boolean("contest_by_dribbler", def.referee.contest_by_dribbler);
   referee.finish();
 
   struct Placed {

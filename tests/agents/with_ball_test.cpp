@@ -128,7 +128,7 @@ TEST(WithBall, ReceiveTurnPassCycleIsFast) {
   c[1].emplace(match.def(), 1, WithBallKind::kPass, sim::Vec2{0.8, 0.8}, WithBallDef{},
                match.state());
   c[2].emplace(match.def(), 2, WithBallKind::kReceive, sim::Vec2{}, WithBallDef{}, match.state());
-  play(match, c, 2.0, [&](const sim::MatchState& s) { return c[1]->kicked(); });
+  play(match, c, 2.0, [&](const sim::MatchState&) { return c[1]->kicked(); });
   ASSERT_TRUE(c[1]->kicked());
   const double cycle = static_cast<double>(match.state().tick - touch) * match.def().physics.dt;
   RecordProperty("receive_turn_pass_seconds", std::to_string(cycle));
@@ -145,7 +145,7 @@ TEST(WithBall, DribbleArrivesWithTheBall) {
   WithBallDef def;
   def.dribble_distance = 0.5;
   c[0].emplace(match.def(), 0, WithBallKind::kDribble, sim::Vec2{0.3, 0.3}, def, match.state());
-  play(match, c, def.timeout, [&](const sim::MatchState& s) { return c[0]->done(); });
+  play(match, c, def.timeout, [&](const sim::MatchState&) { return c[0]->done(); });
   const sim::MatchState& s = match.state();
   EXPECT_TRUE(c[0]->done());
   EXPECT_TRUE(s.robots[0].holding);

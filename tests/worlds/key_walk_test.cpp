@@ -79,6 +79,10 @@ const std::map<std::string, Row>& rows() {
       {"robot.traction", values({"0.7"})},
       {"robot.kicker.enabled", values({"true", "false"})},
       {"robot.kicker.impulse", values({"0.08"})},
+      {"robot.dribbler.enabled", values({"true", "false"})},
+      {"robot.dribbler.hold_force", values({"0.3"})},
+      {"robot.dribbler.reach", values({"0.02"})},
+      {"robot.dribbler.release_time", values({"0.2"})},
       {"teams.home.robots",
        values({"[{start: [-0.7, 0.3, 0.2], mass: 0.6}]",
                // keepaway: three keepers inside the region
@@ -94,6 +98,7 @@ const std::map<std::string, Row>& rows() {
       {"referee.steal_max_free_time", values({"0.5"})},
       {"referee.reset_on_goal", values({"false", "true"})},
       {"referee.max_speed", values({"15"})},
+      {"referee.contest_by_dribbler", values({"true", "false"})},
       {"noise.kickoff_jitter", values({"0.01", "0.004"})},
       {"noise.wheel_jitter", values({"0.1"})},
       // experiment, every kind

@@ -181,6 +181,12 @@ INSTANTIATE_TEST_SUITE_P(
                 "w.yaml:1:52: teams.home.robots.1.start: overlaps teams.home.robots.0.start"},
         BadCase{"bad_pose", "teams: {home: {robots: [{start: [1]}]}}\n",
                 "w.yaml:1:33: teams.home.robots.0.start: expected [x, y] or [x, y, heading]"},
+        BadCase{"dribbler_force", "robot: {dribbler: {enabled: true, hold_force: -0.1}}\n",
+                "w.yaml:1:47: robot.dribbler.hold_force: must be in [0, 100], got -0.1"},
+        BadCase{"dribbler_key",
+                "teams: {home: {robots: [{start: [0.5, 0], dribbler: {reech: 0.01}}]}}\n",
+                "w.yaml:1:55: teams.home.robots.0.dribbler.reech: unknown key (did you mean "
+                "'reach'?)"},
         BadCase{"bad_dt", "physics: {dt: 0}\n",
                 "w.yaml:1:15: physics.dt: must be in (0, 0.1], got 0"},
         BadCase{"bad_alpha", "learning: {alpha: 1.5}\n",
