@@ -12,6 +12,9 @@
 namespace pitch::agents {
 namespace {
 
+// A ball faster than this (m/s) rolling toward a robot with a dribbler is met as a pass.
+constexpr double kPassSpeed = 0.2;
+
 sim::WorldDef prepared(sim::WorldDef w, const ConfrontationDef& d) {
   for (int t = 0; t < 2; ++t) {
     auto& robots = w.teams[t].robots;
@@ -109,6 +112,61 @@ ConfrontationEnv::ConfrontationEnv(const sim::WorldDef& world, const Confrontati
   if (n_ > 1) home_keeper_.emplace(match_.def(), n_ - 1, 0, def.keeper);
 }
 
+bool ConfrontationEnv::has_dribbler(int robot) const {
+  return match_.robot_def(robot).dribbler.enabled;
+}
+
+// The with-ball actions of a robot with a dribbler: 0 shoot at the post away from the ball's
+// side, 1 pass to the teammate nearest the attacked goal (a shot at the other post without
+// one), 2 dribble toward the goal, 3 dribble away from the nearest opponent, 4 turn the ball
+// away from the nearest opponent and hold it.
+WithBallAction ConfrontationEnv::with_ball_action(int r, std::uint32_t a,
+                                                  const sim::MatchState& s) const {
+  const int team = r < n_ ? 0 : 1;
+  const sim::Vec2 goal = target_goal(team);
+  const sim::Vec2 me = s.robots[static_cast<std::size_t>(r)].pose.position();
+  const double fwd = team == 0 ? 1.0 : -1.0;
+  const double post = match_.def().field.goal.width / 2 - 0.06;
+  const double side = s.ball.position.y >= 0 ? -1.0 : 1.0;
+  int mate = -1, opponent = -1;
+  for (int i = 0; i < 2 * n_; ++i) {
+    if (i == r) continue;
+    const sim::Vec2 p = s.robots[static_cast<std::size_t>(i)].pose.position();
+    const bool same = (i < n_) == (r < n_);
+    if (same &&
+        (mate < 0 || (p - goal).norm() <
+                         (s.robots[static_cast<std::size_t>(mate)].pose.position() - goal).norm()))
+      mate = i;
+    if (!same && (opponent < 0 ||
+                  (p - me).norm() <
+                      (s.robots[static_cast<std::size_t>(opponent)].pose.position() - me).norm()))
+      opponent = i;
+  }
+  sim::Vec2 away{fwd, 0.0};
+  if (opponent >= 0) {
+    const sim::Vec2 d = me - s.robots[static_cast<std::size_t>(opponent)].pose.position();
+    if (d.norm() > 1e-9) away = (1.0 / d.norm()) * d;
+  }
+  const WithBallDef& w = def_.with_ball;
+  const sim::WorldDef& world = match_.def();
+  switch (a) {
+    case 0:
+      return {world, r, WithBallKind::kShoot, {goal.x + fwd * 0.05, side * post}, w, s};
+    case 1:
+      if (mate >= 0)
+        return {
+            world, r, WithBallKind::kPass, s.robots[static_cast<std::size_t>(mate)].pose.position(),
+            w,     s};
+      return {world, r, WithBallKind::kShoot, {goal.x + fwd * 0.05, -side * post}, w, s};
+    case 2:
+      return {world, r, WithBallKind::kDribble, goal, w, s};
+    case 3:
+      return {world, r, WithBallKind::kDribble, me + w.dribble_distance * away, w, s};
+    default:
+      return {world, r, WithBallKind::kTurn, me + away, w, s};
+  }
+}
+
 sim::Vec2 ConfrontationEnv::target_goal(int team) const {
   return sim::attacked_goal(match_.def().field, team);
 }
@@ -180,6 +238,7 @@ bool ConfrontationEnv::step(const std::vector<std::uint32_t>& actions,
   std::vector<std::optional<BallAction>> shots(static_cast<std::size_t>(robots));
   std::vector<std::optional<GridMove>> moves(static_cast<std::size_t>(robots));
   std::vector<bool> chasing(static_cast<std::size_t>(robots), false);
+  std::vector<std::optional<WithBallAction>> dribbles(static_cast<std::size_t>(robots));
   for (std::size_t k = 0; k < learners_.size(); ++k) {
     const int r = learners_[k];
     const int team = r < n_ ? 0 : 1;
@@ -187,7 +246,9 @@ bool ConfrontationEnv::step(const std::vector<std::uint32_t>& actions,
     ++episode_.learner_decisions[static_cast<std::size_t>(team)];
     if (s0.possession.robot == r) ++episode_.with_ball_decisions[static_cast<std::size_t>(team)];
     if (team == 0 && home_scripted_) continue;  // driven by the scripted behaviour below
-    if (s0.possession.robot == r) {
+    if (s0.possession.robot == r && has_dribbler(r)) {
+      dribbles[static_cast<std::size_t>(r)].emplace(with_ball_action(r, a, s0));
+    } else if (s0.possession.robot == r) {
       const sim::Vec2 goal = target_goal(team);
       const sim::Vec2 b = s0.ball.position;
       const double side = (a == 1 ? -1.0 : 1.0) * (b.y >= 0 ? -1.0 : 1.0);
@@ -226,6 +287,17 @@ bool ConfrontationEnv::step(const std::vector<std::uint32_t>& actions,
       // toward the attacked goal); other moves drive to the neighbouring area's centre.
       // With chase: collect, stay is "go for the ball" wherever it is.
       const int from = area_of(grid_, s0.robots[static_cast<std::size_t>(r)].pose.position());
+      // With a dribbler, "go for the ball" meets a ball rolling toward the robot (a pass) by
+      // facing it and trapping it.
+      const sim::Vec2 to_me =
+          s0.robots[static_cast<std::size_t>(r)].pose.position() - s0.ball.position;
+      if (has_dribbler(r) && g == GridAction::kStay && def_.chase == ChaseStyle::kCollect &&
+          s0.ball.velocity.norm() > kPassSpeed &&
+          s0.ball.velocity.dot(to_me) > 0.8 * s0.ball.velocity.norm() * to_me.norm()) {
+        dribbles[static_cast<std::size_t>(r)].emplace(match_.def(), r, WithBallKind::kReceive,
+                                                      sim::Vec2{}, def_.with_ball, s0);
+        continue;
+      }
       if ((def_.chase == ChaseStyle::kCollect && g == GridAction::kStay) ||
           neighbour_area(grid_, from, g) == area_of(grid_, s0.ball.position))
         chasing[static_cast<std::size_t>(r)] = true;
@@ -263,7 +335,10 @@ bool ConfrontationEnv::step(const std::vector<std::uint32_t>& actions,
       auto& c = cmd[static_cast<std::size_t>(r)];
       auto& shot = shots[static_cast<std::size_t>(r)];
       auto& move = moves[static_cast<std::size_t>(r)];
-      if (shot && !shot->done())
+      auto& dribble = dribbles[static_cast<std::size_t>(r)];
+      if (dribble)
+        c = dribble->command(s);  // done: stopped, dribbler spinning (hold)
+      else if (shot && !shot->done())
         c = shot->command(s);
       else if (chasing[static_cast<std::size_t>(r)])
         c = learner_cmd_[static_cast<std::size_t>(r)];
@@ -271,6 +346,7 @@ bool ConfrontationEnv::step(const std::vector<std::uint32_t>& actions,
         c = move->command(s);
       else
         c = {};
+      if (has_dribbler(r)) c.dribble = true;
     }
     const sim::MatchState& n = match_.step(cmd);
     ++episode_.physics_steps;
@@ -420,7 +496,7 @@ TeamEvaluation evaluate_team(ConfrontationEnv& env, TeamPolicy policy,
   while (!done) {
     for (std::size_t k = 0; k < n; ++k) {
       const bool home = env.team(static_cast<int>(k)) == 0;
-      if (home && policy == TeamPolicy::kScripted) {
+      if (home && (policy == TeamPolicy::kScripted || policy == TeamPolicy::kChase)) {
         a[k] = 0;
         continue;
       }

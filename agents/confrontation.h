@@ -24,6 +24,7 @@
 #include "agents/goalkeeper.h"
 #include "agents/scripted_drivers.h"
 #include "agents/shoot_actions.h"
+#include "agents/with_ball.h"
 #include "learning/algorithm.h"
 #include "learning/multi_agent_environment.h"
 #include "learning/rng.h"
@@ -66,6 +67,8 @@ struct ConfrontationDef {
   double opponent_skill = 0.5;                ///< scripted opponents' wheel-speed scale, (0, 1]
   GoalkeeperDef keeper{0.4, 0.3, 0.05, 8.0};  ///< the scripted team's defender
   BallActionDef actions;
+  /// Tuning of the with-ball actions of learners whose robots have a dribbler.
+  WithBallDef with_ball;
   ConfrontationRewards rewards;
   int eval_episodes = 20;  ///< K greedy evaluation episodes after training (and at checkpoints)
   int checkpoints = 5;     ///< evaluation points spread evenly over training
@@ -169,6 +172,8 @@ class ConfrontationEnv : public learning::MultiAgentEnvironment {
 
  private:
   void update_roles();
+  bool has_dribbler(int robot) const;
+  WithBallAction with_ball_action(int robot, std::uint32_t action, const sim::MatchState& s) const;
   sim::Vec2 target_goal(int team) const;
 
   ConfrontationDef def_;
@@ -206,6 +211,7 @@ enum class TeamPolicy : std::uint8_t {
   kRandom,    ///< the learners, a uniformly random action at every decision (= an untrained
               ///< team whose table holds one value everywhere, ties broken at random)
   kScripted,  ///< the scripted team's behaviour on the home side (set_home_scripted)
+  kChase,     ///< the learners, always action 0: go for the ball, then its with-ball action 0
 };
 
 /// Runs one episode of `env` (reset from `rng`, so the same rng seed gives the same kick-off for

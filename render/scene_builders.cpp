@@ -147,14 +147,22 @@ void add_cells(Scene& scene, const GridLayout& grid, std::span<const int> cells,
   }
 }
 
-void add_robot(Scene& scene, Pose pose, double size, Color fill) {
+void add_robot(Scene& scene, Pose pose, double size, Color fill, bool dribbler) {
   scene.world.add(OrientedBox{pose, size, size, fill, kOutline, 1.5, kOutline, 2.0});
+  if (!dribbler) return;
+  // A bar a sixth of the body deep across 80% of the front face, just inside it.
+  const double depth = size / 6;
+  const double inset = size / 2 - depth / 2;
+  const Pose bar{pose.x + inset * std::cos(pose.heading), pose.y + inset * std::sin(pose.heading),
+                 pose.heading};
+  scene.world.add(OrientedBox{bar, depth, 0.8 * size, kOutline, kOutline, 0.0, kOutline, 0.0});
 }
 
 void add_start_robots(Scene& scene, const sim::WorldDef& world, const FieldStyle& style) {
   for (int team = 0; team < 2; ++team) {
     for (const sim::RobotDef& robot : world.teams[team].robots) {
-      add_robot(scene, robot.start, robot.size, team == 0 ? style.home_goal : style.away_goal);
+      add_robot(scene, robot.start, robot.size, team == 0 ? style.home_goal : style.away_goal,
+                robot.dribbler.enabled);
     }
   }
 }

@@ -72,8 +72,9 @@ void add_grid(Scene& scene, const GridLayout& grid, Color color, double width_px
 /// Fills some cells of a grid (e.g. cliffs, goals); cell indices as in GridLayout.
 void add_cells(Scene& scene, const GridLayout& grid, std::span<const int> cells, Color color);
 
-/// A robot: a square of side `size` at the pose with an outline and a heading line.
-void add_robot(Scene& scene, Pose pose, double size, Color fill);
+/// A robot: a square of side `size` at the pose with an outline and a heading line; with
+/// `dribbler`, a dark bar along its front face (the dribbler's mark).
+void add_robot(Scene& scene, Pose pose, double size, Color fill, bool dribbler = false);
 
 /// Every robot of the world at its start pose, home team in FieldStyle's home colour.
 void add_start_robots(Scene& scene, const sim::WorldDef& world, const FieldStyle& style = {});

@@ -105,7 +105,10 @@ std::vector<fs::path> render_confrontation(const RunFiles& run, const RenderRunO
       render::TrajectoryStyle ts;
       ts.color = team_color[static_cast<int>(r) < home ? 0 : 1];
       render::add_trajectory(scene, t.robots[r], ts);
-      if (!t.robots[r].empty()) render::add_robot(scene, t.robots[r].back(), 0.075, ts.color);
+      const auto& defs = run.world.sim.teams[static_cast<int>(r) < home ? 0 : 1].robots;
+      const bool dribbler = !defs.empty() && defs.front().dribbler.enabled;
+      if (!t.robots[r].empty())
+        render::add_robot(scene, t.robots[r].back(), 0.075, ts.color, dribbler);
     }
     render::TrajectoryStyle bs;
     bs.color = render::rgb(0xffffff);

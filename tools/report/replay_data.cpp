@@ -246,8 +246,9 @@ Replay read_simulation(const fs::path& dir, const std::string& episodes) {
         csv.rows.empty() ? 0 : csv.team(0, c, ("r" + std::to_string(k) + "_team").c_str());
     if (team < 0) throw InputError(snapshots.string() + ":2: robot without a team");
     const auto& defs = replay.world.teams[static_cast<std::size_t>(team)].robots;
-    replay.robots.push_back(
-        {"r" + std::to_string(k), team, defs.empty() ? 0.075 : defs.front().size, kTeamRgb[team]});
+    replay.robots.push_back({"r" + std::to_string(k), team,
+                             defs.empty() ? 0.075 : defs.front().size, kTeamRgb[team],
+                             !defs.empty() && defs.front().dribbler.enabled});
   }
   ReplayEpisode ep;
   ep.caption = "simulation, " + std::to_string(csv.rows.size()) + " snapshots";
@@ -344,8 +345,9 @@ Replay read_replay(const fs::path& dir, const std::string& episodes) {
   for (int k = 0; k < all; ++k) {
     const int team = k < home ? 0 : 1;
     const auto& defs = run.world.sim.teams[static_cast<std::size_t>(team)].robots;
-    replay.robots.push_back(
-        {"r" + std::to_string(k), team, defs.empty() ? 0.075 : defs.front().size, kTeamRgb[team]});
+    replay.robots.push_back({"r" + std::to_string(k), team,
+                             defs.empty() ? 0.075 : defs.front().size, kTeamRgb[team],
+                             !defs.empty() && defs.front().dribbler.enabled});
   }
   const auto wanted = wanted_episodes(run, episodes, runs::recorded_episodes(dir, "_team.csv"));
   for (auto e : wanted) {

@@ -30,6 +30,7 @@ struct ReplayRobot {
   int team = 0;           ///< 0 home, 1 away
   double size = 0.075;    ///< side of the square body, metres
   std::uint32_t rgb = 0;  ///< body colour, as the PNGs of the same kind draw it
+  bool dribbler = false;  ///< drawn with the dribbler's bar on its front face
 };
 
 /// One recorded episode: parallel arrays, one entry per recorded row.

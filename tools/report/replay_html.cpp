@@ -146,8 +146,12 @@ std::string replay_json(const Replay& replay, const ReplayPageOptions& options) 
   j["q"] = q;
   j["hq"] = kHeadingQuantum;
   nlohmann::json robots = nlohmann::json::array();
-  for (const auto& r : replay.robots)
-    robots.push_back({{"id", r.id}, {"team", r.team}, {"size", r.size}, {"color", css(r.rgb)}});
+  for (const auto& r : replay.robots) {
+    nlohmann::json robot = {
+        {"id", r.id}, {"team", r.team}, {"size", r.size}, {"color", css(r.rgb)}};
+    if (r.dribbler) robot["dribbler"] = true;  // only then: replays without one stay as they were
+    robots.push_back(std::move(robot));
+  }
   j["robots"] = robots;
   Packer ghost(2);
   for (const auto& p : replay.ghost) ghost.add(quantise(p.x, q)), ghost.add(quantise(p.y, q));

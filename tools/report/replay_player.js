@@ -199,6 +199,10 @@
       ctx.lineWidth = 1.5;
       ctx.fillRect((-s / 2) * sx, (-s / 2) * sy, s * sx, s * sy);
       ctx.strokeRect((-s / 2) * sx, (-s / 2) * sy, s * sx, s * sy);
+      if (data.robots[r].dribbler) {  // the dribbler: a dark bar along the front face
+        ctx.fillStyle = "#111111";
+        ctx.fillRect((s / 2 - s / 6) * sx, (-0.4 * s) * sy, (s / 6) * sx, 0.8 * s * sy);
+      }
       ctx.lineWidth = 2;
       ctx.beginPath();
       ctx.moveTo(0, 0);

@@ -96,12 +96,13 @@ nlohmann::json evaluate_confrontation_run(const RunFiles& run, int episodes, std
   }
   std::vector<const learning::AnyQTable*> view;
   for (std::size_t t : table_of) view.push_back(&tables[t]);
-  const agents::TeamPolicy policies[3] = {agents::TeamPolicy::kGreedy, agents::TeamPolicy::kRandom,
-                                          agents::TeamPolicy::kScripted};
-  const char* suffix[3] = {"", "_random", "_scripted"};
+  const agents::TeamPolicy policies[4] = {agents::TeamPolicy::kGreedy, agents::TeamPolicy::kRandom,
+                                          agents::TeamPolicy::kScripted,
+                                          agents::TeamPolicy::kChase};
+  const char* suffix[4] = {"", "_random", "_scripted", "_chase"};
   out = {{"episodes", k}};
-  TeamFigures f[3];
-  for (int p = 0; p < 3; ++p) {
+  TeamFigures f[4];
+  for (int p = 0; p < 4; ++p) {
     f[p] = evaluate_team_figures(env, policies[p], view, k, seed);
     const TeamFigures& g = f[p];
     for (const auto& [name, v] : std::initializer_list<std::pair<const char*, double>>{
@@ -122,10 +123,11 @@ nlohmann::json evaluate_confrontation_run(const RunFiles& run, int episodes, std
                 f[0].steal_ratio_away, f[0].goals_home, f[0].goals_away);
   report += line;
   std::snprintf(line, sizeof line,
-                "goal difference per episode: greedy %+.2f, random %+.2f, scripted %+.2f; "
-                "possession home greedy %.3f, random %.3f, scripted %.3f\n",
+                "goal difference per episode: greedy %+.2f, random %+.2f, scripted %+.2f, chase "
+                "%+.2f; possession home greedy %.3f, random %.3f, scripted %.3f, chase %.3f\n",
                 f[0].goal_difference, f[1].goal_difference, f[2].goal_difference,
-                f[0].possession_ratio_home, f[1].possession_ratio_home, f[2].possession_ratio_home);
+                f[3].goal_difference, f[0].possession_ratio_home, f[1].possession_ratio_home,
+                f[2].possession_ratio_home, f[3].possession_ratio_home);
   report += line;
   return out;
 }

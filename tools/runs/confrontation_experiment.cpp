@@ -153,6 +153,8 @@ class ConfrontationExperiment : public Experiment {
           evaluate(team, trainer, def.eval_episodes, eval_seed(), agents::TeamPolicy::kRandom);
       r.scripted_figures =
           evaluate(team, trainer, def.eval_episodes, eval_seed(), agents::TeamPolicy::kScripted);
+      r.chase_figures =
+          evaluate(team, trainer, def.eval_episodes, eval_seed(), agents::TeamPolicy::kChase);
     }
     result.kind = r;
   }

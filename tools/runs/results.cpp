@@ -174,6 +174,7 @@ void put(json& s, const ConfrontationResult& r) {
   };
   baseline(r.random_figures, "_random");
   baseline(r.scripted_figures, "_scripted");
+  baseline(r.chase_figures, "_chase");
 }
 
 constexpr const char* kKeepawayPolicies[] = {"learned", "random", "hold", "hand_coded"};
@@ -284,6 +285,7 @@ ConfrontationResult confrontation_of(const Fields& f, const std::string& where) 
     r.final_figures = figures_of(f);
     r.random_figures = figures_of(f, "_random");
     r.scripted_figures = figures_of(f, "_scripted");
+    if (f.has("goal_difference_chase")) r.chase_figures = figures_of(f, "_chase");
   }
   return r;
 }

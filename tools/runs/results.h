@@ -113,8 +113,9 @@ struct ConfrontationResult {
   std::optional<TeamFigures> final_figures;  ///< the last curve point's (none without a curve)
   /// The baselines on the same evaluation kick-offs, written as <figure>_random and
   /// <figure>_scripted (present with final_figures): a random-action home team and the scripted
-  /// team's behaviour on the home side.
-  std::optional<TeamFigures> random_figures, scripted_figures;
+  /// team's behaviour on the home side; <figure>_chase: a home team whose learners always take
+  /// action 0 (go for the ball, then with-ball action 0), absent in runs made before it existed.
+  std::optional<TeamFigures> random_figures, scripted_figures, chase_figures;
   bool operator==(const ConfrontationResult&) const = default;
 };
 
