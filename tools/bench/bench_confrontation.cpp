@@ -9,7 +9,10 @@
 
 namespace {
 
+// state.range(0) = 1: every robot has a dribbler, the contest-by-dribbler rule and the
+// with-ball actions on it (issue 24); 0: the world as before.
 void BM_ConfrontationDecision2v2(benchmark::State& state) {
+  const bool dribbler = state.range(0) != 0;
   pitch::sim::WorldDef w;
   w.ball.restitution = 0.1;
   w.referee.possession_gap = 0.03;
@@ -17,6 +20,9 @@ void BM_ConfrontationDecision2v2(benchmark::State& state) {
   w.teams[1].robots.emplace_back();
   w.teams[0].robots[0].kicker.enabled = true;
   w.teams[1].robots[0].kicker.enabled = true;
+  w.teams[0].robots[0].dribbler.enabled = dribbler;
+  w.teams[1].robots[0].dribbler.enabled = dribbler;
+  w.referee.contest_by_dribbler = dribbler;
   pitch::agents::ConfrontationDef def;
   def.opponent_learns = true;
   pitch::learning::LearnerConfig config;
@@ -44,4 +50,4 @@ void BM_ConfrontationDecision2v2(benchmark::State& state) {
 
 }  // namespace
 
-BENCHMARK(BM_ConfrontationDecision2v2);
+BENCHMARK(BM_ConfrontationDecision2v2)->Arg(0)->Arg(1);
