@@ -185,7 +185,7 @@ INSTANTIATE_TEST_SUITE_P(
                 "w.yaml:1:47: robot.dribbler.hold_force: must be in [0, 100], got -0.1"},
         BadCase{"dribbler_key",
                 "teams: {home: {robots: [{start: [0.5, 0], dribbler: {reech: 0.01}}]}}\n",
-                "w.yaml:1:55: teams.home.robots.0.dribbler.reech: unknown key (did you mean "
+                "w.yaml:1:54: teams.home.robots.0.dribbler.reech: unknown key (did you mean "
                 "'reach'?)"},
         BadCase{"bad_dt", "physics: {dt: 0}\n",
                 "w.yaml:1:15: physics.dt: must be in (0, 0.1], got 0"},
