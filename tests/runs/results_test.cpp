@@ -213,7 +213,9 @@ TEST(Results, ConfrontationFiguresAreSaneAndRoundTrip) {
     EXPECT_TRUE(f->with_ball_share >= 0.0 && f->with_ball_share <= 1.0);
   }
   EXPECT_NE(*c.random_figures, *c.scripted_figures);
-  expect_every_key_required(t.result, t.world.kind);
+  // The chase baseline is absent in runs made before it: its first key may go (the rest then
+  // go unread).
+  expect_every_key_required(t.result, t.world.kind, {"goal_difference_chase"});
 
   // A curve point without one of its figures is refused with its place.
   nlohmann::json s = to_json(t.result);
