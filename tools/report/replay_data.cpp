@@ -286,8 +286,9 @@ Replay read_simulation(const fs::path& dir, const std::string& episodes) {
       throw InputError(snapshots.string() + ":2: r" + std::to_string(k) + "_team: more robots " +
                        "on team " + std::to_string(team) + " than the simulated world has");
     const auto& defs = replay.world.teams[static_cast<std::size_t>(team)].robots;
-    replay.robots.push_back(
-        {"r" + std::to_string(k), team, defs.empty() ? 0.075 : defs.front().size, kTeamRgb[team]});
+    replay.robots.push_back({"r" + std::to_string(k), team,
+                             defs.empty() ? 0.075 : defs.front().size, kTeamRgb[team],
+                             !defs.empty() && defs.front().dribbler.enabled});
   }
   ReplayEpisode ep;
   ep.caption = "simulation, " + std::to_string(csv.rows.size()) + " snapshots";
@@ -386,8 +387,9 @@ Replay read_replay(const fs::path& dir, const std::string& episodes) {
   for (int k = 0; k < all; ++k) {
     const int team = k < home ? 0 : 1;
     const auto& defs = run.world.sim.teams[static_cast<std::size_t>(team)].robots;
-    replay.robots.push_back(
-        {"r" + std::to_string(k), team, defs.empty() ? 0.075 : defs.front().size, kTeamRgb[team]});
+    replay.robots.push_back({"r" + std::to_string(k), team,
+                             defs.empty() ? 0.075 : defs.front().size, kTeamRgb[team],
+                             !defs.empty() && defs.front().dribbler.enabled});
   }
   const auto wanted = wanted_episodes(run, episodes, runs::recorded_episodes(dir, "_team.csv"));
   for (auto e : wanted) {
