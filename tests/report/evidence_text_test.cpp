@@ -10,7 +10,7 @@
 namespace pitch::report {
 namespace {
 
-FactorComparison paired(double p, double holm, double seeds_needed) {
+FactorComparison paired(double p, double holm, double seeds_needed, double alpha = 0.05) {
   FactorComparison c;
   c.paired = true;
   c.pairs = 10;
@@ -19,6 +19,8 @@ FactorComparison paired(double p, double holm, double seeds_needed) {
   c.p_holm = holm;
   c.mdd = 0.3344;
   c.seeds_needed = seeds_needed;
+  c.difference = -0.25;
+  c.alpha = alpha;
   return c;
 }
 
@@ -31,27 +33,31 @@ TEST(EvidenceText, NumbersAndPValuesAsTheReportPrintsThem) {
   EXPECT_EQ(p_relation(0.0004), "< 0.001");
 }
 
-TEST(EvidenceText, MoreSeedsNeededIsSaidWithTheirNumber) {
-  EXPECT_EQ(power_note(paired(0.2, 0.6, 31.2), false),
-            "; at these seeds only a difference of about 0.3344 would be detected with 80% "
-            "power; the observed one would need about 31.2 seeds per configuration");
-}
-
-TEST(EvidenceText, EnoughSeedsButTheCorrectionWithheldIt) {
-  // The keepaway sweep's lambda comparison: p 0.020 alone, 0.059 after Holm, 7 seeds would do.
-  EXPECT_EQ(power_note(paired(0.0196, 0.0588, 7), false),
-            "; at these seeds only a difference of about 0.3344 would be detected with 80% "
-            "power; the observed difference is larger than that: this test alone finds it (p = "
-            "0.020), the correction over all of the report's comparisons does not (Holm p = "
-            "0.059); a study planned around this one comparison would need about 7 seeds per "
+TEST(EvidenceText, MoreSeedsNeededIsSaidWithTheirNumberAndTheLevel) {
+  // The level is the one Holm applies first over a family of 47: 0.05 / 47.
+  EXPECT_EQ(power_note(paired(0.2, 0.6, 31.2, 0.05 / 47), false),
+            "; at these seeds and two-sided alpha = 0.001064 (0.05 over the family, as Holm "
+            "applies it first) only a difference of about 0.3344 would be detected with 80% "
+            "power; the observed difference (0.25) would need about 31.2 seeds per "
             "configuration");
+  EXPECT_EQ(power_note(paired(0.2, 0.2, 31.2), false),
+            "; at these seeds and two-sided alpha = 0.05 only a difference of about 0.3344 "
+            "would be detected with 80% power; the observed difference (0.25) would need about "
+            "31.2 seeds per configuration");
 }
 
 TEST(EvidenceText, EnoughSeedsByTheMeanButNotByTheRankTest) {
   EXPECT_EQ(power_note(paired(0.084, 0.25, 9), false),
-            "; at these seeds only a difference of about 0.3344 would be detected with 80% "
-            "power; by its mean and spread the observed difference would need about 9 seeds per "
-            "configuration, but the rank test at these 10 does not find it (p = 0.084)");
+            "; at these seeds and two-sided alpha = 0.05 only a difference of about 0.3344 "
+            "would be detected with 80% power; the observed difference (0.25) is above that by "
+            "its mean and spread, but the rank test's corrected p (Holm p = 0.250) does not "
+            "reach 0.05: the spread is uneven or the seeds too few for the exact test");
+}
+
+TEST(EvidenceText, ARankOnlyComparisonHasNoPowerFigures) {
+  FactorComparison c = paired(0.2, 0.6, 31);
+  c.rank_only = true;  // a failure or a censored run: no means
+  EXPECT_EQ(power_note(c, false), "");
 }
 
 TEST(EvidenceText, ACensoredFigureHasNoPowerFigures) {

@@ -16,6 +16,7 @@
 #include "tools/check/table_policy.h"
 #include "tools/report/replay_html.h"
 #include "tools/runs/errors.h"
+#include "tools/runs/figure_values.h"
 #include "tools/runs/kinds.h"
 #include "tools/runs/output_files.h"
 #include "tools/runs/run_reader.h"
@@ -138,21 +139,13 @@ std::string statement(const worlds::Expectation& e, std::size_t seeds, std::uint
   return "";
 }
 
-/// A figure of a finished run: booleans as 0/1; nullopt for null or the kind's "no
-/// measurement" value (greedy_steps -1).
+/// A figure of a finished run through the one value layer (runs::figure_reading): booleans as
+/// 0/1; nullopt for a figure that is not a number (absent, null, a failure such as a greedy path
+/// that never reaches the ball, a censored "time to"), which never holds an expectation.
 std::optional<double> figure_value(const runs::RunFiles& run, const std::string& name) {
-  if (!run.summary.contains(name)) return std::nullopt;
-  const auto& v = run.summary[name];
-  double x = 0.0;
-  if (v.is_boolean())
-    x = v.get<bool>() ? 1.0 : 0.0;
-  else if (v.is_number())
-    x = v.get<double>();
-  else
-    return std::nullopt;
-  const double missing = runs::missing_value(run.world.kind, name);
-  if (!std::isnan(missing) && x == missing) return std::nullopt;
-  return x;
+  const runs::FigureReading r = runs::figure_reading(run, name);
+  if (!r.measured()) return std::nullopt;
+  return r.value;
 }
 
 bool compare(double x, Comparison c, double bound) {

@@ -1,6 +1,7 @@
 // `pitch eval RUN [--placements K] [--seed S] [--out DIR] [--quiet]`
 // Loads a run's learned table and follows its greedy policy from the run's start (and from K
 // seeded random placements); reports steps against the optimum and writes eval.json.
+#include <cmath>
 #include <cstdio>
 #include <iostream>
 
@@ -12,9 +13,11 @@
 #include "tools/pitch/cli_error.h"
 #include "tools/pitch/commands.h"
 #include "tools/runs/confrontation_eval.h"
+#include "tools/runs/figure_values.h"
 #include "tools/runs/output_files.h"
 #include "tools/runs/run_files.h"
 #include "tools/runs/run_reader.h"
+#include "tools/stats/stats.h"
 
 namespace pitch::cli {
 namespace {
@@ -71,11 +74,35 @@ void run_eval(const EvalOptions& opt, CliContext& ctx) {
                               {"mean_optimal_steps", s.mean_optimal},
                               {"mean_excess_steps", s.mean_excess},
                               {"each", each}};
+      // A placement whose greedy path loops or never reaches the ball is the worst outcome,
+      // never a short path: the decisions are summarised by their median with failures ranked
+      // last (runs::ranked_value), and "k of n reached" says how many got there.
+      std::vector<double> steps, optimum;
+      int reached = 0;
+      for (const auto& r : runs) {
+        const runs::FigureReading x =
+            r.success ? runs::FigureReading{runs::ValueState::kMeasured, double(r.steps)}
+                      : runs::FigureReading{runs::ValueState::kFailed};
+        steps.push_back(runs::ranked_value(x, true));
+        optimum.push_back(r.optimal_steps);
+        reached += r.success;
+      }
+      const double median_steps = report::median(steps);
+      result["placements"]["reached"] = reached;
+      result["placements"]["median_steps"] =
+          std::isfinite(median_steps) ? nlohmann::json(median_steps) : nlohmann::json();
+      result["placements"]["median_optimal_steps"] = report::median(optimum);
+      if (reached < s.runs) result["placements"]["mean_steps"] = nullptr;  // no mean of failures
+      const int optimal = static_cast<int>(std::lround(s.optimal_rate * s.runs));
+      const std::string median_text =
+          std::isfinite(median_steps)
+              ? runs::format_double(median_steps) + " decisions"
+              : std::string("failed (half or more never reach the ball)");
       std::snprintf(line, sizeof line,
-                    "%d random placements: found %.0f%%, optimal %.0f%%, mean %.1f decisions vs "
-                    "optimum %.1f\n",
-                    s.runs, 100 * s.success_rate, 100 * s.optimal_rate, s.mean_steps,
-                    s.mean_optimal);
+                    "%d random placements: reached the ball in %d of %d, optimal in %d of %d; "
+                    "median %s (failures ranked worst) vs optimum median %s\n",
+                    s.runs, reached, s.runs, optimal, s.runs, median_text.c_str(),
+                    runs::format_double(report::median(optimum)).c_str());
       report += line;
     }
   } else if (run.world.kind == worlds::ExperimentKind::kGridworld) {

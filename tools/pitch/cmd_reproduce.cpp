@@ -49,6 +49,7 @@ void run_reproduce(const ReproduceOptions& o, CliContext& ctx) {
   ReportOptions report;
   report.out = out / "report";
   report.quiet = o.quiet;
+  report.quick = o.quick;
   // Every sweep file is loaded and checked before anything is written.
   std::vector<worlds::Sweep> sweeps;
   for (const char* name : kReproduceSweeps) {

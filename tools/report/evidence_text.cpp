@@ -31,30 +31,27 @@ std::string p_relation(double p) {
 }
 
 std::string power_note(const FactorComparison& c, bool censored) {
-  // Power figures are about means, which the placeholders of censored runs would distort.
-  if (censored) return "";
+  // Power figures are about means: a rank-only comparison (failures, censored runs) has none.
+  if (censored || c.rank_only) return "";
   std::string t;
+  const std::string level = "two-sided alpha = " + num(c.alpha) +
+                            (c.alpha < 0.05 ? " (0.05 over the family, as Holm applies it first)"
+                                            : "");
   if (std::isfinite(c.mdd))
-    t += "; at these seeds only a difference of about " + num(c.mdd) +
+    t += "; at these seeds and " + level + " only a difference of about " + num(c.mdd) +
          " would be detected with 80% power";
   const double seeds_run =
       c.paired ? static_cast<double>(c.pairs) : static_cast<double>(std::min(c.n_a, c.n_b));
   if (!std::isfinite(c.seeds_needed)) return t;
   if (c.seeds_needed > seeds_run)
-    return t + "; the observed one would need about " + num(c.seeds_needed) +
-           " seeds per configuration";
-  // The power figures are those of one test at 5%: these seeds suffice for a difference this
-  // large, so either the correction over every comparison withheld it or the rank test did not
-  // find what the mean and spread suggest.
-  if (c.p_value < 0.05)
-    return t + "; the observed difference is larger than that: this test alone finds it (p " +
-           p_relation(c.p_value) + "), the correction over all of the report's comparisons " +
-           "does not (Holm p " + p_relation(c.p_holm) +
-           "); a study planned around this one comparison would need about " + num(c.seeds_needed) +
-           " seeds per configuration";
-  return t + "; by its mean and spread the observed difference would need about " +
-         num(c.seeds_needed) + " seeds per configuration, but the rank test at these " +
-         num(seeds_run) + " does not find it (p " + p_relation(c.p_value) + ")";
+    return t + "; the observed difference (" + num(std::fabs(c.difference)) +
+           ") would need about " + num(c.seeds_needed) + " seeds per configuration";
+  // The seeds suffice by the normal approximation at that level, yet the rank test's
+  // corrected p does not: its exact distribution at few seeds is coarser than the approximation.
+  return t + "; the observed difference (" + num(std::fabs(c.difference)) +
+         ") is above that by its mean and spread, but the rank test's corrected p (Holm p " +
+         p_relation(c.p_holm) + ") does not reach 0.05: the spread is uneven or the seeds too few " +
+         "for the exact test";
 }
 
 }  // namespace pitch::report

@@ -5,6 +5,7 @@
 #include <limits>
 
 #include "tools/runs/errors.h"
+#include "tools/runs/figure_values.h"
 #include "tools/runs/kinds.h"
 #include "tools/runs/output_files.h"
 
@@ -35,44 +36,20 @@ bool converged(const ReportRun& run) {
   return b && b->converged_episode.has_value();
 }
 
-double final_mean(const std::vector<double>& column) {
-  if (column.empty()) return std::numeric_limits<double>::quiet_NaN();
-  const std::size_t n = std::max<std::size_t>(1, column.size() / 10);
-  double s = 0.0;
-  for (std::size_t i = column.size() - n; i < column.size(); ++i) s += column[i];
-  return s / static_cast<double>(n);
+double final_mean(const std::vector<double>& column) { return runs::final_mean(column); }
+
+runs::FigureReading reading_of(const ReportRun& run, const Figure& f) {
+  return runs::figure_reading(run.files, f.name);
 }
 
 double figure_value(const ReportRun& run, const Figure& f) {
-  const RunResult& result = run.files.result;
-  const auto episodes = static_cast<double>(result.episodes);
-  if (f.name == "seconds_to_convergence") {
-    if (episodes <= 0.0) return std::numeric_limits<double>::quiet_NaN();
-    const double until =
-        converged(run) ? static_cast<double>(*ball_finding(run)->converged_episode) : episodes;
-    return result.wall_seconds * std::min(until, episodes) / episodes;
-  }
-  if (f.name == "decisions_to_convergence") {
-    if (!run.metrics.columns.count("env_steps")) return std::numeric_limits<double>::quiet_NaN();
-    const std::vector<double>& spent = run.metrics.columns.at("env_steps");
-    const std::size_t until =
-        converged(run) ? std::min<std::size_t>(spent.size(), *ball_finding(run)->converged_episode)
-                       : spent.size();
-    double total = 0.0;
-    for (std::size_t i = 0; i < until; ++i) total += spent[i];
-    return converged(run) ? total : total + 1.0;  // censored: beyond everything spent
-  }
-  if (!f.from_summary) {
-    const std::string col = f.name.substr(std::string("final ").size());
-    if (!run.metrics.columns.count(col)) return std::numeric_limits<double>::quiet_NaN();
-    return final_mean(run.metrics.columns.at(col));
-  }
-  if (f.name == "converged_episode" && ball_finding(run) && !converged(run)) return episodes + 1.0;
-  // The other figures by their summary.json name, as the kind registry names them.
-  const auto& s = run.files.summary;
-  if (!s.contains(f.name) || !s[f.name].is_number())
-    return std::numeric_limits<double>::quiet_NaN();
-  return s[f.name].get<double>();
+  return runs::ranked_value(reading_of(run, f), f.lower_is_better);
+}
+
+std::string value_words(double v, const Figure& f) {
+  if (std::isnan(v)) return "--";
+  if (std::isinf(v)) return f.censored ? "not reached" : "failed";
+  return "";
 }
 
 std::vector<ReportRun> load_report_runs(const std::vector<fs::path>& inputs,

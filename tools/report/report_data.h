@@ -8,6 +8,7 @@
 #include <string>
 #include <vector>
 
+#include "tools/runs/figure_values.h"
 #include "tools/runs/run_reader.h"
 
 namespace pitch::report {
@@ -65,9 +66,17 @@ std::vector<ReportRun> load_report_runs(const std::vector<std::filesystem::path>
 /// (in first-seen order), and picks the curves and figures each experiment has.
 std::vector<ReportExperiment> group_runs(const std::vector<ReportRun>& runs);
 
-/// The value of a figure for a run; NaN when the run lacks it. A run that never converged
-/// counts as converging after its last episode (episodes + 1): censored, see `converged`.
+/// The reading of a figure for a run (runs::figure_reading: measured, failed, censored at the
+/// run's budget, or absent).
+runs::FigureReading reading_of(const ReportRun& run, const Figure& figure);
+
+/// The value of a figure for a run as ranks order it (runs::ranked_value): a failure is the
+/// worst value (+-inf), a run that never got there +inf, a run without the figure NaN.
 double figure_value(const ReportRun& run, const Figure& figure);
+
+/// Words for a value figure_value gives that is not a number ("failed", "not reached", "--");
+/// "" for a number.
+std::string value_words(double v, const Figure& figure);
 
 /// True when the run is a ball-finding one whose greedy path became optimal (converged_episode).
 bool converged(const ReportRun& run);

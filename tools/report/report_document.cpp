@@ -153,6 +153,8 @@ class Doc {
   std::ostringstream md_, html_;
 };
 
+/// A configuration's values of one figure as ranks order them (figure_value: a failure is the
+/// worst value, a run that never got there +inf); runs without the figure left out.
 std::vector<double> values_of(const ReportConfig& c, const Figure& f) {
   std::vector<double> v;
   for (const ReportRun* r : c.runs) {
@@ -160,6 +162,12 @@ std::vector<double> values_of(const ReportConfig& c, const Figure& f) {
     if (!std::isnan(x)) v.push_back(x);
   }
   return v;
+}
+
+/// A value as the report prints it: a number, or words for a failure or a censored run.
+std::string shown(double v, const Figure& f) {
+  const std::string w = value_words(v, f);
+  return w.empty() ? num(v) : w;
 }
 
 std::string figure_title(const Figure& f) {
@@ -170,6 +178,10 @@ std::string figure_title(const Figure& f) {
 
 std::string ci_text(const report::Interval& ci) {
   return "[" + num(ci.lo) + ", " + num(ci.hi) + "]";
+}
+
+std::string ci_text(const report::Interval& ci, const Figure& f) {
+  return "[" + shown(ci.lo, f) + ", " + shown(ci.hi, f) + "]";
 }
 
 /// The report's bootstrap: percentile intervals, 2,000 resamples, a fixed seed (the same
@@ -187,36 +199,53 @@ report::BootstrapOptions bootstrap_options() {
 std::string summary_cell(const ReportConfig& c, const Figure& f, nlohmann::json& out) {
   const auto v = values_of(c, f);
   if (f.censored) {
+    // Each run watched up to its own budget on the figure's axis (runs::FigureReading).
     std::vector<report::TimeToEvent> data;
     for (const ReportRun* r : c.runs) {
-      const double x = figure_value(*r, f);
-      if (!std::isnan(x)) data.push_back({x, converged(*r)});
+      const runs::FigureReading x = reading_of(*r, f);
+      if (x.measured()) data.push_back({x.value, true});
+      if (x.state == runs::ValueState::kCensored) data.push_back({x.horizon, false});
     }
     const report::KaplanMeier km = report::kaplan_meier(data);
     out = {{"converged", km.events},        {"n", km.n},
            {"km_median", km.median},        {"km_ci_low", km.median_ci.lo},
            {"km_ci_high", km.median_ci.hi}, {"values", v}};
-    return std::to_string(km.events) + "/" + std::to_string(km.n) + " converged; median " +
-           num(km.median) + " " + ci_text(km.median_ci);
+    return std::to_string(km.events) + " of " + std::to_string(km.n) + " reached; median " +
+           shown(km.median, f) + " " + ci_text(km.median_ci, f);
   }
-  const report::Estimate e = report::bootstrap(
-      v, [](std::span<const double> x) { return report::iqm(x); }, bootstrap_options());
-  out = {{"iqm", e.value},
+  std::size_t failed = 0;
+  for (double x : v) failed += std::isinf(x);
+  const auto stat = failed > 0 ? +[](std::span<const double> x) { return report::median(x); }
+                               : +[](std::span<const double> x) { return report::iqm(x); };
+  const report::Estimate e = report::bootstrap(v, stat, bootstrap_options());
+  std::vector<double> reached_values;
+  for (double x : v)
+    if (std::isfinite(x)) reached_values.push_back(x);
+  const double nan = std::numeric_limits<double>::quiet_NaN();
+  out = {{"iqm", failed > 0 ? nan : e.value},
+         {"median", report::median(v)},
          {"ci_low", e.ci.lo},
          {"ci_high", e.ci.hi},
-         {"median", report::median(v)},
-         {"mean", report::mean(v)},
-         {"sd", report::sd(v)},
-         {"values", v},
+         {"summary", failed > 0 ? "median" : "iqm"},
+         {"mean", failed > 0 ? nan : report::mean(v)},
+         {"sd", failed > 0 ? nan : report::sd(v)},
+         {"values", reached_values},
+         {"failed", failed},
+         {"reached", v.size() - failed},
+         {"n", c.runs.size()},
          {"measured", v.size()}};
-  // A run with the figure's "no measurement" value (greedy_steps -1: the greedy path never
-  // reaches the ball) has nothing to average: say how many had one.
-  const std::string measured = v.size() < c.runs.size()
-                                   ? " (" + std::to_string(v.size()) + " of " +
-                                         std::to_string(c.runs.size()) + " runs measured)"
-                                   : "";
   if (v.empty()) return "no run measured";
-  return num(e.value) + " " + ci_text(e.ci) + measured;
+  // A failure (greedy_steps of a greedy path that loops or never reaches the ball) is the
+  // worst outcome: it has no number to average, so the summary is the median with failures
+  // ranked last, and says how many runs got there.
+  const std::string absent = v.size() < c.runs.size()
+                                 ? " (" + std::to_string(c.runs.size() - v.size()) +
+                                       " without the figure)"
+                                 : "";
+  if (failed > 0)
+    return std::to_string(v.size() - failed) + " of " + std::to_string(v.size()) +
+           " reached; median " + shown(e.value, f) + " " + ci_text(e.ci, f) + absent;
+  return num(e.value) + " " + ci_text(e.ci) + absent;
 }
 
 std::string fixed_text(const std::map<std::string, std::string>& fixed) {
@@ -245,12 +274,15 @@ std::vector<FigureComparisons> comparisons_of(const ReportExperiment& e) {
     if (f.wall_clock || f.baseline) continue;
     std::vector<report::ConfigSample> samples;
     for (const ReportConfig& c : e.configs) {
-      report::ConfigSample sample{c.label, c.values, {}, {}};
+      report::ConfigSample sample{c.label, c.values, {}, {}, {}};
       for (const ReportRun* r : c.runs) {
-        const double x = figure_value(*r, f);
+        const runs::FigureReading reading = reading_of(*r, f);
+        const double x = runs::ranked_value(reading, f.lower_is_better);
         if (std::isnan(x)) continue;
         sample.x.push_back(x);
         sample.seeds.push_back(r->files.result.seed);
+        // A "time to" figure is censored at the two sides' common horizon (compare_by_factor).
+        if (f.censored) sample.horizon.push_back(reading.horizon);
       }
       samples.push_back(std::move(sample));
     }
@@ -270,6 +302,7 @@ std::vector<FigureComparisons> comparisons_of(const ReportExperiment& e) {
 }
 
 std::string strength_of(const report::FactorComparison& c) {
+  if (c.no_events) return "none (no run got there)";
   if (c.constant) return "equal";
   if (std::min(c.n_a, c.n_b) < 3) return "too few seeds";
   if (c.p_holm < 0.01) return "strong";
@@ -295,16 +328,25 @@ std::string comparison_sentence(const Figure& f, const report::FactorComparison&
          {"pairs", c.pairs},
          {"mean_difference", c.mean_difference.value},
          {"mean_difference_ci", {c.mean_difference.ci.lo, c.mean_difference.ci.hi}},
-         {"test", c.paired ? "wilcoxon_signed_rank" : "mann_whitney_u"},
+         {"test", c.test},
+         {"rank_only", c.rank_only},
+         {"reached", {c.reached_a, c.reached_b}},
+         {"horizon", c.horizon},
+         {"no_events", c.no_events},
+         {"power_alpha", c.alpha},
          {"p_value", c.p_value},
          {"holm_p", c.p_holm},
-         {"minimum_detectable_difference", f.censored ? nan : c.mdd},
-         {"seeds_needed", f.censored ? nan : c.seeds_needed},
+         {"minimum_detectable_difference", c.rank_only ? nan : c.mdd},
+         {"seeds_needed", c.rank_only ? nan : c.seeds_needed},
          {"evidence", strength}};
   std::string t =
       c.factor + " " + c.level_a + " vs " + c.level_b + " (" + fixed_text(c.fixed) + "): ";
+  if (c.no_events) {
+    return t + "no run of either reached it within the common horizon of " + num(c.horizon) +
+           " (the smaller budget of the two): no evidence either way.";
+  }
   if (c.constant) {
-    return t + "every run of both gives " + num(c.constant_value) +
+    return t + "every run of both gives " + shown(c.constant_value, f) +
            ": they are equal on this figure.";
   }
   const bool a_better = c.improvement.value > 0.5;
@@ -312,10 +354,17 @@ std::string comparison_sentence(const Figure& f, const report::FactorComparison&
   // its comparison is by rank only.
   t += "P(" + c.level_a + " better) = " + num(c.improvement.value) + " " +
        ci_text(c.improvement.ci) +
-       (f.censored ? std::string()
-                   : ", IQM difference " + num(c.iqm_difference.value) + " " +
-                         ci_text(c.iqm_difference.ci));
-  if (c.paired)
+       (c.rank_only ? std::string()
+                    : ", IQM difference " + num(c.iqm_difference.value) + " " +
+                          ci_text(c.iqm_difference.ci));
+  if (c.rank_only)
+    t += "; reached in " + std::to_string(c.reached_a) + " of " + std::to_string(c.n_a) +
+         " and " + std::to_string(c.reached_b) + " of " + std::to_string(c.n_b) + " runs";
+  if (std::isfinite(c.horizon))
+    t += " within the common horizon of " + num(c.horizon) +
+         " (both censored there), Gehan's censored rank test p " + p_relation(c.p_value) +
+         ", Holm p " + p_relation(c.p_holm) + ". ";
+  else if (c.paired)
     t += "; paired by seed (" + std::to_string(c.pairs) + " seeds): mean difference " +
          num(c.mean_difference.value) + " " + ci_text(c.mean_difference.ci) +
          ", Wilcoxon signed-rank p " + p_relation(c.p_value) + ", Holm p " + p_relation(c.p_holm) +
@@ -396,6 +445,124 @@ void profiles_section(Doc& doc, render::Renderer& renderer, const ReportExperime
   out["profiles"] = pj;
 }
 
+/// Mean environment steps per episode of each configuration (label, steps), for those whose
+/// runs count them.
+std::vector<std::pair<std::string, double>> env_steps_per_episode(const ReportExperiment& e) {
+  std::vector<std::pair<std::string, double>> out;
+  for (const auto& c : e.configs) {
+    double steps = 0.0, episodes = 0.0;
+    for (const ReportRun* r : c.runs)
+      if (r->metrics.columns.count("env_steps"))
+        for (double v : r->metrics.columns.at("env_steps")) {
+          steps += v;
+          episodes += 1.0;
+        }
+    if (episodes > 0.0) out.push_back({c.label, steps / episodes});
+  }
+  return out;
+}
+
+/// Whether the configurations spend more than 20% different data per episode.
+bool unequal_budgets(const std::vector<std::pair<std::string, double>>& per_episode) {
+  if (per_episode.size() < 2) return false;
+  const auto [fewest, most] =
+      std::minmax_element(per_episode.begin(), per_episode.end(),
+                          [](const auto& a, const auto& b) { return a.second < b.second; });
+  return most->second > 1.2 * fewest->second;
+}
+
+/// A question the report answers about an experiment: the goal in words and its figure's
+/// comparisons.
+struct Goal {
+  std::string goal;
+  const FigureComparisons* comparisons = nullptr;
+};
+
+/// The experiment's questions, in order: fastest convergence per episode and per
+/// environment step ("time to" figures), then the best primary figure.
+std::vector<Goal> goals_of(const ReportExperiment& e,
+                           const std::vector<FigureComparisons>& comparisons) {
+  const auto find = [&](const std::string& name) -> const FigureComparisons* {
+    for (const auto& fc : comparisons)
+      if (fc.figure->name == name) return &fc;
+    return nullptr;
+  };
+  const Figure& primary = e.figures.front();
+  std::vector<Goal> goals;
+  if (const auto* f = find("converged_episode"))
+    goals.push_back({"fastest convergence, per episode", f});
+  if (const auto* f = find("decisions_to_convergence"))
+    goals.push_back({"fastest convergence, per environment step", f});
+  if (const auto* f = find(primary.name); f && primary.name != "converged_episode")
+    goals.push_back({unequal_budgets(env_steps_per_episode(e))
+                         ? "best final figure, after equal episodes (not equal data)"
+                         : "best final figure",
+                     f});
+  return goals;
+}
+
+/// A number with 3 significant digits and no exponent (0.842, 37, 1,890 as 1890, 18,900).
+std::string sig3(double x) {
+  if (!std::isfinite(x)) return num(x);
+  char buf[64];
+  const double mag = x == 0.0 ? 0.0 : std::floor(std::log10(std::fabs(x)));
+  if (mag >= 2.0) {
+    const double unit = std::pow(10.0, mag - 2.0);
+    std::snprintf(buf, sizeof buf, "%.0f", std::round(x / unit) * unit);
+  } else {
+    std::snprintf(buf, sizeof buf, "%.3g", x);
+  }
+  return buf;
+}
+
+/// The mean wall seconds of a configuration's runs.
+double mean_wall_seconds(const ReportExperiment& e, const std::string& label) {
+  for (const auto& c : e.configs)
+    if (c.label == label) {
+      double s = 0.0;
+      for (const ReportRun* r : c.runs) s += r->files.result.wall_seconds;
+      return c.runs.empty() ? 0.0 : s / static_cast<double>(c.runs.size());
+    }
+  return 0.0;
+}
+
+/// One sentence of the bottom line for one comparison of a question.
+std::string bottom_line_sentence(const ReportExperiment& e, const Goal& g,
+                                 const report::FactorComparison& c) {
+  const std::string what = "**" + e.id() + "**, " + g.goal + " (" + g.comparisons->figure->name +
+                           "), " + c.factor + " " + c.level_a + " vs " + c.level_b +
+                           (c.fixed.empty() ? "" : " at " + fixed_text(c.fixed)) + ": ";
+  const std::size_t seeds = std::min(c.n_a, c.n_b);
+  const std::string strength = strength_of(c);
+  if (c.no_events)
+    return what + "cannot decide: no run of either got there within the common horizon of " +
+           sig3(c.horizon) + ".";
+  if (c.constant) return what + "equal in every run.";
+  if (strength == "strong" || strength == "moderate") {
+    const bool a_better = c.improvement.value > 0.5;
+    const double p = a_better ? c.improvement.value : 1.0 - c.improvement.value;
+    const report::Interval ci = a_better
+                                    ? c.improvement.ci
+                                    : report::Interval{1.0 - c.improvement.ci.hi,
+                                                       1.0 - c.improvement.ci.lo};
+    return what + "use **" + (a_better ? c.level_a : c.level_b) + "**: " + strength +
+           " evidence (P(better) = " + sig3(p) + " [" + sig3(ci.lo) + ", " + sig3(ci.hi) + "], " +
+           std::to_string(seeds) + " seeds, Holm p " + p_relation(c.p_holm) + ").";
+  }
+  std::string t = what + "cannot decide at " + std::to_string(seeds) + " seeds";
+  if (c.rank_only && !std::isfinite(c.horizon))
+    t += " (reached in " + std::to_string(c.reached_a) + " of " + std::to_string(c.n_a) +
+         " and " + std::to_string(c.reached_b) + " of " + std::to_string(c.n_b) + " runs)";
+  if (std::isfinite(c.seeds_needed) && std::isfinite(c.difference) && c.seeds_needed > seeds) {
+    const double minutes = c.seeds_needed *
+                           (mean_wall_seconds(e, c.label_a) + mean_wall_seconds(e, c.label_b)) /
+                           60.0;
+    t += "; about " + sig3(c.seeds_needed) + " seeds (about " + sig3(std::max(1.0, minutes)) +
+         " minutes of runs here) would detect a difference of " + sig3(std::fabs(c.difference));
+  }
+  return t + ".";
+}
+
 void experiment_section(Doc& doc, render::Renderer& renderer, const ReportExperiment& e,
                         const std::vector<FigureComparisons>& comparisons, const fs::path& images,
                         nlohmann::json& out, bool quiet) {
@@ -415,21 +582,8 @@ void experiment_section(Doc& doc, render::Renderer& renderer, const ReportExperi
 
   // Environment data per episode: configurations that spend different amounts are compared
   // per environment step too.
-  std::vector<std::pair<std::string, double>> per_episode;  // label, mean env steps
-  for (const auto& c : e.configs) {
-    double steps = 0.0, episodes = 0.0;
-    for (const ReportRun* r : c.runs)
-      if (r->metrics.columns.count("env_steps"))
-        for (double v : r->metrics.columns.at("env_steps")) {
-          steps += v;
-          episodes += 1.0;
-        }
-    if (episodes > 0.0) per_episode.push_back({c.label, steps / episodes});
-  }
-  const auto [fewest, most] =
-      std::minmax_element(per_episode.begin(), per_episode.end(),
-                          [](const auto& a, const auto& b) { return a.second < b.second; });
-  const bool unequal_data = per_episode.size() > 1 && most->second > 1.2 * fewest->second;
+  const std::vector<std::pair<std::string, double>> per_episode = env_steps_per_episode(e);
+  const bool unequal_data = unequal_budgets(per_episode);
 
   doc.heading(3, "Learning curves");
   if (unequal_data)
@@ -511,15 +665,23 @@ void experiment_section(Doc& doc, render::Renderer& renderer, const ReportExperi
     for (const report::FactorComparison& c : fc.list) {
       tests.push_back(
           {fc.figure->name, c.factor, c.level_a + " vs " + c.level_b, fixed_text(c.fixed),
-           c.constant ? "equal" : num(c.improvement.value) + " " + ci_text(c.improvement.ci),
-           fc.figure->censored ? std::string("- (censored: by rank)")
-                               : num(c.iqm_difference.value) + " " + ci_text(c.iqm_difference.ci),
+           c.no_events  ? std::string("-- (no run got there)")
+           : c.constant ? std::string("equal")
+                        : num(c.improvement.value) + " " + ci_text(c.improvement.ci),
+           c.rank_only ? "-- (by rank: reached " + std::to_string(c.reached_a) + "/" +
+                             std::to_string(c.n_a) + " vs " + std::to_string(c.reached_b) + "/" +
+                             std::to_string(c.n_b) + ")"
+                       : num(c.iqm_difference.value) + " " + ci_text(c.iqm_difference.ci),
            c.paired ? "paired, " + std::to_string(c.pairs) + " seeds: " +
                           num(c.mean_difference.value) + " " + ci_text(c.mean_difference.ci)
                     : std::string("- (unpaired)"),
-           std::string(c.paired ? "signed-rank " : "U ") + pval(c.p_value), pval(c.p_holm),
-           // Power figures are about means, which censored placeholders would distort.
-           fc.figure->censored ? std::string("-") : num(c.mdd)});
+           std::string(c.test == "gehan" ? "Gehan "
+                       : c.paired        ? "signed-rank "
+                                         : "U ") +
+               pval(c.p_value),
+           pval(c.p_holm),
+           // Power figures are about means: a rank-only comparison has none.
+           c.rank_only ? std::string("--") : num(c.mdd)});
       nlohmann::json j;
       sentences[&c] = comparison_sentence(*fc.figure, c, j);
       pairs.push_back(j);
@@ -540,9 +702,14 @@ void experiment_section(Doc& doc, render::Renderer& renderer, const ReportExperi
       "paired: the test is Wilcoxon's signed-rank test of the per-seed differences (exact), the "
       "interval a bootstrap over seeds of their mean, and the power figure uses the spread of "
       "the differences; otherwise the Mann-Whitney U test (two-sided, normal approximation, "
-      "tie and continuity corrections). Censored figures are compared by rank, unpaired. "
-      "Holm's correction runs over every comparison of the report. The minimum detectable "
-      "difference is the difference of means a two-sided 5% test would find with 80% power at "
+      "tie and continuity corrections). A figure where a run failed (a greedy path that loops or "
+      "never reaches the ball) ranks that run last and is compared by rank only, unpaired. A "
+      "\"time to\" figure is compared at a common horizon, the smaller of the two sides' "
+      "budgets on its axis (episodes, or environment steps), with both sides censored there, by "
+      "Gehan's censored rank test; when no run of either got there before that horizon there "
+      "is no evidence. Holm's correction runs over every comparison of the report. The minimum "
+      "detectable difference is the difference of means a two-sided test at the level Holm "
+      "applies first (0.05 divided by the number of comparisons) would find with 80% power at "
       "these seeds.");
   out["comparisons"] = pairs;
   std::string td0_labels;
@@ -575,33 +742,19 @@ void experiment_section(Doc& doc, render::Renderer& renderer, const ReportExperi
     if (pics.empty()) continue;
     any = true;
     doc.paragraph("**" + c.label + "**: representative run " + rep.id + " (median " + primary.name +
-                  " = " + num(figure_value(rep, primary)) + ").");
+                  " = " + shown(figure_value(rep, primary), primary) + ").");
     for (const auto& p : pics)
       doc.image(p, c.label + ": " + p.stem().string() + " (" + rep.id + ")");
   }
   if (!any) doc.paragraph("The runs of this experiment have no trajectory images to show.");
   for (const ReportReplay& r : write_config_replays(e, primary, images.parent_path() / "replays"))
     doc.link(r.file, "replay: " + r.config + ", " + r.which + " seed (run " + r.run + ", " +
-                         primary.name + " = " + num(r.value) + ")");
+                         primary.name + " = " + shown(r.value, primary) + ")");
 
   doc.heading(3, "Recommendation");
   std::vector<std::string> rec;
   nlohmann::json recs = nlohmann::json::array();
-  const auto find = [&](const std::string& name) -> const FigureComparisons* {
-    for (const auto& fc : comparisons)
-      if (fc.figure->name == name) return &fc;
-    return nullptr;
-  };
-  std::vector<std::pair<std::string, const FigureComparisons*>> goals;
-  if (const auto* f = find("converged_episode"))
-    goals.push_back({"fastest convergence, per episode", f});
-  if (const auto* f = find("decisions_to_convergence"))
-    goals.push_back({"fastest convergence, per environment step", f});
-  if (const auto* f = find(primary.name); f && primary.name != "converged_episode")
-    goals.push_back({unequal_data ? "best final figure, after equal episodes (not equal data)"
-                                  : "best final figure",
-                     f});
-  for (const auto& [goal, fc] : goals) {
+  for (const auto& [goal, fc] : goals_of(e, comparisons)) {
     if (fc->list.empty()) {
       rec.push_back("For **" + goal + "** (" + fc->figure->name +
                     "): no two configurations differ in one factor alone, so none is compared.");
@@ -640,10 +793,10 @@ nlohmann::json write_report(const ReportOptions& o) {
   doc.heading(1, "pitch decision report");
   std::string inputs;
   for (const auto& i : o.inputs) inputs += (inputs.empty() ? "" : ", ") + i.string();
-  doc.paragraph(
+  const std::string inputs_text =
       "Inputs: " + inputs + " (" + std::to_string(runs.size()) + " runs" +
       (warnings.empty() ? "" : ", " + std::to_string(warnings.size()) + " unfinished left out") +
-      ").");
+      ").";
   nlohmann::json report = {{"inputs", inputs}, {"warnings", warnings}};
   // Every comparison of the report first: Holm's correction runs over the whole family.
   std::vector<std::vector<FigureComparisons>> comparisons;
@@ -654,6 +807,34 @@ nlohmann::json write_report(const ReportOptions& o) {
       for (auto& c : fc.list)
         if (!c.constant) family.push_back(&c);
   report::holm_family(family);
+  // The bottom line first: one sentence per question and comparison.
+  doc.heading(2, "Bottom line");
+  if (o.quick)
+    doc.paragraph(
+        "**This is a quick run** (few seeds and episodes, `--quick`): it checks that every "
+        "experiment runs end to end and cannot decide anything a full run would.");
+  std::vector<std::string> bottom;
+  nlohmann::json bottom_json = nlohmann::json::array();
+  for (std::size_t i = 0; i < experiments.size(); ++i)
+    for (const Goal& g : goals_of(experiments[i], comparisons[i]))
+      for (const report::FactorComparison& c : g.comparisons->list) {
+        bottom.push_back(bottom_line_sentence(experiments[i], g, c));
+        bottom_json.push_back({{"experiment", experiments[i].id()},
+                               {"goal", g.goal},
+                               {"figure", g.comparisons->figure->name},
+                               {"factor", c.factor},
+                               {"a", c.label_a},
+                               {"b", c.label_b},
+                               {"evidence", strength_of(c)},
+                               {"sentence", bottom.back()}});
+      }
+  if (bottom.empty()) bottom.push_back("No two configurations differ in one factor alone: "
+                                       "there is nothing to decide between.");
+  doc.bullets(bottom);
+  report["bottom_line"] = bottom_json;
+  report["quick"] = o.quick;
+  doc.heading(2, "Inputs");
+  doc.paragraph(inputs_text);
   doc.paragraph("The report makes " + std::to_string(family.size()) +
                 " comparisons (configurations that differ in one factor alone, per figure); "
                 "their p-values are Holm-corrected as one family.");
@@ -675,7 +856,12 @@ nlohmann::json write_report(const ReportOptions& o) {
     nlohmann::json j = {{"id", r.id}, {"config", r.config}, {"dir", r.files.dir.string()}};
     for (const auto& k : keys) {
       const auto& s = r.files.summary;
-      row.push_back(!s.contains(k) ? "" : s[k].is_number() ? num(s[k].get<double>()) : s[k].dump());
+      // Through the one value layer: a failed greedy path or a run that never converged in
+      // words, never -1 or null.
+      const runs::FigureReading x = runs::figure_reading(r.files, k);
+      row.push_back(x.measured()                         ? num(x.value)
+                    : x.state == runs::ValueState::kAbsent ? std::string("--")
+                                                           : runs::reading_words(x, k));
       j[k] = s.value(k, nlohmann::json());
     }
     rows.push_back(row);

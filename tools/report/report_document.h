@@ -15,6 +15,8 @@ struct ReportOptions {
   std::vector<std::filesystem::path> inputs;  ///< run or sweep directories
   std::filesystem::path out;                  ///< report directory (images/ beside the files)
   bool quiet = false;
+  /// The inputs are a quick run (`pitch reproduce --quick`): the report says so at the top.
+  bool quick = false;
 };
 
 /// Writes OUT/report.md, OUT/report.html, OUT/report.json and OUT/images/*.png; returns

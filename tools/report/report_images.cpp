@@ -61,17 +61,23 @@ std::vector<CurveBand> curve_bands(const ReportExperiment& e, const std::string&
                              1, runs::kind_spec(c.runs.front()->files.world.kind).curve_window));
     std::vector<double> sums(c.runs.size(), 0.0);
     std::vector<std::size_t> counts(c.runs.size(), 0);
-    // A "no measurement" value (greedy_steps -1: no path found) is left out of the mean; an
-    // episode where no run measured anything has no point.
-    const double missing = c.runs.empty()
-                               ? std::numeric_limits<double>::quiet_NaN()
-                               : runs::missing_value(c.runs.front()->files.world.kind, column);
+    // A failure (greedy_steps -1: the greedy path loops or never reaches the ball) is the
+    // worst value of its episode (runs::column_reading), never left out: such a column is drawn
+    // as the median over seeds with failures ranked last, and an episode where half the runs or
+    // more failed has no point.
+    const worlds::ExperimentKind kind =
+        c.runs.empty() ? worlds::ExperimentKind::kNone : c.runs.front()->files.world.kind;
+    const double missing = runs::missing_value(kind, column);
+    b.failures_ranked = !std::isnan(missing);
+    const bool lower_better = runs::lower_is_better(kind, column).value_or(true);
     for (std::size_t i = 0; i < n; ++i) {
       std::vector<double> xs;
       for (std::size_t k = 0; k < c.runs.size(); ++k) {
         const auto& col = c.runs[k]->metrics.at(column);
-        if (window == 1) {
-          if (!(col[i] == missing)) xs.push_back(col[i]);
+        if (window == 1 || b.failures_ranked) {
+          const runs::FigureReading x = runs::column_reading(kind, column, col[i]);
+          if (x.state != runs::ValueState::kAbsent)
+            xs.push_back(runs::ranked_value(x, lower_better));
           continue;
         }
         // Measured values of episodes i - window + 1 .. i (a window never mixes in "missing").
@@ -92,8 +98,18 @@ std::vector<CurveBand> curve_bands(const ReportExperiment& e, const std::string&
       report::BootstrapOptions o;
       o.resamples = 200;
       o.seed = learning::derive_seed(0x5EED, i);
-      const report::Estimate m = report::bootstrap(
-          xs, [](std::span<const double> v) { return report::mean(v); }, o);
+      report::Estimate m = report::bootstrap(
+          xs,
+          b.failures_ranked ? +[](std::span<const double> v) { return report::median(v); }
+                            : +[](std::span<const double> v) { return report::mean(v); },
+          o);
+      if (!std::isfinite(m.value)) continue;  // half or more failed: no point
+      // A band end among the failures is drawn at the episode's worst measured value.
+      double worst = m.value, best = m.value;
+      for (double x : xs)
+        if (std::isfinite(x)) worst = std::max(worst, x), best = std::min(best, x);
+      if (!std::isfinite(m.ci.hi)) m.ci.hi = worst;
+      if (!std::isfinite(m.ci.lo)) m.ci.lo = best;
       b.episode.push_back(static_cast<double>(i + 1));
       b.mean.push_back(m.value);
       b.lower.push_back(m.ci.lo);
@@ -118,10 +134,13 @@ void draw_curve(render::Renderer& r, const ReportExperiment& e, const std::strin
           ? nullptr
           : &runs::kind_spec(e.configs.front().runs.front()->files.world.kind);
   const int window = kind ? std::max(1, kind->curve_window) : 1;
+  const bool failures = !std::isnan(
+      kind ? runs::missing_value(kind->kind, column) : std::numeric_limits<double>::quiet_NaN());
   plot.title = e.id() + ": " + axis_title(column) +
-               (window > 1 ? " (" + std::to_string(window) +
-                                 "-episode moving average, mean and 95% CI over seeds)"
-                           : " (mean and 95% bootstrap CI over seeds)");
+               (failures      ? " (median and 95% CI over seeds, a failed path ranked worst)"
+                : window > 1 ? " (" + std::to_string(window) +
+                                   "-episode moving average, mean and 95% CI over seeds)"
+                              : " (mean and 95% bootstrap CI over seeds)");
   plot.x.title = axis == CurveAxis::kEpisodes         ? "episode"
                  : axis == CurveAxis::kSimulatedHours ? "training time (hours of simulated play)"
                                                       : "environment steps spent (all copies)";
@@ -191,13 +210,9 @@ void draw_curve(render::Renderer& r, const ReportExperiment& e, const std::strin
 std::vector<double> profile_sample(const ReportConfig& config, const Figure& f) {
   std::vector<double> xs;
   for (const ReportRun* run : config.runs) {
+    // figure_value: a failure or a run that never got there is past every threshold.
     const double v = figure_value(*run, f);
-    if (std::isnan(v)) continue;
-    if (f.censored && !converged(*run))
-      xs.push_back(f.lower_is_better ? std::numeric_limits<double>::infinity()
-                                     : -std::numeric_limits<double>::infinity());
-    else
-      xs.push_back(v);
+    if (!std::isnan(v)) xs.push_back(v);
   }
   return xs;
 }
@@ -223,7 +238,8 @@ bool draw_performance_profile(render::Renderer& r, const ReportExperiment& e, co
   taus.push_back(taus.back() + pad);
   render::LinePlot plot;
   plot.title = e.id() + ": performance profile of " + f.name + " (95% bootstrap band)";
-  plot.x.title = f.name + (f.censored ? " (runs that never converged are never counted)" : "");
+  plot.x.title = f.name + (f.censored ? " (runs that never converged are never counted)"
+                            : " (failed runs are never counted)");
   plot.y.title =
       f.lower_is_better ? "share of runs at or below the value" : "share of runs above the value";
   plot.y.min = 0.0;

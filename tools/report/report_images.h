@@ -15,6 +15,9 @@ namespace pitch::report {
 struct CurveBand {
   std::string config;
   std::vector<double> episode, mean, lower, upper;
+  /// The column can hold a failure (greedy_steps -1): `mean` is then the median over seeds
+  /// with failures ranked worst, and episodes where half the runs or more failed have no point.
+  bool failures_ranked = false;
   /// Mean over seeds of the environment steps spent up to and including each episode (empty
   /// when the runs have no env_steps column).
   std::vector<double> env_steps;

@@ -9,6 +9,7 @@ add_library(pitch_runs STATIC
   trajectory_file.cpp
   experiment.cpp
   kinds.cpp
+  figure_values.cpp
   gridworld_experiment.cpp
   ball_finding_experiment.cpp
   shoot_experiment.cpp

@@ -22,7 +22,7 @@ const std::vector<FigureSpec>& common_figures() {
       {.name = "wall_seconds", .wall_clock = true},
       {.name = "decisions_per_second", .lower_is_better = false, .wall_clock = true},
       {.name = "physics_steps_per_second", .lower_is_better = false, .wall_clock = true},
-      {.name = "seconds_to_convergence", .censored = true, .derived = true},
+      {.name = "seconds_to_convergence", .censored = true, .wall_clock = true, .derived = true},
       {.name = "decisions_to_convergence", .censored = true, .derived = true, .profile = true}};
   return f;
 }
@@ -43,7 +43,7 @@ const std::vector<KindSpec>& experiment_kinds() {
       {ExperimentKind::kGridworld,
        "gridworld",
        make_gridworld,
-       {{"greedy_steps", true},
+       {{.name = "greedy_steps", .failed_unless = "greedy_success"},
         {"greedy_return", false},
         {"greedy_success", false},
         {"cliff_falls", true}},
@@ -54,7 +54,7 @@ const std::vector<KindSpec>& experiment_kinds() {
       {ExperimentKind::kBallFinding,
        "ball_finding",
        make_ball_finding_experiment,
-       {{"greedy_steps", true, -1.0},
+       {{.name = "greedy_steps", .missing = -1.0, .failed_unless = "greedy_success"},
         {"greedy_success", false},
         {"greedy_optimal", false},
         {.name = "converged_episode", .censored = true, .profile = true},

@@ -21,10 +21,15 @@ struct FigureSpec {
   /// A value that means "no measurement" (ball finding's greedy_steps is -1 when the greedy
   /// path did not reach the ball); NaN: none.
   double missing = std::numeric_limits<double>::quiet_NaN();
+  /// A summary.json boolean that, when false, makes the figure a failure (greedy_steps of a
+  /// greedy path that loops: "greedy_success"); "": none. Read by runs::figure_reading.
+  std::string failed_unless;
   /// A "time to" figure: a run that never got there is censored (placeholder value), so it is
   /// summarised by Kaplan-Meier and compared by rank only.
   bool censored = false;
-  /// Measures the machine as much as the method (wall-clock rates): not compared.
+  /// Measures the machine as much as the method (wall-clock seconds and rates, anything
+  /// derived from them): run information, never compared, never in a Holm family, never a
+  /// check expectation.
   bool wall_clock = false;
   /// Computed by the report from other figures (not a summary.json key).
   bool derived = false;

@@ -6,14 +6,16 @@
 // two configurations that differ in two factors are never compared at all. Every comparison
 // gives the probability of improvement with a bootstrap interval, the difference of the
 // interquartile means with its interval, a two-sided Mann-Whitney p-value, Holm-adjusted over
-// the whole family of comparisons of a report, and the minimum detectable difference at the
-// seeds used. When both configurations ran the same seeds (a sweep gives every configuration the
+// its family of comparisons, and the minimum detectable difference at the seeds used and the
+// level Holm applies. A failure (+-inf) makes a comparison rank-only; a "time to" figure is
+// censored at the two sides' common horizon and tested by Gehan's test. When both configurations ran the same seeds (a sweep gives every configuration the
 // same seeds, and a seed fixes the kick-offs, placements and evaluation episodes), the design is
 // paired: the p-value is Wilcoxon's signed-rank test of the per-seed differences, the interval is
 // a bootstrap over seeds of their mean, and the power figures use the spread of the differences.
 #pragma once
 
 #include <cstdint>
+#include <limits>
 #include <map>
 #include <string>
 #include <vector>
@@ -28,6 +30,10 @@ struct ConfigSample {
   std::map<std::string, std::string> values;  ///< factor -> level
   std::vector<double> x;
   std::vector<std::uint64_t> seeds;  ///< the seed of each value (empty: unknown, never paired)
+  /// A "time to" figure: each run's budget on the figure's axis (the horizon it was watched up
+  /// to); x is then the time it happened, or +inf when it did not (censored). Empty for other
+  /// figures.
+  std::vector<double> horizon{};
 };
 
 /// Two configurations that differ in `factor` alone.
@@ -49,6 +55,19 @@ struct FactorComparison {
   double seeds_needed = 0.0;    ///< per configuration to detect the observed difference
   bool constant = false;        ///< every value of both is the same number: nothing to test
   double constant_value = 0.0;  ///< that number
+  /// A value is a failure (+-inf, the worst outcome) or censored: compared by rank only (no
+  /// IQM difference, no pairing, no power figures: means of such values do not exist).
+  bool rank_only = false;
+  std::size_t reached_a = 0, reached_b = 0;  ///< finite values (measured, or events)
+  /// "Time to" figures: the common horizon, the smaller of the two budgets on the figure's
+  /// axis; both sides are censored there (NaN for other figures).
+  double horizon = std::numeric_limits<double>::quiet_NaN();
+  /// "Time to" figures: no run of either side got there before the common horizon, so there
+  /// is no evidence either way.
+  bool no_events = false;
+  std::string test;             ///< "wilcoxon_signed_rank", "mann_whitney_u" or "gehan"
+  double difference = 0.0;      ///< the observed difference the power figures are about
+  double alpha = 0.05;          ///< the level the power figures are computed at (set_power)
 };
 
 /// The factor in which two configurations differ, when they are described by the same factors
@@ -69,7 +88,14 @@ std::vector<FactorComparison> compare_by_factor(const std::vector<ConfigSample>&
 /// order), else an empty vector.
 std::vector<double> paired_differences(const ConfigSample& a, const ConfigSample& b);
 
-/// Holm-adjusts the p-values of one family of comparisons (all of a report's), in place.
-void holm_family(std::vector<FactorComparison*>& family);
+/// Holm-adjusts the p-values of one family of comparisons, in place, and computes every
+/// member's power figures at the level Holm applies to the family's smallest p-value,
+/// alpha / m (set_power): the level a difference has to reach to be declared at all.
+void holm_family(std::vector<FactorComparison*>& family, double alpha = 0.05);
+
+/// The minimum detectable difference (80% power) and the seeds needed to detect the observed
+/// difference, for a two-sided test at `alpha`, from the comparison's spread and seeds. NaN
+/// for a rank-only comparison.
+void set_power(FactorComparison& c, double alpha);
 
 }  // namespace pitch::report

@@ -69,4 +69,36 @@ KaplanMeier kaplan_meier(std::span<const TimeToEvent> data, double level) {
   return km;
 }
 
+SurvivalTest gehan_test(std::span<const TimeToEvent> a, std::span<const TimeToEvent> b) {
+  SurvivalTest out;
+  std::vector<TimeToEvent> all(a.begin(), a.end());
+  all.insert(all.end(), b.begin(), b.end());
+  const auto before = [](const TimeToEvent& x, const TimeToEvent& y) {
+    return x.event && (x.time < y.time || (x.time == y.time && !y.event));
+  };
+  std::vector<double> score(all.size(), 0.0);
+  for (std::size_t i = 0; i < all.size(); ++i) {
+    out.events += all[i].event;
+    for (std::size_t j = 0; j < all.size(); ++j) {
+      if (before(all[j], all[i])) score[i] += 1.0;
+      if (before(all[i], all[j])) score[i] -= 1.0;
+    }
+  }
+  if (a.empty() || b.empty()) return out;
+  double w = 0.0, squares = 0.0;
+  for (std::size_t i = 0; i < all.size(); ++i) {
+    if (i < a.size()) w += score[i];
+    squares += score[i] * score[i];
+  }
+  const auto na = static_cast<double>(a.size()), nb = static_cast<double>(b.size());
+  const double n = na + nb;
+  const double variance = na * nb / (n * (n - 1.0)) * squares;
+  out.statistic = w;
+  if (out.events == 0 || !(variance > 0.0)) return out;
+  out.z = w / std::sqrt(variance);
+  out.p_value = std::min(1.0, 2.0 * boost::math::cdf(boost::math::complement(
+                                        boost::math::normal(), std::fabs(out.z))));
+  return out;
+}
+
 }  // namespace pitch::report

@@ -44,4 +44,21 @@ struct KaplanMeier {
 /// S exp(+-z se), se^2 = sum d / (n (n - d)) (Greenwood), clipped to [0, 1]).
 KaplanMeier kaplan_meier(std::span<const TimeToEvent> data, double level = 0.95);
 
+/// A two-sample test of "time to" data with censoring.
+struct SurvivalTest {
+  double statistic = 0.0;  ///< Gehan's W: sum over `a` of Mantel's scores (> 0: a later)
+  double z = 0.0;          ///< W over its permutation standard deviation
+  double p_value = 1.0;    ///< two-sided, normal approximation; 1 when there is no event
+  int events = 0;          ///< events in both samples together
+};
+
+/// Gehan's generalised Wilcoxon test in Mantel's form: each observation scores the number of
+/// observations definitely before it minus the number definitely after it (an event at t is
+/// definitely before an event later than t and before a censored time at or after t; two
+/// censored times, or a censored time before an event, are undetermined), W sums the scores of
+/// `a`, and its permutation variance is n_a n_b / (N (N - 1)) sum U^2. With every censored time
+/// at one common horizon beyond every event it equals the Mann-Whitney test (no continuity
+/// correction) with the censored runs tied last.
+SurvivalTest gehan_test(std::span<const TimeToEvent> a, std::span<const TimeToEvent> b);
+
 }  // namespace pitch::report
