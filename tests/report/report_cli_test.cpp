@@ -332,5 +332,117 @@ TEST(ReportCliErrors, BadInputsAreOneLineExitTwo) {
   EXPECT_EQ(std::count(r.err.begin(), r.err.end(), '\n'), 1) << r.err;
 }
 
+// Adversarial sweeps (issue 23), real runs through the binary.
+class ReportCliAdversarial : public ::testing::Test {
+ protected:
+  static void SetUpTestSuite() {
+    tmp_ = new TempDir("report_cli_adversarial");
+    // One arm trained for a single episode: its greedy path loops or never reaches the ball in
+    // most seeds (greedy_steps -1), the other (30 episodes) reaches it in every seed.
+    std::ofstream(tmp_->path() / "fails.yaml")
+        << "name: fails\nworld: " PITCH_SOURCE_DIR
+           "/worlds/ball_finding_402.yaml\n"
+           "set: {learning.table: sparse}\n"
+           "vary:\n  budget:\n    values:\n      \"short\": {training.episodes: 1}\n"
+           "      \"long\": {training.episodes: 30}\n"
+           "seeds: [1, 2, 3, 4, 5, 6]\n";
+    // Two algorithms, two episodes: no run converges, and optimized SARSA spends 4x the
+    // environment steps (its K = 4 copies), so its censoring time is 4x larger.
+    std::ofstream(tmp_->path() / "never.yaml")
+        << "name: never\nworld: " PITCH_SOURCE_DIR
+           "/worlds/ball_finding_402.yaml\n"
+           "set: {learning.table: sparse, training.episodes: 2}\n"
+           "vary:\n  algo:\n    key: learning.algo\n    values: [sarsa, optimized-sarsa]\n"
+           "seeds: [1, 2, 3, 4, 5, 6, 7, 8]\n";
+    for (const char* name : {"fails", "never"}) {
+      const fs::path dir = tmp_->path();
+      const CommandResult sweep =
+          run_pitch("sweep " + (dir / name).string() + ".yaml --quiet --out " +
+                    (dir / name).string() + "-sweep");
+      EXPECT_EQ(sweep.exit_code, 0) << sweep.err;
+      const CommandResult report =
+          run_pitch("report " + (dir / name).string() + "-sweep --quiet --out " +
+                    (dir / name).string() + "-report");
+      EXPECT_EQ(report.exit_code, 0) << report.err;
+    }
+  }
+  static void TearDownTestSuite() { delete tmp_; }
+  static nlohmann::json report(const std::string& name) {
+    return nlohmann::json::parse(slurp(tmp_->path() / (name + "-report") / "report.json"));
+  }
+  static inline TempDir* tmp_ = nullptr;
+};
+
+TEST_F(ReportCliAdversarial, AnArmWhoseGreedyPathMostlyFailsRanksWorseOnEveryGreedyFigure) {
+  // The sweep is what the test needs: the short arm fails in most seeds.
+  const nlohmann::json r = report("fails");
+  int failed = 0;
+  for (const auto& run : r["runs"])
+    if (run["config"] == "short" && run["greedy_steps"] == -1) ++failed;
+  ASSERT_GE(failed, 4);
+  int greedy = 0;
+  for (const auto& c : r["experiments"][0]["comparisons"]) {
+    const std::string figure = c["figure"];
+    if (figure.rfind("greedy", 0) != 0) continue;
+    ++greedy;
+    ASSERT_EQ(c["a"], "short");
+    EXPECT_LT(c["p_improvement"].get<double>(), 0.5) << figure;  // never better
+    EXPECT_TRUE(c["rank_only"].get<bool>()) << figure;
+    EXPECT_TRUE(c["iqm_difference"].is_null()) << figure;  // no mean of failures
+  }
+  EXPECT_GE(greedy, 1);
+  // The summary counts them and never shows -1.
+  const auto& shortg = r["experiments"][0]["configs"][0]["figures"]["greedy_steps"];
+  EXPECT_EQ(shortg["failed"].get<int>(), failed);
+  EXPECT_EQ(shortg["reached"].get<int>(), 6 - failed);
+  EXPECT_EQ(shortg["summary"], "median");
+  const std::string md = slurp(tmp_->path() / "fails-report" / "report.md");
+  EXPECT_NE(md.find(std::to_string(6 - failed) + " of 6 reached"), std::string::npos);
+  EXPECT_NE(md.find("greedy path failed"), std::string::npos);
+  EXPECT_EQ(md.find("| -1 |"), std::string::npos);
+  EXPECT_EQ(md.find("-1 ["), std::string::npos);
+}
+
+TEST_F(ReportCliAdversarial, NoConvergedRunAndFourTimesTheBudgetIsNoEvidence) {
+  const nlohmann::json r = report("never");
+  for (const auto& run : r["runs"]) ASSERT_TRUE(run["converged_episode"].is_null());
+  int time_to = 0;
+  for (const auto& c : r["experiments"][0]["comparisons"]) {
+    if (c["figure"] != "converged_episode" && c["figure"] != "decisions_to_convergence") continue;
+    ++time_to;
+    EXPECT_TRUE(c["no_events"].get<bool>()) << c["figure"];
+    EXPECT_EQ(c["test"], "gehan");
+    EXPECT_DOUBLE_EQ(c["p_value"].get<double>(), 1.0);
+    EXPECT_EQ(c["evidence"], "none (no run got there)");
+  }
+  EXPECT_EQ(time_to, 2);
+  for (const auto& b : r["bottom_line"]) {
+    if (b["figure"] != "decisions_to_convergence") continue;
+    EXPECT_NE(b["sentence"].get<std::string>().find("cannot decide"), std::string::npos);
+  }
+}
+
+TEST_F(ReportCliAdversarial, NoComparisonOrFamilyHoldsAWallClockFigure) {
+  for (const char* name : {"fails", "never"}) {
+    const nlohmann::json r = report(name);
+    std::size_t in_family = 0;
+    for (const auto& e : r["experiments"])
+      for (const auto& c : e["comparisons"]) {
+        const std::string figure = c["figure"];
+        for (const char* clock : {"wall_seconds", "decisions_per_second",
+                                  "physics_steps_per_second", "seconds_to_convergence"})
+          EXPECT_NE(figure, clock) << name;
+        in_family += c["evidence"] != "equal" && !c["no_events"].get<bool>();
+      }
+    EXPECT_EQ(r["comparisons_in_family"].get<std::size_t>(), in_family) << name;
+  }
+}
+
+TEST_F(ReportCliAdversarial, TheBottomLineIsTheFirstSection) {
+  const std::string md = slurp(tmp_->path() / "fails-report" / "report.md");
+  EXPECT_EQ(md.find("## "), md.find("## Bottom line"));
+  EXPECT_FALSE(report("fails")["bottom_line"].empty());
+}
+
 }  // namespace
 }  // namespace pitch::testing

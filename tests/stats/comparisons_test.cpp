@@ -193,8 +193,10 @@ TEST(Comparisons, NoEventsBeforeTheCommonHorizonIsNoEvidence) {
 // An event after the smaller arm's budget is not evidence: the larger-budget arm converged
 // only beyond what the other could have seen, so censored at the horizon both tie.
 TEST(Comparisons, EventsPastTheCommonHorizonAreCensoredThere) {
-  ConfigSample a{"small", {{"b", "1"}}, std::vector<double>(6, kInf), {}, std::vector<double>(6, 100)};
-  ConfigSample b{"large", {{"b", "4"}}, {150, 200, 250, 300, 350, 380}, {}, std::vector<double>(6, 400)};
+  ConfigSample a{
+      "small", {{"b", "1"}}, std::vector<double>(6, kInf), {}, std::vector<double>(6, 100)};
+  ConfigSample b{
+      "large", {{"b", "4"}}, {150, 200, 250, 300, 350, 380}, {}, std::vector<double>(6, 400)};
   const auto cs = compare_by_factor({a, b}, true);
   ASSERT_EQ(cs.size(), 1u);
   EXPECT_TRUE(cs[0].no_events);
@@ -255,8 +257,8 @@ TEST(Survival, GehanAtACommonHorizonIsTheTiedRankTest) {
   EXPECT_EQ(g.events, 6);
   EXPECT_GT(g.statistic, 0.0);  // a later
   // No event at all: nothing is definitely before anything, no evidence.
-  const SurvivalTest none = gehan_test(std::vector<TimeToEvent>(3, {5, false}),
-                                       std::vector<TimeToEvent>(3, {5, false}));
+  const SurvivalTest none =
+      gehan_test(std::vector<TimeToEvent>(3, {5, false}), std::vector<TimeToEvent>(3, {5, false}));
   EXPECT_EQ(none.events, 0);
   EXPECT_DOUBLE_EQ(none.p_value, 1.0);
 }

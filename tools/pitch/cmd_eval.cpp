@@ -95,9 +95,8 @@ void run_eval(const EvalOptions& opt, CliContext& ctx) {
       if (reached < s.runs) result["placements"]["mean_steps"] = nullptr;  // no mean of failures
       const int optimal = static_cast<int>(std::lround(s.optimal_rate * s.runs));
       const std::string median_text =
-          std::isfinite(median_steps)
-              ? runs::format_double(median_steps) + " decisions"
-              : std::string("failed (half or more never reach the ball)");
+          std::isfinite(median_steps) ? runs::format_double(median_steps) + " decisions"
+                                      : std::string("failed (half or more never reach the ball)");
       std::snprintf(line, sizeof line,
                     "%d random placements: reached the ball in %d of %d, optimal in %d of %d; "
                     "median %s (failures ranked worst) vs optimum median %s\n",

@@ -34,9 +34,9 @@ std::string power_note(const FactorComparison& c, bool censored) {
   // Power figures are about means: a rank-only comparison (failures, censored runs) has none.
   if (censored || c.rank_only) return "";
   std::string t;
-  const std::string level = "two-sided alpha = " + num(c.alpha) +
-                            (c.alpha < 0.05 ? " (0.05 over the family, as Holm applies it first)"
-                                            : "");
+  const std::string level =
+      "two-sided alpha = " + num(c.alpha) +
+      (c.alpha < 0.05 ? " (0.05 over the family, as Holm applies it first)" : "");
   if (std::isfinite(c.mdd))
     t += "; at these seeds and " + level + " only a difference of about " + num(c.mdd) +
          " would be detected with 80% power";
@@ -50,8 +50,8 @@ std::string power_note(const FactorComparison& c, bool censored) {
   // corrected p does not: its exact distribution at few seeds is coarser than the approximation.
   return t + "; the observed difference (" + num(std::fabs(c.difference)) +
          ") is above that by its mean and spread, but the rank test's corrected p (Holm p " +
-         p_relation(c.p_holm) + ") does not reach 0.05: the spread is uneven or the seeds too few " +
-         "for the exact test";
+         p_relation(c.p_holm) +
+         ") does not reach 0.05: the spread is uneven or the seeds too few " + "for the exact test";
 }
 
 }  // namespace pitch::report

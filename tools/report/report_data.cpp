@@ -36,7 +36,9 @@ bool converged(const ReportRun& run) {
   return b && b->converged_episode.has_value();
 }
 
-double final_mean(const std::vector<double>& column) { return runs::final_mean(column); }
+double final_mean(const std::vector<double>& column) {
+  return runs::final_mean(column);
+}
 
 runs::FigureReading reading_of(const ReportRun& run, const Figure& f) {
   return runs::figure_reading(run.files, f.name);

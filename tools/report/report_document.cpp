@@ -10,17 +10,17 @@
 #include <sstream>
 
 #include "render/render.h"
-#include "tools/stats/bootstrap.h"
-#include "tools/stats/comparisons.h"
 #include "tools/report/evidence_text.h"
 #include "tools/report/report_data.h"
 #include "tools/report/report_images.h"
 #include "tools/report/report_replays.h"
-#include "tools/stats/stats.h"
-#include "tools/stats/survival.h"
 #include "tools/runs/errors.h"
 #include "tools/runs/output_files.h"
 #include "tools/runs/run_files.h"
+#include "tools/stats/bootstrap.h"
+#include "tools/stats/comparisons.h"
+#include "tools/stats/stats.h"
+#include "tools/stats/survival.h"
 
 namespace pitch::report {
 
@@ -217,7 +217,13 @@ std::string summary_cell(const ReportConfig& c, const Figure& f, nlohmann::json&
   for (double x : v) failed += std::isinf(x);
   const auto stat = failed > 0 ? +[](std::span<const double> x) { return report::median(x); }
                                : +[](std::span<const double> x) { return report::iqm(x); };
-  const report::Estimate e = report::bootstrap(v, stat, bootstrap_options());
+  report::Estimate e = report::bootstrap(v, stat, bootstrap_options());
+  // A percentile between two failures (inf - inf) is a failure too.
+  const double worst = f.lower_is_better ? std::numeric_limits<double>::infinity()
+                                         : -std::numeric_limits<double>::infinity();
+  if (failed > 0 && std::isnan(e.ci.lo)) e.ci.lo = worst;
+  if (failed > 0 && std::isnan(e.ci.hi)) e.ci.hi = worst;
+  if (failed > 0 && std::isnan(e.value)) e.value = worst;
   std::vector<double> reached_values;
   for (double x : v)
     if (std::isfinite(x)) reached_values.push_back(x);
@@ -238,10 +244,10 @@ std::string summary_cell(const ReportConfig& c, const Figure& f, nlohmann::json&
   // A failure (greedy_steps of a greedy path that loops or never reaches the ball) is the
   // worst outcome: it has no number to average, so the summary is the median with failures
   // ranked last, and says how many runs got there.
-  const std::string absent = v.size() < c.runs.size()
-                                 ? " (" + std::to_string(c.runs.size() - v.size()) +
-                                       " without the figure)"
-                                 : "";
+  const std::string absent =
+      v.size() < c.runs.size()
+          ? " (" + std::to_string(c.runs.size() - v.size()) + " without the figure)"
+          : "";
   if (failed > 0)
     return std::to_string(v.size() - failed) + " of " + std::to_string(v.size()) +
            " reached; median " + shown(e.value, f) + " " + ci_text(e.ci, f) + absent;
@@ -358,8 +364,8 @@ std::string comparison_sentence(const Figure& f, const report::FactorComparison&
                     : ", IQM difference " + num(c.iqm_difference.value) + " " +
                           ci_text(c.iqm_difference.ci));
   if (c.rank_only)
-    t += "; reached in " + std::to_string(c.reached_a) + " of " + std::to_string(c.n_a) +
-         " and " + std::to_string(c.reached_b) + " of " + std::to_string(c.n_b) + " runs";
+    t += "; reached in " + std::to_string(c.reached_a) + " of " + std::to_string(c.n_a) + " and " +
+         std::to_string(c.reached_b) + " of " + std::to_string(c.n_b) + " runs";
   if (std::isfinite(c.horizon))
     t += " within the common horizon of " + num(c.horizon) +
          " (both censored there), Gehan's censored rank test p " + p_relation(c.p_value) +
@@ -541,22 +547,20 @@ std::string bottom_line_sentence(const ReportExperiment& e, const Goal& g,
   if (strength == "strong" || strength == "moderate") {
     const bool a_better = c.improvement.value > 0.5;
     const double p = a_better ? c.improvement.value : 1.0 - c.improvement.value;
-    const report::Interval ci = a_better
-                                    ? c.improvement.ci
-                                    : report::Interval{1.0 - c.improvement.ci.hi,
-                                                       1.0 - c.improvement.ci.lo};
+    const report::Interval ci =
+        a_better ? c.improvement.ci
+                 : report::Interval{1.0 - c.improvement.ci.hi, 1.0 - c.improvement.ci.lo};
     return what + "use **" + (a_better ? c.level_a : c.level_b) + "**: " + strength +
            " evidence (P(better) = " + sig3(p) + " [" + sig3(ci.lo) + ", " + sig3(ci.hi) + "], " +
            std::to_string(seeds) + " seeds, Holm p " + p_relation(c.p_holm) + ").";
   }
   std::string t = what + "cannot decide at " + std::to_string(seeds) + " seeds";
   if (c.rank_only && !std::isfinite(c.horizon))
-    t += " (reached in " + std::to_string(c.reached_a) + " of " + std::to_string(c.n_a) +
-         " and " + std::to_string(c.reached_b) + " of " + std::to_string(c.n_b) + " runs)";
+    t += " (reached in " + std::to_string(c.reached_a) + " of " + std::to_string(c.n_a) + " and " +
+         std::to_string(c.reached_b) + " of " + std::to_string(c.n_b) + " runs)";
   if (std::isfinite(c.seeds_needed) && std::isfinite(c.difference) && c.seeds_needed > seeds) {
-    const double minutes = c.seeds_needed *
-                           (mean_wall_seconds(e, c.label_a) + mean_wall_seconds(e, c.label_b)) /
-                           60.0;
+    const double minutes =
+        c.seeds_needed * (mean_wall_seconds(e, c.label_a) + mean_wall_seconds(e, c.label_b)) / 60.0;
     t += "; about " + sig3(c.seeds_needed) + " seeds (about " + sig3(std::max(1.0, minutes)) +
          " minutes of runs here) would detect a difference of " + sig3(std::fabs(c.difference));
   }
@@ -828,8 +832,10 @@ nlohmann::json write_report(const ReportOptions& o) {
                                {"evidence", strength_of(c)},
                                {"sentence", bottom.back()}});
       }
-  if (bottom.empty()) bottom.push_back("No two configurations differ in one factor alone: "
-                                       "there is nothing to decide between.");
+  if (bottom.empty())
+    bottom.push_back(
+        "No two configurations differ in one factor alone: "
+        "there is nothing to decide between.");
   doc.bullets(bottom);
   report["bottom_line"] = bottom_json;
   report["quick"] = o.quick;
@@ -859,7 +865,7 @@ nlohmann::json write_report(const ReportOptions& o) {
       // Through the one value layer: a failed greedy path or a run that never converged in
       // words, never -1 or null.
       const runs::FigureReading x = runs::figure_reading(r.files, k);
-      row.push_back(x.measured()                         ? num(x.value)
+      row.push_back(x.measured()                           ? num(x.value)
                     : x.state == runs::ValueState::kAbsent ? std::string("--")
                                                            : runs::reading_words(x, k));
       j[k] = s.value(k, nlohmann::json());

@@ -134,13 +134,13 @@ void draw_curve(render::Renderer& r, const ReportExperiment& e, const std::strin
           ? nullptr
           : &runs::kind_spec(e.configs.front().runs.front()->files.world.kind);
   const int window = kind ? std::max(1, kind->curve_window) : 1;
-  const bool failures = !std::isnan(
-      kind ? runs::missing_value(kind->kind, column) : std::numeric_limits<double>::quiet_NaN());
+  const bool failures = !std::isnan(kind ? runs::missing_value(kind->kind, column)
+                                         : std::numeric_limits<double>::quiet_NaN());
   plot.title = e.id() + ": " + axis_title(column) +
-               (failures      ? " (median and 95% CI over seeds, a failed path ranked worst)"
+               (failures     ? " (median and 95% CI over seeds, a failed path ranked worst)"
                 : window > 1 ? " (" + std::to_string(window) +
                                    "-episode moving average, mean and 95% CI over seeds)"
-                              : " (mean and 95% bootstrap CI over seeds)");
+                             : " (mean and 95% bootstrap CI over seeds)");
   plot.x.title = axis == CurveAxis::kEpisodes         ? "episode"
                  : axis == CurveAxis::kSimulatedHours ? "training time (hours of simulated play)"
                                                       : "environment steps spent (all copies)";
@@ -239,7 +239,7 @@ bool draw_performance_profile(render::Renderer& r, const ReportExperiment& e, co
   render::LinePlot plot;
   plot.title = e.id() + ": performance profile of " + f.name + " (95% bootstrap band)";
   plot.x.title = f.name + (f.censored ? " (runs that never converged are never counted)"
-                            : " (failed runs are never counted)");
+                                      : " (failed runs are never counted)");
   plot.y.title =
       f.lower_is_better ? "share of runs at or below the value" : "share of runs above the value";
   plot.y.min = 0.0;

@@ -11,7 +11,9 @@ namespace {
 constexpr double kNaN = std::numeric_limits<double>::quiet_NaN();
 constexpr double kInf = std::numeric_limits<double>::infinity();
 
-FigureReading measured(double x) { return {ValueState::kMeasured, x, kNaN}; }
+FigureReading measured(double x) {
+  return {ValueState::kMeasured, x, kNaN};
+}
 
 const BallFindingResult* ball_finding(const RunFiles& run) {
   return std::get_if<BallFindingResult>(&run.result.kind);
@@ -61,9 +63,8 @@ FigureReading figure_reading(const RunFiles& run, const std::string& name) {
   if (name == "seconds_to_convergence") {
     if (!ball_finding(run) || run.result.episodes == 0) return {};
     // Wall seconds are known per run, not per episode: spread evenly over its episodes.
-    const std::vector<double> each(run.result.episodes,
-                                   run.result.wall_seconds /
-                                       static_cast<double>(run.result.episodes));
+    const std::vector<double> each(
+        run.result.episodes, run.result.wall_seconds / static_cast<double>(run.result.episodes));
     return time_to(run, each);
   }
   if (name == "converged_episode" && ball_finding(run)) {
@@ -119,7 +120,8 @@ std::string reading_words(const FigureReading& r, const std::string& name) {
     case ValueState::kFailed:
       return name.rfind("greedy", 0) == 0 ? "greedy path failed" : "failed";
     case ValueState::kCensored: {
-      const std::string unit = name == "converged_episode"          ? " episodes"
+      const std::string unit = name == "converged_episode"
+                                   ? (r.horizon == 1.0 ? " episode" : " episodes")
                                : name == "decisions_to_convergence" ? " decisions"
                                : name == "seconds_to_convergence"   ? " s"
                                                                     : "";

@@ -73,8 +73,8 @@ void set_power(FactorComparison& c, double alpha) {
     c.seeds_needed = kNaN;
     return;
   }
-  const double n = c.paired ? static_cast<double>(c.pairs)
-                            : static_cast<double>(std::min(c.n_a, c.n_b));
+  const double n =
+      c.paired ? static_cast<double>(c.pairs) : static_cast<double>(std::min(c.n_a, c.n_b));
   c.mdd = minimum_detectable_difference(c.spread, n, c.paired, alpha);
   c.seeds_needed = seeds_for_difference(c.difference, c.spread, c.paired, alpha);
 }

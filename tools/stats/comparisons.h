@@ -8,10 +8,11 @@
 // interquartile means with its interval, a two-sided Mann-Whitney p-value, Holm-adjusted over
 // its family of comparisons, and the minimum detectable difference at the seeds used and the
 // level Holm applies. A failure (+-inf) makes a comparison rank-only; a "time to" figure is
-// censored at the two sides' common horizon and tested by Gehan's test. When both configurations ran the same seeds (a sweep gives every configuration the
-// same seeds, and a seed fixes the kick-offs, placements and evaluation episodes), the design is
-// paired: the p-value is Wilcoxon's signed-rank test of the per-seed differences, the interval is
-// a bootstrap over seeds of their mean, and the power figures use the spread of the differences.
+// censored at the two sides' common horizon and tested by Gehan's test. When both configurations
+// ran the same seeds (a sweep gives every configuration the same seeds, and a seed fixes the
+// kick-offs, placements and evaluation episodes), the design is paired: the p-value is Wilcoxon's
+// signed-rank test of the per-seed differences, the interval is a bootstrap over seeds of their
+// mean, and the power figures use the spread of the differences.
 #pragma once
 
 #include <cstdint>
@@ -65,9 +66,9 @@ struct FactorComparison {
   /// "Time to" figures: no run of either side got there before the common horizon, so there
   /// is no evidence either way.
   bool no_events = false;
-  std::string test;             ///< "wilcoxon_signed_rank", "mann_whitney_u" or "gehan"
-  double difference = 0.0;      ///< the observed difference the power figures are about
-  double alpha = 0.05;          ///< the level the power figures are computed at (set_power)
+  std::string test;         ///< "wilcoxon_signed_rank", "mann_whitney_u" or "gehan"
+  double difference = 0.0;  ///< the observed difference the power figures are about
+  double alpha = 0.05;      ///< the level the power figures are computed at (set_power)
 };
 
 /// The factor in which two configurations differ, when they are described by the same factors

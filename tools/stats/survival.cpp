@@ -96,8 +96,8 @@ SurvivalTest gehan_test(std::span<const TimeToEvent> a, std::span<const TimeToEv
   out.statistic = w;
   if (out.events == 0 || !(variance > 0.0)) return out;
   out.z = w / std::sqrt(variance);
-  out.p_value = std::min(1.0, 2.0 * boost::math::cdf(boost::math::complement(
-                                        boost::math::normal(), std::fabs(out.z))));
+  out.p_value = std::min(1.0, 2.0 * boost::math::cdf(boost::math::complement(boost::math::normal(),
+                                                                             std::fabs(out.z))));
   return out;
 }
 
