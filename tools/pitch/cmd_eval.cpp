@@ -56,9 +56,15 @@ void run_eval(const EvalOptions& opt, CliContext& ctx) {
     learning::Rng rng(static_cast<std::uint64_t>(opt.seed));
     const agents::GreedyEvaluation start = agents::evaluate_greedy(env, q, rng);
     result["start"] = eval_json(start);
-    std::snprintf(line, sizeof line, "from the start: %d decisions, optimum %d, %s\n", start.steps,
-                  start.optimal_steps,
-                  start.success ? (start.optimal ? "optimal" : "found") : "ball not reached");
+    // A greedy path that does not reach the ball is a failure, not a short path.
+    if (start.success)
+      std::snprintf(line, sizeof line, "from the start: %d decisions, optimum %d, %s\n",
+                    start.steps, start.optimal_steps, start.optimal ? "optimal" : "found");
+    else
+      std::snprintf(line, sizeof line,
+                    "from the start: the greedy path fails (ball not reached, stopped after %d "
+                    "decisions), optimum %d\n",
+                    start.steps, start.optimal_steps);
     report += line;
     if (opt.placements > 0) {
       const auto runs =
@@ -99,7 +105,7 @@ void run_eval(const EvalOptions& opt, CliContext& ctx) {
                                       : std::string("failed (half or more never reach the ball)");
       std::snprintf(line, sizeof line,
                     "%d random placements: reached the ball in %d of %d, optimal in %d of %d; "
-                    "median %s (failures ranked worst) vs optimum median %s\n",
+                    "median %s vs optimum median %s (failures ranked worst)\n",
                     s.runs, reached, s.runs, optimal, s.runs, median_text.c_str(),
                     runs::format_double(report::median(optimum)).c_str());
       report += line;
