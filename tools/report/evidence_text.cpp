@@ -10,10 +10,16 @@ std::string num(double x) {
   if (std::isnan(x)) return "n/a";
   if (std::isinf(x)) return x > 0 ? "inf" : "-inf";
   char buf[64];
-  if (std::fabs(x) < 1e9 && x == std::round(x))
+  const double mag = x == 0.0 ? 0.0 : std::floor(std::log10(std::fabs(x)));
+  if (std::fabs(x) < 1e15 && x == std::round(x)) {
     std::snprintf(buf, sizeof buf, "%.0f", x);
-  else
-    std::snprintf(buf, sizeof buf, "%.4g", x);
+  } else if (mag >= 2.0 && mag < 15.0) {
+    // 3 significant digits without an exponent: 18,870.4 as 18900, 246.7 as 247.
+    const double unit = std::pow(10.0, mag - 2.0);
+    std::snprintf(buf, sizeof buf, "%.0f", std::round(x / unit) * unit);
+  } else {
+    std::snprintf(buf, sizeof buf, "%.3g", x);
+  }
   return buf;
 }
 

@@ -9,8 +9,8 @@
 
 namespace pitch::report {
 
-/// Numbers as the report prints them: integers plainly, others with 4 significant digits;
-/// "n/a" for NaN, "inf" / "-inf".
+/// Numbers as the report prints them: integers plainly, others with 3 significant digits and
+/// no exponent from 100 up (18900, 247, 0.842); "n/a" for NaN, "inf" / "-inf".
 std::string num(double x);
 
 /// A p value: three decimals, "< 0.001" below, "n/a" for NaN.

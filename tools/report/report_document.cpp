@@ -7,6 +7,7 @@
 #include <limits>
 #include <map>
 #include <optional>
+#include <set>
 #include <sstream>
 
 #include "render/render.h"
@@ -88,7 +89,8 @@ class Doc {
   void table(const std::vector<std::string>& header,
              const std::vector<std::vector<std::string>>& rows) {
     md_ << "|";
-    html_ << "<table>\n<tr>";
+    // Inside a scroll container: a wide table scrolls, the page never does.
+    html_ << "<div class=\"scroll\"><table>\n<tr>";
     for (const auto& h : header) {
       md_ << " " << h << " |";
       html_ << "<th>" << inline_html(h) << "</th>";
@@ -108,8 +110,14 @@ class Doc {
       html_ << "</tr>\n";
     }
     md_ << "\n";
-    html_ << "</table>\n";
+    html_ << "</table></div>\n";
   }
+  /// Opens a disclosure (HTML <details>; in Markdown the summary line in italics).
+  void details_begin(const std::string& summary) {
+    md_ << "*" << summary << "*\n\n";
+    html_ << "<details><summary>" << inline_html(summary) << "</summary>\n";
+  }
+  void details_end() { html_ << "</details>\n"; }
   /// An image file inside the report directory, referenced by md and embedded in html.
   void image(const fs::path& file, const std::string& caption) {
     const std::string rel = fs::relative(file, dir_).generic_string();
@@ -130,6 +138,7 @@ class Doc {
            "</title><style>body{font-family:sans-serif;max-width:1100px;margin:auto;padding:1em}"
            "table{border-collapse:collapse;margin:1em 0}td,th{border:1px solid #bbb;padding:"
            "3px 8px;text-align:right}th{background:#eee}img{max-width:100%}figure{margin:1em 0}"
+           ".scroll{max-width:100%;overflow-x:auto}details{margin:1em 0}summary{cursor:pointer}"
            "</style></head><body>\n" +
            html_.str() + "</body></html>\n";
   }
@@ -451,6 +460,23 @@ void profiles_section(Doc& doc, render::Renderer& renderer, const ReportExperime
   out["profiles"] = pj;
 }
 
+/// The unit of a figure, for table headers.
+std::string unit_of(const std::string& name) {
+  if (name == "converged_episode") return "episodes";
+  if (name == "decisions_to_convergence" || name == "greedy_steps" || name == "final steps")
+    return "decisions";
+  if (name.find("seconds") != std::string::npos) return "s";
+  if (name.find("per_second") != std::string::npos) return "per s";
+  if (name.find("goal_difference") != std::string::npos) return "goals per match";
+  if (name.find("ratio") != std::string::npos || name.find("share") != std::string::npos ||
+      name.find("rate") != std::string::npos)
+    return "share";
+  if (name.find("episode_duration") != std::string::npos) return "s of play";
+  if (name.find("return") != std::string::npos) return "reward";
+  if (name.find("goals") != std::string::npos) return "goals";
+  return "value";
+}
+
 /// Mean environment steps per episode of each configuration (label, steps), for those whose
 /// runs count them.
 std::vector<std::pair<std::string, double>> env_steps_per_episode(const ReportExperiment& e) {
@@ -507,20 +533,6 @@ std::vector<Goal> goals_of(const ReportExperiment& e,
   return goals;
 }
 
-/// A number with 3 significant digits and no exponent (0.842, 37, 1,890 as 1890, 18,900).
-std::string sig3(double x) {
-  if (!std::isfinite(x)) return num(x);
-  char buf[64];
-  const double mag = x == 0.0 ? 0.0 : std::floor(std::log10(std::fabs(x)));
-  if (mag >= 2.0) {
-    const double unit = std::pow(10.0, mag - 2.0);
-    std::snprintf(buf, sizeof buf, "%.0f", std::round(x / unit) * unit);
-  } else {
-    std::snprintf(buf, sizeof buf, "%.3g", x);
-  }
-  return buf;
-}
-
 /// The mean wall seconds of a configuration's runs.
 double mean_wall_seconds(const ReportExperiment& e, const std::string& label) {
   for (const auto& c : e.configs)
@@ -542,7 +554,7 @@ std::string bottom_line_sentence(const ReportExperiment& e, const Goal& g,
   const std::string strength = strength_of(c);
   if (c.no_events)
     return what + "cannot decide: no run of either got there within the common horizon of " +
-           sig3(c.horizon) + ".";
+           num(c.horizon) + ".";
   if (c.constant) return what + "equal in every run.";
   if (strength == "strong" || strength == "moderate") {
     const bool a_better = c.improvement.value > 0.5;
@@ -551,7 +563,7 @@ std::string bottom_line_sentence(const ReportExperiment& e, const Goal& g,
         a_better ? c.improvement.ci
                  : report::Interval{1.0 - c.improvement.ci.hi, 1.0 - c.improvement.ci.lo};
     return what + "use **" + (a_better ? c.level_a : c.level_b) + "**: " + strength +
-           " evidence (P(better) = " + sig3(p) + " [" + sig3(ci.lo) + ", " + sig3(ci.hi) + "], " +
+           " evidence (P(better) = " + num(p) + " [" + num(ci.lo) + ", " + num(ci.hi) + "], " +
            std::to_string(seeds) + " seeds, Holm p " + p_relation(c.p_holm) + ").";
   }
   std::string t = what + "cannot decide at " + std::to_string(seeds) + " seeds";
@@ -561,8 +573,8 @@ std::string bottom_line_sentence(const ReportExperiment& e, const Goal& g,
   if (std::isfinite(c.seeds_needed) && std::isfinite(c.difference) && c.seeds_needed > seeds) {
     const double minutes =
         c.seeds_needed * (mean_wall_seconds(e, c.label_a) + mean_wall_seconds(e, c.label_b)) / 60.0;
-    t += "; about " + sig3(c.seeds_needed) + " seeds (about " + sig3(std::max(1.0, minutes)) +
-         " minutes of runs here) would detect a difference of " + sig3(std::fabs(c.difference));
+    t += "; about " + num(c.seeds_needed) + " seeds (about " + num(std::max(1.0, minutes)) +
+         " minutes of runs here) would detect a difference of " + num(std::fabs(c.difference));
   }
   return t + ".";
 }
@@ -638,66 +650,94 @@ void experiment_section(Doc& doc, render::Renderer& renderer, const ReportExperi
                   "episodes, not equal data; decisions_to_convergence compares per environment "
                   "step.");
   }
-  std::vector<std::string> header = {"configuration", "n"};
-  for (const auto& f : e.figures) header.push_back(f.name + (f.censored ? "" : " IQM [95% CI]"));
-  std::vector<std::vector<std::string>> rows;
+  // The figures the questions are about first, the rest behind a disclosure.
+  std::set<std::string> deciding;
+  for (const Goal& g : goals_of(e, comparisons)) deciding.insert(g.comparisons->figure->name);
+  if (deciding.empty()) deciding.insert(e.figures.front().name);
+  std::vector<std::string> header = {"configuration", "n"}, full_header = header;
+  for (const auto& f : e.figures) {
+    const std::string h =
+        f.name + " (" + unit_of(f.name) + ")" + (f.censored ? ", Kaplan-Meier" : ", IQM [95% CI]");
+    full_header.push_back(h);
+    if (deciding.count(f.name)) header.push_back(h);
+  }
+  std::vector<std::vector<std::string>> rows, full_rows;
   nlohmann::json configs = nlohmann::json::array();
   for (const auto& c : e.configs) {
-    std::vector<std::string> row = {c.label, std::to_string(c.runs.size())};
+    std::vector<std::string> row = {c.label, std::to_string(c.runs.size())}, full_row = row;
     nlohmann::json cj = {{"label", c.label}, {"values", c.values}, {"n", c.runs.size()}};
     for (const auto& f : e.figures) {
       nlohmann::json fj;
-      row.push_back(summary_cell(c, f, fj));
+      full_row.push_back(summary_cell(c, f, fj));
+      if (deciding.count(f.name)) row.push_back(full_row.back());
       cj["figures"][f.name] = fj;
     }
     rows.push_back(row);
+    full_rows.push_back(full_row);
     configs.push_back(cj);
   }
   doc.table(header, rows);
+  doc.details_begin("Every figure (" + std::to_string(e.figures.size()) +
+                    "), with which way is better");
+  doc.table(full_header, full_rows);
   std::vector<std::string> notes;
   for (const auto& f : e.figures) notes.push_back("**" + f.name + "**: " + figure_title(f));
   doc.bullets(notes);
+  doc.details_end();
   out["configs"] = configs;
 
   doc.heading(3, "Comparisons, one factor at a time");
-  std::vector<std::vector<std::string>> tests;
+  std::vector<std::vector<std::string>> tests, other_tests;
   nlohmann::json pairs = nlohmann::json::array();
   // Each comparison's sentence and numbers, made once: the recommendation reuses them.
   std::map<const report::FactorComparison*, std::string> sentences;
   std::map<const report::FactorComparison*, nlohmann::json> sentence_json;
   for (const FigureComparisons& fc : comparisons)
     for (const report::FactorComparison& c : fc.list) {
-      tests.push_back(
-          {fc.figure->name, c.factor, c.level_a + " vs " + c.level_b, fixed_text(c.fixed),
-           c.no_events  ? std::string("-- (no run got there)")
-           : c.constant ? std::string("equal")
-                        : num(c.improvement.value) + " " + ci_text(c.improvement.ci),
-           c.rank_only ? "-- (by rank: reached " + std::to_string(c.reached_a) + "/" +
-                             std::to_string(c.n_a) + " vs " + std::to_string(c.reached_b) + "/" +
-                             std::to_string(c.n_b) + ")"
-                       : num(c.iqm_difference.value) + " " + ci_text(c.iqm_difference.ci),
-           c.paired ? "paired, " + std::to_string(c.pairs) + " seeds: " +
-                          num(c.mean_difference.value) + " " + ci_text(c.mean_difference.ci)
-                    : std::string("- (unpaired)"),
-           std::string(c.test == "gehan" ? "Gehan "
-                       : c.paired        ? "signed-rank "
-                                         : "U ") +
-               pval(c.p_value),
-           pval(c.p_holm),
-           // Power figures are about means: a rank-only comparison has none.
-           c.rank_only ? std::string("--") : num(c.mdd)});
+      (deciding.count(fc.figure->name) ? tests : other_tests)
+          .push_back(
+              {fc.figure->name, c.factor, c.level_a + " vs " + c.level_b, fixed_text(c.fixed),
+               c.no_events  ? std::string("-- (no run got there)")
+               : c.constant ? std::string("equal")
+                            : num(c.improvement.value) + " " + ci_text(c.improvement.ci),
+               c.rank_only ? "-- (by rank: reached " + std::to_string(c.reached_a) + "/" +
+                                 std::to_string(c.n_a) + " vs " + std::to_string(c.reached_b) +
+                                 "/" + std::to_string(c.n_b) + ")"
+                           : num(c.iqm_difference.value) + " " + ci_text(c.iqm_difference.ci),
+               c.paired ? "paired, " + std::to_string(c.pairs) + " seeds: " +
+                              num(c.mean_difference.value) + " " + ci_text(c.mean_difference.ci)
+                        : std::string("- (unpaired)"),
+               std::string(c.test == "gehan" ? "Gehan "
+                           : c.paired        ? "signed-rank "
+                                             : "U ") +
+                   pval(c.p_value),
+               pval(c.p_holm),
+               // Power figures are about means: a rank-only comparison has none.
+               c.rank_only ? std::string("--") : num(c.mdd)});
       nlohmann::json j;
       sentences[&c] = comparison_sentence(*fc.figure, c, j);
       pairs.push_back(j);
       sentence_json[&c] = std::move(j);
     }
-  if (tests.empty())
+  const std::vector<std::string> test_header = {"figure",
+                                                "factor",
+                                                "A vs B",
+                                                "held equal",
+                                                "P(A better) [95% CI]",
+                                                "IQM A - B [95% CI]",
+                                                "mean paired A - B [95% CI]",
+                                                "p (test)",
+                                                "Holm p",
+                                                "min. detectable diff."};
+  if (tests.empty() && other_tests.empty())
     doc.paragraph("No two configurations differ in exactly one factor: nothing to compare.");
-  else
-    doc.table(
-        {"figure", "factor", "A vs B", "held equal", "P(A better) [95% CI]", "IQM A - B [95% CI]",
-         "mean paired A - B [95% CI]", "p (test)", "Holm p", "min. detectable diff."},
-        tests);
+  if (!tests.empty()) doc.table(test_header, tests);
+  if (!other_tests.empty()) {
+    doc.details_begin("Comparisons on the other figures (" + std::to_string(other_tests.size()) +
+                      ")");
+    doc.table(test_header, other_tests);
+    doc.details_end();
+  }
   doc.paragraph(
       "Only configurations that differ in one factor alone are compared, inside this "
       "experiment. P(A better) is the probability that a run of A beats a run of B (ties count "
@@ -852,6 +892,22 @@ nlohmann::json write_report(const ReportOptions& o) {
     report["experiments"].push_back(ej);
   }
 
+  doc.heading(2, "Glossary");
+  doc.bullets({
+      "**IQM** (interquartile mean): the mean of the middle half of the runs, so one lucky or "
+      "unlucky seed does not move it much.",
+      "**P(A better)**: the chance that a run of A beats a run of B (ties count half); 0.5 means "
+      "no difference, 1 means A always wins.",
+      "**Holm**: a correction for asking many questions at once; a difference counts only if "
+      "its corrected p (Holm p) is below 0.05.",
+      "**Kaplan-Meier**: how long runs take to get somewhere when some never get there in "
+      "their budget; its median is the time by which half the runs got there.",
+      "**Minimum detectable difference**: the smallest difference these seeds would find 4 "
+      "times in 5, at the level the correction applies.",
+      "**not reached / greedy path failed**: the run never got there in its budget, or its "
+      "learned path loops or never reaches the ball; ranked as the worst outcome, never as a "
+      "number.",
+  });
   doc.heading(2, "Runs");
   std::vector<std::string> keys = {"episodes", "converged_episode", "greedy_steps", "wall_seconds",
                                    "decisions_per_second"};
