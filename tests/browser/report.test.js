@@ -54,3 +54,26 @@ test("report.html links a replay of the best and the worst seed of each configur
   }
   await page.close();
 });
+
+test("report.html opens with its bottom line, and no table is wider than the page", async () => {
+  const { page, log } = await B.watchedPage(browser);
+  await page.goto(pathToFileURL(report).href);
+  const first = await page.$eval("h2", (h) => h.textContent);
+  assert.equal(first, "Bottom line");
+  // Every disclosure open, so the widest tables (every figure, every run) are laid out too.
+  await page.$$eval("details", (ds) => ds.forEach((d) => { d.open = true; }));
+  const m = await page.evaluate(() => ({
+    page: document.documentElement.clientWidth,
+    scroll: document.documentElement.scrollWidth,
+    tables: [...document.querySelectorAll("table")].map((t) => {
+      const box = (t.parentElement.classList.contains("scroll") ? t.parentElement : t).getBoundingClientRect();
+      return { right: box.right, width: t.scrollWidth };
+    }),
+  }));
+  assert.ok(m.tables.length > 0, "the report has tables");
+  assert.ok(m.tables.some((t) => t.width > 0), "tables are laid out");
+  assert.ok(m.scroll <= m.page, `the page does not scroll sideways (${m.scroll} > ${m.page})`);
+  for (const t of m.tables) assert.ok(t.right <= m.page + 0.5, `a table ends at ${t.right} > ${m.page}`);
+  assert.deepEqual(log.errors, []);
+  await page.close();
+});
