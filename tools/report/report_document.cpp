@@ -567,14 +567,17 @@ std::string bottom_line_sentence(const ReportExperiment& e, const Goal& g,
            std::to_string(seeds) + " seeds, Holm p " + p_relation(c.p_holm) + ").";
   }
   std::string t = what + "cannot decide at " + std::to_string(seeds) + " seeds";
-  if (c.rank_only && !std::isfinite(c.horizon))
+  if (c.rank_only)
     t += " (reached in " + std::to_string(c.reached_a) + " of " + std::to_string(c.n_a) + " and " +
-         std::to_string(c.reached_b) + " of " + std::to_string(c.n_b) + " runs)";
+         std::to_string(c.reached_b) + " of " + std::to_string(c.n_b) + " runs" +
+         (std::isfinite(c.horizon) ? " within the common horizon of " + num(c.horizon) : "") + ")";
   if (std::isfinite(c.seeds_needed) && std::isfinite(c.difference) && c.seeds_needed > seeds) {
     const double minutes =
         c.seeds_needed * (mean_wall_seconds(e, c.label_a) + mean_wall_seconds(e, c.label_b)) / 60.0;
-    t += "; about " + num(c.seeds_needed) + " seeds (about " + num(std::max(1.0, minutes)) +
-         " minutes of runs here) would detect a difference of " + num(std::fabs(c.difference));
+    t += "; about " + num(c.seeds_needed) + " seeds per configuration (about " +
+         num(std::max(1.0, std::round(minutes))) +
+         " min of runs on this machine) would detect a difference of " +
+         num(std::fabs(c.difference));
   }
   return t + ".";
 }
