@@ -435,6 +435,13 @@ TEST_F(ReportCliAdversarial, NoComparisonOrFamilyHoldsAWallClockFigure) {
         in_family += c["evidence"] != "equal" && !c["no_events"].get<bool>();
       }
     EXPECT_EQ(r["comparisons_in_family"].get<std::size_t>(), in_family) << name;
+    std::size_t sizes = 0;
+    for (const auto& f : r["families"]) {
+      sizes += f["size"].get<std::size_t>();
+      for (const char* clock : {"wall_seconds", "decisions_per_second", "seconds_to_convergence"})
+        EXPECT_NE(f["figure"], clock) << name;
+    }
+    EXPECT_EQ(sizes, in_family) << name;
   }
 }
 

@@ -754,10 +754,10 @@ void experiment_section(Doc& doc, render::Renderer& renderer, const ReportExperi
       "\"time to\" figure is compared at a common horizon, the smaller of the two sides' "
       "budgets on its axis (episodes, or environment steps), with both sides censored there, by "
       "Gehan's censored rank test; when no run of either got there before that horizon there "
-      "is no evidence. Holm's correction runs over every comparison of the report. The minimum "
-      "detectable difference is the difference of means a two-sided test at the level Holm "
-      "applies first (0.05 divided by the number of comparisons) would find with 80% power at "
-      "these seeds.");
+      "is no evidence. Holm's correction runs within each figure's comparisons (one question, "
+      "one family). The minimum detectable difference is the difference of means a two-sided "
+      "test at the level Holm applies first (0.05 divided by the family's size) would find "
+      "with 80% power at these seeds.");
   out["comparisons"] = pairs;
   std::string td0_labels;
   for (const ReportConfig& c : e.configs)
@@ -845,15 +845,27 @@ nlohmann::json write_report(const ReportOptions& o) {
       (warnings.empty() ? "" : ", " + std::to_string(warnings.size()) + " unfinished left out") +
       ").";
   nlohmann::json report = {{"inputs", inputs}, {"warnings", warnings}};
-  // Every comparison of the report first: Holm's correction runs over the whole family.
+  // Every comparison of the report first. Each question -- one figure of one experiment
+  // (fastest convergence per episode, per environment step, the best final figure, and each
+  // other figure on its own) -- is its own Holm family: a question is not made harder to
+  // answer by near-duplicate figures asked beside it, and its power figures are at the level
+  // its own family applies.
   std::vector<std::vector<FigureComparisons>> comparisons;
-  std::vector<report::FactorComparison*> family;
+  std::size_t tested = 0;
+  nlohmann::json families = nlohmann::json::array();
   for (const ReportExperiment& e : experiments) comparisons.push_back(comparisons_of(e));
-  for (auto& per_experiment : comparisons)
-    for (auto& fc : per_experiment)
+  for (std::size_t i = 0; i < experiments.size(); ++i)
+    for (auto& fc : comparisons[i]) {
+      std::vector<report::FactorComparison*> family;
       for (auto& c : fc.list)
         if (!c.constant) family.push_back(&c);
-  report::holm_family(family);
+      report::holm_family(family);
+      tested += family.size();
+      if (!family.empty())
+        families.push_back({{"experiment", experiments[i].id()},
+                            {"figure", fc.figure->name},
+                            {"size", family.size()}});
+    }
   // The bottom line first: one sentence per question and comparison.
   doc.heading(2, "Bottom line");
   if (o.quick)
@@ -884,10 +896,13 @@ nlohmann::json write_report(const ReportOptions& o) {
   report["quick"] = o.quick;
   doc.heading(2, "Inputs");
   doc.paragraph(inputs_text);
-  doc.paragraph("The report makes " + std::to_string(family.size()) +
-                " comparisons (configurations that differ in one factor alone, per figure); "
-                "their p-values are Holm-corrected as one family.");
-  report["comparisons_in_family"] = family.size();
+  doc.paragraph("The report makes " + std::to_string(tested) +
+                " comparisons (configurations that differ in one factor alone, per figure) in " +
+                std::to_string(families.size()) +
+                " families: each figure of each experiment is one question, and its p-values "
+                "are Holm-corrected within it.");
+  report["comparisons_in_family"] = tested;
+  report["families"] = families;
   for (std::size_t i = 0; i < experiments.size(); ++i) {
     nlohmann::json ej = {{"kind", experiments[i].kind}, {"problem", experiments[i].problem}};
     experiment_section(doc, renderer, experiments[i], comparisons[i], o.out / "images", ej,

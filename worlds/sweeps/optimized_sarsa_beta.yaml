@@ -1,17 +1,24 @@
 # Optimized SARSA's sharing weight (the paper's beta) on 402 areas: beta 0 (K = 4 independent
 # SARSA learners, each on its own copy), 0.25, 0.5 and 1 (one shared table: the K tables would
-# stay identical), 10 seeds, 200 episodes. Compare per episode and per environment step:
+# stay identical), 10 seeds, 200 episodes, beside the budget-matched baseline: one SARSA learner
+# on one copy. The greedy evaluation reads actor 0's table; at beta 0 actor 0 is SARSA bit for
+# bit on its own copy while the run is charged all four copies' environment steps, so "beta 0
+# per environment step" measures the 4x charge: compare per environment step against sarsa
+# (decisions_to_convergence), not against beta 0.
 #   pitch sweep worlds/sweeps/optimized_sarsa_beta.yaml --out runs/beta
 #   pitch report runs/beta --out runs/beta-report
 name: optimized_sarsa_beta
 world: ../ball_finding_402.yaml
 set:
   training.episodes: 200
-  learning.algo: optimized-sarsa
   learning.table: sparse
 vary:
-  beta:
-    key: learning.beta
-    values: [0, 0.25, 0.5, 1]
+  learner:
+    values:
+      "sarsa": {learning.algo: sarsa}
+      "beta0": {learning.algo: optimized-sarsa, learning.beta: 0}
+      "beta0.25": {learning.algo: optimized-sarsa, learning.beta: 0.25}
+      "beta0.5": {learning.algo: optimized-sarsa, learning.beta: 0.5}
+      "beta1": {learning.algo: optimized-sarsa, learning.beta: 1}
 seeds: {first: 1, count: 10}
 quick: {seeds: [1, 2, 3], set: {training.episodes: 40}}
