@@ -26,10 +26,19 @@ namespace {
 namespace fs = std::filesystem;
 
 std::string axis_title(const std::string& column) {
-  if (column == "steps") return "decisions to reach the ball (per episode)";
+  if (column == "steps") return "decisions to reach the ball in the episode";
   if (column == "greedy_steps") return "greedy path length (decisions)";
   if (column == "success") return "success (share of seeds)";
   if (column == "episode_duration") return "episode duration (s of play)";
+  if (column == "goal_difference" || column == "goals_home" || column == "goals_away")
+    return column == "goal_difference"
+               ? "goal difference (goals per match, home - away)"
+               : column.substr(0, 5) + " " + column.substr(6) + " (goals per match)";
+  if (column.find("ratio") != std::string::npos || column.find("share") != std::string::npos) {
+    std::string s = column;
+    std::replace(s.begin(), s.end(), '_', ' ');
+    return s + " (share of the match)";
+  }
   std::string s = column;
   std::replace(s.begin(), s.end(), '_', ' ');
   return s;
@@ -136,19 +145,32 @@ void draw_curve(render::Renderer& r, const ReportExperiment& e, const std::strin
   const int window = kind ? std::max(1, kind->curve_window) : 1;
   const bool failures = !std::isnan(kind ? runs::missing_value(kind->kind, column)
                                          : std::numeric_limits<double>::quiet_NaN());
-  plot.title = e.id() + ": " + axis_title(column) +
-               (failures     ? " (median and 95% CI over seeds, a failed path ranked worst)"
-                : window > 1 ? " (" + std::to_string(window) +
-                                   "-episode moving average, mean and 95% CI over seeds)"
-                             : " (mean and 95% bootstrap CI over seeds)");
-  plot.x.title = axis == CurveAxis::kEpisodes         ? "episode"
-                 : axis == CurveAxis::kSimulatedHours ? "training time (hours of simulated play)"
-                                                      : "environment steps spent (all copies)";
+  const std::string against = axis == CurveAxis::kEpisodes         ? ", per episode"
+                              : axis == CurveAxis::kSimulatedHours ? ", per simulated hour"
+                                                                   : ", per environment step spent";
+  plot.title = e.id() + ": " + axis_title(column) + against;
+  // How the curve is made goes under the x axis, where there is room for it.
+  const std::string how =
+      failures     ? "median and 95% CI over seeds, a failed path ranked worst"
+      : window > 1 ? std::to_string(window) + "-episode moving average, mean and 95% CI over seeds"
+                   : "mean and 95% bootstrap CI over seeds";
+  plot.x.title = (axis == CurveAxis::kEpisodes         ? std::string("episode")
+                  : axis == CurveAxis::kSimulatedHours ? std::string("hours of simulated play")
+                                                       : std::string("environment steps spent "
+                                                                     "(all copies)")) +
+                 "; " + how;
   plot.y.title = axis_title(column);
   double lo = std::numeric_limits<double>::infinity(), hi = 0.0;
   for (const CurveBand& b : curve_bands(e, column)) {
     render::Series s;
-    s.label = b.config + " (n=" +
+    // A configuration named by the value of the one factor varied says which factor it is
+    // ("lambda = 0.9", not "0.9").
+    const bool bare = e.factors.size() == 1 && e.configs.size() > 0 &&
+                      std::all_of(e.configs.begin(), e.configs.end(), [&](const auto& c) {
+                        const auto it = c.values.find(e.factors.front());
+                        return it != c.values.end() && it->second == c.label;
+                      });
+    s.label = (bare ? e.factors.front() + " = " : std::string()) + b.config + " (n=" +
               std::to_string(std::find_if(e.configs.begin(), e.configs.end(),
                                           [&](const auto& c) { return c.label == b.config; })
                                  ->runs.size()) +
