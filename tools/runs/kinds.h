@@ -23,7 +23,7 @@ struct FigureSpec {
   double missing = std::numeric_limits<double>::quiet_NaN();
   /// A summary.json boolean that, when false, makes the figure a failure (greedy_steps of a
   /// greedy path that loops: "greedy_success"); "": none. Read by runs::figure_reading.
-  std::string failed_unless;
+  std::string failed_unless{};
   /// A "time to" figure: a run that never got there is censored (placeholder value), so it is
   /// summarised by Kaplan-Meier and compared by rank only.
   bool censored = false;
