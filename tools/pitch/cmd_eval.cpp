@@ -17,7 +17,6 @@
 #include "tools/runs/output_files.h"
 #include "tools/runs/run_files.h"
 #include "tools/runs/run_reader.h"
-#include "tools/stats/stats.h"
 
 namespace pitch::cli {
 namespace {
@@ -93,11 +92,11 @@ void run_eval(const EvalOptions& opt, CliContext& ctx) {
         optimum.push_back(r.optimal_steps);
         reached += r.success;
       }
-      const double median_steps = report::median(steps);
+      const double median_steps = runs::ranked_median(steps);
       result["placements"]["reached"] = reached;
       result["placements"]["median_steps"] =
           std::isfinite(median_steps) ? nlohmann::json(median_steps) : nlohmann::json();
-      result["placements"]["median_optimal_steps"] = report::median(optimum);
+      result["placements"]["median_optimal_steps"] = runs::ranked_median(optimum);
       if (reached < s.runs) result["placements"]["mean_steps"] = nullptr;  // no mean of failures
       const int optimal = static_cast<int>(std::lround(s.optimal_rate * s.runs));
       const std::string median_text =
@@ -107,7 +106,7 @@ void run_eval(const EvalOptions& opt, CliContext& ctx) {
                     "%d random placements: reached the ball in %d of %d, optimal in %d of %d; "
                     "median %s vs optimum median %s (failures ranked worst)\n",
                     s.runs, reached, s.runs, optimal, s.runs, median_text.c_str(),
-                    runs::format_double(report::median(optimum)).c_str());
+                    runs::format_double(runs::ranked_median(optimum)).c_str());
       report += line;
     }
   } else if (run.world.kind == worlds::ExperimentKind::kGridworld) {

@@ -40,6 +40,15 @@ FigureReading time_to(const RunFiles& run, const std::vector<double>& spent) {
 
 }  // namespace
 
+double ranked_median(std::vector<double> values) {
+  if (values.empty()) return kNaN;
+  std::sort(values.begin(), values.end());
+  const std::size_t n = values.size();
+  if (n % 2 == 1) return values[n / 2];
+  const double lo = values[n / 2 - 1], hi = values[n / 2];
+  return lo == hi ? lo : 0.5 * (lo + hi);  // two equal failures stay a failure
+}
+
 double final_mean(std::span<const double> column) {
   if (column.empty()) return kNaN;
   const std::size_t n = std::max<std::size_t>(1, column.size() / 10);

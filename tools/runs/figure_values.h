@@ -9,6 +9,7 @@
 #include <limits>
 #include <span>
 #include <string>
+#include <vector>
 
 #include "tools/runs/kinds.h"
 #include "tools/runs/run_reader.h"
@@ -48,6 +49,10 @@ FigureReading column_reading(worlds::ExperimentKind kind, const std::string& col
 /// outcome (+inf when lower is better, -inf otherwise); censored as +inf (not yet happened);
 /// absent NaN.
 double ranked_value(const FigureReading& r, bool lower_is_better);
+
+/// The median of ranked values (ranked_value: failures as +-inf, so the median is a failure
+/// when half of them or more failed); NaN when empty.
+double ranked_median(std::vector<double> values);
 
 /// The mean of the last 10% of a metrics column (at least one episode); NaN when empty.
 double final_mean(std::span<const double> column);
