@@ -1,6 +1,7 @@
 // `pitch eval RUN [--placements K] [--seed S] [--out DIR] [--quiet]`
 // Loads a run's learned table and follows its greedy policy from the run's start (and from K
 // seeded random placements); reports steps against the optimum and writes eval.json.
+#include <cmath>
 #include <csignal>
 #include <cstdio>
 #include <iostream>
@@ -14,6 +15,7 @@
 #include "tools/pitch/commands.h"
 #include "tools/pitch/signals.h"
 #include "tools/runs/confrontation_eval.h"
+#include "tools/runs/figure_values.h"
 #include "tools/runs/output_files.h"
 #include "tools/runs/run_files.h"
 #include "tools/runs/run_reader.h"
@@ -55,9 +57,15 @@ void run_eval(const EvalOptions& opt, CliContext& ctx) {
     learning::Rng rng(static_cast<std::uint64_t>(opt.seed));
     const agents::GreedyEvaluation start = agents::evaluate_greedy(env, q, rng);
     result["start"] = eval_json(start);
-    std::snprintf(line, sizeof line, "from the start: %d decisions, optimum %d, %s\n", start.steps,
-                  start.optimal_steps,
-                  start.success ? (start.optimal ? "optimal" : "found") : "ball not reached");
+    // A greedy path that does not reach the ball is a failure, not a short path.
+    if (start.success)
+      std::snprintf(line, sizeof line, "from the start: %d decisions, optimum %d, %s\n",
+                    start.steps, start.optimal_steps, start.optimal ? "optimal" : "found");
+    else
+      std::snprintf(line, sizeof line,
+                    "from the start: the greedy path fails (ball not reached, stopped after %d "
+                    "decisions), optimum %d\n",
+                    start.steps, start.optimal_steps);
     report += line;
     if (opt.placements > 0) {
       // SIGINT / SIGTERM end a long evaluation between placements: nothing is written, exit
@@ -84,11 +92,34 @@ void run_eval(const EvalOptions& opt, CliContext& ctx) {
                               {"mean_optimal_steps", s.mean_optimal},
                               {"mean_excess_steps", s.mean_excess},
                               {"each", each}};
+      // A placement whose greedy path loops or never reaches the ball is the worst outcome,
+      // never a short path: the decisions are summarised by their median with failures ranked
+      // last (runs::ranked_value), and "k of n reached" says how many got there.
+      std::vector<double> steps, optimum;
+      int reached = 0;
+      for (const auto& r : runs) {
+        const runs::FigureReading x =
+            r.success ? runs::FigureReading{runs::ValueState::kMeasured, double(r.steps)}
+                      : runs::FigureReading{runs::ValueState::kFailed};
+        steps.push_back(runs::ranked_value(x, true));
+        optimum.push_back(r.optimal_steps);
+        reached += r.success;
+      }
+      const double median_steps = runs::ranked_median(steps);
+      result["placements"]["reached"] = reached;
+      result["placements"]["median_steps"] =
+          std::isfinite(median_steps) ? nlohmann::json(median_steps) : nlohmann::json();
+      result["placements"]["median_optimal_steps"] = runs::ranked_median(optimum);
+      if (reached < s.runs) result["placements"]["mean_steps"] = nullptr;  // no mean of failures
+      const int optimal = static_cast<int>(std::lround(s.optimal_rate * s.runs));
+      const std::string median_text =
+          std::isfinite(median_steps) ? runs::format_double(median_steps) + " decisions"
+                                      : std::string("failed (half or more never reach the ball)");
       std::snprintf(line, sizeof line,
-                    "%d random placements: found %.0f%%, optimal %.0f%%, mean %.1f decisions vs "
-                    "optimum %.1f\n",
-                    s.runs, 100 * s.success_rate, 100 * s.optimal_rate, s.mean_steps,
-                    s.mean_optimal);
+                    "%d random placements: reached the ball in %d of %d, optimal in %d of %d; "
+                    "median %s vs optimum median %s (failures ranked worst)\n",
+                    s.runs, reached, s.runs, optimal, s.runs, median_text.c_str(),
+                    runs::format_double(runs::ranked_median(optimum)).c_str());
       report += line;
     }
   } else if (run.world.kind == worlds::ExperimentKind::kGridworld) {
