@@ -1,6 +1,7 @@
 #include "agents/keepaway.h"
 
 #include <algorithm>
+#include <bit>
 #include <cmath>
 #include <limits>
 #include <numbers>
@@ -23,6 +24,10 @@ constexpr double kInset = 0.15;
 constexpr double kStartInset = 0.2;
 // A get-open point this close to the ball or to another keeper's target is not taken, m.
 constexpr double kOpenSpacing = 0.35;
+// Random start placement: keepers at least this far apart, and this far from the takers'
+// kick-off corner, m.
+constexpr double kRandomSpacing = 0.35;
+constexpr double kRandomFromTakers = 0.6;
 // A pass has left once the ball is this far (centre to centre beyond touching) from the passer.
 constexpr double kPassClear = 0.05;
 
@@ -54,6 +59,15 @@ double segment_distance(sim::Vec2 p, sim::Vec2 a, sim::Vec2 b) {
   return dist(p, a + t * ab);
 }
 
+std::uint64_t mix(std::uint64_t h, std::uint64_t v) {
+  std::uint64_t x = h ^ (v + 0x9E3779B97F4A7C15ULL + (h << 6) + (h >> 2));
+  return learning::splitmix64(x);
+}
+
+std::uint64_t mix(std::uint64_t h, double v) {
+  return mix(h, std::bit_cast<std::uint64_t>(v));
+}
+
 sim::WorldDef prepared(sim::WorldDef w, const KeepawayDef& d) {
   require(static_cast<int>(w.teams[0].robots.size()) == d.keepers &&
               static_cast<int>(w.teams[1].robots.size()) == d.takers,
@@ -82,6 +96,9 @@ void validate(const KeepawayDef& d) {
           "sizes, speeds, gaps and times must be positive and finite");
   require(d.start_jitter >= 0 && d.start_jitter < d.region / 4, "start_jitter in [0, region/4)");
   require(d.eval_episodes >= 1, "eval_episodes must be at least 1");
+  require(d.actuator_noise >= 0 && d.actuator_noise < 1 && d.kick_noise >= 0 &&
+              d.kick_noise < std::numbers::pi,
+          "actuator_noise in [0, 1), kick_noise in [0, pi)");
   require(d.tiles.tilings >= 1 && positive(d.tiles.distance) && positive(d.tiles.angle) &&
               d.tiles.table_size >= 1,
           "tiles: tilings, widths and table_size must be positive");
@@ -176,10 +193,16 @@ learning::TileCodingSpec keepaway_tile_coding(const KeepawayDef& d) {
   s.num_variables = keepaway_state_size(n, m);
   s.num_actions = n;
   s.table_size = d.tiles.table_size;
-  const int angles_from = s.num_variables - (n - 1);
-  for (int v = 0; v < s.num_variables; ++v)
-    s.groups.push_back(
-        {{v}, {v >= angles_from ? d.tiles.angle : d.tiles.distance}, d.tiles.tilings, {}});
+  const int state = s.num_variables;
+  const int angles_from = state - (n - 1);
+  if (d.per_keeper) ++s.num_variables;  // the keeper index, after the state
+  for (int v = 0; v < state; ++v) {
+    const double width = v >= angles_from ? d.tiles.angle : d.tiles.distance;
+    if (d.per_keeper)  // offsets t / tilings < 1 of a unit width: the index is its own tile
+      s.groups.push_back({{v, state}, {width, 1.0}, d.tiles.tilings, {}});
+    else
+      s.groups.push_back({{v}, {width}, d.tiles.tilings, {}});
+  }
   return s;
 }
 
@@ -244,6 +267,11 @@ void KeepawayEnv::reset(learning::Rng& rng, std::span<double> state) {
   ball_path_.clear();
   robot_path_.clear();
   passes_.clear();
+  // Noise of its own per episode (drawn only when there is noise: noiseless worlds keep the
+  // draws, and so the results, of before).
+  const bool noisy = def_.actuator_noise > 0 || def_.kick_noise > 0;
+  const std::uint64_t noise_seed = noisy ? rng.next() : 0;
+  noise_ = learning::Rng(noise_seed);
   const auto jitter = [&] {
     const double j = def_.start_jitter;
     return sim::Vec2{rng.uniform(-j, j), rng.uniform(-j, j)};
@@ -255,6 +283,12 @@ void KeepawayEnv::reset(learning::Rng& rng, std::span<double> state) {
     const sim::Pose pose{p.x, p.y, start.heading};
     if (r == 0) k0 = pose;
     match_.set_robot_pose(r, pose);
+  }
+  if (def_.start == KeepawayStart::kRandom) {
+    place_randomly(rng);
+    const sim::Vec2 p = match_.state().robots[0].pose.position();
+    const sim::Vec2 to = def_.centre - p;
+    k0 = {p.x, p.y, std::atan2(to.y, to.x)};
   }
   const double back = match_.robot_def(0).size / 2 + match_.def().ball.radius + kPlaceGap;
   match_.set_ball({k0.x + back * std::cos(k0.heading), k0.y + back * std::sin(k0.heading)});
@@ -271,7 +305,40 @@ void KeepawayEnv::reset(learning::Rng& rng, std::span<double> state) {
   holder_ = 0;
   record();
   compute_state();
-  std::copy(state_.begin(), state_.end(), state.begin());
+  std::uint64_t h = mix(0, noise_seed);
+  for (int r = 0; r < match_.robot_count(); ++r) {
+    const sim::Pose& p = match_.state().robots[static_cast<std::size_t>(r)].pose;
+    h = mix(mix(mix(h, p.x), p.y), p.heading);
+  }
+  kickoff_hash_ = mix(mix(h, match_.state().ball.position.x), match_.state().ball.position.y);
+  output_state(state);
+}
+
+void KeepawayEnv::output_state(std::span<double> out) const {
+  std::copy(state_.begin(), state_.end(), out.begin());
+  if (def_.per_keeper) out[state_.size()] = holder_;
+}
+
+void KeepawayEnv::place_randomly(learning::Rng& rng) {
+  // The takers' kick-off corner: the mean of their start poses.
+  sim::Vec2 corner{0.0, 0.0};
+  for (int t = 0; t < def_.takers; ++t)
+    corner = corner + match_.robot_def(def_.keepers + t).start.position();
+  corner = (1.0 / def_.takers) * corner;
+  const double h = def_.region / 2 - kStartInset;
+  std::vector<sim::Vec2> placed;
+  for (int k = 0; k < def_.keepers; ++k) {
+    sim::Vec2 p;
+    for (int attempt = 0;; ++attempt) {
+      p = def_.centre + sim::Vec2{rng.uniform(-h, h), rng.uniform(-h, h)};
+      bool ok = dist(p, corner) >= kRandomFromTakers;
+      for (const sim::Vec2& q : placed) ok = ok && dist(p, q) >= kRandomSpacing;
+      if (ok || attempt >= 1000) break;  // (a region too small for the spacing: take the last)
+    }
+    placed.push_back(p);
+    const sim::Vec2 to = def_.centre - p;
+    match_.set_robot_pose(k, {p.x, p.y, std::atan2(to.y, to.x)});
+  }
 }
 
 void KeepawayEnv::plan_get_open() {
@@ -408,6 +475,12 @@ void KeepawayEnv::step_physics() {
   for (int k = 0; k < def_.keepers; ++k) commands_[static_cast<std::size_t>(k)] = keeper_command(k);
   for (int t = 0; t < def_.takers; ++t)
     commands_[static_cast<std::size_t>(def_.keepers + t)] = taker_command(t);
+  if (def_.actuator_noise > 0)  // every player's wheels, as the study's simulator's actuators
+    for (sim::WheelCommand& c : commands_) {
+      const double a = def_.actuator_noise;
+      c.left *= 1.0 + noise_.uniform(-a, a);
+      c.right *= 1.0 + noise_.uniform(-a, a);
+    }
   match_.step(commands_);
   ++episode_.physics_steps;
   ++total_physics_steps_;
@@ -447,9 +520,15 @@ learning::FeatureStep KeepawayEnv::step(std::uint32_t action, learning::Rng& rng
     a.approach_speed = def_.keeper_speed;
     a.shot_speed = def_.strike_speed;
     a.timeout = 3.0;
-    pass_ = std::make_unique<BallAction>(
-        match_.def(), holder_, BallActionKind::kShot,
-        match_.state().robots[static_cast<std::size_t>(to)].pose.position(), a, match_.state());
+    sim::Vec2 aim = match_.state().robots[static_cast<std::size_t>(to)].pose.position();
+    if (def_.kick_noise > 0) {  // the kick's direction: the aim turned about the ball
+      const double turn = noise_.uniform(-def_.kick_noise, def_.kick_noise);
+      const sim::Vec2 ball = match_.state().ball.position, d = aim - ball;
+      const double c = std::cos(turn), sn = std::sin(turn);
+      aim = ball + sim::Vec2{c * d.x - sn * d.y, sn * d.x + c * d.y};
+    }
+    pass_ = std::make_unique<BallAction>(match_.def(), holder_, BallActionKind::kShot, aim, a,
+                                         match_.state());
     receiver_ = to;
     passer_ = holder_;
   }
@@ -503,7 +582,7 @@ learning::FeatureStep KeepawayEnv::step(std::uint32_t action, learning::Rng& rng
         holder_ = k;
         receiver_ = -1;
         compute_state();
-        std::copy(state_.begin(), state_.end(), next.begin());
+        output_state(next);
         return out;
       }
   }
@@ -592,6 +671,7 @@ KeepawayEvaluation evaluate_keepaway(KeepawayEnv& env, KeepawayPolicy policy,
   std::vector<double> durations;
   for (int i = 0; i < episodes; ++i) {
     play_keepaway_episode(env, policy, learner, seed, i);
+    e.kickoffs = mix(e.kickoffs, env.kickoff_hash());
     const KeepawayEpisode& ep = env.episode();
     durations.push_back(ep.duration);
     e.mean_passes += ep.passes;

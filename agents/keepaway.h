@@ -84,11 +84,15 @@ class KeepawayEnv : public learning::FeatureEnvironment {
   /// sizes or a region outside the field.
   KeepawayEnv(const sim::WorldDef& world, const KeepawayDef& def, int record_every = 0);
 
-  int num_variables() const override { return state_size_; }
+  /// The state variables, then (per_keeper) the index of the keeper deciding.
+  int num_variables() const override { return state_size_ + (def_.per_keeper ? 1 : 0); }
   std::uint32_t num_actions() const override { return static_cast<std::uint32_t>(def_.keepers); }
   /// Every robot at its kick-off pose (RobotDef::start) moved by U[-start_jitter,
-  /// start_jitter) per axis; the ball at the front of keeper 0: the first decision is at the
-  /// first tick.
+  /// start_jitter) per axis (start kRandom: the keepers uniformly in the region instead, at
+  /// least kRandomSpacing apart and from the takers' kick-off corner); the ball at the front of
+  /// keeper 0: the first decision is at the first tick. The episode's noise stream (actuator
+  /// and kick noise) is seeded from one draw of `rng`, so an episode is a function of its
+  /// kick-off draws whatever the policy.
   void reset(learning::Rng& rng, std::span<double> state) override;
   /// One decision of the keeper with the ball, then the physics until the next decision or
   /// the end.
@@ -103,6 +107,10 @@ class KeepawayEnv : public learning::FeatureEnvironment {
 
   /// The keeper deciding now.
   int holder() const { return holder_; }
+  /// Hash of this episode's kick-off: every pose, the ball and the noise stream's seed.
+  std::uint64_t kickoff_hash() const { return kickoff_hash_; }
+  /// The episode's noise stream (seeded at reset).
+  const learning::Rng& noise() const { return noise_; }
   /// The keeper index of PassBall(k)'s receiver in the current state (k >= 1).
   int teammate(int k) const { return teammates_[static_cast<std::size_t>(k - 1)]; }
   /// The current state variables.
@@ -133,6 +141,8 @@ class KeepawayEnv : public learning::FeatureEnvironment {
   sim::WheelCommand taker_command(int t);
   void record();
   void finish(KeepawayEnd end);
+  void place_randomly(learning::Rng& rng);
+  void output_state(std::span<double> out) const;
 
   KeepawayDef def_;
   sim::Match match_;
@@ -157,6 +167,8 @@ class KeepawayEnv : public learning::FeatureEnvironment {
   std::vector<sim::Vec2> ball_path_;
   std::vector<sim::Pose> robot_path_;
   std::vector<KeepawayPass> passes_;
+  learning::Rng noise_;
+  std::uint64_t kickoff_hash_ = 0;
 };
 
 /// Sizes `world`'s teams to def.keepers home and def.takers away robots (copies of the first
@@ -166,12 +178,16 @@ class KeepawayEnv : public learning::FeatureEnvironment {
 void keepaway_kickoff(sim::WorldDef& world, const KeepawayDef& def);
 
 /// The tile coding of a keepaway state: every state variable tiled alone with def.tiles
-/// (distances with `distance` widths, angles with `angle`), one weight table.
+/// (distances with `distance` widths, angles with `angle`), one weight table. per_keeper: each
+/// variable is tiled together with the deciding keeper's index (width 1: every tile belongs to
+/// one keeper), so each keeper has its own weights in the table.
 learning::TileCodingSpec keepaway_tile_coding(const KeepawayDef& def);
 
 /// Figures of a policy over evaluation kick-offs.
 struct KeepawayEvaluation {
   int episodes = 0;
+  /// Hash of every kick-off's first state (the same for every policy on the same seed).
+  std::uint64_t kickoffs = 0;
   double mean_duration = 0.0;  ///< s
   double sd_duration = 0.0;    ///< s (sample standard deviation)
   double mean_passes = 0.0;

@@ -3,6 +3,8 @@
 // filled from a world file's `experiment:` section (kind: keepaway) by worlds/.
 #pragma once
 
+#include <cstdint>
+
 #include "sim/types.h"
 
 namespace pitch::agents {
@@ -15,6 +17,12 @@ struct KeepawayTiles {
   unsigned table_size = 1u << 15;  ///< weights (hashed)
 
   friend bool operator==(const KeepawayTiles&, const KeepawayTiles&) = default;
+};
+
+/// Where the keepers start an episode.
+enum class KeepawayStart : std::uint8_t {
+  kCorners,  ///< their kick-off poses (RobotDef::start), moved by start_jitter
+  kRandom,   ///< uniformly at random in the region (kept apart and away from the takers)
 };
 
 /// The keepaway task.
@@ -35,6 +43,14 @@ struct KeepawayDef {
   double hand_hold_distance = 0.8;  ///< hand-coded policy: hold while no taker is this close, m
   double start_jitter = 0.05;       ///< kick-off positions drawn +- this per axis, m
   int eval_episodes = 50;           ///< evaluation kick-offs of the learned and benchmark policies
+  KeepawayStart start = KeepawayStart::kCorners;  ///< keepers' start placement
+  double actuator_noise = 0.0;  ///< every wheel command x (1 + U[-this, this)) per tick
+  double kick_noise = 0.0;      ///< a pass's aim turned by U[-this, this) rad about the ball
+  /// One learner per keeper (the study's): each keeper's own weights (the keeper index is
+  /// tiled with every variable); false: one set of weights shared by all keepers.
+  bool per_keeper = false;
+  /// The study's trace rule (learning::LinearSarsaParams::clear_unchosen_traces).
+  bool clear_unchosen_traces = false;
   KeepawayTiles tiles;
 
   friend bool operator==(const KeepawayDef&, const KeepawayDef&) = default;

@@ -70,6 +70,12 @@ double LinearSarsaLambda::update(const double* s, int a, double reward, const do
   }
   coder_.tiles(s, a, tiles_);
   const double delta = reward + discount * next - sum(tiles_);
+  if (params_.clear_unchosen_traces)
+    for (int b = 0; b < num_actions(); ++b) {
+      if (b == a) continue;
+      coder_.tiles(s, b, next_tiles_);  // (s2's tiles are not needed any more)
+      for (std::uint32_t i : next_tiles_) traces_[i] = 0.0;
+    }
   for (std::uint32_t i : tiles_) {
     traces_[i] = 1.0;  // replacing traces
     if (!is_active_[i]) {

@@ -25,6 +25,10 @@ struct LinearSarsaParams {
   /// precision of the project's Q tables, so that unit tiles over a tabular world hold exactly
   /// the float table SARSA would (lambda = 0: bit for bit) and their table file is the weights.
   bool float_weights = false;
+  /// The trace rule of the study's LinearSarsaAgent (Stone, Sutton and Kuhlmann 2005): before
+  /// the chosen action's tiles get trace 1, the traces of the tiles of every other action in
+  /// the same state are cleared (set to 0), so that only the action taken is credited.
+  bool clear_unchosen_traces = false;
 
   friend bool operator==(const LinearSarsaParams&, const LinearSarsaParams&) = default;
 };
@@ -46,6 +50,8 @@ class LinearSarsaLambda {
   const LinearSarsaParams& params() const { return params_; }
   /// Changes the step size (a schedule's value for the episode); validated as alpha.
   void set_alpha(double alpha);
+  /// Turns the study's trace rule (LinearSarsaParams::clear_unchosen_traces) on or off.
+  void set_clear_unchosen_traces(bool on) { params_.clear_unchosen_traces = on; }
   /// Actions.
   int num_actions() const { return coder_.spec().num_actions; }
 
@@ -59,7 +65,8 @@ class LinearSarsaLambda {
   /// One update for the decision (s, a) that earned `reward` over `duration` (the discount is
   /// gamma^duration; 1 for an ordinary step) and was followed by (s2, a2), or ended the episode
   /// (`terminal`: bootstrap 0, traces cut; s2 and a2 are then not read). Returns the TD error.
-  /// delta = r + gamma^d Q(s2, a2) - Q(s, a); e(tiles of s, a) = 1 (replacing);
+  /// delta = r + gamma^d Q(s2, a2) - Q(s, a); with clear_unchosen_traces e(tiles of s, b) = 0
+  /// for every b != a; then e(tiles of s, a) = 1 (replacing);
   /// w += alpha / tiles * delta * e (then rounded to float if float_weights);
   /// e *= gamma^d lambda. Both vector operations run on the
   /// Eigen indexed view of the tiles whose trace is non-zero (the rest of e is 0, so the

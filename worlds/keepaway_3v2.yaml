@@ -5,6 +5,11 @@
 # touches the ball or the ball leaves the region; the return is its duration in seconds.
 # The study's 20 m region and players are scaled to this platform's 7.5 cm robots and golf
 # ball. Every key is documented in docs/keepaway.md and docs/world_format.md.
+# The study's setting: identical keepers and takers (one speed cap), one learner per keeper,
+# its LinearSarsaAgent (alpha 0.125 shared among the active tiles, lambda 0 with the traces of
+# actions not chosen cleared, epsilon 0.01, weights from 0), random start placement, and
+# actuator and kick noise drawn from a seeded stream per episode. The earlier setting (fast
+# keepers, one shared learner, lambda 0.9) is keepaway_3v2_fast.yaml.
 name: keepaway_3v2
 seed: 1
 physics: {dt: 0.0166667, velocity_iterations: 8, position_iterations: 3}
@@ -49,21 +54,26 @@ experiment:
   pass_speed: 1.2             # ball speed a pass's kick gives, m/s
   strike_speed: 0.3           # robot speed while striking the pass, m/s
   hold_time: 0.1              # one HoldBall, s
-  keeper_speed: 0.9           # keepers' speed cap, m/s
-  taker_speed: 0.45           # takers' speed cap, m/s
+  keeper_speed: 0.6           # keepers' speed cap, m/s (the study's players are identical)
+  taker_speed: 0.6            # takers' speed cap, m/s
   control_gap: 0.03           # ball this close to a keeper (and slow): it decides, m
   control_speed: 0.3          # "slow", m/s
   taker_gap: 0.005            # a taker this close to the ball has it: the episode ends, m
   max_time: 60.0              # episodes are cut after this long, s
   hand_hold_distance: 0.8     # hand-coded policy: hold while no taker is this close, m
-  start_jitter: 0.05          # kick-off poses drawn +- this per axis, m
+  start_jitter: 0.05          # takers' kick-off poses drawn +- this per axis, m
+  start_placement: random     # keepers uniformly in the region (apart, away from the takers)
+  actuator_noise: 0.1         # every wheel command x (1 + U[-0.1, 0.1)) per tick
+  kick_noise: 0.05            # a pass's direction turned by U[-0.05, 0.05) rad
+  learners: per_keeper        # each keeper its own weights (the study's); or shared
+  clear_unchosen_traces: true # the study's trace rule
   eval_episodes: 100          # kick-offs of the learned and benchmark evaluations
   tiles: {tilings: 32, distance: 0.24, angle_deg: 10, table_size: 32768}
-learning:
+learning:                     # the study's LinearSarsaAgent
   algo: sarsa-lambda
   alpha: 0.125                # shared among the 13 x 32 active tiles
   gamma: 1.0
-  lambda: 0.9                 # trace decay (replacing traces)
+  lambda: 0.0
   epsilon: 0.01
-  initial_q: 10.0             # optimistic (s): every action is tried before it is judged
-training: {episodes: 6000}   # about 8 simulated hours of play
+  initial_q: 0.0              # weights start at 0
+training: {episodes: 6000}

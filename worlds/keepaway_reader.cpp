@@ -30,6 +30,15 @@ void read_keepaway(MapReader& e, const sim::WorldDef& sim, agents::KeepawayDef& 
       e.number("hand_hold_distance", d.hand_hold_distance, {0.0, 100.0, true, false});
   d.start_jitter = e.number("start_jitter", d.start_jitter, {0.0, 1.0, false, false});
   d.eval_episodes = static_cast<int>(e.integer("eval_episodes", d.eval_episodes, 1, 100'000));
+  const std::string start =
+      e.choice("start_placement", d.start == agents::KeepawayStart::kRandom ? "random" : "corners",
+               {"corners", "random"});
+  d.start = start == "random" ? agents::KeepawayStart::kRandom : agents::KeepawayStart::kCorners;
+  d.actuator_noise = e.number("actuator_noise", d.actuator_noise, {0.0, 0.5, false, false});
+  d.kick_noise = e.number("kick_noise", d.kick_noise, {0.0, 0.5, false, false});
+  d.per_keeper = e.choice("learners", d.per_keeper ? "per_keeper" : "shared",
+                          {"per_keeper", "shared"}) == "per_keeper";
+  d.clear_unchosen_traces = e.boolean("clear_unchosen_traces", d.clear_unchosen_traces);
   MapReader tiles = e.child("tiles");
   d.tiles.tilings = static_cast<int>(tiles.integer("tilings", d.tiles.tilings, 1, 256));
   d.tiles.distance = tiles.number("distance", d.tiles.distance, {0.0, 100.0, true, false});

@@ -2,12 +2,14 @@
 // teammate, a taker touching the ball ending the episode, the benchmark policies, determinism.
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <cmath>
 #include <numbers>
 #include <vector>
 
 #include "agents/keepaway.h"
 #include "learning/rng.h"
+#include "learning/trainer.h"
 
 namespace pitch::agents {
 namespace {
@@ -175,6 +177,147 @@ TEST(Keepaway, FourVersusThreeHasNineteenVariablesAndFourActions) {
   EXPECT_THROW(KeepawayEnv(world(d), d), std::invalid_argument);
   KeepawayDef three;
   EXPECT_THROW(KeepawayEnv(world(three), d), std::invalid_argument);  // 3 + 2 robots for 4 v 3
+}
+
+// The study's setting on the physics: noise, random placement, one learner per keeper.
+KeepawayDef study() {
+  KeepawayDef d;
+  d.keeper_speed = d.taker_speed = 0.6;
+  d.start = KeepawayStart::kRandom;
+  d.actuator_noise = 0.1;
+  d.kick_noise = 0.05;
+  d.per_keeper = true;
+  d.clear_unchosen_traces = true;
+  return d;
+}
+
+/// Every pose and the ball of every tick of `episodes` hand-coded episodes from Rng(seed), as
+/// bytes (doubles).
+std::vector<double> played(const KeepawayDef& d, std::uint64_t seed, int episodes = 3) {
+  KeepawayEnv env(world(d), d, 1);
+  learning::Rng rng(seed);
+  std::vector<double> s(static_cast<std::size_t>(env.num_variables())), out;
+  for (int e = 0; e < episodes; ++e) {
+    env.reset(rng, s);
+    learning::FeatureStep st;
+    do st = env.step(env.benchmark_action(KeepawayPolicy::kHandCoded, rng), rng, s);
+    while (!st.terminal && !st.truncated);
+    for (const sim::Pose& p : env.robot_path()) out.insert(out.end(), {p.x, p.y, p.heading});
+    for (const sim::Vec2& b : env.ball_path()) out.insert(out.end(), {b.x, b.y});
+  }
+  return out;
+}
+
+TEST(KeepawayStudy, NoiseIsSeededSameSeedSameBytesOtherSeedsDiffer) {
+  const KeepawayDef d = study();
+  EXPECT_EQ(played(d, 5), played(d, 5));
+  EXPECT_NE(played(d, 5), played(d, 6));
+  // The noise changes the play: the same kick-off draws without it give other paths.
+  KeepawayDef still = d;
+  still.actuator_noise = 0.0;
+  EXPECT_NE(played(d, 5), played(still, 5));
+  KeepawayDef straight = d;
+  straight.kick_noise = 0.0;
+  EXPECT_NE(played(d, 5), played(straight, 5));
+}
+
+TEST(KeepawayStudy, RandomPlacementPutsTheKeepersApartInsideTheRegion) {
+  const KeepawayDef d = study();
+  KeepawayEnv env(world(d), d);
+  learning::Rng rng(3);
+  std::vector<double> s(static_cast<std::size_t>(env.num_variables()));
+  std::vector<sim::Vec2> first;
+  double moved = 0.0;
+  for (int e = 0; e < 40; ++e) {
+    env.reset(rng, s);
+    EXPECT_EQ(s.back(), 0.0);  // keeper 0 has the ball at kick-off
+    std::vector<sim::Vec2> k;
+    for (int i = 0; i < 3; ++i) k.push_back(env.match().state().robots[i].pose.position());
+    for (int i = 0; i < 3; ++i) {
+      EXPECT_LE(std::abs(k[i].x), d.region / 2 - 0.19);
+      EXPECT_LE(std::abs(k[i].y), d.region / 2 - 0.19);
+      for (int j = 0; j < i; ++j) EXPECT_GE((k[i] - k[j]).norm(), 0.34);
+    }
+    if (e == 0) first = k;
+    moved += (k[1] - first[1]).norm();
+  }
+  EXPECT_GT(moved / 39, 0.2);  // not the same corner every time
+}
+
+TEST(KeepawayStudy, PerKeeperTilesBelongToOneKeeper) {
+  const KeepawayDef d = study();
+  const learning::TileCoder coder(keepaway_tile_coding(d));
+  EXPECT_EQ(coder.spec().num_variables, 14);
+  EXPECT_EQ(coder.tiles_per_point(), 13 * 32);
+  std::vector<double> x(14, 0.5);
+  std::vector<std::uint32_t> t0, t1, again;
+  x[13] = 0;
+  coder.tiles(x.data(), 1, t0);
+  x[13] = 1;
+  coder.tiles(x.data(), 1, t1);
+  // The same state seen by keepers 0 and 1: (almost) no tile in common (hash collisions only).
+  int shared = 0;
+  for (std::uint32_t i : t0) shared += std::count(t1.begin(), t1.end(), i) > 0;
+  EXPECT_LT(shared, 8);
+  // A shared learner's coding ignores who decides.
+  KeepawayDef one = d;
+  one.per_keeper = false;
+  EXPECT_EQ(learning::TileCoder(keepaway_tile_coding(one)).spec().num_variables, 13);
+}
+
+TEST(KeepawayStudy, PerKeeperLearnersEndWithDistinctWeights) {
+  // 40 training episodes through the one Trainer: the same state has other values for each
+  // keeper (each learnt its own), and the values of a shared learner do not depend on it.
+  const auto values = [](bool per_keeper) {
+    KeepawayDef d = study();
+    d.per_keeper = per_keeper;
+    learning::LearnerConfig c;
+    c.algo = learning::Algorithm::SarsaLambda;
+    c.alpha = learning::AlphaSchedule::constant(0.125);
+    c.epsilon = learning::EpsilonSchedule::constant(0.01);
+    c.initial_q = 0.0f;
+    c.lambda = 0.0;
+    const sim::WorldDef w = world(d);
+    learning::Trainer t(
+        c, [w, d] { return std::make_unique<KeepawayEnv>(w, d); }, keepaway_tile_coding(d), 7);
+    t.linear_learner().set_clear_unchosen_traces(true);
+    t.train(40);
+    auto& env = static_cast<KeepawayEnv&>(t.feature_environment());
+    learning::Rng rng(9);
+    std::vector<double> s(static_cast<std::size_t>(env.num_variables()));
+    env.reset(rng, s);
+    std::vector<std::vector<double>> q(3);
+    for (int k = 0; k < 3; ++k) {
+      if (per_keeper) s.back() = k;
+      t.linear_learner().values(s.data(), q[static_cast<std::size_t>(k)]);
+    }
+    return q;
+  };
+  const auto own = values(true);
+  EXPECT_NE(own[0], own[1]);
+  EXPECT_NE(own[0], own[2]);
+  EXPECT_NE(own[1], own[2]);
+  for (const auto& q : own) EXPECT_GT(*std::max_element(q.begin(), q.end()), 0.0);
+  const auto shared = values(false);
+  EXPECT_EQ(shared[0], shared[1]);
+  EXPECT_GT(*std::max_element(shared[0].begin(), shared[0].end()), 0.0);
+}
+
+TEST(KeepawayStudy, EveryPolicyIsEvaluatedOnTheSameKickOffs) {
+  const KeepawayDef d = study();
+  KeepawayEnv env(world(d), d);
+  learning::LinearSarsaLambda learner(keepaway_tile_coding(d), {});
+  const auto learned = evaluate_keepaway(env, KeepawayPolicy::kLearned, &learner, 6, 21);
+  const auto random = evaluate_keepaway(env, KeepawayPolicy::kRandom, nullptr, 6, 21);
+  const auto hold = evaluate_keepaway(env, KeepawayPolicy::kHold, nullptr, 6, 21);
+  const auto hand = evaluate_keepaway(env, KeepawayPolicy::kHandCoded, nullptr, 6, 21);
+  EXPECT_NE(learned.kickoffs, 0u);
+  EXPECT_EQ(random.kickoffs, learned.kickoffs);
+  EXPECT_EQ(hold.kickoffs, learned.kickoffs);
+  EXPECT_EQ(hand.kickoffs, learned.kickoffs);
+  EXPECT_NE(hold.mean_duration, hand.mean_duration);  // the policies played them differently
+  EXPECT_NE(evaluate_keepaway(env, KeepawayPolicy::kHold, nullptr, 6, 22).kickoffs,
+            learned.kickoffs);
 }
 
 }  // namespace

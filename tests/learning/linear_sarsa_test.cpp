@@ -254,6 +254,42 @@ TEST(LinearSarsaLambda, TracesAreCutAtTheEndOfAnEpisode) {
   EXPECT_NEAR(fresh.value(&x, 0), 0.2, 1e-12);
 }
 
+// The study's LinearSarsaAgent update by hand: 2 tilings of unit tiles (dense, so the two
+// actions' tiles are disjoint), alpha 0.5 (0.25 per tile: alpha per tiling), lambda 0.5, Q0 = 0.
+// Decision 1: (x, HoldBall) earns 1 and is followed by (x, Pass): delta 1, each HoldBall tile
+// += 0.25 (Q(x, Hold) = 0.5), its traces decay to 0.5. Decision 2: (x, Pass) earns 2, terminal:
+// delta 2. The study's rule clears the traces of HoldBall (not chosen in x) first, so only the
+// Pass tiles move (+0.5 each: Q(x, Pass) = 1) and Q(x, Hold) stays 0.5; without it HoldBall's
+// half traces take 0.25 x 2 x 0.5 more per tile (Q(x, Hold) = 1).
+TEST(LinearSarsaLambda, TheStudysTraceRuleClearsTheTracesOfActionsNotChosen) {
+  TileCodingSpec spec;
+  spec.num_variables = 1;
+  spec.num_actions = 2;
+  spec.table_size = 64;
+  spec.groups.push_back({{0}, {1.0}, 2, {4}});
+  const double x = 0.25;
+  const auto run = [&](bool clear) {
+    LinearSarsaLambda lin(spec, {.alpha = 0.5, .gamma = 1.0, .lambda = 0.5});
+    lin.set_clear_unchosen_traces(clear);
+    EXPECT_TRUE(lin.coder().dense());
+    EXPECT_DOUBLE_EQ(lin.update(&x, 0, 1.0, &x, 1, false), 1.0);
+    std::vector<std::uint32_t> hold;
+    lin.coder().tiles(&x, 0, hold);
+    for (std::uint32_t i : hold) {
+      EXPECT_DOUBLE_EQ(lin.weights()[i], 0.25);  // alpha / tilings x delta
+      EXPECT_DOUBLE_EQ(lin.traces()[i], 0.5);    // decayed by gamma x lambda
+    }
+    EXPECT_DOUBLE_EQ(lin.update(&x, 1, 2.0, nullptr, 0, true), 2.0);
+    return std::pair{lin.value(&x, 0), lin.value(&x, 1)};
+  };
+  const auto [hold_cleared, pass_cleared] = run(true);
+  EXPECT_DOUBLE_EQ(hold_cleared, 0.5);
+  EXPECT_DOUBLE_EQ(pass_cleared, 1.0);
+  const auto [hold_kept, pass_kept] = run(false);
+  EXPECT_DOUBLE_EQ(hold_kept, 1.0);
+  EXPECT_DOUBLE_EQ(pass_kept, 1.0);
+}
+
 TEST(LinearSarsaLambda, SemiMarkovDurationsDiscountByGammaToTheDuration) {
   LinearSarsaLambda lin(one_variable(1, 64), {.alpha = 1.0, .gamma = 0.5, .lambda = 0.0});
   const double x = 0.5, y = 5.5;

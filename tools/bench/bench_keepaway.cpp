@@ -1,7 +1,7 @@
-// Keepaway 3 v 2 throughput: one decision of the keeper with the ball = the physics until the
-// next decision (fixed keeper and taker policies, HoldBall / PassBall by the kicker), the 13
-// state variables, epsilon-greedy over the tile-coded values and one SARSA(lambda) update of
-// the Eigen weight and trace vectors (the shipped world's settings).
+// Keepaway 3 v 2 throughput, in the earlier and in the study's setting: one decision of the keeper
+// with the ball = the physics until the next decision (fixed keeper and taker policies, HoldBall /
+// PassBall by the kicker), the 13 state variables, epsilon-greedy over the tile-coded values and
+// one SARSA(lambda) update of the Eigen weight and trace vectors.
 #include <benchmark/benchmark.h>
 
 #include <cstdint>
@@ -16,17 +16,16 @@ namespace {
 using pitch::agents::KeepawayDef;
 using pitch::agents::KeepawayEnv;
 
-void BM_KeepawayDecision3v2(benchmark::State& state) {
-  KeepawayDef def;
+void run_decisions(benchmark::State& state, const KeepawayDef& def,
+                   const pitch::learning::LinearSarsaParams& params) {
   pitch::sim::WorldDef world;
   world.ball.restitution = 0.1;
   pitch::agents::keepaway_kickoff(world, def);
   KeepawayEnv env(world, def);
-  pitch::learning::LinearSarsaLambda learner(
-      pitch::agents::keepaway_tile_coding(def),
-      {.alpha = 0.125, .gamma = 1.0, .lambda = 0.9, .initial_value = 10.0});
+  pitch::learning::LinearSarsaLambda learner(pitch::agents::keepaway_tile_coding(def), params);
   pitch::learning::Rng rng(1);
-  std::vector<double> s(13), s2(13), q;
+  const auto n = static_cast<std::size_t>(env.num_variables());
+  std::vector<double> s(n), s2(n), q;
   env.reset(rng, s);
   learner.values(s.data(), q);
   std::uint32_t a = pitch::learning::epsilon_greedy(q.data(), 3, 0.01, rng);
@@ -62,6 +61,27 @@ void BM_KeepawayDecision3v2(benchmark::State& state) {
   state.counters["realtime_factor"] = benchmark::Counter(simulated, benchmark::Counter::kIsRate);
   state.counters["episodes"] = static_cast<double>(episodes);
 }
+
+// The earlier shipped setting (worlds/keepaway_3v2_fast.yaml): fast keepers, one shared
+// learner, lambda 0.9, optimistic values.
+void BM_KeepawayDecision3v2(benchmark::State& state) {
+  run_decisions(state, KeepawayDef{},
+                {.alpha = 0.125, .gamma = 1.0, .lambda = 0.9, .initial_value = 10.0});
+}
 BENCHMARK(BM_KeepawayDecision3v2)->MinTime(2.0);
+
+// The study's setting (worlds/keepaway_3v2.yaml): equal speeds, random placement, actuator
+// and kick noise, one learner per keeper, lambda 0 with the study's trace rule, weights from 0.
+void BM_KeepawayDecision3v2Study(benchmark::State& state) {
+  KeepawayDef def;
+  def.keeper_speed = def.taker_speed = 0.6;
+  def.start = pitch::agents::KeepawayStart::kRandom;
+  def.actuator_noise = 0.1;
+  def.kick_noise = 0.05;
+  def.per_keeper = true;
+  run_decisions(state, def,
+                {.alpha = 0.125, .gamma = 1.0, .lambda = 0.0, .clear_unchosen_traces = true});
+}
+BENCHMARK(BM_KeepawayDecision3v2Study)->MinTime(2.0);
 
 }  // namespace

@@ -5,6 +5,7 @@
 // Checkpoints hold the weights (runs/checkpoint.h) and the simulated play so far.
 #include <bit>
 #include <cmath>
+#include <stdexcept>
 
 #include "agents/keepaway.h"
 #include "learning/seed_streams.h"
@@ -39,9 +40,11 @@ class KeepawayExperiment : public Experiment {
                                                   std::uint64_t seed) const override {
     const sim::WorldDef sim = world_.sim;
     const agents::KeepawayDef def = world_.keepaway;
-    return std::make_unique<learning::Trainer>(
+    auto trainer = std::make_unique<learning::Trainer>(
         config, [sim, def] { return std::make_unique<agents::KeepawayEnv>(sim, def); },
         agents::keepaway_tile_coding(def), seed);
+    trainer->linear_learner().set_clear_unchosen_traces(def.clear_unchosen_traces);
+    return trainer;
   }
 
   std::string table_name(int) const override { return "weights.lweights"; }
@@ -71,10 +74,23 @@ class KeepawayExperiment : public Experiment {
     const std::uint64_t seed = learning::derive_seed(trainer.seed(), learning::kKeepawayEvalStream);
     agents::KeepawayEnv eval(world_.sim, world_.keepaway);
     using P = agents::KeepawayPolicy;
-    r.learned = figures_of(agents::evaluate_keepaway(eval, P::kLearned, &learner, k, seed));
-    r.random = figures_of(agents::evaluate_keepaway(eval, P::kRandom, nullptr, k, seed));
-    r.hold = figures_of(agents::evaluate_keepaway(eval, P::kHold, nullptr, k, seed));
-    r.hand_coded = figures_of(agents::evaluate_keepaway(eval, P::kHandCoded, nullptr, k, seed));
+    const agents::KeepawayEvaluation learned =
+        agents::evaluate_keepaway(eval, P::kLearned, &learner, k, seed);
+    const agents::KeepawayEvaluation random =
+        agents::evaluate_keepaway(eval, P::kRandom, nullptr, k, seed);
+    const agents::KeepawayEvaluation hold =
+        agents::evaluate_keepaway(eval, P::kHold, nullptr, k, seed);
+    const agents::KeepawayEvaluation hand_coded =
+        agents::evaluate_keepaway(eval, P::kHandCoded, nullptr, k, seed);
+    // The ratios are only meaningful on one set of kick-offs.
+    if (random.kickoffs != learned.kickoffs || hold.kickoffs != learned.kickoffs ||
+        hand_coded.kickoffs != learned.kickoffs)
+      throw std::logic_error("keepaway: the policies were evaluated on different kick-offs");
+    r.learned = figures_of(learned);
+    r.random = figures_of(random);
+    r.hold = figures_of(hold);
+    r.hand_coded = figures_of(hand_coded);
+    r.kickoffs = learned.kickoffs;
     result.kind = r;
   }
 

@@ -1,8 +1,10 @@
 #include "tools/runs/results.h"
 
+#include <cmath>
 #include <limits>
 
 #include "tools/runs/errors.h"
+#include "tools/runs/output_files.h"
 
 namespace pitch::runs {
 namespace {
@@ -195,6 +197,15 @@ void put(json& s, const KeepawayResult& r) {
                          {"taker_rate", e.taker_rate},
                          {"out_rate", e.out_rate}};
   }
+  // The study's comparison is the ratio on one platform, from the same kick-offs.
+  s["eval_kickoffs"] = hex64(r.kickoffs);
+  const auto ratio = [&](const char* key, const KeepawayPolicyFigures& b) {
+    const double x = keepaway_ratio(r.learned, b);
+    if (std::isfinite(x)) s[key] = x;
+  };
+  ratio("ratio_learned_hand_coded", r.hand_coded);
+  ratio("ratio_learned_random", r.random);
+  ratio("ratio_learned_hold", r.hold);
 }
 
 GridworldResult gridworld_of(const Fields& f) {
@@ -307,10 +318,23 @@ KeepawayResult keepaway_of(const Fields& f) {
     e.taker_rate = o.number("taker_rate");
     e.out_rate = o.number("out_rate");
   }
+  if (f.has("eval_kickoffs")) {
+    const json& k = f.at("eval_kickoffs");
+    const std::optional<std::uint64_t> h =
+        k.is_string() ? parse_hex64(k.get<std::string>()) : std::nullopt;
+    if (!h) f.fail("eval_kickoffs", "must be 16 hex digits");
+    r.kickoffs = *h;
+  }
   return r;
 }
 
 }  // namespace
+
+double keepaway_ratio(const KeepawayPolicyFigures& learned,
+                      const KeepawayPolicyFigures& benchmark) {
+  return benchmark.mean_duration > 0 ? learned.mean_duration / benchmark.mean_duration
+                                     : std::numeric_limits<double>::quiet_NaN();
+}
 
 worlds::ExperimentKind kind_of(const RunResult& result) {
   switch (result.kind.index()) {

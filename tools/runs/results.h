@@ -138,8 +138,15 @@ struct KeepawayResult {
   std::uint64_t eval_episodes = 0;
   /// On the same kick-offs: greedy learned, random, always hold, hand-coded.
   KeepawayPolicyFigures learned, random, hold, hand_coded;
+  /// Hash of the evaluation kick-offs (agents::KeepawayEvaluation::kickoffs), the same for
+  /// the four policies (summary.json's eval_kickoffs; 0 in files written before it).
+  std::uint64_t kickoffs = 0;
   bool operator==(const KeepawayResult&) const = default;
 };
+
+/// Learned over benchmark mean duration on the same kick-offs (summary.json's
+/// ratio_learned_<benchmark>); NaN when the benchmark's is not positive.
+double keepaway_ratio(const KeepawayPolicyFigures& learned, const KeepawayPolicyFigures& benchmark);
 
 /// The figures of one kind.
 using KindResult = std::variant<GridworldResult, BallFindingResult, ShootResult,
