@@ -329,8 +329,14 @@ void KeepawayEnv::place_randomly(learning::Rng& rng) {
   std::vector<sim::Vec2> placed;
   for (int k = 0; k < def_.keepers; ++k) {
     sim::Vec2 p;
+    const sim::Vec2 start = match_.robot_def(k).start.position();
+    const double spread = def_.region / 4;
     for (int attempt = 0;; ++attempt) {
-      p = def_.centre + sim::Vec2{rng.uniform(-h, h), rng.uniform(-h, h)};
+      // Uniform in the disc of radius region / 4 about the kick-off point, inside the region.
+      const double r = spread * std::sqrt(rng.uniform()),
+                   a = rng.uniform(0.0, 2 * std::numbers::pi);
+      p = start + sim::Vec2{r * std::cos(a), r * std::sin(a)} - def_.centre;
+      p = def_.centre + sim::Vec2{std::clamp(p.x, -h, h), std::clamp(p.y, -h, h)};
       bool ok = dist(p, corner) >= kRandomFromTakers;
       for (const sim::Vec2& q : placed) ok = ok && dist(p, q) >= kRandomSpacing;
       if (ok || attempt >= 1000) break;  // (a region too small for the spacing: take the last)

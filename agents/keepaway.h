@@ -88,10 +88,11 @@ class KeepawayEnv : public learning::FeatureEnvironment {
   int num_variables() const override { return state_size_ + (def_.per_keeper ? 1 : 0); }
   std::uint32_t num_actions() const override { return static_cast<std::uint32_t>(def_.keepers); }
   /// Every robot at its kick-off pose (RobotDef::start) moved by U[-start_jitter,
-  /// start_jitter) per axis (start kRandom: the keepers uniformly in the region instead, at
-  /// least kRandomSpacing apart and from the takers' kick-off corner); the ball at the front of
-  /// keeper 0: the first decision is at the first tick. The episode's noise stream (actuator
-  /// and kick noise) is seeded from one draw of `rng`, so an episode is a function of its
+  /// start_jitter) per axis (start kRandom: the keepers uniformly in the disc of radius
+  /// region / 4 about their kick-off points instead, 0.2 m inside the region's edge, at least
+  /// 0.35 m apart and 0.6 m from the takers' kick-off corner, facing the centre); the ball at the
+  /// front of keeper 0: the first decision is at the first tick. The episode's noise stream
+  /// (actuator and kick noise) is seeded from one draw of `rng`, so an episode is a function of its
   /// kick-off draws whatever the policy.
   void reset(learning::Rng& rng, std::span<double> state) override;
   /// One decision of the keeper with the ball, then the physics until the next decision or

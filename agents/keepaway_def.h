@@ -22,7 +22,7 @@ struct KeepawayTiles {
 /// Where the keepers start an episode.
 enum class KeepawayStart : std::uint8_t {
   kCorners,  ///< their kick-off poses (RobotDef::start), moved by start_jitter
-  kRandom,   ///< uniformly at random in the region (kept apart and away from the takers)
+  kRandom,   ///< uniformly in a disc of radius region / 4 about them (apart, away from the takers)
 };
 
 /// The keepaway task.

@@ -62,7 +62,7 @@ experiment:
   max_time: 60.0              # episodes are cut after this long, s
   hand_hold_distance: 0.8     # hand-coded policy: hold while no taker is this close, m
   start_jitter: 0.05          # takers' kick-off poses drawn +- this per axis, m
-  start_placement: random     # keepers uniformly in the region (apart, away from the takers)
+  start_placement: random     # keepers uniformly within region/4 of their kick-off points
   actuator_noise: 0.1         # every wheel command x (1 + U[-0.1, 0.1)) per tick
   kick_noise: 0.05            # a pass's direction turned by U[-0.05, 0.05) rad
   learners: per_keeper        # each keeper its own weights (the study's); or shared

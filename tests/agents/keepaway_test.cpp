@@ -221,7 +221,7 @@ TEST(KeepawayStudy, NoiseIsSeededSameSeedSameBytesOtherSeedsDiffer) {
   EXPECT_NE(played(d, 5), played(straight, 5));
 }
 
-TEST(KeepawayStudy, RandomPlacementPutsTheKeepersApartInsideTheRegion) {
+TEST(KeepawayStudy, RandomPlacementSpreadsTheKeepersApartInsideTheRegion) {
   const KeepawayDef d = study();
   KeepawayEnv env(world(d), d);
   learning::Rng rng(3);
@@ -238,10 +238,12 @@ TEST(KeepawayStudy, RandomPlacementPutsTheKeepersApartInsideTheRegion) {
       EXPECT_LE(std::abs(k[i].y), d.region / 2 - 0.19);
       for (int j = 0; j < i; ++j) EXPECT_GE((k[i] - k[j]).norm(), 0.34);
     }
+    for (int i = 0; i < 3; ++i)  // within region / 4 of its kick-off point
+      EXPECT_LE((k[i] - env.match().robot_def(i).start.position()).norm(), d.region / 4 + 1e-9);
     if (e == 0) first = k;
     moved += (k[1] - first[1]).norm();
   }
-  EXPECT_GT(moved / 39, 0.2);  // not the same corner every time
+  EXPECT_GT(moved / 39, 0.12);  // far more than the corners' +-5 cm jitter
 }
 
 TEST(KeepawayStudy, PerKeeperTilesBelongToOneKeeper) {

@@ -198,6 +198,12 @@ const std::map<std::string, Row>& rows() {
       {"experiment.max_time", values({"30"})},
       {"experiment.hand_hold_distance", values({"0.5"})},
       {"experiment.start_jitter", values({"0.02"})},
+      {"experiment.start_placement", values({"corners", "random"})},
+      {"experiment.actuator_noise", values({"0.05", "0.1"})},
+      {"experiment.kick_noise", values({"0.1", "0.05"})},
+      {"experiment.learners", values({"shared", "per_keeper"})},
+      // The study's trace rule only matters where traces outlive a decision (lambda > 0).
+      {"experiment.clear_unchosen_traces", values({"false", "true"}, {"learning.lambda=0.5"})},
       {"experiment.tiles.tilings", values({"16"})},
       {"experiment.tiles.distance", values({"0.3"})},
       {"experiment.tiles.angle_deg", values({"15"})},

@@ -154,6 +154,10 @@ const std::vector<KindSpec>& experiment_kinds() {
         {.name = "episode_duration_random", .lower_is_better = false, .baseline = true},
         {.name = "episode_duration_hold", .lower_is_better = false, .baseline = true},
         {.name = "episode_duration_hand_coded", .lower_is_better = false, .baseline = true},
+        // Learned over each benchmark on the same kick-offs (the study's comparison).
+        {"ratio_learned_hand_coded", false},
+        {"ratio_learned_random", false},
+        {"ratio_learned_hold", false},
         {"episode_duration", false},
         {"simulated_hours", false},
         {"passes", false},
@@ -162,7 +166,8 @@ const std::vector<KindSpec>& experiment_kinds() {
         {"end_out", true},
         {"end_timeout", false}},
        {"episode_duration", "passes", "steps", "return"},
-       {"episode_duration_learned", "final episode_duration", "episode_duration_random",
+       {"episode_duration_learned", "ratio_learned_hand_coded", "ratio_learned_random",
+        "ratio_learned_hold", "final episode_duration", "episode_duration_random",
         "episode_duration_hold", "episode_duration_hand_coded", "wall_seconds",
         "decisions_per_second", "final return"},
        // Episodes end after a few seconds by chance: the study draws a sliding window.

@@ -1,12 +1,15 @@
-# Keepaway 3 v 2 (Stone, Sutton and Kuhlmann 2005): SARSA(lambda) keepers over tile coding,
-# lambda 0 (the study's) against 0.9, 10 seeds of 6000 episodes (about 8 simulated hours each);
-# every run also evaluates the random, always-hold and hand-coded keepers on its kick-offs.
+# Keepaway 3 v 2 (Stone, Sutton and Kuhlmann 2005) in the study's setting
+# (worlds/keepaway_3v2.yaml: equal speeds, lambda 0 with the study's trace rule, weights from 0,
+# random placement, actuator and kick noise): one learner per keeper (the study's) against one
+# shared by the keepers, 10 seeds of 6000 episodes (about 3.8 simulated hours each, where the
+# training curve has flattened); every run also evaluates the random, always-hold and
+# hand-coded keepers on its kick-offs (summary.json's ratio_learned_<benchmark>).
 # The last sweep of `pitch reproduce` (minutes; its quick variant, seconds).
 name: keepaway_3v2
 world: ../keepaway_3v2.yaml
 vary:
-  lambda:
-    key: learning.lambda
-    values: [0.0, 0.9]
+  learners:
+    key: experiment.learners
+    values: [per_keeper, shared]
 seeds: {first: 1, count: 10}
 quick: {seeds: [1, 2], set: {training.episodes: 300, experiment.eval_episodes: 20}}
