@@ -65,7 +65,7 @@ experiment:
   start_placement: random     # keepers uniformly within region/4 of their kick-off points
   actuator_noise: 0.1         # every wheel command x (1 + U[-0.1, 0.1)) per tick
   kick_noise: 0.05            # a pass's direction turned by U[-0.05, 0.05) rad
-  learners: per_keeper        # each keeper its own weights (the study's); or shared
+  learners: per-keeper        # each keeper its own weights (the study's); or shared
   clear_unchosen_traces: true # the study's trace rule
   eval_episodes: 100          # kick-offs of the learned and benchmark evaluations
   tiles: {tilings: 32, distance: 0.24, angle_deg: 10, table_size: 32768}

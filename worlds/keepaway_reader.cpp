@@ -36,8 +36,8 @@ void read_keepaway(MapReader& e, const sim::WorldDef& sim, agents::KeepawayDef& 
   d.start = start == "random" ? agents::KeepawayStart::kRandom : agents::KeepawayStart::kCorners;
   d.actuator_noise = e.number("actuator_noise", d.actuator_noise, {0.0, 0.5, false, false});
   d.kick_noise = e.number("kick_noise", d.kick_noise, {0.0, 0.5, false, false});
-  d.per_keeper = e.choice("learners", d.per_keeper ? "per_keeper" : "shared",
-                          {"per_keeper", "shared"}) == "per_keeper";
+  d.per_keeper = e.choice("learners", d.per_keeper ? "per-keeper" : "shared",
+                          {"per-keeper", "shared"}) == "per-keeper";
   d.clear_unchosen_traces = e.boolean("clear_unchosen_traces", d.clear_unchosen_traces);
   MapReader tiles = e.child("tiles");
   d.tiles.tilings = static_cast<int>(tiles.integer("tilings", d.tiles.tilings, 1, 256));

@@ -3,14 +3,17 @@
 // policy on the same evaluation kick-offs.
 #include <gtest/gtest.h>
 
+#include <nlohmann/json.hpp>
+
 #include <sstream>
 #include <string>
 #include <vector>
 
 #include "agents/keepaway.h"
 #include "learning/weights_file.h"
-#include "tests/runs/run_test_files.h"
 #include "tests/cli/metrics_csv.h"
+#include "tests/runs/run_test_files.h"
+#include "tools/runs/output_files.h"
 #include "tools/runs/run_reader.h"
 #include "tools/runs/train_job.h"
 #include "worlds/world_loader.h"
@@ -23,10 +26,11 @@ using testing::fresh;
 using testing::kWorlds;
 using testing::slurp;
 
-worlds::World keepaway(int episodes, std::vector<std::string> extra = {}) {
+worlds::World keepaway(int episodes, std::vector<std::string> extra = {},
+                       const std::string& file = "keepaway_3v2.yaml") {
   extra.push_back("training.episodes=" + std::to_string(episodes));
   extra.push_back("experiment.eval_episodes=20");
-  return worlds::load_world(kWorlds + "keepaway_3v2.yaml", extra);
+  return worlds::load_world(kWorlds + file, extra);
 }
 
 /// The values of metrics.csv column `name`.
@@ -62,6 +66,16 @@ TEST(KeepawayTraining, WritesTheRunFilesWithEpisodeSecondsAndSimulatedHours) {
   learning::LinearSarsaLambda learner(agents::keepaway_tile_coding(w.keepaway), {});
   EXPECT_EQ(learning::load_weights(job.out / "weights.lweights", learner), w.content_hash);
   EXPECT_GT(learner.weights().cwiseAbs().sum(), 0.0);
+  // The ratios to the benchmarks, from the same kick-offs (their hash is in summary.json).
+  const nlohmann::json summary = nlohmann::json::parse(slurp(job.out / "summary.json"));
+  EXPECT_NE(k.kickoffs, 0u);
+  EXPECT_EQ(summary.at("eval_kickoffs"), hex64(k.kickoffs));
+  EXPECT_DOUBLE_EQ(summary.at("ratio_learned_hand_coded").get<double>(),
+                   k.learned.mean_duration / k.hand_coded.mean_duration);
+  EXPECT_DOUBLE_EQ(summary.at("ratio_learned_random").get<double>(),
+                   k.learned.mean_duration / k.random.mean_duration);
+  EXPECT_DOUBLE_EQ(summary.at("ratio_learned_hold").get<double>(),
+                   k.learned.mean_duration / k.hold.mean_duration);
 }
 
 TEST(KeepawayTraining, SameSeedIsBitIdenticalAndOtherSeedsDiffer) {
@@ -79,7 +93,8 @@ TEST(KeepawayTraining, SameSeedIsBitIdenticalAndOtherSeedsDiffer) {
 TEST(KeepawayTraining, AShortTrainingKeepsTheBallLongerThanRandomOnTheSameKickOffs) {
   TrainJob job;
   job.out = fresh("keepaway/short");
-  const RunResult r = train_world(keepaway(300), job);
+  // The earlier setting (fast keepers, optimistic values): 300 episodes are enough there.
+  const RunResult r = train_world(keepaway(300, {}, "keepaway_3v2_fast.yaml"), job);
   const auto& k = std::get<KeepawayResult>(r.kind);
   // Measured: 5.0 s learned, 3.7 s random, 2.5 s always hold (4.7 s hand-coded) over these 20
   // kick-offs.

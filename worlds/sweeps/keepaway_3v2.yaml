@@ -10,6 +10,6 @@ world: ../keepaway_3v2.yaml
 vary:
   learners:
     key: experiment.learners
-    values: [per_keeper, shared]
+    values: [per-keeper, shared]
 seeds: {first: 1, count: 10}
 quick: {seeds: [1, 2], set: {training.episodes: 300, experiment.eval_episodes: 20}}
