@@ -76,4 +76,4 @@ learning:                     # the study's LinearSarsaAgent
   lambda: 0.0
   epsilon: 0.01
   initial_q: 0.0              # weights start at 0
-training: {episodes: 6000}
+training: {episodes: 24000}  # 24 simulated hours: the curve is flat from about 18 (30 s of CPU)

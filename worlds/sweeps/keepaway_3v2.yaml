@@ -1,8 +1,9 @@
 # Keepaway 3 v 2 (Stone, Sutton and Kuhlmann 2005) in the study's setting
 # (worlds/keepaway_3v2.yaml: equal speeds, lambda 0 with the study's trace rule, weights from 0,
 # random placement, actuator and kick noise): one learner per keeper (the study's) against one
-# shared by the keepers, 10 seeds of 6000 episodes (about 3.8 simulated hours each, where the
-# training curve has flattened); every run also evaluates the random, always-hold and
+# shared by the keepers, 10 seeds of 6000 episodes (about 5 simulated hours each, a quarter of
+# the world's 24000: the budget of `pitch reproduce`; the curve still rises there); every run
+# also evaluates the random, always-hold and
 # hand-coded keepers on its kick-offs (summary.json's ratio_learned_<benchmark>).
 # The last sweep of `pitch reproduce` (minutes; its quick variant, seconds).
 name: keepaway_3v2
@@ -11,5 +12,6 @@ vary:
   learners:
     key: experiment.learners
     values: [per-keeper, shared]
+set: {training.episodes: 6000}
 seeds: {first: 1, count: 10}
 quick: {seeds: [1, 2], set: {training.episodes: 300, experiment.eval_episodes: 20}}
