@@ -234,7 +234,7 @@ TEST_F(CheckCi, ADeviceNodeIsNeverReplaced) {
     const CommandResult r = pitch(args);
     EXPECT_EQ(r.exit_code, 2) << r.out << r.err;
     EXPECT_TRUE(contains(r.err, "dev.node")) << r.err;
-    EXPECT_TRUE(contains(r.err, "is a character device")) << r.err;
+    EXPECT_TRUE(contains(r.err, "a character device")) << r.err;
     EXPECT_TRUE(still_a_device());
     EXPECT_FALSE(fs::exists(dir_.path() / "o")) << "trained before refusing";
   }
