@@ -7,7 +7,8 @@ wheel speeds in [-1, 1]; the robot and the ball placed at random cell centres ea
 --minutes of wall time, then runs the greedy policy (the Gaussian's mean) on --eval-placements
 held-out random placements (reset seeds no training environment uses) and prints
 `success_rate: X` as its last line: the share of them in which the robot found the ball within
---max-decisions decisions. Needs torch (Debian: python3-torch) and numpy; not gymnasium. The
+--max-decisions decisions. The network sees the observation plus the ball's bearing (features()).
+Needs torch (Debian: python3-torch) and numpy; not gymnasium. The
 learning rate falls linearly to 0 over the budget; with --updates the run repeats exactly for a
 --seed, with the time budget alone the number of updates depends on the machine.
 
@@ -49,6 +50,25 @@ def world_overrides(max_decisions):
             "experiment.max_decisions": max_decisions}
 
 
+#: Where the egocentric observation holds the ball (tools/python/egocentric.h): ahead, left,
+#: distance, each / the field's range.
+BALL_AHEAD, BALL_LEFT, BALL_DISTANCE = 7, 8, 9
+
+
+def features(obs):
+    """The network's input: the egocentric observation plus the ball's bearing as a unit vector
+    (ahead, left) / distance and the distance's square root. The observation scales positions by
+    the whole field's range, so near the ball they are a few hundredths and the mean policy
+    steers on tiny differences; the bearing is scale-free and the square root spreads the near
+    distances. With the observation alone the greedy policy found the ball on 17 of 20 held-out
+    placements after 5 minutes, with these 20 of 20 (docs/python.md)."""
+    obs = torch.as_tensor(obs)
+    ball = obs[..., BALL_AHEAD:BALL_LEFT + 1]
+    dist = obs[..., BALL_DISTANCE:BALL_DISTANCE + 1]
+    bearing = ball / ball.norm(dim=-1, keepdim=True).clamp_min(1e-6)
+    return torch.cat([obs, bearing, dist.clamp_min(0).sqrt()], dim=-1)
+
+
 class Agent(nn.Module):
     def __init__(self, obs_dim, act_dim=2, hidden=64):
         super().__init__()
@@ -78,7 +98,7 @@ def evaluate(agent, args):
         obs, _ = env.reset(seed=10**6 + k)
         while True:
             with torch.no_grad():
-                action = agent.actor(torch.as_tensor(obs)).clamp(-1, 1).numpy()
+                action = agent.actor(features(obs)).clamp(-1, 1).numpy()
             obs, _, terminated, truncated, info = env.step(action)
             if terminated or truncated:
                 found += bool(info["success"])
@@ -92,7 +112,7 @@ def train(args):
     n, T = args.num_envs, args.rollout
     venv = pitch.VectorEnv(args.world, num_envs=n, num_threads=args.threads, seed=args.seed,
                            mode="continuous", overrides=world_overrides(args.max_decisions))
-    obs_dim = venv.single_observation_space.shape[0]
+    obs_dim = venv.single_observation_space.shape[0] + 3  # features()
     agent = Agent(obs_dim)
     opt = torch.optim.Adam(agent.parameters(), lr=args.lr, eps=1e-5)
     gamma, lam, clip, epochs, minibatches = 0.99, 0.95, 0.2, 10, 4
@@ -104,7 +124,7 @@ def train(args):
     next_val_buf = torch.zeros(T, n)
 
     obs, _ = venv.reset(seed=args.seed)
-    obs = torch.as_tensor(obs)
+    obs = features(obs)
     resetting = np.zeros(n, dtype=bool)  # this step only resets the env (NEXT_STEP)
     deadline = time.monotonic() + 60 * args.minutes
     update = episodes = successes = 0
@@ -125,7 +145,7 @@ def train(args):
                 logp = d.log_prob(action).sum(-1)
                 val = agent.value(obs)
             nxt, reward, terminated, truncated, info = venv.step(action.clamp(-1, 1).numpy())
-            nxt = torch.as_tensor(nxt)
+            nxt = features(nxt)
             ended = terminated | truncated
             obs_buf[t], act_buf[t], logp_buf[t], val_buf[t] = obs, action, logp, val
             rew_buf[t] = torch.as_tensor(reward, dtype=torch.float32)
