@@ -1,5 +1,5 @@
 """Conformance with the real Gymnasium (1.3: the user's copy or ../shared/pydeps, conftest.py):
-its own check_env on every registered id with warnings as errors, gymnasium.make and make_vec,
+its own check_env on every registered id (keepaway's included) with warnings as errors, gymnasium.make and make_vec,
 its wrappers, seeding of np_random and the spaces, finite bounds, and pitch.VectorEnv as a
 gymnasium.vector.VectorEnv."""
 
@@ -24,7 +24,9 @@ CONTINUOUS_IDS = [i for i in IDS if i.endswith("Continuous-v0")]
 def test_every_shipped_world_is_registered():
     expected = {f"pitch/{n}-v0" for n in pitch.WORLDS}
     expected |= {f"pitch/{n}Continuous-v0" for n in pitch.envs.CONTINUOUS_WORLDS}
+    expected |= {f"pitch/{n}-v0" for n in pitch.KEEPAWAY_WORLDS}
     assert set(IDS) == expected
+    assert "pitch/Keepaway3v2-v0" in IDS
     assert all(i in gym.registry for i in IDS)
 
 
@@ -59,6 +61,11 @@ def test_network_ready_spaces_by_default(env_id):
     obs_space = env.observation_space
     if isinstance(obs_space, gym.spaces.Discrete):
         assert obs_space.n <= 1_000_000
+    elif isinstance(obs_space, gym.spaces.Box) and isinstance(env.action_space,
+                                                              gym.spaces.Discrete):
+        assert env_id == "pitch/Keepaway3v2-v0"  # keepaway: normalised variables
+        assert obs_space.is_bounded("both")
+        assert np.all(obs_space.low == 0) and np.all(obs_space.high == 1)
     elif isinstance(obs_space, gym.spaces.Box):
         assert obs_space.is_bounded("both")
         assert np.all(obs_space.low == -1) and np.all(obs_space.high == 1)
@@ -105,7 +112,8 @@ def test_world_observations_have_finite_bounds():
     assert high[5] == pytest.approx(2 * 1.5 / 0.065)  # turning in place at full wheel speed
 
 
-@pytest.mark.parametrize("env_id", ["pitch/BallFinding402-v0", "pitch/ShootVsKeeperContinuous-v0"])
+@pytest.mark.parametrize("env_id", ["pitch/BallFinding402-v0", "pitch/ShootVsKeeperContinuous-v0",
+                                    "pitch/Keepaway3v2-v0"])
 def test_seeding(env_id):
     env = gym.make(env_id)
     env.reset(seed=11)
@@ -217,3 +225,24 @@ def test_vector_env_render_and_seeding():
     assert len(frames) == 2 and frames[0].shape == (560, 800, 3) and frames[0].dtype == np.uint8
     venv.close()
     assert venv.closed
+
+
+def test_keepaway_through_gymnasiums_wrappers_and_sync_vector_env():
+    env = RecordEpisodeStatistics(NormalizeObservation(gym.make("pitch/Keepaway3v2-v0")))
+    env.reset(seed=3)
+    env.action_space.seed(3)
+    total = 0.0
+    while True:
+        _, reward, terminated, truncated, info = env.step(env.action_space.sample())
+        total += reward
+        if terminated or truncated:
+            break
+    assert info["episode"]["r"] == pytest.approx(total) and info["episode"]["l"] >= 1
+    venv = gym.make_vec("pitch/Keepaway3v2-v0", num_envs=2, vectorization_mode="sync")
+    obs, _ = venv.reset(seed=5)
+    assert obs.shape == (2, 13) and obs in venv.observation_space
+    solo = gym.make("pitch/Keepaway3v2-v0")
+    assert np.array_equal(obs[1], solo.reset(seed=6)[0])  # env i gets seed + i
+    for _ in range(20):
+        obs, _, _, _, _ = venv.step(venv.action_space.sample())
+        assert obs in venv.observation_space

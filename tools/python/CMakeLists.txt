@@ -20,6 +20,8 @@ pybind11_add_module(pitch_python MODULE NO_EXTRAS
   vector_env.cpp
   multi_env_core.cpp
   parallel_env.cpp
+  keepaway_core.cpp
+  keepaway_env.cpp
   runs.cpp
   tools_api.cpp
   bench_loop.cpp)
@@ -31,7 +33,8 @@ target_include_directories(pitch_python PRIVATE ${CMAKE_SOURCE_DIR})
 target_link_libraries(pitch_python PRIVATE pitch_runs pitch_report pitch_render)
 
 # The package's Python files beside the extension (configure_file: re-copied when they change).
-foreach(f __init__.py spaces.py envs.py parallel.py registration.py tables.py tools.py)
+foreach(f __init__.py spaces.py envs.py parallel.py registration.py tables.py tools.py
+    keepaway.py)
   configure_file(pitch/${f} ${CMAKE_CURRENT_BINARY_DIR}/pitch/${f} COPYONLY)
 endforeach()
 configure_file(pitch/_build_info.py.in ${CMAKE_CURRENT_BINARY_DIR}/pitch/_build_info.py @ONLY)

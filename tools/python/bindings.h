@@ -14,6 +14,8 @@ void bind_single_env(pybind11::module_& m);
 void bind_vector_env(pybind11::module_& m);
 /// _pitch.ParallelCore, team play's agents (parallel_env.cpp).
 void bind_parallel_env(pybind11::module_& m);
+/// _pitch.KeepawayCore, keepaway's keeper with the ball (keepaway_env.cpp).
+void bind_keepaway_env(pybind11::module_& m);
 /// cpp_loop_seconds, the benchmark's C++ reference loop (bench_loop.cpp).
 void bind_bench_loop(pybind11::module_& m);
 /// simulate, sweep and report (tools_api.cpp).

@@ -63,8 +63,8 @@ EnvCore::EnvCore(const worlds::World& world, std::uint64_t seed, const EnvOption
                            " has several agents: use pitch.parallel_env");
   if (world.kind == worlds::ExperimentKind::kKeepaway)
     throw runs::InputError(world.path + ": experiment.kind: " + worlds::kind_name(world.kind) +
-                           " has a real-valued state (tile coding): the Python environment offers "
-                           "tabular worlds only");
+                           ": the keeper with the ball is pitch.KeepawayEnv (or "
+                           "pitch.make(\"Keepaway3v2\"))");
   if (world.kind == worlds::ExperimentKind::kNone)
     throw runs::InputError(world.path +
                            ": experiment.kind: the world has no experiment (no environment)");

@@ -70,6 +70,10 @@ void render_state(const MultiEnvCore& core, render::Renderer& renderer, render::
   renderer.render(match_scene(c->match(), 0, 0), out);
 }
 
+void render_state(const KeepawayCore& core, render::Renderer& renderer, render::Image& out) {
+  renderer.render(match_scene(core.env().match(), 0, 0), out);
+}
+
 void copy_rgb(const render::Image& image, std::uint8_t* rgb) {
   const std::uint8_t* p = image.rgba.data();
   const std::size_t pixels = static_cast<std::size_t>(image.width) * image.height;

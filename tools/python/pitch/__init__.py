@@ -11,7 +11,9 @@ See docs/python.md."""
 
 from . import _pitch
 from ._pitch import ConfigError, Run, load_run, render_run
-from .envs import PARALLEL_WORLDS, WORLDS, AutoresetMode, Env, VectorEnv, make, world_path
+from .envs import (KEEPAWAY_WORLDS, PARALLEL_WORLDS, WORLDS, AutoresetMode, Env, VectorEnv, make,
+                   world_path)
+from .keepaway import KeepawayEnv
 from .parallel import ParallelEnv, parallel_env
 from .registration import register
 from .spaces import Box, Discrete, MultiDiscrete
@@ -30,7 +32,7 @@ def train(world, **kwargs):
         raise TypeError(f"progress: expected a bool or a callable, got {progress!r}")
     return _pitch.train(world_path(world), **kwargs)
 
-__all__ = ["ConfigError", "Run", "load_run", "render_run", "train", "WORLDS", "PARALLEL_WORLDS",
+__all__ = ["ConfigError", "Run", "load_run", "render_run", "train", "WORLDS", "PARALLEL_WORLDS", "KEEPAWAY_WORLDS", "KeepawayEnv",
            "AutoresetMode", "Env",
            "VectorEnv", "make", "world_path", "ParallelEnv", "parallel_env", "Box", "Discrete",
            "MultiDiscrete", "GYMNASIUM_IDS", "simulate", "sweep", "report"]

@@ -46,14 +46,20 @@ PARALLEL_WORLDS = {
     "Confrontation3v3": "worlds/confrontation_3v3.yaml",
 }
 
+#: The shipped keepaway worlds by name (pitch.make("Keepaway3v2"): pitch.KeepawayEnv).
+KEEPAWAY_WORLDS = {
+    "Keepaway3v2": "worlds/keepaway_3v2.yaml",
+}
+
 #: The shipped worlds with a continuous mode (the physics single-agent experiments).
 CONTINUOUS_WORLDS = ("BallFinding402", "BallFinding1602", "ShootVsKeeper")
 
 
 def world_path(world):
-    """A world file path; a name of WORLDS or PARALLEL_WORLDS stands for the shipped file."""
+    """A world file path; a name of WORLDS, PARALLEL_WORLDS or KEEPAWAY_WORLDS stands for the
+    shipped file."""
     if isinstance(world, str):
-        rel = WORLDS.get(world) or PARALLEL_WORLDS.get(world)
+        rel = WORLDS.get(world) or PARALLEL_WORLDS.get(world) or KEEPAWAY_WORLDS.get(world)
         if rel:
             return os.path.join(SOURCE_DIR, rel)
     return os.fspath(world)
@@ -179,7 +185,16 @@ def make(world, seed=None, render_mode=None, overrides=None, mode="discrete", ob
     {"learning.alpha": 0.3} or keywords with double underscores for dots (learning__alpha=0.3).
     mode "discrete" (observation "index", the default, or "coordinates") or "continuous"
     (ball finding and shooting; observation "egocentric", the default, or "world"; wheel speeds
-    in [-1, 1] held for steps_per_action physics steps). See docs/python.md."""
+    in [-1, 1] held for steps_per_action physics steps). A name of KEEPAWAY_WORLDS gives a
+    pitch.KeepawayEnv (observation "normalised" or "raw"; no mode). See docs/python.md."""
+    if isinstance(world, str) and world in KEEPAWAY_WORLDS:
+        if mode != "discrete" or steps_per_action is not None:
+            raise ValueError(f"{world}: keepaway's actions are discrete (no mode or "
+                             "steps_per_action)")
+        from .keepaway import KeepawayEnv
+
+        return KeepawayEnv(world, seed=seed, render_mode=render_mode, overrides=overrides,
+                           observation=observation, **kwargs)
     return Env(world, seed=seed, render_mode=render_mode, overrides=overrides, mode=mode,
                observation=observation, steps_per_action=steps_per_action, **kwargs)
 
