@@ -1,6 +1,6 @@
 """Conformance with the real Gymnasium (1.3: the user's copy or ../shared/pydeps, conftest.py):
-its own check_env on every registered id (keepaway's included) with warnings as errors, gymnasium.make and make_vec,
-its wrappers, seeding of np_random and the spaces, finite bounds, and pitch.VectorEnv as a
+its own check_env on every registered id (keepaway's and team play's included) with warnings as
+errors, gymnasium.make and make_vec, its wrappers, seeding of np_random and the spaces, finite bounds, and pitch.VectorEnv as a
 gymnasium.vector.VectorEnv."""
 
 import inspect
@@ -25,6 +25,7 @@ def test_every_shipped_world_is_registered():
     expected = {f"pitch/{n}-v0" for n in pitch.WORLDS}
     expected |= {f"pitch/{n}Continuous-v0" for n in pitch.envs.CONTINUOUS_WORLDS}
     expected |= {f"pitch/{n}-v0" for n in pitch.KEEPAWAY_WORLDS}
+    expected |= {f"pitch/{n}-v0" for n in pitch.PARALLEL_WORLDS}  # the home team as one agent
     assert set(IDS) == expected
     assert "pitch/Keepaway3v2-v0" in IDS
     assert all(i in gym.registry for i in IDS)

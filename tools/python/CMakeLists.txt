@@ -34,7 +34,7 @@ target_link_libraries(pitch_python PRIVATE pitch_runs pitch_report pitch_render)
 
 # The package's Python files beside the extension (configure_file: re-copied when they change).
 foreach(f __init__.py spaces.py envs.py parallel.py registration.py tables.py tools.py
-    keepaway.py)
+    keepaway.py team.py)
   configure_file(pitch/${f} ${CMAKE_CURRENT_BINARY_DIR}/pitch/${f} COPYONLY)
 endforeach()
 configure_file(pitch/_build_info.py.in ${CMAKE_CURRENT_BINARY_DIR}/pitch/_build_info.py @ONLY)

@@ -14,6 +14,7 @@ from ._pitch import ConfigError, Run, load_run, render_run
 from .envs import (KEEPAWAY_WORLDS, PARALLEL_WORLDS, WORLDS, AutoresetMode, Env, VectorEnv, make,
                    world_path)
 from .keepaway import KeepawayEnv
+from .team import TeamEnv
 from .parallel import ParallelEnv, parallel_env
 from .registration import register
 from .spaces import Box, Discrete, MultiDiscrete
@@ -32,7 +33,7 @@ def train(world, **kwargs):
         raise TypeError(f"progress: expected a bool or a callable, got {progress!r}")
     return _pitch.train(world_path(world), **kwargs)
 
-__all__ = ["ConfigError", "Run", "load_run", "render_run", "train", "WORLDS", "PARALLEL_WORLDS", "KEEPAWAY_WORLDS", "KeepawayEnv",
+__all__ = ["ConfigError", "Run", "load_run", "render_run", "train", "WORLDS", "PARALLEL_WORLDS", "KEEPAWAY_WORLDS", "KeepawayEnv", "TeamEnv",
            "AutoresetMode", "Env",
            "VectorEnv", "make", "world_path", "ParallelEnv", "parallel_env", "Box", "Discrete",
            "MultiDiscrete", "GYMNASIUM_IDS", "simulate", "sweep", "report"]

@@ -3,11 +3,13 @@ importable (nothing otherwise), with network-ready observations by default:
 "pitch/BallFinding1602-v0" (discrete: the state as coordinates, MultiDiscrete, where the kind
 has them, else the index), "pitch/BallFinding1602Continuous-v0" (egocentric Box in [-1, 1],
 wheel speeds in [-1, 1]), "pitch/Keepaway3v2-v0" (the keeper with the ball, pitch.KeepawayEnv:
-normalised state variables in a Box(0, 1), Discrete(keepers)). observation="index" (a keyword of gymnasium.make) gives the flat index
+normalised state variables in a Box(0, 1), Discrete(keepers)), "pitch/Confrontation2v2-v0" (the
+home team as one agent, pitch.TeamEnv: every robot's coordinates and macro-action,
+MultiDiscrete). observation="index" (a keyword of gymnasium.make) gives the flat index
 for tabular learners. Each ball-finding, shooting and gridworld id also has pitch.VectorEnv as its vector entry point
 (gymnasium.make_vec(id, num_envs, vectorization_mode="vector_entry_point"))."""
 
-from .envs import CONTINUOUS_WORLDS, KEEPAWAY_WORLDS, WORLDS, world_path
+from .envs import CONTINUOUS_WORLDS, KEEPAWAY_WORLDS, PARALLEL_WORLDS, WORLDS, world_path
 
 #: The observation each discrete id gives by default (shooting's states have no coordinates).
 _DISCRETE_OBSERVATION = {"ShootVsKeeper": "index"}
@@ -23,6 +25,7 @@ def registered_worlds():
                  {"world": world_path(name), "mode": "continuous", "observation": "egocentric"})
                 for name in CONTINUOUS_WORLDS]
     entries += [(f"pitch/{name}-v0", {"world": world_path(name)}) for name in KEEPAWAY_WORLDS]
+    entries += [(f"pitch/{name}-v0", {"world": world_path(name)}) for name in PARALLEL_WORLDS]
     return entries
 
 
@@ -30,6 +33,8 @@ def _entry_points(env_id):
     """(entry point, vector entry point or None) of a registered id."""
     if any(env_id == f"pitch/{name}-v0" for name in KEEPAWAY_WORLDS):
         return "pitch.keepaway:KeepawayEnv", None
+    if any(env_id == f"pitch/{name}-v0" for name in PARALLEL_WORLDS):
+        return "pitch.team:TeamEnv", None
     return "pitch.envs:Env", "pitch.envs:VectorEnv"
 
 
