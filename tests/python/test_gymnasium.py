@@ -1,7 +1,7 @@
 """Conformance with the real Gymnasium (1.3: the user's copy or ../shared/pydeps, conftest.py):
 its own check_env on every registered id (keepaway's and team play's included) with warnings as
-errors, gymnasium.make and make_vec, its wrappers, seeding of np_random and the spaces, finite bounds, and pitch.VectorEnv as a
-gymnasium.vector.VectorEnv."""
+errors, gymnasium.make and make_vec, its wrappers, seeding of np_random and the spaces, finite
+bounds, and pitch.VectorEnv as a gymnasium.vector.VectorEnv."""
 
 import inspect
 import warnings

@@ -33,7 +33,7 @@ def train(world, **kwargs):
         raise TypeError(f"progress: expected a bool or a callable, got {progress!r}")
     return _pitch.train(world_path(world), **kwargs)
 
-__all__ = ["ConfigError", "Run", "load_run", "render_run", "train", "WORLDS", "PARALLEL_WORLDS", "KEEPAWAY_WORLDS", "KeepawayEnv", "TeamEnv",
-           "AutoresetMode", "Env",
-           "VectorEnv", "make", "world_path", "ParallelEnv", "parallel_env", "Box", "Discrete",
-           "MultiDiscrete", "GYMNASIUM_IDS", "simulate", "sweep", "report"]
+__all__ = ["ConfigError", "Run", "load_run", "render_run", "train", "WORLDS", "PARALLEL_WORLDS",
+           "KEEPAWAY_WORLDS", "AutoresetMode", "Env", "VectorEnv", "KeepawayEnv", "TeamEnv", "make",
+           "world_path", "ParallelEnv", "parallel_env", "Box", "Discrete", "MultiDiscrete",
+           "GYMNASIUM_IDS", "simulate", "sweep", "report"]

@@ -1,13 +1,14 @@
-"""pitch.registration: registers the shipped single-agent worlds with Gymnasium when it is
+"""pitch.registration: registers the shipped worlds with Gymnasium when it is
 importable (nothing otherwise), with network-ready observations by default:
 "pitch/BallFinding1602-v0" (discrete: the state as coordinates, MultiDiscrete, where the kind
 has them, else the index), "pitch/BallFinding1602Continuous-v0" (egocentric Box in [-1, 1],
 wheel speeds in [-1, 1]), "pitch/Keepaway3v2-v0" (the keeper with the ball, pitch.KeepawayEnv:
 normalised state variables in a Box(0, 1), Discrete(keepers)), "pitch/Confrontation2v2-v0" (the
 home team as one agent, pitch.TeamEnv: every robot's coordinates and macro-action,
-MultiDiscrete). observation="index" (a keyword of gymnasium.make) gives the flat index
-for tabular learners. Each ball-finding, shooting and gridworld id also has pitch.VectorEnv as its vector entry point
-(gymnasium.make_vec(id, num_envs, vectorization_mode="vector_entry_point"))."""
+MultiDiscrete). observation="index" (a keyword of gymnasium.make) gives the flat index for
+tabular learners. Each ball-finding, shooting and gridworld id also has pitch.VectorEnv as its
+vector entry point (gymnasium.make_vec(id, num_envs, vectorization_mode="vector_entry_point")).
+"""
 
 from .envs import CONTINUOUS_WORLDS, KEEPAWAY_WORLDS, PARALLEL_WORLDS, WORLDS, world_path
 
