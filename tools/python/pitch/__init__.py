@@ -11,7 +11,10 @@ See docs/python.md."""
 
 from . import _pitch
 from ._pitch import ConfigError, Run, load_run, render_run
-from .envs import PARALLEL_WORLDS, WORLDS, AutoresetMode, Env, VectorEnv, make, world_path
+from .envs import (KEEPAWAY_WORLDS, PARALLEL_WORLDS, WORLDS, AutoresetMode, Env, VectorEnv, make,
+                   world_path)
+from .keepaway import KeepawayEnv
+from .team import TeamEnv
 from .parallel import ParallelEnv, parallel_env
 from .registration import register
 from .spaces import Box, Discrete, MultiDiscrete
@@ -31,6 +34,6 @@ def train(world, **kwargs):
     return _pitch.train(world_path(world), **kwargs)
 
 __all__ = ["ConfigError", "Run", "load_run", "render_run", "train", "WORLDS", "PARALLEL_WORLDS",
-           "AutoresetMode", "Env",
-           "VectorEnv", "make", "world_path", "ParallelEnv", "parallel_env", "Box", "Discrete",
-           "MultiDiscrete", "GYMNASIUM_IDS", "simulate", "sweep", "report"]
+           "KEEPAWAY_WORLDS", "AutoresetMode", "Env", "VectorEnv", "KeepawayEnv", "TeamEnv", "make",
+           "world_path", "ParallelEnv", "parallel_env", "Box", "Discrete", "MultiDiscrete",
+           "GYMNASIUM_IDS", "simulate", "sweep", "report"]
