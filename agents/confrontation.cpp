@@ -110,6 +110,10 @@ ConfrontationEnv::ConfrontationEnv(const sim::WorldDef& world, const Confrontati
   learner_chase_ = make_chase_driver(match_.def(), def.chase);
   if (!def.opponent_learns && n_ > 1) keeper_.emplace(match_.def(), 2 * n_ - 1, 1, def.keeper);
   if (n_ > 1) home_keeper_.emplace(match_.def(), n_ - 1, 0, def.keeper);
+  guards_.resize(2 * static_cast<std::size_t>(n_));
+  if (def.guard)
+    for (int r : learners_)
+      guards_[static_cast<std::size_t>(r)].emplace(match_.def(), r, r < n_ ? 0 : 1, def.keeper);
 }
 
 bool ConfrontationEnv::has_dribbler(int robot) const {
@@ -194,6 +198,8 @@ void ConfrontationEnv::reset(learning::Rng& rng) {
   if (chase_) chase_->reset();
   if (keeper_) keeper_->reset();
   if (home_keeper_) home_keeper_->reset();
+  for (auto& g : guards_)
+    if (g) g->reset();
   episode_ = {};
   recorded_.clear();
   for (int r = 0; r < 2 * n_; ++r) {
@@ -238,6 +244,7 @@ bool ConfrontationEnv::step(const std::vector<std::uint32_t>& actions,
   std::vector<std::optional<BallAction>> shots(static_cast<std::size_t>(robots));
   std::vector<std::optional<GridMove>> moves(static_cast<std::size_t>(robots));
   std::vector<bool> chasing(static_cast<std::size_t>(robots), false);
+  std::vector<bool> guarding(static_cast<std::size_t>(robots), false);
   std::vector<std::optional<WithBallAction>> dribbles(static_cast<std::size_t>(robots));
   for (std::size_t k = 0; k < learners_.size(); ++k) {
     const int r = learners_[k];
@@ -270,6 +277,9 @@ bool ConfrontationEnv::step(const std::vector<std::uint32_t>& actions,
               match_.def(), r, BallActionKind::kDribble,
               b + sim::Vec2{0.0, (a == 3 ? 1.0 : -1.0) * fwd}, def_.actions, s0);
       }
+    } else if (def_.guard && a == static_cast<std::uint32_t>(GridAction::kLeft)) {
+      // The move toward the own goal (left on the learner's, possibly mirrored, grid) guards it.
+      guarding[static_cast<std::size_t>(r)] = true;
     } else {
       // Away learners act on the mirrored grid: up/down and left/right swap.
       GridAction g = static_cast<GridAction>(a);
@@ -336,12 +346,17 @@ bool ConfrontationEnv::step(const std::vector<std::uint32_t>& actions,
       auto& shot = shots[static_cast<std::size_t>(r)];
       auto& move = moves[static_cast<std::size_t>(r)];
       auto& dribble = dribbles[static_cast<std::size_t>(r)];
+      auto& guard = guards_[static_cast<std::size_t>(r)];
+      // A guard's keeper controller sees every step (its reaction delay reads the history).
+      const sim::WheelCommand keep = guard ? guard->command(s) : sim::WheelCommand{};
       if (dribble)
         c = dribble->command(s);  // done: stopped, dribbler spinning (hold)
       else if (shot && !shot->done())
         c = shot->command(s);
       else if (chasing[static_cast<std::size_t>(r)])
         c = learner_cmd_[static_cast<std::size_t>(r)];
+      else if (guarding[static_cast<std::size_t>(r)])
+        c = keep;
       else if (move && !move->done())
         c = move->command(s);
       else

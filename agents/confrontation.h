@@ -60,6 +60,9 @@ struct ConfrontationDef {
   /// What a learner's move into the ball's area does once behind the ball: collect it (stop
   /// touching it, so it gets the ball and its with-ball actions) or push it on toward the goal.
   ChaseStyle chase = ChaseStyle::kCollect;
+  /// Without the ball, action 3 (the move toward the robot's own goal) guards the goal instead:
+  /// the robot runs the scripted keeper's controller (`keeper`) on its own goal line.
+  bool guard = false;
   int max_decisions = 150;       ///< epochs per episode
   bool opponent_learns = false;  ///< head to head: the away team learns too
   /// Head to head: the away team's algorithm.
@@ -190,6 +193,8 @@ class ConfrontationEnv : public learning::MultiAgentEnvironment {
   std::vector<sim::WheelCommand> learner_cmd_;
   std::optional<Goalkeeper> keeper_;
   std::optional<Goalkeeper> home_keeper_;  ///< the scripted home team's keeper
+  /// With def.guard: one keeper controller per learner robot (fed every step, used when guarding).
+  std::vector<std::optional<Goalkeeper>> guards_;
   bool home_scripted_ = false;
   ConfrontationEpisode episode_;
   std::vector<sim::MatchState> recorded_;

@@ -19,6 +19,7 @@ void read_confrontation(MapReader& e, agents::ConfrontationDef& d) {
                      {"collect", "push"}) == "push"
                 ? agents::ChaseStyle::kPush
                 : agents::ChaseStyle::kCollect;
+  d.guard = e.boolean("guard", d.guard);
   d.max_decisions = static_cast<int>(e.integer("max_decisions", d.max_decisions, 1, 1'000'000));
 
   MapReader opponent = e.child("opponent");

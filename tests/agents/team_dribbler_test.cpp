@@ -3,6 +3,7 @@
 // training beats the random-action team on the same kick-offs.
 #include <gtest/gtest.h>
 
+#include <cmath>
 #include <cstdio>
 
 #include "agents/confrontation.h"
@@ -82,6 +83,30 @@ TEST(TeamDribbler, GoingForTheBallPlaysWithTheBall) {
   }
   EXPECT_GT(share, 0.10);
   EXPECT_GT(holding_steps, 100);
+}
+
+TEST(TeamDribbler, GuardTakesTheOwnGoalLine) {
+  // With `guard`, action 3 without the ball runs the keeper's controller on the own goal line;
+  // without it, action 3 is the grid move one area toward the own goal.
+  const sim::WorldDef w = dribbler_world();
+  for (bool guard : {true, false}) {
+    SCOPED_TRACE(guard ? "guard" : "grid move");
+    ConfrontationDef d;
+    d.guard = guard;
+    ConfrontationEnv env(w, d);
+    learning::Rng rng(3);
+    env.reset(rng);
+    std::vector<double> rewards;
+    for (int e = 0; e < 10; ++e) env.step({0, 3}, rewards);  // robot 0 goes for the ball
+    const sim::Pose p = env.match().state().robots[1].pose;  // the home robot farther back
+    const double line = -w.field.length / 2 + d.keeper.line_offset;
+    if (guard) {
+      EXPECT_NEAR(p.x, line, 0.03);  // the keeper drives back when 8 cm off
+      EXPECT_LE(std::abs(p.y), w.field.goal.width / 2);
+    } else {
+      EXPECT_GT(p.x, line + 0.1);
+    }
+  }
 }
 
 TEST(TeamDribbler, AShortTrainingBeatsTheRandomTeam) {

@@ -69,7 +69,7 @@ TEST(KeyEffect, ASampleOfKeysChangesATinyRunOfEveryKind) {
        "confrontation_2v2.yaml",
        {"training.episodes=2", "experiment.eval_episodes=1", "experiment.max_decisions=40"},
        {"experiment.rewards.step=-0.5", "experiment.opponent.skill=0.9", "ball.position=[0.2, 0.1]",
-        "experiment.chase=push", "experiment.rewards.possession=0.5"}},
+        "experiment.chase=push", "experiment.rewards.possession=0.5", "experiment.guard=true"}},
   };
   for (const Sample& s : samples) {
     SCOPED_TRACE(s.label);

@@ -157,6 +157,7 @@ const std::map<std::string, Row>& rows() {
       {"experiment.epoch_time", values({"0.5"})},
       {"experiment.role_hysteresis", values({"0.2"})},
       {"experiment.chase", values({"push", "collect"})},
+      {"experiment.guard", values({"true", "false"})},
       {"experiment.opponent.kind", values({"learning", "scripted"})},
       {"experiment.opponent.algo", values({"q-learning"})},
       {"experiment.opponent.skill", values({"0.7"})},
