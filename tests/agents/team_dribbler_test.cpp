@@ -109,6 +109,39 @@ TEST(TeamDribbler, GuardTakesTheOwnGoalLine) {
   }
 }
 
+TEST(TeamDribbler, ChasingAttackerAndGuardingDefenderBeatChasingAlone) {
+  // The hand policy the guard action makes possible: the attacker goes for the ball (action 0,
+  // and with the ball its action 0, the shot), the defender guards the goal (action 3) unless it
+  // holds the ball. On the same 50 kick-offs it scores more per conceded goal than the chase
+  // baseline (both robots always action 0): the action set has a winning team policy.
+  ConfrontationDef d;
+  d.guard = true;
+  ConfrontationEnv env(dribbler_world(), d);
+  double diff[2] = {0, 0};
+  constexpr int kEpisodes = 50;
+  for (int policy = 0; policy < 2; ++policy) {
+    for (int e = 0; e < kEpisodes; ++e) {
+      learning::Rng rng(1000 + e);  // episode e starts from the same kick-off for both
+      env.reset(rng);
+      std::vector<double> rewards;
+      bool done = false;
+      while (!done) {
+        std::vector<std::uint32_t> a(2, 0);
+        for (int k = 0; k < 2; ++k)
+          if (policy == 1 && env.role(k) == Role::kDefender &&
+              env.match().state().possession.robot != k)
+            a[static_cast<std::size_t>(k)] = 3;
+        done = env.step(a, rewards);
+      }
+      diff[policy] += env.episode().goals[0] - env.episode().goals[1];
+    }
+  }
+  std::printf("goal difference per episode over %d kick-offs: chase %+.3f, chase + guard %+.3f\n",
+              kEpisodes, diff[0] / kEpisodes, diff[1] / kEpisodes);
+  EXPECT_GT(diff[1], diff[0]);
+  EXPECT_GT(diff[1], 0.0);
+}
+
 TEST(TeamDribbler, AShortTrainingBeatsTheRandomTeam) {
   ConfrontationDef d;
   auto t = trainer(d, 1);
