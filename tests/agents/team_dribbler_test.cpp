@@ -3,6 +3,7 @@
 // training beats the random-action team on the same kick-offs.
 #include <gtest/gtest.h>
 
+#include <cmath>
 #include <cstdio>
 
 #include "agents/confrontation.h"
@@ -82,6 +83,63 @@ TEST(TeamDribbler, GoingForTheBallPlaysWithTheBall) {
   }
   EXPECT_GT(share, 0.10);
   EXPECT_GT(holding_steps, 100);
+}
+
+TEST(TeamDribbler, GuardTakesTheOwnGoalLine) {
+  // With `guard`, action 3 without the ball runs the keeper's controller on the own goal line;
+  // without it, action 3 is the grid move one area toward the own goal.
+  const sim::WorldDef w = dribbler_world();
+  for (bool guard : {true, false}) {
+    SCOPED_TRACE(guard ? "guard" : "grid move");
+    ConfrontationDef d;
+    d.guard = guard;
+    ConfrontationEnv env(w, d);
+    learning::Rng rng(3);
+    env.reset(rng);
+    std::vector<double> rewards;
+    for (int e = 0; e < 10; ++e) env.step({0, 3}, rewards);  // robot 0 goes for the ball
+    const sim::Pose p = env.match().state().robots[1].pose;  // the home robot farther back
+    const double line = -w.field.length / 2 + d.keeper.line_offset;
+    if (guard) {
+      EXPECT_NEAR(p.x, line, 0.03);  // the keeper drives back when 8 cm off
+      EXPECT_LE(std::abs(p.y), w.field.goal.width / 2);
+    } else {
+      EXPECT_GT(p.x, line + 0.1);
+    }
+  }
+}
+
+TEST(TeamDribbler, ChasingAttackerAndGuardingDefenderBeatChasingAlone) {
+  // The hand policy the guard action makes possible: the attacker goes for the ball (action 0,
+  // and with the ball its action 0, the shot), the defender guards the goal (action 3) unless it
+  // holds the ball. On the same 50 kick-offs it scores more per conceded goal than the chase
+  // baseline (both robots always action 0): the action set has a winning team policy.
+  ConfrontationDef d;
+  d.guard = true;
+  ConfrontationEnv env(dribbler_world(), d);
+  double diff[2] = {0, 0};
+  constexpr int kEpisodes = 50;
+  for (int policy = 0; policy < 2; ++policy) {
+    for (int e = 0; e < kEpisodes; ++e) {
+      learning::Rng rng(1000 + e);  // episode e starts from the same kick-off for both
+      env.reset(rng);
+      std::vector<double> rewards;
+      bool done = false;
+      while (!done) {
+        std::vector<std::uint32_t> a(2, 0);
+        for (int k = 0; k < 2; ++k)
+          if (policy == 1 && env.role(k) == Role::kDefender &&
+              env.match().state().possession.robot != k)
+            a[static_cast<std::size_t>(k)] = 3;
+        done = env.step(a, rewards);
+      }
+      diff[policy] += env.episode().goals[0] - env.episode().goals[1];
+    }
+  }
+  std::printf("goal difference per episode over %d kick-offs: chase %+.3f, chase + guard %+.3f\n",
+              kEpisodes, diff[0] / kEpisodes, diff[1] / kEpisodes);
+  EXPECT_GT(diff[1], diff[0]);
+  EXPECT_GT(diff[1], 0.0);
 }
 
 TEST(TeamDribbler, AShortTrainingBeatsTheRandomTeam) {
