@@ -241,7 +241,7 @@ def test_keepaway_through_gymnasiums_wrappers_and_sync_vector_env():
     assert info["episode"]["r"] == pytest.approx(total) and info["episode"]["l"] >= 1
     venv = gym.make_vec("pitch/Keepaway3v2-v0", num_envs=2, vectorization_mode="sync")
     obs, _ = venv.reset(seed=5)
-    assert obs.shape == (2, 13) and obs in venv.observation_space
+    assert obs.shape == (2, 14) and obs in venv.observation_space
     solo = gym.make("pitch/Keepaway3v2-v0")
     assert np.array_equal(obs[1], solo.reset(seed=6)[0])  # env i gets seed + i
     for _ in range(20):

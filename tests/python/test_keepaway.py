@@ -29,10 +29,11 @@ def test_make_by_name_gives_the_keeper_with_the_ball():
     env = pitch.make("Keepaway3v2")
     assert isinstance(env, pitch.KeepawayEnv) and env.kind == "keepaway"
     assert env.action_space == pitch.Discrete(3)  # HoldBall, PassBall(1), PassBall(2)
-    assert env.observation_space.shape == (13,)  # the study's 13 variables for 3 v 2
+    # the study's 13 variables for 3 v 2, then the deciding keeper's index (per-keeper learners)
+    assert env.observation_space.shape == (14,) and env.variable_names[-1] == "keeper"
     assert env.observation_space.is_bounded("both")
     assert np.all(env.observation_space.low == 0) and np.all(env.observation_space.high == 1)
-    assert env.variable_names[0] == "dist_K1_C" and env.variable_names[-1] == "min_ang_K3_K1_T"
+    assert env.variable_names[0] == "dist_K1_C" and env.variable_names[-2] == "min_ang_K3_K1_T"
 
 
 def test_same_seed_repeats_and_seeds_differ():
@@ -60,7 +61,7 @@ def test_observations_stay_in_bounds_and_raw_is_si():
     norm = pitch.make("Keepaway3v2")
     raw = pitch.make("Keepaway3v2", observation="raw")
     assert raw.observation == "raw" and raw.observation_space.is_bounded("both")
-    assert raw.observation_space.high[-1] == pytest.approx(math.pi)
+    assert raw.observation_space.high[-2] == pytest.approx(math.pi) and raw.observation_space.high[-1] == 2
     diagonal = 1.6 * math.sqrt(2)  # experiment.region of keepaway_3v2.yaml
     for seed in range(3):
         a, _, _ = play(norm, seed)

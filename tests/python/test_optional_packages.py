@@ -54,7 +54,8 @@ sys.modules["pettingzoo"] = None
 import numpy as np
 import pitch
 assert pitch.GYMNASIUM_IDS == [] and pitch.registration.register() == []
-assert pitch.Env.__mro__[1] is object and pitch.ParallelEnv.__mro__[1] is object
+assert [c.__name__ for c in pitch.Env.__mro__] == ["Env", "_SingleAgentEnv", "object"]
+assert pitch.ParallelEnv.__mro__[1] is object
 assert pitch.Box.__module__ == "pitch.spaces"
 env = pitch.make("BallFinding402", observation="coordinates")
 assert env.observation_space == pitch.MultiDiscrete([402, 402])

@@ -39,9 +39,15 @@ KeepawayCore::KeepawayCore(const worlds::World& world, std::uint64_t seed,
   const sim::FieldDef& f = world_.sim.field;
   const double arena = std::hypot(f.length + 2 * f.goal.depth + 2 * sim::kRobotEscapeMargin,
                                   f.width + 2 * sim::kRobotEscapeMargin);
+  // The study's variables end with the angles; per-keeper learners add the deciding keeper's
+  // index (0 .. keepers - 1) after them.
   const int angles = world_.keepaway.keepers - 1;
+  const bool index = world_.keepaway.per_keeper;
+  const auto vars = static_cast<std::ptrdiff_t>(state_.size()) - (index ? 1 : 0);
   high_.assign(state_.size(), static_cast<float>(arena));
-  std::fill(high_.end() - angles, high_.end(), static_cast<float>(std::numbers::pi));
+  std::fill(high_.begin() + (vars - angles), high_.begin() + vars,
+            static_cast<float>(std::numbers::pi));
+  if (index) high_.back() = static_cast<float>(std::max(1, world_.keepaway.keepers - 1));
 }
 
 void KeepawayCore::reset(std::optional<std::uint64_t> seed, float* out) {
@@ -102,6 +108,7 @@ std::vector<std::string> KeepawayCore::variable_names() const {
   for (int j = 1; j <= m; ++j) names.push_back("dist_K1_" + t(j));
   for (int i = 2; i <= n; ++i) names.push_back("min_dist_" + k(i) + "_T");
   for (int i = 2; i <= n; ++i) names.push_back("min_ang_" + k(i) + "_K1_T");
+  if (world_.keepaway.per_keeper) names.push_back("keeper");  // the deciding keeper's index
   return names;
 }
 

@@ -101,7 +101,40 @@ _CORE_ATTRS = ("num_states", "num_actions", "mode", "observation", "coordinate_s
                "world_name")
 
 
-class Env(_EnvBase):
+class _SingleAgentEnv(_EnvBase):
+    """What pitch's single-agent environments share: rendering and closing through their C++
+    core (`self._core`), a context manager, and without Gymnasium the `np_random` and
+    `unwrapped` a gymnasium.Env would give."""
+
+    def render(self):
+        """The current state as an RGB array (height, width, 3), uint8."""
+        return self._core.render()
+
+    def close(self):
+        """Frees the renderer (may be called again; the environment stays usable)."""
+        self._core.close()
+
+    if _gym is None:
+
+        @property
+        def np_random(self):
+            if self._np_random is None:
+                self._np_random, self._np_random_seed = _rng(None)
+            return self._np_random
+
+        @property
+        def unwrapped(self):
+            return self
+
+    def __enter__(self):
+        return self
+
+    def __exit__(self, *exc):
+        self.close()
+        return False
+
+
+class Env(_SingleAgentEnv):
     """One single-agent environment with Gymnasium's API: reset(*, seed=None, options=None) ->
     (obs, info), step(action) -> (obs, reward, terminated, truncated, info), render() -> RGB
     array, close(). mode="discrete" (default): observation "index" (the state index, tabular
@@ -136,26 +169,6 @@ class Env(_EnvBase):
         """One decision -> (obs, reward, terminated, truncated, info)."""
         return self._core.step(action)
 
-    def render(self):
-        """The current state as an RGB array (height, width, 3), uint8."""
-        return self._core.render()
-
-    def close(self):
-        """Frees the renderer (may be called again; the environment stays usable)."""
-        self._core.close()
-
-    if _gym is None:
-
-        @property
-        def np_random(self):
-            if self._np_random is None:
-                self._np_random, self._np_random_seed = _rng(None)
-            return self._np_random
-
-        @property
-        def unwrapped(self):
-            return self
-
     @property
     def world_seed(self):
         return self._core.world_seed
@@ -167,12 +180,6 @@ class Env(_EnvBase):
     def __repr__(self):
         return f"<pitch.Env {self.world_name} ({self.kind}, {self.mode}, {self.observation})>"
 
-    def __enter__(self):
-        return self
-
-    def __exit__(self, *exc):
-        self.close()
-        return False
 
 
 _forward(Env, _CORE_ATTRS)

@@ -17,10 +17,10 @@ arena's diagonal and pi. benchmark_action(policy) gives the action of the study'
 import numpy as np
 
 from . import _pitch, spaces
-from .envs import _EnvBase, _gym, _rng, world_path
+from .envs import _SingleAgentEnv, _rng, world_path
 
 
-class KeepawayEnv(_EnvBase):
+class KeepawayEnv(_SingleAgentEnv):
     """The keeper with the ball of one keepaway match, with Gymnasium's API (reset, step,
     render, close)."""
 
@@ -58,26 +58,6 @@ class KeepawayEnv(_EnvBase):
         """The action of the study's "random", "hold" or "hand_coded" keeper now."""
         return self._core.benchmark_action(policy)
 
-    def render(self):
-        """The current state as an RGB array (height, width, 3), uint8."""
-        return self._core.render()
-
-    def close(self):
-        """Frees the renderer (may be called again; the environment stays usable)."""
-        self._core.close()
-
-    if _gym is None:
-
-        @property
-        def np_random(self):
-            if self._np_random is None:
-                self._np_random, self._np_random_seed = _rng(None)
-            return self._np_random
-
-        @property
-        def unwrapped(self):
-            return self
-
     @property
     def observation(self):
         return self._core.observation
@@ -105,9 +85,3 @@ class KeepawayEnv(_EnvBase):
     def __repr__(self):
         return f"<pitch.KeepawayEnv {self.world_name} ({self.observation})>"
 
-    def __enter__(self):
-        return self
-
-    def __exit__(self, *exc):
-        self.close()
-        return False

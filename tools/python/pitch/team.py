@@ -15,11 +15,11 @@ has no terminal state: an episode is truncated at experiment.max_decisions. Head
 import numpy as np
 
 from . import spaces
-from .envs import _EnvBase, _gym, _rng
+from .envs import _SingleAgentEnv, _rng
 from .parallel import ParallelEnv
 
 
-class TeamEnv(_EnvBase):
+class TeamEnv(_SingleAgentEnv):
     """The home team of one team-play match as one agent, with Gymnasium's API."""
 
     metadata = {"render_modes": ["rgb_array"], "render_fps": 10}
@@ -81,18 +81,6 @@ class TeamEnv(_EnvBase):
 
     def close(self):
         self._match.close()
-
-    if _gym is None:
-
-        @property
-        def np_random(self):
-            if self._np_random is None:
-                self._np_random, self._np_random_seed = _rng(None)
-            return self._np_random
-
-        @property
-        def unwrapped(self):
-            return self
 
     @property
     def kind(self):
