@@ -7,9 +7,9 @@
 #include <fstream>
 #include <string>
 
-#include "tools/runs/errors.h"
 #include "tools/check/golden_file.h"
 #include "tools/check/path_compare.h"
+#include "tools/runs/errors.h"
 
 namespace pitch::runs {
 namespace {

@@ -28,13 +28,17 @@ TEST(Html, TextAndAttributesHoldNoMarkupCharacter) {
   EXPECT_EQ(html_attribute("a\"b"), "a&quot;b");
   EXPECT_EQ(html_text("x<y & 'z'"), "x&lt;y &amp; &#39;z&#39;");
   EXPECT_EQ(html_text("caf\xc3\xa9"), "caf\xc3\xa9");  // UTF-8 kept as is
-  EXPECT_EQ(html_text(std::string("a\0b", 3)), "a\xef\xbf\xbd" "b");
+  EXPECT_EQ(html_text(std::string("a\0b", 3)),
+            "a\xef\xbf\xbd"
+            "b");
 }
 
 TEST(Html, JsonForScriptCannotCloseItsElementAndReadsBack) {
   const nlohmann::json j = {{"title", kHostile},
                             {"caption", "<!-- x --> </SCRIPT> <script"},
-                            {"ls", "a\xe2\x80\xa8" "b\xe2\x80\xa9"},
+                            {"ls",
+                             "a\xe2\x80\xa8"
+                             "b\xe2\x80\xa9"},
                             {"n", 1.5}};
   const std::string text = json_for_script(j);
   EXPECT_EQ(text.find('<'), std::string::npos) << text;

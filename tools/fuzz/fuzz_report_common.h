@@ -11,8 +11,8 @@
 
 #include "tools/fuzz/fuzz_common.h"
 #include "tools/report/report_data.h"
-#include "tools/stats/stats.h"
 #include "tools/runs/errors.h"
+#include "tools/stats/stats.h"
 #include "worlds/config_error.h"
 
 namespace pitch::fuzz {
