@@ -21,7 +21,8 @@ add_library(pitch_runs STATIC
   simulate.cpp
   sweep_cluster.cpp
   sweep_run.cpp
-  state_visits_file.cpp)
+  state_visits_file.cpp
+  run_eval.cpp)
 add_library(pitch::runs ALIAS pitch_runs)
 target_include_directories(pitch_runs PUBLIC ${CMAKE_SOURCE_DIR})
 target_compile_definitions(pitch_runs PRIVATE PITCH_VERSION="${PROJECT_VERSION}"

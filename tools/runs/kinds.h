@@ -10,6 +10,7 @@
 #include <vector>
 
 #include "tools/runs/experiment.h"
+#include "tools/runs/run_eval.h"
 #include "worlds/world.h"
 
 namespace pitch::runs {
@@ -71,6 +72,9 @@ struct KindSpec {
   int curve_window = 1;
   /// Horizontal reference lines on the curves.
   std::vector<CurveReference> curve_references;
+  /// Evaluates a finished run of the kind (`pitch eval`, tools/runs/run_eval.h); null for a
+  /// kind with nothing to evaluate.
+  EvaluateFn evaluate = nullptr;
 };
 
 /// Every kind, in the order of worlds::ExperimentKind.
