@@ -27,7 +27,8 @@ def test_every_shipped_world_is_registered():
     expected |= {f"pitch/{n}-v0" for n in pitch.KEEPAWAY_WORLDS}
     expected |= {f"pitch/{n}-v0" for n in pitch.PARALLEL_WORLDS}  # the home team as one agent
     assert set(IDS) == expected
-    assert "pitch/Keepaway3v2-v0" in IDS
+    assert {"pitch/Keepaway3v2-v0", "pitch/Keepaway4v3-v0", "pitch/Keepaway5v4-v0",
+            "pitch/Keepaway3v2Fast-v0", "pitch/Confrontation3v3-v0"} <= set(IDS)
     assert all(i in gym.registry for i in IDS)
 
 
@@ -64,7 +65,7 @@ def test_network_ready_spaces_by_default(env_id):
         assert obs_space.n <= 1_000_000
     elif isinstance(obs_space, gym.spaces.Box) and isinstance(env.action_space,
                                                               gym.spaces.Discrete):
-        assert env_id == "pitch/Keepaway3v2-v0"  # keepaway: normalised variables
+        assert env_id.startswith("pitch/Keepaway")  # keepaway: normalised variables
         assert obs_space.is_bounded("both")
         assert np.all(obs_space.low == 0) and np.all(obs_space.high == 1)
     elif isinstance(obs_space, gym.spaces.Box):

@@ -112,9 +112,10 @@ def test_bad_input():
         pitch.make("Keepaway3v2", observation="egocentric")
     with pytest.raises(ValueError, match="discrete"):
         pitch.make("Keepaway3v2", mode="continuous")
-    with pytest.raises(pitch.ConfigError, match="is not keepaway"):
+    with pytest.raises(pitch.ConfigError, match="ball_finding has one agent: use pitch.make"):
         pitch.KeepawayEnv(world("ball_finding_402.yaml"))
-    with pytest.raises(pitch.ConfigError, match="is pitch.KeepawayEnv"):
-        pitch.make(world("keepaway_3v2.yaml"))  # a file path: pitch.Env takes no keepaway
+    with pytest.raises(pitch.ConfigError, match="keepaway has its own environments"):
+        pitch.Env(world("keepaway_3v2.yaml"))  # pitch.Env itself takes no keepaway
+    assert isinstance(pitch.make(world("keepaway_4v3.yaml")), pitch.KeepawayEnv)  # by its kind
     with pytest.raises(pitch.ConfigError, match="experiment.max_tme"):
         pitch.make("Keepaway3v2", experiment__max_tme=3)

@@ -55,7 +55,8 @@ import numpy as np
 import pitch
 assert pitch.GYMNASIUM_IDS == [] and pitch.registration.register() == []
 assert [c.__name__ for c in pitch.Env.__mro__] == ["Env", "_SingleAgentEnv", "object"]
-assert pitch.ParallelEnv.__mro__[1] is object
+assert pitch.ParallelEnv.__mro__[1:] == (pitch.parallel.AgentsBase, object)
+assert pitch.KeepawayParallelEnv.__mro__[1:] == (pitch.parallel.AgentsBase, object)
 assert pitch.Box.__module__ == "pitch.spaces"
 env = pitch.make("BallFinding402", observation="coordinates")
 assert env.observation_space == pitch.MultiDiscrete([402, 402])
@@ -71,6 +72,9 @@ venv.reset(seed=0)
 venv.step(np.zeros(3, dtype=np.int64))
 par = pitch.parallel_env("Confrontation2v2")
 obs, _ = par.reset(seed=0)
+keepers = pitch.parallel_env("Keepaway3v2")
+obs, _ = keepers.reset(seed=0)
+assert obs["keeper_0"] in keepers.observation_space("keeper_0")
 print("ok")
 """
 

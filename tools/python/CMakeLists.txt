@@ -11,6 +11,9 @@ find_package(pybind11 CONFIG REQUIRED)
 pybind11_add_module(pitch_python MODULE NO_EXTRAS
   module.cpp
   world_args.cpp
+  env_table.cpp
+  env_table_api.cpp
+  env_binding.cpp
   env_core.cpp
   egocentric.cpp
   render_state.cpp
@@ -34,7 +37,7 @@ target_link_libraries(pitch_python PRIVATE pitch_runs pitch_report pitch_check p
 
 # The package's Python files beside the extension (configure_file: re-copied when they change).
 foreach(f __init__.py spaces.py envs.py parallel.py registration.py tables.py tools.py
-    keepaway.py team.py)
+    keepaway.py keepaway_parallel.py team.py)
   configure_file(pitch/${f} ${CMAKE_CURRENT_BINARY_DIR}/pitch/${f} COPYONLY)
 endforeach()
 configure_file(pitch/_build_info.py.in ${CMAKE_CURRENT_BINARY_DIR}/pitch/_build_info.py @ONLY)

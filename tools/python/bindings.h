@@ -20,6 +20,8 @@ void bind_keepaway_env(pybind11::module_& m);
 void bind_bench_loop(pybind11::module_& m);
 /// simulate, sweep and report (tools_api.cpp).
 void bind_tools(pybind11::module_& m);
+/// environment_table, experiment_kinds and world_kind (env_table_api.cpp).
+void bind_environment_table(pybind11::module_& m);
 /// train, load_run, render_run and Run (runs.cpp).
 void bind_runs(pybind11::module_& m);
 

@@ -7,8 +7,6 @@
 #include <string>
 
 #include "tools/python/egocentric.h"
-#include "tools/runs/errors.h"
-#include "tools/runs/experiment.h"
 
 namespace pitch::python {
 
@@ -57,28 +55,10 @@ EnvOptions env_options(const std::string& mode, const std::optional<std::string>
 }
 
 EnvCore::EnvCore(const worlds::World& world, std::uint64_t seed, const EnvOptions& options)
-    : world_(world), default_seed_(seed) {
-  if (world.kind == worlds::ExperimentKind::kConfrontation)
-    throw runs::InputError(world.path + ": experiment.kind: " + worlds::kind_name(world.kind) +
-                           " has several agents: use pitch.parallel_env");
-  if (world.kind == worlds::ExperimentKind::kKeepaway)
-    throw runs::InputError(world.path + ": experiment.kind: " + worlds::kind_name(world.kind) +
-                           ": the keeper with the ball is pitch.KeepawayEnv (or "
-                           "pitch.make(\"Keepaway3v2\"))");
-  if (world.kind == worlds::ExperimentKind::kNone)
-    throw runs::InputError(world.path +
-                           ": experiment.kind: the world has no experiment (no environment)");
-  env_ = runs::make_experiment(world_)->factory()();
+    : world_(world), made_(make_single_agent_env(world_)), default_seed_(seed) {
   mode_ = options.mode;
   observation_ = options.observation;
-  if (world.kind == worlds::ExperimentKind::kGridworld) {
-    coordinate_sizes_ = {world.gridworld.rows, world.gridworld.cols};
-  } else if (world.kind == worlds::ExperimentKind::kBallFinding) {
-    const auto areas = static_cast<std::int64_t>(std::llround(std::sqrt(env_->num_states())));
-    if (areas * areas == static_cast<std::int64_t>(env_->num_states()))
-      coordinate_sizes_ = {areas, areas};
-  }
-  if (observation_ == Observation::kCoordinates && coordinate_sizes_.empty())
+  if (observation_ == Observation::kCoordinates && made_.coordinate_sizes.empty())
     throw std::invalid_argument(std::string("observation='coordinates': experiment.kind ") +
                                 worlds::kind_name(world.kind) +
                                 " has no state coordinates (use observation='index')");
@@ -92,7 +72,7 @@ EnvCore::EnvCore(const worlds::World& world, std::uint64_t seed, const EnvOption
           "length)");
     return;
   }
-  wheels_ = dynamic_cast<agents::WheelControl*>(env_.get());
+  wheels_ = made_.wheels;
   if (!wheels_)
     throw std::invalid_argument(std::string("mode='continuous': experiment.kind ") +
                                 worlds::kind_name(world.kind) +
@@ -149,9 +129,10 @@ void EnvCore::observe(float* out) const {
 
 void EnvCore::coordinates(std::uint32_t state, std::int64_t* out) const {
   std::int64_t rest = state;
-  for (std::size_t k = coordinate_sizes_.size(); k-- > 0;) {
-    out[k] = rest % coordinate_sizes_[k];
-    rest /= coordinate_sizes_[k];
+  const auto& sizes = made_.coordinate_sizes;
+  for (std::size_t k = sizes.size(); k-- > 0;) {
+    out[k] = rest % sizes[k];
+    rest /= sizes[k];
   }
 }
 
@@ -173,7 +154,7 @@ std::uint32_t EnvCore::reset(std::optional<std::uint64_t> seed) {
     rng_.seed(seed.value_or(default_seed_));
     seeded_ = true;
   }
-  obs_ = env_->reset(rng_);
+  obs_ = made_.env->reset(rng_);
   needs_reset_ = false;
   episode_steps_ = 0;
   return obs_;
@@ -183,10 +164,10 @@ StepResult EnvCore::step(std::int64_t action) {
   if (mode_ != Mode::kDiscrete)
     throw std::invalid_argument("mode='continuous': the action is two wheel speeds");
   check_running();
-  if (action < 0 || action >= static_cast<std::int64_t>(env_->num_actions()))
+  if (action < 0 || action >= static_cast<std::int64_t>(made_.env->num_actions()))
     throw std::invalid_argument("action " + std::to_string(action) + " outside Discrete(" +
-                                std::to_string(env_->num_actions()) + ")");
-  return finish(env_->step(static_cast<std::uint32_t>(action), rng_));
+                                std::to_string(made_.env->num_actions()) + ")");
+  return finish(made_.env->step(static_cast<std::uint32_t>(action), rng_));
 }
 
 StepResult EnvCore::step_wheels(double left, double right) {
@@ -203,7 +184,7 @@ StepResult EnvCore::step_wheels(double left, double right) {
 
 learning::Metrics EnvCore::episode_metrics() const {
   learning::Metrics m;
-  env_->episode_metrics(m);
+  made_.env->episode_metrics(m);
   return m;
 }
 

@@ -1,5 +1,5 @@
 // pitch Python module, the environment core: one single-agent environment of a loaded world
-// (the experiment kind's own environment, built by its pitch::runs Experiment factory) with
+// (the experiment kind's own environment, made by the environment table, env_table.h) with
 // the Rng it draws from and the Gymnasium episode bookkeeping, in the discrete mode (state
 // index, macro-actions) or the continuous mode (agents::WheelControl: poses and velocities,
 // wheel speeds). No Python here: the single env and the vector env (which steps many of them
@@ -7,7 +7,6 @@
 #pragma once
 
 #include <cstdint>
-#include <memory>
 #include <optional>
 #include <string>
 #include <vector>
@@ -15,6 +14,8 @@
 #include "agents/wheel_control.h"
 #include "learning/environment.h"
 #include "learning/rng.h"
+#include "render/scene.h"
+#include "tools/python/env_table.h"
 #include "worlds/world.h"
 
 namespace pitch::python {
@@ -62,8 +63,8 @@ EnvOptions env_options(const std::string& mode, const std::optional<std::string>
 /// One single-agent environment with its Rng. Not thread-safe; distinct cores are independent.
 class EnvCore {
  public:
-  /// The world's environment (runs::make_experiment(world).factory()); runs::InputError for a
-  /// world whose kind has no single-agent environment, std::invalid_argument for the continuous
+  /// The world's environment (make_single_agent_env); runs::InputError for a world whose kind
+  /// has no single-agent environment, std::invalid_argument for the continuous
   /// mode of a kind without it (the gridworlds) or physics_steps < 0 (or set in the discrete
   /// mode). `seed` seeds the first reset() without a seed of its own.
   EnvCore(const worlds::World& world, std::uint64_t seed, const EnvOptions& options = {});
@@ -99,20 +100,24 @@ class EnvCore {
 
   /// The sizes of the coordinates of a state index (their product is num_states()): ball
   /// finding [agent area, ball area], the gridworlds [row, col]; empty for a kind without them.
-  const std::vector<std::int64_t>& coordinate_sizes() const { return coordinate_sizes_; }
+  const std::vector<std::int64_t>& coordinate_sizes() const { return made_.coordinate_sizes; }
   /// The coordinates of state index `state` (coordinate_sizes().size() values) into out.
   void coordinates(std::uint32_t state, std::int64_t* out) const;
 
   /// Number of observations (states).
-  std::uint32_t num_states() const { return env_->num_states(); }
+  std::uint32_t num_states() const { return made_.env->num_states(); }
   /// Number of actions.
-  std::uint32_t num_actions() const { return env_->num_actions(); }
+  std::uint32_t num_actions() const { return made_.env->num_actions(); }
+  /// Whether a step is long enough to release the GIL for (the physics kinds).
+  bool release_gil() const { return made_.release_gil; }
+  /// The current state, drawn.
+  render::Scene scene() const { return made_.scene(); }
   /// Whether the current episode ended (or none started).
   bool needs_reset() const { return needs_reset_; }
   /// Decisions of the current episode.
   std::uint64_t episode_steps() const { return episode_steps_; }
   /// The environment.
-  const learning::Environment& env() const { return *env_; }
+  const learning::Environment& env() const { return *made_.env; }
   /// The world.
   const worlds::World& world() const { return world_; }
   /// The episode's metrics (learning::Environment::episode_metrics) once it ended.
@@ -124,11 +129,10 @@ class EnvCore {
   StepResult finish(const learning::Step& s);
 
   worlds::World world_;
-  std::unique_ptr<learning::Environment> env_;
+  SingleAgentEnv made_;
   Mode mode_ = Mode::kDiscrete;
   Observation observation_ = Observation::kIndex;
-  std::vector<std::int64_t> coordinate_sizes_;
-  agents::WheelControl* wheels_ = nullptr;  ///< env_ as WheelControl in the continuous mode
+  agents::WheelControl* wheels_ = nullptr;  ///< made_.wheels in the continuous mode
   int physics_steps_ = 0;
   double wheel_bound_ = 0.0;
   learning::Rng rng_;

@@ -7,20 +7,9 @@
 #include <stdexcept>
 
 #include "sim/field.h"
-#include "tools/runs/errors.h"
+#include "tools/python/env_table.h"
 
 namespace pitch::python {
-namespace {
-
-const worlds::World& keepaway_world(const worlds::World& world) {
-  if (world.kind != worlds::ExperimentKind::kKeepaway)
-    throw runs::InputError(world.path + ": experiment.kind: " + worlds::kind_name(world.kind) +
-                           " is not keepaway: use pitch.make or pitch.parallel_env");
-  return world;
-}
-
-}  // namespace
-
 KeepawayObservation keepaway_observation(const std::optional<std::string>& name) {
   const std::string n = name.value_or("normalised");
   if (n == "normalised") return KeepawayObservation::kNormalised;
@@ -30,10 +19,10 @@ KeepawayObservation keepaway_observation(const std::optional<std::string>& name)
 
 KeepawayCore::KeepawayCore(const worlds::World& world, std::uint64_t seed,
                            KeepawayObservation observation)
-    : world_(keepaway_world(world)),
-      env_(world_.sim, world_.keepaway),
+    : world_(world),
+      env_(make_keepaway_env(world_)),
       observation_(observation),
-      state_(static_cast<std::size_t>(env_.num_variables())),
+      state_(static_cast<std::size_t>(env_->num_variables())),
       default_seed_(seed) {
   // Every body stays inside the arena's walls, so no distance exceeds its diagonal.
   const sim::FieldDef& f = world_.sim.field;
@@ -55,17 +44,17 @@ void KeepawayCore::reset(std::optional<std::uint64_t> seed, float* out) {
     rng_.seed(seed.value_or(default_seed_));
     seeded_ = true;
   }
-  env_.reset(rng_, state_);
+  env_->reset(rng_, state_);
   needs_reset_ = false;
   observe(out);
 }
 
 learning::FeatureStep KeepawayCore::step(std::int64_t action, float* out) {
   if (needs_reset_) throw std::logic_error("step() before reset() or after the episode ended");
-  if (action < 0 || action >= static_cast<std::int64_t>(env_.num_actions()))
+  if (action < 0 || action >= static_cast<std::int64_t>(env_->num_actions()))
     throw std::invalid_argument("action " + std::to_string(action) + " outside Discrete(" +
-                                std::to_string(env_.num_actions()) + ")");
-  learning::FeatureStep s = env_.step(static_cast<std::uint32_t>(action), rng_, state_);
+                                std::to_string(env_->num_actions()) + ")");
+  learning::FeatureStep s = env_->step(static_cast<std::uint32_t>(action), rng_, state_);
   if (s.terminal) s.truncated = false;
   if (s.terminal || s.truncated) needs_reset_ = true;
   // KeepawayEnv computes a state only when a keeper has the ball: an ended episode's final
@@ -87,7 +76,7 @@ std::uint32_t KeepawayCore::benchmark_action(const std::string& policy) {
   else
     throw std::invalid_argument("policy '" + policy +
                                 "': expected 'random', 'hold' or 'hand_coded'");
-  return env_.benchmark_action(p, rng_);
+  return env_->benchmark_action(p, rng_);
 }
 
 void KeepawayCore::observation_bounds(float* low, float* high) const {
@@ -114,7 +103,7 @@ std::vector<std::string> KeepawayCore::variable_names() const {
 
 learning::Metrics KeepawayCore::episode_metrics() const {
   learning::Metrics m;
-  env_.episode_metrics(m);
+  env_->episode_metrics(m);
   return m;
 }
 

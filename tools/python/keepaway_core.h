@@ -30,7 +30,8 @@ KeepawayObservation keepaway_observation(const std::optional<std::string>& name)
 /// One keepaway environment with its Rng. Not thread-safe.
 class KeepawayCore {
  public:
-  /// The keepaway environment of `world`; runs::InputError for another kind. `seed` seeds the
+  /// The keepaway environment of `world` (make_keepaway_env); runs::InputError for another
+  /// kind. `seed` seeds the
   /// first reset() without a seed of its own.
   KeepawayCore(const worlds::World& world, std::uint64_t seed, KeepawayObservation observation);
 
@@ -48,9 +49,9 @@ class KeepawayCore {
   std::uint32_t benchmark_action(const std::string& policy);
 
   /// Number of state variables (13 for 3 v 2).
-  int num_variables() const { return env_.num_variables(); }
+  int num_variables() const { return env_->num_variables(); }
   /// Number of actions (the keepers: hold and a pass to each teammate).
-  std::uint32_t num_actions() const { return env_.num_actions(); }
+  std::uint32_t num_actions() const { return env_->num_actions(); }
   /// The observation kind.
   KeepawayObservation observation() const { return observation_; }
   /// The observation's bounds (num_variables() floats each).
@@ -60,7 +61,7 @@ class KeepawayCore {
   /// Whether the current episode ended (or none started).
   bool needs_reset() const { return needs_reset_; }
   /// The environment.
-  const agents::KeepawayEnv& env() const { return env_; }
+  const agents::KeepawayEnv& env() const { return *env_; }
   /// The world.
   const worlds::World& world() const { return world_; }
   /// The episode's metrics (KeepawayEnv::episode_metrics).
@@ -70,7 +71,7 @@ class KeepawayCore {
   void observe(float* out) const;
 
   worlds::World world_;
-  agents::KeepawayEnv env_;
+  std::unique_ptr<agents::KeepawayEnv> env_;
   KeepawayObservation observation_;
   std::vector<double> state_;
   std::vector<float> high_;  ///< the bound of each state variable, SI

@@ -9,8 +9,8 @@
 #include <pybind11/pybind11.h>
 #include <pybind11/stl.h>
 
-#include "render/renderer.h"
 #include "tools/python/bindings.h"
+#include "tools/python/env_binding.h"
 #include "tools/python/keepaway_core.h"
 #include "tools/python/render_state.h"
 #include "tools/python/world_args.h"
@@ -28,8 +28,7 @@ class PyKeepaway {
         core_(world_, seed.value_or(world_.seed), observation) {}
 
   py::tuple reset(std::optional<std::uint64_t> seed, const py::object& options) {
-    if (!options.is_none() && !(py::isinstance<py::dict>(options) && py::len(options) == 0))
-      throw py::value_error("reset(): this environment takes no options");
+    check_no_options(options);
     py::array_t<float> obs(core_.num_variables());
     float* out = obs.mutable_data();
     {
@@ -42,13 +41,7 @@ class PyKeepaway {
   }
 
   py::tuple step(const py::object& action) {
-    std::int64_t a = 0;
-    try {
-      a = action.cast<std::int64_t>();
-    } catch (const py::cast_error&) {
-      throw py::type_error("step(): the action is an int of the Discrete space, got " +
-                           py::repr(action).cast<std::string>());
-    }
+    const std::int64_t a = discrete_action(action);
     py::array_t<float> obs(core_.num_variables());
     float* out = obs.mutable_data();
     learning::FeatureStep s;
@@ -61,10 +54,8 @@ class PyKeepaway {
     info["duration"] = s.duration;
     info["holder"] = core_.env().holder();
     if (s.terminal || s.truncated) {
-      py::dict metrics;
-      for (const auto& [name, value] : core_.episode_metrics()) metrics[py::str(name)] = value;
       info["episode_steps"] = core_.env().episode().decisions;
-      info["metrics"] = metrics;
+      info["metrics"] = metrics_dict(core_.episode_metrics());
     }
     return py::make_tuple(obs, s.reward, s.terminal, s.truncated, info);
   }
@@ -77,17 +68,10 @@ class PyKeepaway {
   }
 
   py::array_t<std::uint8_t> render() {
-    {
-      py::gil_scoped_release release;
-      if (!renderer_) renderer_ = std::make_unique<render::Renderer>();
-      render_state(core_, *renderer_, frame_);
-    }
-    py::array_t<std::uint8_t> rgb({frame_.height, frame_.width, 3});
-    copy_rgb(frame_, rgb.mutable_data());
-    return rgb;
+    return frames_.draw([this] { return match_scene(core_.env().match(), 0, 0); });
   }
 
-  void close() { renderer_.reset(); }
+  void close() { frames_.close(); }
 
   KeepawayCore& core() { return core_; }
   const KeepawayCore& core() const { return core_; }
@@ -96,8 +80,7 @@ class PyKeepaway {
  private:
   worlds::World world_;
   KeepawayCore core_;
-  std::unique_ptr<render::Renderer> renderer_;
-  render::Image frame_;
+  Frames frames_;
 };
 
 }  // namespace

@@ -11,6 +11,7 @@ PYBIND11_MODULE(_pitch, m) {
   pitch::python::bind_vector_env(m);
   pitch::python::bind_parallel_env(m);
   pitch::python::bind_keepaway_env(m);
+  pitch::python::bind_environment_table(m);
   pitch::python::bind_runs(m);
   pitch::python::bind_tools(m);
   pitch::python::bind_bench_loop(m);

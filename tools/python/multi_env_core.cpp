@@ -2,20 +2,16 @@
 #include "tools/python/multi_env_core.h"
 
 #include <stdexcept>
-
-#include "agents/confrontation.h"
-#include "tools/runs/errors.h"
+#include <string>
 
 namespace pitch::python {
 
-MultiEnvCore::MultiEnvCore(const worlds::World& world, std::uint64_t seed) : default_seed_(seed) {
-  if (world.kind != worlds::ExperimentKind::kConfrontation)
-    throw runs::InputError(world.path + ": experiment.kind: " + worlds::kind_name(world.kind) +
-                           " has one agent: use pitch.make");
-  env_ = std::make_unique<agents::ConfrontationEnv>(world.sim, world.confrontation);
+MultiEnvCore::MultiEnvCore(const worlds::World& world, std::uint64_t seed)
+    : made_(make_multi_agent_env(world)), default_seed_(seed) {
+  const learning::MultiAgentEnvironment& env = *made_.env;
   int count[2] = {0, 0};
-  for (int a = 0; a < env_->num_agents(); ++a) {
-    const int t = env_->team(a);
+  for (int a = 0; a < env.num_agents(); ++a) {
+    const int t = env.team(a);
     names_.push_back((t == 0 ? "home_" : "away_") + std::to_string(count[t]++));
   }
   states_.resize(names_.size());
@@ -28,7 +24,7 @@ const std::vector<std::uint32_t>& MultiEnvCore::reset(std::optional<std::uint64_
     rng_.seed(seed.value_or(default_seed_));
     seeded_ = true;
   }
-  env_->reset(rng_, states_);
+  made_.env->reset(rng_, states_);
   needs_reset_ = false;
   return states_;
 }
@@ -38,12 +34,12 @@ const std::vector<learning::Step>& MultiEnvCore::step(const std::vector<std::int
   if (actions.size() != actions_.size())
     throw std::invalid_argument("expected " + std::to_string(actions_.size()) + " actions");
   for (std::size_t i = 0; i < actions.size(); ++i) {
-    if (actions[i] < 0 || actions[i] >= static_cast<std::int64_t>(env_->num_actions()))
+    if (actions[i] < 0 || actions[i] >= static_cast<std::int64_t>(num_actions()))
       throw std::invalid_argument(names_[i] + ": action " + std::to_string(actions[i]) +
-                                  " outside Discrete(" + std::to_string(env_->num_actions()) + ")");
+                                  " outside Discrete(" + std::to_string(num_actions()) + ")");
     actions_[i] = static_cast<std::uint32_t>(actions[i]);
   }
-  env_->step(actions_, rng_, steps_);
+  made_.env->step(actions_, rng_, steps_);
   for (auto& s : steps_) {
     if (s.terminal) s.truncated = false;
     if (s.terminal || s.truncated) needs_reset_ = true;
@@ -53,7 +49,7 @@ const std::vector<learning::Step>& MultiEnvCore::step(const std::vector<std::int
 
 learning::Metrics MultiEnvCore::episode_metrics() const {
   learning::Metrics m;
-  env_->episode_metrics(m);
+  made_.env->episode_metrics(m);
   return m;
 }
 

@@ -4,13 +4,14 @@
 #pragma once
 
 #include <cstdint>
-#include <memory>
 #include <optional>
 #include <string>
 #include <vector>
 
 #include "learning/multi_agent_environment.h"
 #include "learning/rng.h"
+#include "render/scene.h"
+#include "tools/python/env_table.h"
 #include "worlds/world.h"
 
 namespace pitch::python {
@@ -18,7 +19,8 @@ namespace pitch::python {
 /// One multi-agent environment with its Rng.
 class MultiEnvCore {
  public:
-  /// The team-play environment of `world`; runs::InputError for another kind. `seed` seeds the
+  /// The multi-agent environment of `world` (make_multi_agent_env: team play); runs::InputError
+  /// for another kind. `seed` seeds the
   /// first reset() without a seed of its own.
   MultiEnvCore(const worlds::World& world, std::uint64_t seed);
 
@@ -30,16 +32,18 @@ class MultiEnvCore {
 
   /// Agent names in order: home_<k> for team 0's k-th agent, away_<k> for team 1's.
   const std::vector<std::string>& names() const { return names_; }
-  std::uint32_t num_states() const { return env_->num_states(); }
-  std::uint32_t num_actions() const { return env_->num_actions(); }
+  std::uint32_t num_states() const { return made_.env->num_states(); }
+  std::uint32_t num_actions() const { return made_.env->num_actions(); }
   bool needs_reset() const { return needs_reset_; }
   /// The environment.
-  const learning::MultiAgentEnvironment& env() const { return *env_; }
+  const learning::MultiAgentEnvironment& env() const { return *made_.env; }
+  /// The current state, drawn.
+  render::Scene scene() const { return made_.scene(); }
   /// The episode's metrics once it ended.
   learning::Metrics episode_metrics() const;
 
  private:
-  std::unique_ptr<learning::MultiAgentEnvironment> env_;
+  MultiAgentEnv made_;
   std::vector<std::string> names_;
   learning::Rng rng_;
   std::uint64_t default_seed_ = 0;

@@ -8,11 +8,9 @@
 #include <pybind11/pybind11.h>
 #include <pybind11/stl.h>
 
-#include "render/renderer.h"
-
 #include "tools/python/bindings.h"
+#include "tools/python/env_binding.h"
 #include "tools/python/multi_env_core.h"
-#include "tools/python/render_state.h"
 #include "tools/python/world_args.h"
 
 namespace py = pybind11;
@@ -55,25 +53,10 @@ void bind_parallel_env(py::module_& m) {
           },
           py::arg("actions"), "-> (observations, rewards, terminated, truncated) in agent order")
       .def(
-          "render",
-          [](const MultiEnvCore& c) {
-            render::Image frame;
-            {
-              py::gil_scoped_release release;
-              render::Renderer renderer;
-              render_state(c, renderer, frame);
-            }
-            py::array_t<std::uint8_t> rgb({frame.height, frame.width, 3});
-            copy_rgb(frame, rgb.mutable_data());
-            return rgb;
-          },
+          "render", [](const MultiEnvCore& c) { return Frames().draw([&c] { return c.scene(); }); },
           "The match as an RGB array (height, width, 3).")
       .def("episode_metrics",
-           [](const MultiEnvCore& c) {
-             py::dict d;
-             for (const auto& [k, v] : c.episode_metrics()) d[py::str(k)] = v;
-             return d;
-           })
+           [](const MultiEnvCore& c) { return metrics_dict(c.episode_metrics()); })
       .def_property_readonly("names", &MultiEnvCore::names)
       .def_property_readonly("num_states", &MultiEnvCore::num_states)
       .def_property_readonly("num_actions", &MultiEnvCore::num_actions);

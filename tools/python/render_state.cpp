@@ -3,14 +3,9 @@
 
 #include <vector>
 
-#include "agents/ball_finding.h"
-#include "agents/confrontation.h"
-#include "agents/shoot.h"
-#include "learning/gridworld.h"
 #include "render/scene_builders.h"
 
 namespace pitch::python {
-namespace {
 
 render::Scene match_scene(const sim::Match& match, int grid_cols, int grid_rows) {
   render::FieldStyle style;
@@ -47,31 +42,6 @@ render::Scene gridworld_scene(const learning::Gridworld& g) {
   render::add_marker(scene, layout.cell_centre(p.col, p.row), render::MarkerShape::kDisc,
                      render::rgb(0xE69F00), 30.0);
   return scene;
-}
-
-}  // namespace
-
-void render_state(const EnvCore& core, render::Renderer& renderer, render::Image& out) {
-  const learning::Environment& env = core.env();
-  if (const auto* b = dynamic_cast<const agents::BallFindingEnv*>(&env)) {
-    renderer.render(match_scene(b->match(), b->grid().cols, b->grid().rows), out);
-  } else if (const auto* s = dynamic_cast<const agents::ShootEnv*>(&env)) {
-    renderer.render(match_scene(s->match(), s->grid().cols, s->grid().rows), out);
-  } else if (const auto* g = dynamic_cast<const learning::Gridworld*>(&env)) {
-    renderer.render(gridworld_scene(*g), out);
-  } else {
-    throw std::logic_error("render(): no drawing for this environment");
-  }
-}
-
-void render_state(const MultiEnvCore& core, render::Renderer& renderer, render::Image& out) {
-  const auto* c = dynamic_cast<const agents::ConfrontationEnv*>(&core.env());
-  if (!c) throw std::logic_error("render(): no drawing for this environment");
-  renderer.render(match_scene(c->match(), 0, 0), out);
-}
-
-void render_state(const KeepawayCore& core, render::Renderer& renderer, render::Image& out) {
-  renderer.render(match_scene(core.env().match(), 0, 0), out);
 }
 
 void copy_rgb(const render::Image& image, std::uint8_t* rgb) {

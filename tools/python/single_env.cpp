@@ -11,10 +11,9 @@
 #include <pybind11/pybind11.h>
 #include <pybind11/stl.h>
 
-#include "render/renderer.h"
 #include "tools/python/bindings.h"
+#include "tools/python/env_binding.h"
 #include "tools/python/env_core.h"
-#include "tools/python/render_state.h"
 #include "tools/python/world_args.h"
 
 namespace py = pybind11;
@@ -26,15 +25,12 @@ class PyEnv {
  public:
   PyEnv(const std::string& path, std::optional<std::uint64_t> seed,
         const std::vector<std::string>& sets, const EnvOptions& options)
-      : world_(load_world_args(path, sets)),
-        core_(world_, seed.value_or(world_.seed), options),
-        release_gil_(world_.kind != worlds::ExperimentKind::kGridworld) {}
+      : world_(load_world_args(path, sets)), core_(world_, seed.value_or(world_.seed), options) {}
 
   py::tuple reset(std::optional<std::uint64_t> seed, const py::object& options) {
-    if (!options.is_none() && !(py::isinstance<py::dict>(options) && py::len(options) == 0))
-      throw py::value_error("reset(): this environment takes no options");
+    check_no_options(options);
     std::uint32_t obs = 0;
-    if (release_gil_) {
+    if (core_.release_gil()) {
       py::gil_scoped_release release;
       obs = core_.reset(seed);
     } else {
@@ -49,20 +45,18 @@ class PyEnv {
       const auto wheels = wheel_action(action);
       py::gil_scoped_release release;
       r = core_.step_wheels(wheels[0], wheels[1]);
-    } else if (release_gil_) {
-      const std::int64_t index = action_index(action);
+    } else if (core_.release_gil()) {
+      const std::int64_t index = discrete_action(action);
       py::gil_scoped_release release;
       r = core_.step(index);
     } else {
-      r = core_.step(action_index(action));
+      r = core_.step(discrete_action(action));
     }
     py::dict info;
     info["success"] = r.success;
     if (r.terminated || r.truncated) {
-      py::dict metrics;
-      for (const auto& [name, value] : core_.episode_metrics()) metrics[py::str(name)] = value;
       info["episode_steps"] = core_.episode_steps();
-      info["metrics"] = metrics;
+      info["metrics"] = metrics_dict(core_.episode_metrics());
     }
     return py::make_tuple(observation(r.obs), r.reward, r.terminated, r.truncated, info);
   }
@@ -76,17 +70,10 @@ class PyEnv {
   }
 
   py::array_t<std::uint8_t> render() {
-    {
-      py::gil_scoped_release release;
-      if (!renderer_) renderer_ = std::make_unique<render::Renderer>();
-      render_state(core_, *renderer_, frame_);
-    }
-    py::array_t<std::uint8_t> rgb({frame_.height, frame_.width, 3});
-    copy_rgb(frame_, rgb.mutable_data());
-    return rgb;
+    return frames_.draw([this] { return core_.scene(); });
   }
 
-  void close() { renderer_.reset(); }
+  void close() { frames_.close(); }
 
   const EnvCore& core() const { return core_; }
   const worlds::World& world() const { return world_; }
@@ -105,16 +92,6 @@ class PyEnv {
     return obs;
   }
 
-  /// A macro-action index from an int (or numpy integer).
-  static std::int64_t action_index(const py::object& action) {
-    try {
-      return action.cast<std::int64_t>();
-    } catch (const py::cast_error&) {
-      throw py::type_error("step(): the action is an int of the Discrete space, got " +
-                           py::repr(action).cast<std::string>());
-    }
-  }
-
   /// Two wheel speeds from any array-like of shape (2,).
   static std::array<double, 2> wheel_action(const py::object& action) {
     const auto a = py::array_t<double, py::array::c_style | py::array::forcecast>::ensure(action);
@@ -128,9 +105,7 @@ class PyEnv {
 
   worlds::World world_;
   EnvCore core_;
-  bool release_gil_ = true;
-  std::unique_ptr<render::Renderer> renderer_;
-  render::Image frame_;
+  Frames frames_;
 };
 
 }  // namespace

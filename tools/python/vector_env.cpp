@@ -11,9 +11,8 @@
 #include <pybind11/pybind11.h>
 #include <pybind11/stl.h>
 
-#include "render/renderer.h"
 #include "tools/python/bindings.h"
-#include "tools/python/render_state.h"
+#include "tools/python/env_binding.h"
 #include "tools/python/vector_core.h"
 #include "tools/python/world_args.h"
 
@@ -29,8 +28,7 @@ class PyVectorEnv {
       : world_(world), core_(world_, num_envs, num_threads, seed, options) {}
 
   py::tuple reset(std::optional<std::uint64_t> seed, const py::object& options) {
-    if (!options.is_none() && !(py::isinstance<py::dict>(options) && py::len(options) == 0))
-      throw py::value_error("reset(): this environment takes no options");
+    check_no_options(options);
     BatchOut out;
     py::array obs = observations(out);
     {
@@ -79,14 +77,7 @@ class PyVectorEnv {
     if (i < 0 || i >= core_.num_envs())
       throw py::index_error("render(): environment " + std::to_string(i) + " of " +
                             std::to_string(core_.num_envs()));
-    {
-      py::gil_scoped_release release;
-      if (!renderer_) renderer_ = std::make_unique<render::Renderer>();
-      render_state(core_.env(i), *renderer_, frame_);
-    }
-    py::array_t<std::uint8_t> rgb({frame_.height, frame_.width, 3});
-    copy_rgb(frame_, rgb.mutable_data());
-    return rgb;
+    return frames_.draw([this, i] { return core_.env(i).scene(); });
   }
 
   bool continuous() const { return core_.env(0).mode() == Mode::kContinuous; }
@@ -121,8 +112,7 @@ class PyVectorEnv {
 
   worlds::World world_;
   VectorCore core_;
-  std::unique_ptr<render::Renderer> renderer_;
-  render::Image frame_;
+  Frames frames_;
 };
 
 }  // namespace

@@ -3,12 +3,14 @@
   1. a single env's step() from Python against the plain C++ loop over the same env and actions
      (ball finding on 402 areas in both modes, and cliff walking, whose C++ step is tiny: the
      binding's own overhead shows there), in microseconds per step;
-  2. VectorEnv with 64 ball-finding envs on 1 and 2 threads against the plain C++ loop over the
-     same 64 envs on one thread, in decisions per second, with the cores the process got
-     (CPU seconds / wall seconds); the discrete mode (the issue's targets), then the continuous
-     one (6 physics steps per decision).
-Wall-clock figures: the best of `--repeats` runs (a shared machine is noisy; the best run is the
-least disturbed). Usage: PYTHONPATH=build/release/tools/python /usr/bin/python3 tools/python/benchmark/bench.py
+  2. VectorEnv with 64 ball-finding envs on 1 and 2 threads, in decisions per second, in
+     alternating runs: each run's ratio (2 threads / 1 thread), CPU microseconds per decision
+     and the cores it got (CPU seconds / wall seconds), then the median and range of the ratio
+     and of the CPU cost 2 threads / 1 thread over the runs; the discrete mode, then the
+     continuous one (6 physics steps per decision). The plain C++ loop over the same 64 envs on
+     one thread is the reference rate.
+Section 1's figures: the best of `--repeats` runs (a shared machine is noisy; the best run is
+the least disturbed). Usage: PYTHONPATH=build/release/tools/python /usr/bin/python3 tools/python/benchmark/bench.py
 """
 
 import argparse
@@ -34,6 +36,13 @@ def best_with_cpu(fn, repeats):
         wall = fn()
         runs.append((wall, (time.process_time() - c0) / (time.perf_counter() - w0)))
     return min(runs)
+
+
+def timed(fn):
+    """(wall seconds, CPU seconds of the process) of one call of fn."""
+    c0, w0 = time.process_time(), time.perf_counter()
+    fn()
+    return time.perf_counter() - w0, time.process_time() - c0
 
 
 def python_single(path, actions, seed, mode):
@@ -111,21 +120,35 @@ def main():
         print(f"{name:<34}{c_us:>12.3f}{p_us:>16.3f}{p_us - c_us:>12.3f}")
 
     for mode in ("discrete", "continuous"):
-        print(f"\n2{'ab'[mode == 'continuous']}. 64 BallFinding402 envs, {mode} mode, "
-              "decisions per second")
+        print(f"\n2{'ab'[mode == 'continuous']}. 64 BallFinding402 envs, {mode} mode")
         actions = actions_for(rng, mode, (args.vector_steps, 64))
         decisions = args.vector_steps * 64
         wall, cores = best_with_cpu(
             lambda: _pitch.cpp_loop_seconds(bf402, actions, args.seed, mode=mode), args.repeats)
         cpp = decisions / wall
-        print(f"{'':<26}{'decisions/s':>12}{'ratio':>8}{'cores used':>12}")
-        print(f"{'C++ loop, 1 thread':<26}{cpp:>12,.0f}{'1.00x':>8}{cores:>12.2f}")
-        for threads in (1, 2):
-            wall, cores = best_with_cpu(vector(bf402, actions, threads, args.seed, mode),
-                                        args.repeats)
-            rate = decisions / wall
-            print(f"{f'VectorEnv, {threads} thread' + ('s' if threads > 1 else ''):<26}"
-                  f"{rate:>12,.0f}{rate / cpp:>7.2f}x{cores:>12.2f}")
+        print(f"C++ loop, 1 thread: {cpp:,.0f} decisions/s (cores used {cores:.2f})")
+        one = vector(bf402, actions, 1, args.seed, mode)
+        two = vector(bf402, actions, 2, args.seed, mode)
+        # The 1- and 2-thread runs alternate, so each pair sees about the same load; the ratio
+        # of each pair, and CPU time per decision (which a loaded machine inflates far less than
+        # wall time: equal CPU per decision on 1 and 2 threads means no cost of running in
+        # parallel, and 2 threads then reach about 2x wherever two cores are free).
+        rows = []
+        for _ in range(args.repeats):
+            w1, c1 = timed(one)
+            w2, c2 = timed(two)
+            rows.append((w1 / w2, c1 / decisions * 1e6, c2 / decisions * 1e6, c1 / w1, c2 / w2,
+                         decisions / w1, decisions / w2))
+        print(f"{'run':<5}{'1 thread/s':>12}{'2 threads/s':>13}{'ratio':>8}"
+              f"{'CPU us/dec 1t':>15}{'2t':>7}{'cores 1t':>10}{'2t':>6}")
+        for k, (ratio, cpu1, cpu2, cores1, cores2, r1, r2) in enumerate(rows, 1):
+            print(f"{k:<5}{r1:>12,.0f}{r2:>13,.0f}{ratio:>7.2f}x{cpu1:>15.2f}{cpu2:>7.2f}"
+                  f"{cores1:>10.2f}{cores2:>6.2f}")
+        ratios = sorted(r[0] for r in rows)
+        cpu = sorted(r[2] / r[1] for r in rows)
+        print(f"ratio 2/1 threads: median {np.median(ratios):.2f}x (range {ratios[0]:.2f}-"
+              f"{ratios[-1]:.2f}); CPU per decision 2t/1t: median {np.median(cpu):.2f} (range "
+              f"{cpu[0]:.2f}-{cpu[-1]:.2f})")
 
 
 if __name__ == "__main__":

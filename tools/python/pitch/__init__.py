@@ -11,9 +11,10 @@ See docs/python.md."""
 
 from . import _pitch
 from ._pitch import ConfigError, Run, load_run, render_run
-from .envs import (KEEPAWAY_WORLDS, PARALLEL_WORLDS, WORLDS, AutoresetMode, Env, VectorEnv, make,
-                   world_path)
+from .envs import (KEEPAWAY_WORLDS, PARALLEL_ENV_WORLDS, PARALLEL_WORLDS, UNREGISTERED_WORLDS,
+                   WORLDS, AutoresetMode, Env, VectorEnv, make, world_path)
 from .keepaway import KeepawayEnv
+from .keepaway_parallel import KeepawayParallelEnv
 from .team import TeamEnv
 from .parallel import ParallelEnv, parallel_env
 from .registration import register
@@ -34,6 +35,7 @@ def train(world, **kwargs):
     return _pitch.train(world_path(world), **kwargs)
 
 __all__ = ["ConfigError", "Run", "load_run", "render_run", "train", "WORLDS", "PARALLEL_WORLDS",
-           "KEEPAWAY_WORLDS", "AutoresetMode", "Env", "VectorEnv", "KeepawayEnv", "TeamEnv", "make",
+           "KEEPAWAY_WORLDS", "PARALLEL_ENV_WORLDS", "UNREGISTERED_WORLDS", "AutoresetMode", "Env",
+           "VectorEnv", "KeepawayEnv", "KeepawayParallelEnv", "TeamEnv", "make",
            "world_path", "ParallelEnv", "parallel_env", "Box", "Discrete", "MultiDiscrete",
            "GYMNASIUM_IDS", "simulate", "sweep", "report"]

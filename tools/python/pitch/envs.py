@@ -46,9 +46,23 @@ PARALLEL_WORLDS = {
     "Confrontation3v3": "worlds/confrontation_3v3.yaml",
 }
 
-#: The shipped keepaway worlds by name (pitch.make("Keepaway3v2"): pitch.KeepawayEnv).
+#: The shipped keepaway worlds by name (pitch.make("Keepaway3v2"): pitch.KeepawayEnv;
+#: pitch.parallel_env("Keepaway3v2"): one PettingZoo agent per keeper).
 KEEPAWAY_WORLDS = {
     "Keepaway3v2": "worlds/keepaway_3v2.yaml",
+    "Keepaway3v2Fast": "worlds/keepaway_3v2_fast.yaml",
+    "Keepaway4v3": "worlds/keepaway_4v3.yaml",
+    "Keepaway5v4": "worlds/keepaway_5v4.yaml",
+}
+
+#: Every name pitch.parallel_env takes (PettingZoo has no registry: these are its ids).
+PARALLEL_ENV_WORLDS = {**PARALLEL_WORLDS, **KEEPAWAY_WORLDS}
+
+#: Shipped world files with no environment, and why (tests/python/test_registration.py checks
+#: that every other worlds/*.yaml has a registered id).
+UNREGISTERED_WORLDS = {
+    "worlds/msrs_field.yaml": "the bare MSRS field with no experiment (experiment.kind none): "
+                              "the default world the experiments extend",
 }
 
 #: The shipped worlds with a continuous mode (the physics single-agent experiments).
@@ -63,6 +77,18 @@ def world_path(world):
         if rel:
             return os.path.join(SOURCE_DIR, rel)
     return os.fspath(world)
+
+
+def _named(world):
+    return isinstance(world, str) and (world in WORLDS or world in PARALLEL_WORLDS
+                                       or world in KEEPAWAY_WORLDS)
+
+
+def _is_keepaway(world, overrides, kwargs):
+    """Whether `world` (a name or a file) is a keepaway world."""
+    if _named(world):
+        return world in KEEPAWAY_WORLDS
+    return _pitch.world_kind(world_path(world), overrides, **kwargs) == "keepaway"
 
 
 def _rng(seed):
@@ -192,9 +218,10 @@ def make(world, seed=None, render_mode=None, overrides=None, mode="discrete", ob
     {"learning.alpha": 0.3} or keywords with double underscores for dots (learning__alpha=0.3).
     mode "discrete" (observation "index", the default, or "coordinates") or "continuous"
     (ball finding and shooting; observation "egocentric", the default, or "world"; wheel speeds
-    in [-1, 1] held for steps_per_action physics steps). A name of KEEPAWAY_WORLDS gives a
-    pitch.KeepawayEnv (observation "normalised" or "raw"; no mode). See docs/python.md."""
-    if isinstance(world, str) and world in KEEPAWAY_WORLDS:
+    in [-1, 1] held for steps_per_action physics steps). A keepaway world (a name of
+    KEEPAWAY_WORLDS or a file) gives a pitch.KeepawayEnv (observation "normalised" or "raw"; no
+    mode). See docs/python.md."""
+    if _is_keepaway(world, overrides, kwargs):
         if mode != "discrete" or steps_per_action is not None:
             raise ValueError(f"{world}: keepaway's actions are discrete (no mode or "
                              "steps_per_action)")

@@ -14,7 +14,7 @@ import functools
 import numpy as np
 
 from . import _pitch, spaces
-from .envs import world_path
+from .envs import _is_keepaway, world_path
 
 try:  # pragma: no cover - pettingzoo is not installed on the build machine
     from pettingzoo import ParallelEnv as _Base
@@ -22,7 +22,47 @@ except ImportError:
     _Base = object
 
 
-class ParallelEnv(_Base):
+class AgentsBase(_Base):
+    """What pitch's PettingZoo environments share: one observation and one action space object
+    for every agent (observation_spaces, action_spaces), the agent counts, and the check of a
+    step's actions."""
+
+    @functools.lru_cache(maxsize=None)
+    def observation_space(self, agent):
+        return self.observation_spaces[agent]
+
+    @functools.lru_cache(maxsize=None)
+    def action_space(self, agent):
+        return self.action_spaces[agent]
+
+    @property
+    def num_agents(self):
+        return len(self.agents)
+
+    @property
+    def max_num_agents(self):
+        return len(self.possible_agents)
+
+    def _check_actions(self, actions):
+        """RuntimeError when no episode runs, ValueError unless `actions` has exactly the live
+        agents."""
+        if not self.agents:
+            raise RuntimeError("step() before reset() or after the episode ended")
+        missing = [a for a in self.agents if a not in actions]
+        extra = [a for a in actions if a not in self.agents]
+        if missing or extra:
+            raise ValueError(f"step(): actions needed for exactly {self.agents}; "
+                             f"missing {missing}, unknown {extra}")
+
+    @staticmethod
+    def _check_options(options):
+        """TypeError unless options is None or a dict (PettingZoo's API test passes one; pitch's
+        environments use none)."""
+        if options is not None and not isinstance(options, dict):
+            raise TypeError(f"reset(): options must be None or a dict, got {options!r}")
+
+
+class ParallelEnv(AgentsBase):
     """PettingZoo's ParallelEnv over one team-play match."""
 
     metadata = {"name": "pitch_team_play_v0", "render_modes": ["rgb_array"], "is_parallelizable": True}
@@ -54,29 +94,12 @@ class ParallelEnv(_Base):
         self._state = None
         self.action_spaces = {a: self._act_space for a in self.possible_agents}
 
-    @functools.lru_cache(maxsize=None)
-    def observation_space(self, agent):
-        return self.observation_spaces[agent]
-
-    @functools.lru_cache(maxsize=None)
-    def action_space(self, agent):
-        return self.action_spaces[agent]
-
-    @property
-    def num_agents(self):
-        return len(self.agents)
-
-    @property
-    def max_num_agents(self):
-        return len(self.possible_agents)
-
     def reset(self, seed=None, options=None):
         """Starts a match -> (observations, infos). A seed restarts the match's random stream
         (the same seed repeats the match under the same actions). Team play has no reset
         options: `options` (PettingZoo's API test passes one) must be None or a dict and is not
         used."""
-        if options is not None and not isinstance(options, dict):
-            raise TypeError(f"reset(): options must be None or a dict, got {options!r}")
+        self._check_options(options)
         obs = self._core.reset(seed)
         self._state = np.asarray(obs, dtype=np.int64)
         self.agents = list(self.possible_agents)
@@ -95,13 +118,7 @@ class ParallelEnv(_Base):
         return out
 
     def step(self, actions):
-        if not self.agents:
-            raise RuntimeError("step() before reset() or after the episode ended")
-        missing = [a for a in self.agents if a not in actions]
-        extra = [a for a in actions if a not in self.agents]
-        if missing or extra:
-            raise ValueError(f"step(): actions needed for exactly {self.agents}; "
-                             f"missing {missing}, unknown {extra}")
+        self._check_actions(actions)
         obs, rew, term, trunc = self._core.step([int(actions[a]) for a in self.agents])
         self._state = np.asarray(obs, dtype=np.int64)
         agents = self.agents
@@ -133,8 +150,17 @@ class ParallelEnv(_Base):
         return f"<pitch.ParallelEnv {self.possible_agents}>"
 
 
-def parallel_env(world, seed=None, overrides=None, observation="coordinates", **kwargs):
-    """Team play of a world file or a name of pitch.PARALLEL_WORLDS ("Confrontation2v2",
-    "Confrontation3v3") as a PettingZoo ParallelEnv; overrides as in pitch.make; observation
-    "coordinates" (MultiDiscrete) or "index" (Discrete)."""
-    return ParallelEnv(world, seed=seed, overrides=overrides, observation=observation, **kwargs)
+def parallel_env(world, seed=None, overrides=None, observation=None, **kwargs):
+    """The PettingZoo ParallelEnv of a multi-agent world: a file, or a name of
+    pitch.PARALLEL_ENV_WORLDS. Team play ("Confrontation2v2", "Confrontation3v3"): ParallelEnv,
+    one agent per learning robot, observation "coordinates" (the default) or "index". Keepaway
+    ("Keepaway3v2", "Keepaway4v3", ...): pitch.KeepawayParallelEnv, one agent per keeper,
+    observation "normalised" (the default) or "raw". Overrides as in pitch.make."""
+    if _is_keepaway(world, overrides, kwargs):
+        from .keepaway_parallel import KeepawayParallelEnv
+
+        return KeepawayParallelEnv(world, seed=seed, overrides=overrides, observation=observation,
+                                   **kwargs)
+    return ParallelEnv(world, seed=seed, overrides=overrides,
+                       observation="coordinates" if observation is None else observation,
+                       **kwargs)
