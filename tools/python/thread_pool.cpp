@@ -10,8 +10,9 @@ namespace pitch::python {
 
 ThreadPool::ThreadPool(int threads) {
   if (threads < 1) throw std::invalid_argument("num_threads must be at least 1");
+  shares_ = std::vector<Share>(static_cast<std::size_t>(threads));
   try {
-    for (int i = 1; i < threads; ++i) workers_.emplace_back([this] { work(); });
+    for (int i = 1; i < threads; ++i) workers_.emplace_back([this, i] { work(i); });
   } catch (const std::system_error& e) {
     // Thread creation refused (an address-space or process limit): stop and join the workers
     // already started, then report it, instead of terminating or waiting forever.
@@ -35,33 +36,32 @@ ThreadPool::~ThreadPool() {
   for (auto& t : workers_) t.join();
 }
 
-void ThreadPool::blocks(int n, const std::function<void(int, int)>& fn) {
-  // About 8 blocks per thread: small enough to even out, large enough that the counter is
-  // touched rarely.
-  const int size = std::max(1, n / (8 * threads()));
-  for (;;) {
-    const int begin = next_.fetch_add(size, std::memory_order_relaxed);
-    if (begin >= n) return;
-    fn(begin, std::min(n, begin + size));
+void ThreadPool::blocks(int self, const std::function<void(int, int)>& fn) {
+  const int threads = static_cast<int>(shares_.size());
+  for (int k = 0; k < threads; ++k) {
+    Share& share = shares_[static_cast<std::size_t>((self + k) % threads)];
+    for (;;) {
+      const int begin = share.next.fetch_add(block_, std::memory_order_relaxed);
+      if (begin >= share.end) break;
+      fn(begin, std::min(share.end, begin + block_));
+    }
   }
 }
 
-void ThreadPool::work() {
+void ThreadPool::work(int self) {
   std::uint64_t seen = 0;
   for (;;) {
     const std::function<void(int, int)>* fn = nullptr;
-    int n = 0;
     {
       std::unique_lock<std::mutex> lock(mutex_);
       start_.wait(lock, [&] { return stop_ || generation_ != seen; });
       if (stop_) return;
       seen = generation_;
       fn = fn_;
-      n = n_;
     }
     std::exception_ptr error;
     try {
-      blocks(n, *fn);
+      blocks(self, *fn);
     } catch (...) {
       error = std::current_exception();
     }
@@ -81,16 +81,24 @@ void ThreadPool::run(int n, const std::function<void(int, int)>& fn) {
   {
     std::lock_guard<std::mutex> lock(mutex_);
     fn_ = &fn;
-    n_ = n;
+    // About 8 blocks per thread: small enough to even out, large enough that the counters are
+    // touched rarely.
+    const int threads = this->threads();
+    block_ = std::max(1, n / (8 * threads));
+    for (int t = 0; t < threads; ++t) {
+      Share& share = shares_[static_cast<std::size_t>(t)];
+      share.next.store(static_cast<int>(static_cast<std::int64_t>(n) * t / threads),
+                       std::memory_order_relaxed);
+      share.end = static_cast<int>(static_cast<std::int64_t>(n) * (t + 1) / threads);
+    }
     pending_ = static_cast<int>(workers_.size());
     error_ = nullptr;
-    next_.store(0, std::memory_order_relaxed);
     ++generation_;
   }
   start_.notify_all();
   std::exception_ptr error;
   try {
-    blocks(n, fn);
+    blocks(0, fn);
   } catch (...) {
     error = std::current_exception();
   }
