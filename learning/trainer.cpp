@@ -406,6 +406,14 @@ void Trainer::train(std::uint64_t episodes, const EpisodeCallback& on_episode) {
   }
 }
 
+bool Trainer::charged_copy(std::size_t copy) const {
+  // Copy 0 is actor 0's own. Another copy's transitions reach actor 0's table only when its
+  // actor shares them: OptimizedSarsa with beta > 0 (weighted by beta; beta = 1: one table).
+  // At beta = 0 actor 0 learns from its own copy alone and is SARSA bit for bit, so it is
+  // charged as SARSA is, not for its peers' copies.
+  return copy == 0 || (config_.algo == Algorithm::OptimizedSarsa && config_.beta > 0.0);
+}
+
 template <class Q>
 EpisodeRecord Trainer::run_episode_with() {
   const std::size_t k = table_of_.size();
@@ -441,6 +449,8 @@ EpisodeRecord Trainer::run_episode_with() {
   }
 
   std::size_t running = copies_.size();
+  // The environment steps charged to actor 0 (whose table the greedy evaluation reads): those
+  // whose experience reaches its table (charged_copy).
   std::uint64_t env_steps = 0;
   while (running > 0) {
     for (std::size_t ci = 0; ci < copies_.size(); ++ci) {
@@ -451,7 +461,7 @@ EpisodeRecord Trainer::run_episode_with() {
       for (std::size_t i = first; i < first + n; ++i) actions[i] = live[i].a;
       c.env->step(std::span<const std::uint32_t>(actions.data() + first, n), *c.rng,
                   std::span<Step>(steps.data() + first, n));
-      ++env_steps;
+      if (charged_copy(ci)) ++env_steps;
       bool ended = false;
       for (std::size_t i = first; i < first + n; ++i) {
         const Step& st = steps[i];

@@ -111,9 +111,12 @@ struct EpisodeRecord {
   double mean_steps = 0.0;    ///< mean over the actors (== steps when there is one)
   double mean_return = 0.0;   ///< mean over the actors
   double success_rate = 0.0;  ///< fraction of the actors that succeeded
-  /// Environment steps over all copies: the data the episode cost (K copies of a single-agent
-  /// world each count their decisions; a multi-agent step, one decision epoch of every robot,
-  /// counts once).
+  /// Environment steps charged to actor 0, whose table the greedy evaluation reads: the steps
+  /// whose experience reaches that table. Copy 0's always; every other copy's when its actor
+  /// shares with actor 0 (OptimizedSarsa, beta > 0: all K copies of a single-agent world count
+  /// their decisions); at beta = 0 actor 0 learns from its own copy alone, is SARSA bit for bit,
+  /// and is charged as SARSA is. A multi-agent step, one decision epoch of every robot, counts
+  /// once.
   std::uint64_t env_steps = 0;
   Metrics extra;       ///< environment copy 0's episode_metrics
   Metrics extra_mean;  ///< the same names, averaged over the copies
@@ -259,6 +262,8 @@ class Trainer {
   void build_learners(const std::vector<int>& teams);
   template <class Q>
   EpisodeRecord run_episode_with();
+  /// Whether copy `copy`'s environment steps are charged to actor 0 (EpisodeRecord::env_steps).
+  bool charged_copy(std::size_t copy) const;
   EpisodeRecord run_linear_episode();
   void build_linear_learner(const TileCodingSpec& coding, bool float_weights);
   void build_unit_tile_actor(const EnvironmentFactory& factory);

@@ -163,6 +163,92 @@ SweepFactor read_factor(const std::string& name, const Mark& name_mark, const Va
   return f;
 }
 
+/// The index of the factor named `name`, or -1.
+int factor_index(const Sweep& s, const std::string& name) {
+  for (std::size_t i = 0; i < s.factors.size(); ++i)
+    if (s.factors[i].name == name) return static_cast<int>(i);
+  return -1;
+}
+
+/// The labels of a factor, for messages: "sarsa, optimized-sarsa".
+std::string labels_of(const SweepFactor& f) {
+  std::string t;
+  for (const auto& v : f.values) t += (t.empty() ? "" : ", ") + v.label;
+  return t;
+}
+
+/// The factors a question may name: those with two levels or more.
+std::string varied_factors(const Sweep& s) {
+  std::string t;
+  for (const auto& f : s.factors)
+    if (f.values.size() > 1) t += (t.empty() ? "" : ", ") + f.name;
+  return t.empty() ? "none: this sweep varies nothing" : t;
+}
+
+bool has_label(const SweepFactor& f, const std::string& label) {
+  return std::any_of(f.values.begin(), f.values.end(),
+                     [&](const SweepValue& v) { return v.label == label; });
+}
+
+/// Reads one entry of `questions:` against the sweep's factors (already read).
+SweepQuestion read_question(const Value& v, const std::string& path, const Sweep& s) {
+  if (!v.is_map())
+    throw ConfigError(v.mark, path,
+                      "a question is a map {figure: F, factor: X, axis: per-episode | "
+                      "per-environment-step, direction: lower | higher}");
+  SweepQuestion q;
+  q.path = path;
+  q.mark = v.mark;
+  MapReader r(&v, path, v.mark);
+  r.require("figure");
+  r.require("factor");
+  r.require("axis");
+  q.figure = r.text("figure", "");
+  q.figure_mark = r.mark_of("figure");
+  if (q.figure.empty()) throw ConfigError(q.figure_mark, path + ".figure", "expected a figure");
+  q.factor = r.text("factor", "");
+  const int fi = factor_index(s, q.factor);
+  if (fi < 0 || s.factors[static_cast<std::size_t>(fi)].values.size() < 2)
+    throw ConfigError(r.mark_of("factor"), path + ".factor",
+                      "'" + excerpt(q.factor) + "' is not a factor this sweep varies (varied: " +
+                          varied_factors(s) + ")");
+  const SweepFactor& factor = s.factors[static_cast<std::size_t>(fi)];
+  const std::string axis = r.choice("axis", "", {"per-episode", "per-environment-step"});
+  q.axis = axis == "per-episode" ? QuestionAxis::kPerEpisode : QuestionAxis::kPerEnvironmentStep;
+  q.axis_mark = r.mark_of("axis");
+  if (r.has("direction")) {
+    q.lower_is_better = r.choice("direction", "", {"lower", "higher"}) == "lower";
+    q.direction_mark = r.mark_of("direction");
+  }
+  q.against = r.text("against", "");
+  if (r.has("against") && !has_label(factor, q.against))
+    throw ConfigError(r.mark_of("against"), path + ".against",
+                      "'" + excerpt(q.against) + "' is not a level of " + factor.name + " (" +
+                          labels_of(factor) + ")");
+  if (const Value* at = r.raw("at")) {
+    if (!at->is_map()) throw ConfigError(at->mark, path + ".at", "expected a map of factor: level");
+    for (std::size_t i = 0; i < at->map.size(); ++i) {
+      const auto& [name, level] = at->map[i];
+      const std::string apath = path + ".at." + name;
+      const int ai = factor_index(s, name);
+      if (ai < 0)
+        throw ConfigError(at->key_marks[i], apath,
+                          "'" + excerpt(name) + "' is not a factor of this sweep");
+      if (ai == fi)
+        throw ConfigError(at->key_marks[i], apath,
+                          "the question compares the levels of " + name + ": it cannot hold it");
+      const SweepFactor& held = s.factors[static_cast<std::size_t>(ai)];
+      if (!level.is_scalar() || !has_label(held, level.scalar))
+        throw ConfigError(level.mark, apath,
+                          "expected a level of " + name + " (" + labels_of(held) + ")");
+      q.at.emplace_back(name, level.scalar);
+    }
+  }
+  q.goal = r.text("goal", "");
+  r.finish();
+  return q;
+}
+
 /// a x b, or UINT64_MAX when it overflows.
 std::uint64_t times(std::uint64_t a, std::uint64_t b) {
   std::uint64_t out = 0;
@@ -248,6 +334,20 @@ Sweep read_sweep(const Value& root, const std::string& name, const std::string& 
                                       "vary." + vary->map[i].first));
   }
   s.seeds = read_seeds(*r.raw("seeds"), "seeds");
+  if (const Value* questions = r.raw("questions")) {
+    if (!questions->is_seq())
+      throw ConfigError(questions->mark, "questions",
+                        "expected a list of questions ({figure: F, factor: X, axis: A})");
+    for (std::size_t i = 0; i < questions->seq.size(); ++i) {
+      const std::string qpath = "questions." + std::to_string(i);
+      SweepQuestion q = read_question(questions->seq[i], qpath, s);
+      for (const SweepQuestion& other : s.questions)
+        if (other.figure == q.figure && other.factor == q.factor && other.against == q.against &&
+            other.at == q.at && other.axis == q.axis)
+          throw ConfigError(q.mark, qpath, "asks the same question as " + other.path);
+      s.questions.push_back(std::move(q));
+    }
+  }
   if (const Value* quick = r.raw("quick")) {
     if (!quick->is_map())
       throw ConfigError(quick->mark, "quick", "expected {seeds: [...], set: {...}}");
@@ -292,6 +392,10 @@ std::string flow_yaml(const Value& v) {
     }
   }
   return "null";
+}
+
+std::string axis_name(QuestionAxis axis) {
+  return axis == QuestionAxis::kPerEpisode ? "per-episode" : "per-environment-step";
 }
 
 Sweep load_sweep(const std::string& path) {

@@ -3,6 +3,7 @@
 #pragma once
 
 #include <cstdint>
+#include <optional>
 #include <string>
 #include <vector>
 
@@ -40,6 +41,35 @@ struct SweepQuick {
   std::vector<SweepOverride> set;    ///< applied after the sweep's `set`
 };
 
+/// The budget a question compares the arms at: equal training episodes, or equal environment
+/// steps (the data the runs cost).
+enum class QuestionAxis { kPerEpisode, kPerEnvironmentStep };
+
+/// One question a sweep asks (`questions:`): which level of `factor` is better on `figure`,
+/// the other factors held equal. Each question is one test, corrected within its own family
+/// (its comparisons); the report's bottom line answers exactly the declared questions.
+/// Structure is checked when the sweep is read; the figure against the kind's registry by
+/// runs::check_questions.
+struct SweepQuestion {
+  std::string path;    ///< its key path, `questions.0`
+  Mark mark;           ///< the question's map in the sweep file
+  std::string figure;  ///< a compared figure of the kind (converged_episode, final steps, ...)
+  Mark figure_mark;
+  std::string factor;   ///< the swept factor whose levels are compared
+  std::string against;  ///< a level of `factor`: only comparisons with it ("" = every pair)
+  /// Other factors held at these levels (factor -> label); absent factors: every level.
+  std::vector<std::pair<std::string, std::string>> at;
+  QuestionAxis axis = QuestionAxis::kPerEpisode;
+  Mark axis_mark;
+  /// `direction: lower | higher`; unset: the figure registry's.
+  std::optional<bool> lower_is_better;
+  Mark direction_mark;
+  std::string goal;  ///< words for the bottom line; "" = made from the figure and axis
+};
+
+/// The question's axis as a sweep file spells it ("per-episode", "per-environment-step").
+std::string axis_name(QuestionAxis axis);
+
 /// A sweep file.
 struct Sweep {
   std::string path;                  ///< the sweep file
@@ -49,6 +79,7 @@ struct Sweep {
   std::vector<SweepFactor> factors;  ///< `vary`, in file order
   std::vector<std::uint64_t> seeds;  ///< distinct, in file order
   SweepQuick quick;
+  std::vector<SweepQuestion> questions;  ///< `questions:`, in file order (empty: none declared)
 };
 
 /// Reads and validates a sweep file: every configuration is loaded as a world once, so a bad

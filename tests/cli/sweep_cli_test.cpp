@@ -73,6 +73,93 @@ TEST(SweepCli, RejectsBadSweepFilesWithFileLineColumn) {
   }
 }
 
+// Declared questions (issue 23): each bad one is a located error (file:line:col: key path),
+// exit 2, one line, nothing written -- the structure when the file is read, the figure against
+// the kind's registry before the first job.
+TEST(SweepCli, RejectsBadQuestionsWithFileLineColumnAndKeyPath) {
+  TempDir tmp("sweep_questions");
+  const std::string head = "world: " + kWorld +
+                           "\nseeds: [1]\nvary:\n  algo:\n    key: learning.algo\n"
+                           "    values: [sarsa, optimized-sarsa]\n  areas:\n    values:\n"
+                           "      \"402\": {}\n      \"100\": {experiment.grid.cols: 10}\n"
+                           "questions:\n";
+  struct Case {
+    std::string question, expect;
+  } cases[] = {
+      {"  - {figure: nonsense, factor: algo, axis: per-episode}\n",
+       "bad.yaml:12:14: questions.0.figure: 'nonsense' is not a figure ball_finding runs"},
+      {"  - {figure: converged_episode, factor: seed, axis: per-episode}\n",
+       "bad.yaml:12:41: questions.0.factor: 'seed' is not a factor this sweep varies"},
+      {"  - {figure: wall_seconds, factor: algo, axis: per-episode}\n",
+       "questions.0.figure: wall_seconds measures the machine"},
+      {"  - {figure: seconds_to_convergence, factor: algo, axis: per-episode}\n",
+       "questions.0.figure: seconds_to_convergence measures the machine"},
+      {"  - {figure: converged_episode, factor: algo, axis: per-environment-step}\n",
+       "questions.0.axis: converged_episode counts episodes"},
+      {"  - {figure: decisions_to_convergence, factor: algo, axis: per-episode}\n",
+       "questions.0.axis: decisions_to_convergence counts environment steps"},
+      {"  - {figure: final steps, factor: algo, axis: per-environment-step}\n",
+       "questions.0.axis: final steps is measured after equal training episodes"},
+      {"  - {figure: converged_episode, factor: algo, axis: sideways}\n", "questions.0.axis"},
+      {"  - {figure: converged_episode, factor: algo, axis: per-episode, direction: higher}\n",
+       "questions.0.direction"},
+      {"  - {figure: converged_episode, factor: algo, axis: per-episode, against: q-learning}\n",
+       "questions.0.against: 'q-learning' is not a level of algo"},
+      {"  - {figure: converged_episode, factor: algo, axis: per-episode, at: {areas: \"7\"}}\n",
+       "questions.0.at.areas"},
+      {"  - {figure: converged_episode, factor: algo, axis: per-episode, at: {algo: sarsa}}\n",
+       "questions.0.at.algo"},
+      {"  - {figure: converged_episode, factor: algo, axis: per-episode, colour: red}\n",
+       "questions.0"},
+      {"  - {figure: converged_episode, factor: algo, axis: per-episode}\n"
+       "  - {figure: converged_episode, factor: algo, axis: per-episode}\n",
+       "bad.yaml:13:5: questions.1: asks the same question as questions.0"},
+      {"  - {factor: algo, axis: per-episode}\n", "questions.0"},
+  };
+  for (const auto& c : cases) {
+    const fs::path f = write(tmp.path(), "bad.yaml", head + c.question);
+    const CommandResult r =
+        run_pitch("sweep " + f.string() + " --out " + (tmp.path() / "o").string());
+    EXPECT_EQ(r.exit_code, 2) << c.question << r.err;
+    EXPECT_NE(r.err.find(c.expect), std::string::npos) << c.question << "\n" << r.err;
+    EXPECT_EQ(std::count(r.err.begin(), r.err.end(), '\n'), 1) << r.err;
+    EXPECT_FALSE(fs::exists(tmp.path() / "o"));
+  }
+  // A good question goes into the sweep's index, its direction from the registry.
+  const fs::path good =
+      write(tmp.path(), "good.yaml",
+            head +
+                "  - {figure: converged_episode, factor: algo, axis: per-episode, at: {areas: "
+                "\"402\"}}\n");
+  std::ofstream(good, std::ios::app) << "set: {training.episodes: 2, learning.table: sparse}\n";
+  const CommandResult ok =
+      run_pitch("sweep " + good.string() + " --quiet --out " + (tmp.path() / "g").string());
+  ASSERT_EQ(ok.exit_code, 0) << ok.err;
+  const auto index = nlohmann::json::parse(slurp(tmp.path() / "g" / "index.json"));
+  ASSERT_EQ(index["questions"].size(), 1u);
+  EXPECT_EQ(index["questions"][0]["figure"], "converged_episode");
+  EXPECT_EQ(index["questions"][0]["at"]["areas"], "402");
+  EXPECT_EQ(index["questions"][0]["lower_is_better"], true);
+}
+
+TEST(SweepCli, ReproduceRefusesABadQuestionBeforeWritingAnything) {
+  TempDir tmp("reproduce_bad_question");
+  const fs::path sweeps = tmp.path() / "sweeps";
+  fs::create_directories(sweeps);
+  write(sweeps, "ball_finding.yaml", small_sweep());
+  write(sweeps, "shoot_vs_keeper.yaml",
+        small_sweep() +
+            "questions:\n  - {figure: goal_rate_greedy, factor: algo, axis: "
+            "per-episode}\n");
+  const fs::path out = tmp.path() / "out";
+  const CommandResult r =
+      run_pitch("reproduce --quiet --sweeps " + sweeps.string() + " --out " + out.string());
+  EXPECT_EQ(r.exit_code, 2) << r.err;
+  EXPECT_NE(r.err.find("shoot_vs_keeper.yaml:10:14:"), std::string::npos) << r.err;
+  EXPECT_NE(r.err.find("questions.0.figure"), std::string::npos) << r.err;
+  EXPECT_FALSE(fs::exists(out)) << "nothing may be written before every sweep is checked";
+}
+
 TEST(SweepCli, OneAndTwoJobsGiveIdenticalResults) {
   TempDir tmp("sweep_jobs");
   const fs::path f = write(tmp.path(), "s.yaml", small_sweep());

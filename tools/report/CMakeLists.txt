@@ -8,6 +8,7 @@ add_library(pitch_report STATIC
   png_file.cpp
   report_images.cpp
   report_document.cpp
+  report_questions.cpp
   evidence_text.cpp
   run_render.cpp
   confrontation_render.cpp

@@ -15,12 +15,14 @@
 #include "tools/report/html.h"
 #include "tools/report/report_data.h"
 #include "tools/report/report_images.h"
+#include "tools/report/report_questions.h"
 #include "tools/report/report_replays.h"
 #include "tools/runs/errors.h"
 #include "tools/runs/output_files.h"
 #include "tools/runs/run_files.h"
 #include "tools/stats/bootstrap.h"
 #include "tools/stats/comparisons.h"
+#include "tools/stats/recommend.h"
 #include "tools/stats/stats.h"
 #include "tools/stats/survival.h"
 
@@ -268,54 +270,27 @@ bool is_td0(const ReportConfig& c) {
 
 /// Every single-factor comparison of an experiment, per figure (wall-clock figures left out:
 /// they measure the machine as much as the method; baselines too: a fixed policy's figure is
-/// the same for every configuration).
+/// the same for every configuration). Exploratory: in no family, p uncorrected.
 std::vector<FigureComparisons> comparisons_of(const ReportExperiment& e) {
   std::vector<FigureComparisons> out;
   for (const Figure& f : e.figures) {
     if (f.wall_clock || f.baseline) continue;
-    std::vector<report::ConfigSample> samples;
-    for (const ReportConfig& c : e.configs) {
-      report::ConfigSample sample{c.label, c.values, {}, {}, {}};
-      for (const ReportRun* r : c.runs) {
-        const runs::FigureReading reading = reading_of(*r, f);
-        const double x = runs::ranked_value(reading, f.lower_is_better);
-        if (std::isnan(x)) continue;
-        sample.x.push_back(x);
-        sample.seeds.push_back(r->files.result.seed);
-        // A "time to" figure is censored at the two sides' common horizon (compare_by_factor).
-        if (f.censored) sample.horizon.push_back(reading.horizon);
-      }
-      samples.push_back(std::move(sample));
-    }
-    // A censored figure is compared by rank only: the placeholders of runs that never got
-    // there make per-seed differences meaningless.
-    std::vector<report::FactorComparison> list =
-        report::compare_by_factor(samples, f.lower_is_better, bootstrap_options(), !f.censored);
-    // TD(0) learns state values (prediction) and acts by the SARSA table it learns alongside:
-    // it is no control method to recommend, so it is never compared with one.
-    std::map<std::string, bool> td0;
-    for (const ReportConfig& c : e.configs) td0[c.label] = is_td0(c);
-    std::erase_if(
-        list, [&](const report::FactorComparison& c) { return td0[c.label_a] != td0[c.label_b]; });
-    out.push_back({&f, std::move(list)});
+    out.push_back({&f, figure_comparisons(e, f, f.lower_is_better)});
   }
   return out;
 }
 
 std::string strength_of(const report::FactorComparison& c) {
-  if (c.no_events) return "none (no run got there)";
-  if (c.constant) return "equal";
-  if (std::min(c.n_a, c.n_b) < 3) return "too few seeds";
-  if (c.p_holm < 0.01) return "strong";
-  if (c.p_holm < 0.05) return "moderate";
-  return "none";
+  return report::evidence_word(report::recommend(c));
 }
 
 /// One sentence on one comparison of a goal's figure.
+/// `in_family` false: an exploratory comparison (no question asks it), in no Holm family:
+/// its p is uncorrected and it claims no evidence.
 std::string comparison_sentence(const Figure& f, const report::FactorComparison& c,
-                                nlohmann::json& out) {
+                                nlohmann::json& out, bool in_family) {
   const double nan = std::numeric_limits<double>::quiet_NaN();
-  const std::string strength = strength_of(c);
+  const std::string strength = in_family ? strength_of(c) : "exploratory";
   out = {{"figure", f.name},
          {"factor", c.factor},
          {"fixed", c.fixed},
@@ -336,7 +311,8 @@ std::string comparison_sentence(const Figure& f, const report::FactorComparison&
          {"no_events", c.no_events},
          {"power_alpha", c.alpha},
          {"p_value", c.p_value},
-         {"holm_p", c.p_holm},
+         {"holm_p", in_family ? nlohmann::json(c.p_holm) : nlohmann::json()},
+         {"exploratory", !in_family},
          {"minimum_detectable_difference", c.rank_only ? nan : c.mdd},
          {"seeds_needed", c.rank_only ? nan : c.seeds_needed},
          {"evidence", strength}};
@@ -361,19 +337,22 @@ std::string comparison_sentence(const Figure& f, const report::FactorComparison&
   if (c.rank_only)
     t += "; reached in " + std::to_string(c.reached_a) + " of " + std::to_string(c.n_a) + " and " +
          std::to_string(c.reached_b) + " of " + std::to_string(c.n_b) + " runs";
+  const std::string holm =
+      in_family ? ", Holm p " + p_relation(c.p_holm) : std::string(" (uncorrected)");
   if (std::isfinite(c.horizon))
     t += " within the common horizon of " + num(c.horizon) +
-         " (both censored there), Gehan's censored rank test p " + p_relation(c.p_value) +
-         ", Holm p " + p_relation(c.p_holm) + ". ";
+         " (both censored there), Gehan's censored rank test p " + p_relation(c.p_value) + holm +
+         ". ";
   else if (c.paired)
     t += "; paired by seed (" + std::to_string(c.pairs) + " seeds): mean difference " +
          num(c.mean_difference.value) + " " + ci_text(c.mean_difference.ci) +
-         ", Wilcoxon signed-rank p " + p_relation(c.p_value) + ", Holm p " + p_relation(c.p_holm) +
-         ". ";
+         ", Wilcoxon signed-rank p " + p_relation(c.p_value) + holm + ". ";
   else
-    t += ", Mann-Whitney p " + p_relation(c.p_value) + ", Holm p " + p_relation(c.p_holm) +
-         " (n = " + std::to_string(c.n_a) + ", " + std::to_string(c.n_b) + "). ";
-  if (strength == "strong" || strength == "moderate") {
+    t += ", Mann-Whitney p " + p_relation(c.p_value) + holm + " (n = " + std::to_string(c.n_a) +
+         ", " + std::to_string(c.n_b) + "). ";
+  if (!in_family) {
+    t += "Exploratory: no question asks it, so it is in no family and claims no evidence.";
+  } else if (strength == "strong" || strength == "moderate") {
     t += "Evidence: **" + strength + "** for **" + (a_better ? c.level_a : c.level_b) + "**.";
   } else {
     t += "Evidence: **" + strength + "**";
@@ -463,139 +442,47 @@ std::string unit_of(const std::string& name) {
   return "value";
 }
 
-/// Mean environment steps per episode of each configuration (label, steps), for those whose
-/// runs count them.
-std::vector<std::pair<std::string, double>> env_steps_per_episode(const ReportExperiment& e) {
-  std::vector<std::pair<std::string, double>> out;
-  for (const auto& c : e.configs) {
-    double steps = 0.0, episodes = 0.0;
-    for (const ReportRun* r : c.runs)
-      if (r->metrics.columns.count("env_steps"))
-        for (double v : r->metrics.columns.at("env_steps")) {
-          steps += v;
-          episodes += 1.0;
-        }
-    if (episodes > 0.0) out.push_back({c.label, steps / episodes});
-  }
-  return out;
+/// A comparison's row of a comparison table; `holm` is its Holm p text.
+std::vector<std::string> comparison_row(const std::string& figure,
+                                        const report::FactorComparison& c, const std::string& holm,
+                                        const std::string& mdd) {
+  return {figure,
+          c.factor,
+          c.level_a + " vs " + c.level_b,
+          fixed_text(c.fixed),
+          c.no_events  ? std::string("-- (no run got there)")
+          : c.constant ? std::string("equal")
+                       : num(c.improvement.value) + " " + ci_text(c.improvement.ci),
+          c.rank_only ? "-- (by rank: reached " + std::to_string(c.reached_a) + "/" +
+                            std::to_string(c.n_a) + " vs " + std::to_string(c.reached_b) + "/" +
+                            std::to_string(c.n_b) + ")"
+                      : num(c.iqm_difference.value) + " " + ci_text(c.iqm_difference.ci),
+          c.paired ? "paired, " + std::to_string(c.pairs) + " seeds: " +
+                         num(c.mean_difference.value) + " " + ci_text(c.mean_difference.ci)
+                   : std::string("- (unpaired)"),
+          std::string(c.test == "gehan" ? "Gehan "
+                      : c.paired        ? "signed-rank "
+                                        : "U ") +
+              pval(c.p_value),
+          holm,
+          mdd};
 }
 
-/// Whether the configurations spend more than 20% different data per episode.
-bool unequal_budgets(const std::vector<std::pair<std::string, double>>& per_episode) {
-  if (per_episode.size() < 2) return false;
-  const auto [fewest, most] =
-      std::minmax_element(per_episode.begin(), per_episode.end(),
-                          [](const auto& a, const auto& b) { return a.second < b.second; });
-  return most->second > 1.2 * fewest->second;
-}
-
-/// A question the report answers about an experiment: the goal in words and its figure's
-/// comparisons.
-struct Goal {
-  std::string goal;
-  const FigureComparisons* comparisons = nullptr;
-};
-
-/// The experiment's questions, in order: fastest convergence per episode and per
-/// environment step ("time to" figures), then the best primary figure.
-std::vector<Goal> goals_of(const ReportExperiment& e,
-                           const std::vector<FigureComparisons>& comparisons) {
-  const auto find = [&](const std::string& name) -> const FigureComparisons* {
-    for (const auto& fc : comparisons)
-      if (fc.figure->name == name) return &fc;
-    return nullptr;
-  };
-  const Figure& primary = e.figures.front();
-  std::vector<Goal> goals;
-  if (const auto* f = find("converged_episode"))
-    goals.push_back({"fastest convergence, per episode", f});
-  if (const auto* f = find("decisions_to_convergence"))
-    goals.push_back({"fastest convergence, per environment step", f});
-  if (const auto* f = find(primary.name); f && primary.name != "converged_episode")
-    goals.push_back({unequal_budgets(env_steps_per_episode(e))
-                         ? "best final figure, after equal episodes (not equal data)"
-                         : "best final figure",
-                     f});
-  return goals;
-}
-
-/// The mean wall seconds of a configuration's runs.
-double mean_wall_seconds(const ReportExperiment& e, const std::string& label) {
-  for (const auto& c : e.configs)
-    if (c.label == label) {
-      double s = 0.0;
-      for (const ReportRun* r : c.runs) s += r->files.result.wall_seconds;
-      return c.runs.empty() ? 0.0 : s / static_cast<double>(c.runs.size());
-    }
-  return 0.0;
-}
-
-/// One sentence of the bottom line for one comparison of a question.
-std::string bottom_line_sentence(const ReportExperiment& e, const Goal& g,
-                                 const report::FactorComparison& c) {
-  const std::string what = "**" + e.id() + "**, " + g.goal + " (" + g.comparisons->figure->name +
-                           "), " + c.factor + " " + c.level_a + " vs " + c.level_b +
-                           (c.fixed.empty() ? "" : " at " + fixed_text(c.fixed)) + ": ";
-  const std::size_t seeds = std::min(c.n_a, c.n_b);
-  const std::string strength = strength_of(c);
-  if (c.no_events)
-    return what + "cannot decide: no run of either got there within the common horizon of " +
-           num(c.horizon) + ".";
-  if (c.constant) return what + "equal in every run.";
-  if (strength == "strong" || strength == "moderate") {
-    const bool a_better = c.improvement.value > 0.5;
-    const double p = a_better ? c.improvement.value : 1.0 - c.improvement.value;
-    const report::Interval ci =
-        a_better ? c.improvement.ci
-                 : report::Interval{1.0 - c.improvement.ci.hi, 1.0 - c.improvement.ci.lo};
-    return what + "use **" + (a_better ? c.level_a : c.level_b) + "**: " + strength +
-           " evidence (P(better) = " + num(p) + " [" + num(ci.lo) + ", " + num(ci.hi) + "], " +
-           std::to_string(seeds) + " seeds, Holm p " + p_relation(c.p_holm) + ").";
-  }
-  std::string t = what + "cannot decide at " + std::to_string(seeds) + " seeds";
-  if (c.rank_only)
-    t += " (reached in " + std::to_string(c.reached_a) + " of " + std::to_string(c.n_a) + " and " +
-         std::to_string(c.reached_b) + " of " + std::to_string(c.n_b) + " runs" +
-         (std::isfinite(c.horizon) ? " within the common horizon of " + num(c.horizon) : "") + ")";
-  if (std::isfinite(c.seeds_needed) && std::isfinite(c.difference) && c.seeds_needed > seeds) {
-    const double minutes =
-        c.seeds_needed * (mean_wall_seconds(e, c.label_a) + mean_wall_seconds(e, c.label_b)) / 60.0;
-    t += "; about " + num(c.seeds_needed) + " seeds per configuration (about " +
-         num(std::max(1.0, std::round(minutes))) +
-         " min of runs on this machine) would detect a difference of " +
-         num(std::fabs(c.difference));
-  }
-  return t + ".";
-}
-
-void experiment_section(Doc& doc, render::Renderer& renderer, const ReportExperiment& e,
-                        const std::vector<FigureComparisons>& comparisons, const fs::path& images,
-                        nlohmann::json& out, bool quiet) {
-  doc.heading(2, "Experiment: " + e.kind + (e.problem.empty() ? "" : " (sweep " + e.problem + ")"));
-  std::size_t runs = 0;
-  for (const auto& c : e.configs) runs += c.runs.size();
-  std::string factors;
-  for (const auto& f : e.factors) factors += (factors.empty() ? "" : ", ") + f;
-  doc.paragraph(std::to_string(e.configs.size()) + " configurations (varying " + factors + "), " +
-                std::to_string(runs) +
-                " runs. Summaries over seeds: the interquartile mean (IQM) with a 95% percentile "
-                "bootstrap interval (" +
-                std::to_string(kResamples) +
-                " seeded resamples), so no interval leaves what the figure can take; \"time to\" "
-                "figures count runs that never got there as censored (Kaplan-Meier median with "
-                "its interval) instead of averaging them in.");
-
-  // Environment data per episode: configurations that spend different amounts are compared
-  // per environment step too.
-  const std::vector<std::pair<std::string, double>> per_episode = env_steps_per_episode(e);
-  const bool unequal_data = unequal_budgets(per_episode);
-
+/// Phase: the learning curves (per episode, per environment step when budgets differ, per
+/// simulated hour for keepaway).
+void curves_section(Doc& doc, render::Renderer& renderer, const ReportExperiment& e,
+                    bool unequal_data, const fs::path& images, bool quiet) {
   doc.heading(3, "Learning curves");
   if (unequal_data)
     doc.paragraph(
         "The configurations spend different amounts of environment data per episode (e.g. "
         "optimized SARSA runs K copies of every episode): each curve is drawn per episode (what "
         "the paper plots) and per environment step spent (what a user pays).");
+  const bool hours = std::all_of(e.configs.begin(), e.configs.end(), [](const auto& c) {
+    return std::all_of(c.runs.begin(), c.runs.end(), [](const ReportRun* r) {
+      return r->metrics.columns.count("simulated_hours") > 0;
+    });
+  });
   for (const auto& col : e.curves) {
     // A constant series is a sentence, not a plot.
     if (const std::optional<double> v = constant_column(e, col)) {
@@ -607,11 +494,6 @@ void experiment_section(Doc& doc, render::Renderer& renderer, const ReportExperi
     doc.image(png, e.id() + ": " + col + " per episode, mean and 95% bootstrap CI over seeds");
     if (!quiet) std::cout << "  " << png.string() << "\n";
     // Keepaway's curves as the study draws them: against hours of simulated play.
-    const bool hours = std::all_of(e.configs.begin(), e.configs.end(), [](const auto& c) {
-      return std::all_of(c.runs.begin(), c.runs.end(), [](const ReportRun* r) {
-        return r->metrics.columns.count("simulated_hours") > 0;
-      });
-    });
     if (hours) {
       const fs::path sim = images / (e.id() + "_curve_" + col + "_per_simulated_hour.png");
       draw_curve(renderer, e, col, sim, CurveAxis::kSimulatedHours);
@@ -626,11 +508,14 @@ void experiment_section(Doc& doc, render::Renderer& renderer, const ReportExperi
       if (!quiet) std::cout << "  " << data.string() << "\n";
     }
   }
+}
 
-  profiles_section(doc, renderer, e, images, out, quiet);
-
+/// Phase: each configuration's summary of every figure, the questions' figures first.
+void summary_section(Doc& doc, const ReportExperiment& e,
+                     const std::vector<std::pair<std::string, double>>& per_episode,
+                     const std::set<std::string>& deciding, nlohmann::json& out) {
   doc.heading(3, "Comparison");
-  if (unequal_data) {
+  if (unequal_budgets(per_episode)) {
     std::string list;
     for (const auto& [label, steps] : per_episode)
       list += (list.empty() ? "" : ", ") + label + " " + num(std::round(steps));
@@ -639,10 +524,6 @@ void experiment_section(Doc& doc, render::Renderer& renderer, const ReportExperi
                   "episodes, not equal data; decisions_to_convergence compares per environment "
                   "step.");
   }
-  // The figures the questions are about first, the rest behind a disclosure.
-  std::set<std::string> deciding;
-  for (const Goal& g : goals_of(e, comparisons)) deciding.insert(g.comparisons->figure->name);
-  if (deciding.empty()) deciding.insert(e.figures.front().name);
   std::vector<std::string> header = {"configuration", "n"}, full_header = header;
   for (const auto& f : e.figures) {
     const std::string h =
@@ -674,57 +555,60 @@ void experiment_section(Doc& doc, render::Renderer& renderer, const ReportExperi
   doc.bullets(notes);
   doc.details_end();
   out["configs"] = configs;
+}
 
+const std::vector<std::string> kTestHeader = {"figure",
+                                              "factor",
+                                              "A vs B",
+                                              "held equal",
+                                              "P(A better) [95% CI]",
+                                              "IQM A - B [95% CI]",
+                                              "mean paired A - B [95% CI]",
+                                              "p (test)",
+                                              "Holm p",
+                                              "min. detectable diff."};
+
+/// Phase: the declared questions' comparisons (each question its own Holm family), then every
+/// other single-factor comparison as exploratory (in no family, p uncorrected).
+void comparisons_section(Doc& doc, const ReportExperiment& e,
+                         const std::vector<FigureComparisons>& comparisons,
+                         const std::vector<QuestionAnswer>& answers, nlohmann::json& out) {
   doc.heading(3, "Comparisons, one factor at a time");
-  std::vector<std::vector<std::string>> tests, other_tests;
+  std::vector<std::vector<std::string>> asked;
+  for (std::size_t qi = 0; qi < answers.size(); ++qi)
+    for (const report::FactorComparison& c : answers[qi].comparisons) {
+      const bool tested = !c.constant && !c.no_events;
+      asked.push_back(comparison_row(
+          "Q" + std::to_string(qi + 1) + " " + answers[qi].question.figure, c,
+          tested ? pval(c.p_holm) + " (m = " + std::to_string(answers[qi].family_size) + ")"
+                 : std::string("--"),
+          c.rank_only || !tested ? std::string("--")
+                                 : num(c.mdd) + " (alpha " + num(c.alpha) + ")"));
+    }
+  if (!asked.empty()) {
+    doc.paragraph(
+        "The questions (Q1, Q2, ... as in the bottom line): each is one Holm family of "
+        "its own comparisons (m of them), its power figures at alpha = 0.05 / m.");
+    doc.table(kTestHeader, asked);
+  }
+  std::vector<std::vector<std::string>> exploratory;
   nlohmann::json pairs = nlohmann::json::array();
-  // Each comparison's sentence and numbers, made once: the recommendation reuses them.
-  std::map<const report::FactorComparison*, std::string> sentences;
-  std::map<const report::FactorComparison*, nlohmann::json> sentence_json;
   for (const FigureComparisons& fc : comparisons)
     for (const report::FactorComparison& c : fc.list) {
-      (deciding.count(fc.figure->name) ? tests : other_tests)
-          .push_back(
-              {fc.figure->name, c.factor, c.level_a + " vs " + c.level_b, fixed_text(c.fixed),
-               c.no_events  ? std::string("-- (no run got there)")
-               : c.constant ? std::string("equal")
-                            : num(c.improvement.value) + " " + ci_text(c.improvement.ci),
-               c.rank_only ? "-- (by rank: reached " + std::to_string(c.reached_a) + "/" +
-                                 std::to_string(c.n_a) + " vs " + std::to_string(c.reached_b) +
-                                 "/" + std::to_string(c.n_b) + ")"
-                           : num(c.iqm_difference.value) + " " + ci_text(c.iqm_difference.ci),
-               c.paired ? "paired, " + std::to_string(c.pairs) + " seeds: " +
-                              num(c.mean_difference.value) + " " + ci_text(c.mean_difference.ci)
-                        : std::string("- (unpaired)"),
-               std::string(c.test == "gehan" ? "Gehan "
-                           : c.paired        ? "signed-rank "
-                                             : "U ") +
-                   pval(c.p_value),
-               pval(c.p_holm),
-               // Power figures are about means: a rank-only comparison has none.
-               c.rank_only ? std::string("--") : num(c.mdd)});
+      exploratory.push_back(comparison_row(fc.figure->name, c, "exploratory",
+                                           c.rank_only ? std::string("--") : num(c.mdd)));
       nlohmann::json j;
-      sentences[&c] = comparison_sentence(*fc.figure, c, j);
+      const std::string sentence = comparison_sentence(*fc.figure, c, j, false);
+      j["sentence"] = sentence;
       pairs.push_back(j);
-      sentence_json[&c] = std::move(j);
     }
-  const std::vector<std::string> test_header = {"figure",
-                                                "factor",
-                                                "A vs B",
-                                                "held equal",
-                                                "P(A better) [95% CI]",
-                                                "IQM A - B [95% CI]",
-                                                "mean paired A - B [95% CI]",
-                                                "p (test)",
-                                                "Holm p",
-                                                "min. detectable diff."};
-  if (tests.empty() && other_tests.empty())
+  if (exploratory.empty() && asked.empty())
     doc.paragraph("No two configurations differ in exactly one factor: nothing to compare.");
-  if (!tests.empty()) doc.table(test_header, tests);
-  if (!other_tests.empty()) {
-    doc.details_begin("Comparisons on the other figures (" + std::to_string(other_tests.size()) +
-                      ")");
-    doc.table(test_header, other_tests);
+  if (!exploratory.empty()) {
+    doc.details_begin("Exploratory comparisons (" + std::to_string(exploratory.size()) +
+                      "): every single-factor comparison of every figure, not asked by a "
+                      "question, so in no Holm family (p uncorrected: a hint, not evidence)");
+    doc.table(kTestHeader, exploratory);
     doc.details_end();
   }
   doc.paragraph(
@@ -740,10 +624,11 @@ void experiment_section(Doc& doc, render::Renderer& renderer, const ReportExperi
       "\"time to\" figure is compared at a common horizon, the smaller of the two sides' "
       "budgets on its axis (episodes, or environment steps), with both sides censored there, by "
       "Gehan's censored rank test; when no run of either got there before that horizon there "
-      "is no evidence. Holm's correction runs within each figure's comparisons (one question, "
-      "one family). The minimum detectable difference is the difference of means a two-sided "
-      "test at the level Holm applies first (0.05 divided by the family's size) would find "
-      "with 80% power at these seeds.");
+      "is no evidence. Holm's correction runs within each question's comparisons (one "
+      "question, one family); a comparison no question asks is exploratory. The minimum "
+      "detectable difference is the difference of means a two-sided test at the level Holm "
+      "applies first (0.05 divided by the family's size; 0.05 for an exploratory one) would "
+      "find with 80% power at these seeds.");
   out["comparisons"] = pairs;
   std::string td0_labels;
   for (const ReportConfig& c : e.configs)
@@ -753,7 +638,12 @@ void experiment_section(Doc& doc, render::Renderer& renderer, const ReportExperi
                   ") learns state values: it is a prediction method and acts by the SARSA table "
                   "it learns alongside, so it is not compared with the control methods here "
                   "and never recommended over them.");
+}
 
+/// Phase: the representative run's trajectories, policy map and state visits of each
+/// configuration, and links to the best and worst seed's replays.
+void pictures_section(Doc& doc, render::Renderer& renderer, const ReportExperiment& e,
+                      const fs::path& images) {
   doc.heading(3, "Trajectories, policy maps and state visits");
   const Figure& primary = e.figures.front();
   bool any = false;
@@ -783,152 +673,174 @@ void experiment_section(Doc& doc, render::Renderer& renderer, const ReportExperi
   for (const ReportReplay& r : write_config_replays(e, primary, images.parent_path() / "replays"))
     doc.link(r.file, "replay: " + r.config + ", " + r.which + " seed (run " + r.run + ", " +
                          primary.name + " = " + shown(r.value, primary) + ")");
+}
 
+/// Phase: each question's comparisons in full sentences (the bottom line in detail).
+void recommendation_section(Doc& doc, const ReportExperiment& e,
+                            const std::vector<QuestionAnswer>& answers, nlohmann::json& out) {
   doc.heading(3, "Recommendation");
   std::vector<std::string> rec;
   nlohmann::json recs = nlohmann::json::array();
-  for (const auto& [goal, fc] : goals_of(e, comparisons)) {
-    if (fc->list.empty()) {
-      rec.push_back("For **" + goal + "** (" + fc->figure->name +
-                    "): no two configurations differ in one factor alone, so none is compared.");
-      recs.push_back({{"goal", goal}, {"figure", fc->figure->name}, {"comparisons", 0}});
+  for (std::size_t qi = 0; qi < answers.size(); ++qi) {
+    const QuestionAnswer& a = answers[qi];
+    const std::string head = "Q" + std::to_string(qi + 1) + ", for **" + goal_text(a.question) +
+                             "** (" + a.question.figure + ", " + a.question.axis + ")";
+    if (!a.figure || a.comparisons.empty()) {
+      rec.push_back(head + ": " + question_sentence(e, a));
+      recs.push_back(
+          {{"goal", goal_text(a.question)}, {"figure", a.question.figure}, {"comparisons", 0}});
       continue;
     }
-    for (const report::FactorComparison& c : fc->list) {
-      rec.push_back("For **" + goal + "** (" + fc->figure->name + "), " + sentences.at(&c));
-      nlohmann::json j = sentence_json.at(&c);
-      j["goal"] = goal;
+    for (const report::FactorComparison& c : a.comparisons) {
+      nlohmann::json j;
+      rec.push_back(head + ", " + comparison_sentence(*a.figure, c, j, true));
+      j["goal"] = goal_text(a.question);
+      j["family_size"] = a.family_size;
       recs.push_back(j);
     }
   }
-  if (rec.empty()) rec.push_back("This experiment has no figure to recommend by.");
+  if (rec.empty()) rec.push_back("This experiment asks no question: nothing to recommend.");
   doc.bullets(rec);
   out["recommendations"] = recs;
 }
 
-}  // namespace
+void experiment_section(Doc& doc, render::Renderer& renderer, const ReportExperiment& e,
+                        const std::vector<FigureComparisons>& comparisons,
+                        const std::vector<QuestionAnswer>& answers, const fs::path& images,
+                        nlohmann::json& out, bool quiet) {
+  doc.heading(2, "Experiment: " + e.kind + (e.problem.empty() ? "" : " (sweep " + e.problem + ")"));
+  std::size_t runs = 0;
+  for (const auto& c : e.configs) runs += c.runs.size();
+  std::string factors;
+  for (const auto& f : e.factors) factors += (factors.empty() ? "" : ", ") + f;
+  doc.paragraph(std::to_string(e.configs.size()) + " configurations (varying " + factors + "), " +
+                std::to_string(runs) +
+                " runs. Summaries over seeds: the interquartile mean (IQM) with a 95% percentile "
+                "bootstrap interval (" +
+                std::to_string(kResamples) +
+                " seeded resamples), so no interval leaves what the figure can take; \"time to\" "
+                "figures count runs that never got there as censored (Kaplan-Meier median with "
+                "its interval) instead of averaging them in.");
+  // Environment data per episode: configurations that spend different amounts are compared
+  // per environment step too.
+  const std::vector<std::pair<std::string, double>> per_episode = env_steps_per_episode(e);
+  curves_section(doc, renderer, e, unequal_budgets(per_episode), images, quiet);
+  profiles_section(doc, renderer, e, images, out, quiet);
+  // The figures the questions are about first, the rest behind a disclosure.
+  std::set<std::string> deciding;
+  for (const QuestionAnswer& a : answers) deciding.insert(a.question.figure);
+  if (deciding.empty()) deciding.insert(e.figures.front().name);
+  summary_section(doc, e, per_episode, deciding, out);
+  comparisons_section(doc, e, comparisons, answers, out);
+  pictures_section(doc, renderer, e, images);
+  recommendation_section(doc, e, answers, out);
+}
 
-nlohmann::json write_report(const ReportOptions& o) {
-  std::vector<std::string> warnings;
-  const std::vector<ReportRun> runs = load_report_runs(o.inputs, warnings);
-  const std::vector<ReportExperiment> experiments = group_runs(runs);
-  // Every input is read and checked above; only now is anything written. The report directory
-  // follows the one output-directory rule: a report's own manifest.json or nothing.
-  prepare_output_dir(o.out, "report");
-  std::error_code ec;
-  fs::create_directories(o.out / "images", ec);
-  if (ec) throw runs::InputError(o.out.string() + ": cannot create directory: " + ec.message());
-  if (!o.quiet)
-    for (const auto& w : warnings) std::cerr << "pitch report: " << w << "\n";
+/// Every experiment's comparisons and answered questions.
+struct Analysis {
+  std::vector<std::vector<FigureComparisons>> comparisons;  ///< exploratory, per experiment
+  std::vector<std::vector<QuestionAnswer>> answers;         ///< per experiment
+  std::vector<bool> declared;  ///< per experiment: its sweep declares questions
+};
 
-  render::Renderer renderer;
-  Doc doc(o.out);
-  doc.heading(1, "pitch decision report");
-  std::string inputs;
-  for (const auto& i : o.inputs) inputs += (inputs.empty() ? "" : ", ") + i.string();
-  const std::string inputs_text =
-      "Inputs: " + inputs + " (" + std::to_string(runs.size()) + " runs" +
-      (warnings.empty() ? "" : ", " + std::to_string(warnings.size()) + " unfinished left out") +
-      ").";
-  nlohmann::json report = {{"inputs", inputs}, {"warnings", warnings}};
-  // Every comparison of the report first. Each question -- one figure of one experiment
-  // (fastest convergence per episode, per environment step, the best final figure, and each
-  // other figure on its own) -- is its own Holm family: a question is not made harder to
-  // answer by near-duplicate figures asked beside it, and its power figures are at the level
-  // its own family applies.
-  std::vector<std::vector<FigureComparisons>> comparisons;
-  std::size_t tested = 0;
-  nlohmann::json families = nlohmann::json::array();
-  for (const ReportExperiment& e : experiments) comparisons.push_back(comparisons_of(e));
-  for (std::size_t i = 0; i < experiments.size(); ++i)
-    for (auto& fc : comparisons[i]) {
-      std::vector<report::FactorComparison*> family;
-      for (auto& c : fc.list)
-        if (!c.constant) family.push_back(&c);
-      report::holm_family(family);
-      tested += family.size();
-      if (!family.empty())
-        families.push_back({{"experiment", experiments[i].id()},
-                            {"figure", fc.figure->name},
-                            {"size", family.size()}});
-    }
-  // The bottom line first: one sentence per question and comparison.
+/// Phase: compare and answer. Each question is its own Holm family; a comparison no question
+/// asks is exploratory and in no family.
+Analysis analyse(const std::vector<ReportExperiment>& experiments,
+                 const std::vector<fs::path>& inputs) {
+  Analysis a;
+  const DeclaredQuestions declared = read_questions(inputs);
+  for (const ReportExperiment& e : experiments) {
+    a.comparisons.push_back(comparisons_of(e));
+    const std::vector<Question> questions = questions_of(e, declared);
+    a.declared.push_back(!questions.empty() && questions.front().declared);
+    a.answers.push_back(answer_questions(e, questions));
+  }
+  return a;
+}
+
+/// Phase: the bottom line, the report's first section: one sentence per question.
+void bottom_line_section(Doc& doc, const std::vector<ReportExperiment>& experiments,
+                         const Analysis& a, bool quick, nlohmann::json& report) {
   doc.heading(2, "Bottom line");
-  if (o.quick)
+  if (quick)
     doc.paragraph(
         "**This is a quick run** (few seeds and episodes, `--quick`): it checks that every "
         "experiment runs end to end and cannot decide anything a full run would.");
   std::vector<std::string> bottom;
-  nlohmann::json bottom_json = nlohmann::json::array();
-  for (std::size_t i = 0; i < experiments.size(); ++i)
-    for (const Goal& g : goals_of(experiments[i], comparisons[i]))
-      for (const report::FactorComparison& c : g.comparisons->list) {
-        bottom.push_back(bottom_line_sentence(experiments[i], g, c));
-        bottom_json.push_back({{"experiment", experiments[i].id()},
-                               {"goal", g.goal},
-                               {"figure", g.comparisons->figure->name},
-                               {"factor", c.factor},
-                               {"a", c.label_a},
-                               {"b", c.label_b},
-                               {"evidence", strength_of(c)},
-                               {"sentence", bottom.back()}});
-      }
+  nlohmann::json bottom_json = nlohmann::json::array(), families = nlohmann::json::array();
+  std::size_t tested = 0;
+  std::string defaulted;
+  for (std::size_t i = 0; i < experiments.size(); ++i) {
+    if (!a.declared[i] && !a.answers[i].empty())
+      defaulted += (defaulted.empty() ? "" : ", ") + experiments[i].id();
+    for (std::size_t qi = 0; qi < a.answers[i].size(); ++qi) {
+      const QuestionAnswer& qa = a.answers[i][qi];
+      bottom.push_back("Q" + std::to_string(qi + 1) + ": " + question_sentence(experiments[i], qa));
+      nlohmann::json j = question_answer_json(experiments[i], qa);
+      j["sentence"] = bottom.back();
+      bottom_json.push_back(j);
+      tested += qa.family_size;
+      if (qa.family_size > 0)
+        families.push_back({{"experiment", experiments[i].id()},
+                            {"figure", qa.question.figure},
+                            {"factor", qa.question.factor},
+                            {"question", qi + 1},
+                            {"size", qa.family_size}});
+    }
+  }
   if (bottom.empty())
-    bottom.push_back(
-        "No two configurations differ in one factor alone: "
-        "there is nothing to decide between.");
+    bottom.push_back("No question: no two configurations differ in one factor alone.");
   doc.bullets(bottom);
+  if (!defaulted.empty())
+    doc.paragraph("Declared no questions: " + defaulted +
+                  ". Asked by default about the first factor the sweep varies: the kind's "
+                  "\"time to\" figures on their own axes and its primary figure per episode "
+                  "(docs/sweep_and_report.md).");
   report["bottom_line"] = bottom_json;
-  report["quick"] = o.quick;
-  doc.heading(2, "Inputs");
-  doc.paragraph(inputs_text);
-  doc.paragraph("The report makes " + std::to_string(tested) +
-                " comparisons (configurations that differ in one factor alone, per figure) in " +
-                std::to_string(families.size()) +
-                " families: each figure of each experiment is one question, and its p-values "
-                "are Holm-corrected within it.");
+  report["quick"] = quick;
   report["comparisons_in_family"] = tested;
   report["families"] = families;
-  for (std::size_t i = 0; i < experiments.size(); ++i) {
-    nlohmann::json ej = {{"kind", experiments[i].kind}, {"problem", experiments[i].problem}};
-    experiment_section(doc, renderer, experiments[i], comparisons[i], o.out / "images", ej,
-                       o.quiet);
-    report["experiments"].push_back(ej);
-  }
+}
 
+/// Phase: the glossary of the words the bottom line uses.
+void glossary_section(Doc& doc) {
   doc.heading(2, "Glossary");
   doc.bullets({
       "**IQM** (interquartile mean): the mean of the middle half of the runs, so one lucky or "
       "unlucky seed does not move it much.",
       "**P(A better)**: the chance that a run of A beats a run of B (ties count half); 0.5 means "
       "no difference, 1 means A always wins.",
-      "**Holm**: a correction for asking many questions at once; a difference counts only if "
-      "its corrected p (Holm p) is below 0.05.",
+      "**Holm**: a correction for asking several comparisons in one question; a difference "
+      "counts only if its corrected p (Holm p) is below 0.05.",
       "**Kaplan-Meier**: how long runs take to get somewhere when some never get there in "
       "their budget; its median is the time by which half the runs got there.",
       "**Minimum detectable difference**: the smallest difference these seeds would find 4 "
       "times in 5, at the level the correction applies.",
+      "**Exploratory**: a comparison no question asks; shown with its uncorrected p, never "
+      "evidence.",
       "**not reached / greedy path failed**: the run never got there in its budget, or its "
       "learned path loops or never reaches the ball; ranked as the worst outcome, never as a "
       "number.",
   });
+}
+
+/// Phase: every run's headline figures, through the one value layer.
+void runs_section(Doc& doc, const std::vector<ReportRun>& runs, nlohmann::json& report) {
   doc.heading(2, "Runs");
-  std::vector<std::string> keys = {"episodes", "converged_episode", "greedy_steps", "wall_seconds",
-                                   "decisions_per_second"};
+  const std::vector<std::string> keys = {"episodes", "converged_episode", "greedy_steps",
+                                         "wall_seconds", "decisions_per_second"};
   std::vector<std::vector<std::string>> rows;
   nlohmann::json rj = nlohmann::json::array();
   for (const ReportRun& r : runs) {
     std::vector<std::string> row = {r.id, r.config, num(static_cast<double>(r.files.result.seed))};
     nlohmann::json j = {{"id", r.id}, {"config", r.config}, {"dir", r.files.dir.string()}};
     for (const auto& k : keys) {
-      const auto& s = r.files.summary;
-      // Through the one value layer: a failed greedy path or a run that never converged in
-      // words, never -1 or null.
+      // A failed greedy path or a run that never converged in words, never -1 or null.
       const runs::FigureReading x = runs::figure_reading(r.files, k);
       row.push_back(x.measured()                           ? num(x.value)
                     : x.state == runs::ValueState::kAbsent ? std::string("--")
                                                            : runs::reading_words(x, k));
-      j[k] = s.value(k, nlohmann::json());
+      j[k] = r.files.summary.value(k, nlohmann::json());
     }
     rows.push_back(row);
     rj.push_back(j);
@@ -937,7 +849,47 @@ nlohmann::json write_report(const ReportOptions& o) {
   header.insert(header.end(), keys.begin(), keys.end());
   doc.table(header, rows);
   report["runs"] = rj;
+}
 
+}  // namespace
+
+nlohmann::json write_report(const ReportOptions& o) {
+  // Read: every input is read and checked before anything is written.
+  std::vector<std::string> warnings;
+  const std::vector<ReportRun> runs = load_report_runs(o.inputs, warnings);
+  const std::vector<ReportExperiment> experiments = group_runs(runs);
+  const Analysis analysis = analyse(experiments, o.inputs);
+  // Prepare: the report directory follows the one output-directory rule.
+  prepare_output_dir(o.out, "report");
+  std::error_code ec;
+  fs::create_directories(o.out / "images", ec);
+  if (ec) throw runs::InputError(o.out.string() + ": cannot create directory: " + ec.message());
+  if (!o.quiet)
+    for (const auto& w : warnings) std::cerr << "pitch report: " << w << "\n";
+  // Write the document: bottom line, inputs, experiments, glossary, runs.
+  render::Renderer renderer;
+  Doc doc(o.out);
+  doc.heading(1, "pitch decision report");
+  std::string inputs;
+  for (const auto& i : o.inputs) inputs += (inputs.empty() ? "" : ", ") + i.string();
+  nlohmann::json report = {{"inputs", inputs}, {"warnings", warnings}};
+  bottom_line_section(doc, experiments, analysis, o.quick, report);
+  doc.heading(2, "Inputs");
+  doc.paragraph(
+      "Inputs: " + inputs + " (" + std::to_string(runs.size()) + " runs" +
+      (warnings.empty() ? "" : ", " + std::to_string(warnings.size()) + " unfinished left out") +
+      "). The bottom line answers " + std::to_string(report["families"].size()) +
+      " tested questions (" + std::to_string(report["comparisons_in_family"].get<std::size_t>()) +
+      " comparisons): each question's p-values are Holm-corrected within it alone.");
+  for (std::size_t i = 0; i < experiments.size(); ++i) {
+    nlohmann::json ej = {{"kind", experiments[i].kind}, {"problem", experiments[i].problem}};
+    experiment_section(doc, renderer, experiments[i], analysis.comparisons[i], analysis.answers[i],
+                       o.out / "images", ej, o.quiet);
+    report["experiments"].push_back(ej);
+  }
+  glossary_section(doc);
+  runs_section(doc, runs, report);
+  // Files: each written atomically, the manifest last.
   write_file_atomic(o.out / "report.md", doc.markdown());
   write_file_atomic(o.out / "report.html", doc.html("pitch decision report"));
   write_json(o.out / "report.json", report);

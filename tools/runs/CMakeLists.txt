@@ -21,6 +21,7 @@ add_library(pitch_runs STATIC
   simulate.cpp
   sweep_cluster.cpp
   sweep_run.cpp
+  sweep_questions.cpp
   state_visits_file.cpp
   run_eval.cpp)
 add_library(pitch::runs ALIAS pitch_runs)

@@ -23,7 +23,11 @@ const std::vector<FigureSpec>& common_figures() {
       {.name = "decisions_per_second", .lower_is_better = false, .wall_clock = true},
       {.name = "physics_steps_per_second", .lower_is_better = false, .wall_clock = true},
       {.name = "seconds_to_convergence", .censored = true, .wall_clock = true, .derived = true},
-      {.name = "decisions_to_convergence", .censored = true, .derived = true, .profile = true}};
+      {.name = "decisions_to_convergence",
+       .censored = true,
+       .derived = true,
+       .profile = true,
+       .environment_steps = true}};
   return f;
 }
 

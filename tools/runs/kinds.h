@@ -43,6 +43,9 @@ struct FigureSpec {
   /// A natural threshold of the figure, marked on its profile and quoted as the share of runs
   /// better than it (goal difference 0: the team wins); NaN: none.
   double threshold = std::numeric_limits<double>::quiet_NaN();
+  /// A "time to" figure counted in environment steps (decisions_to_convergence): a question
+  /// about it is asked per environment step; other "time to" figures count episodes.
+  bool environment_steps = false;
 };
 
 /// A fixed policy's figure drawn across a learning curve as a horizontal line (keepaway: the

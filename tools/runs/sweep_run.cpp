@@ -14,6 +14,7 @@
 #include "tools/runs/run_files.h"
 #include "tools/runs/run_reader.h"
 #include "tools/runs/sweep_cluster.h"
+#include "tools/runs/sweep_questions.h"
 #include "tools/runs/train_job.h"
 #include "worlds/world_loader.h"
 
@@ -173,6 +174,7 @@ void check_sweep_names(const worlds::Sweep& sweep) {
   check_path_name(sweep.name, sweep.path + ": name (the sweep's name, used for its directory)");
   for (const SweepJob& job : plan_jobs(sweep))
     check_path_name(job.id, sweep.path + ": job id (from the vary labels)");
+  check_questions(sweep);
 }
 
 nlohmann::json build_index(const worlds::Sweep& sweep, const fs::path& dir,
@@ -214,6 +216,7 @@ nlohmann::json build_index(const worlds::Sweep& sweep, const fs::path& dir,
           {"world", sweep.world},
           {"factors", factors},
           {"seeds", sweep.seeds},
+          {"questions", questions_json(sweep)},
           {"jobs", jobs}};
 }
 

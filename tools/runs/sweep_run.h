@@ -56,7 +56,8 @@ std::string job_problem(const std::filesystem::path& sweep_dir, const SweepJob& 
 /// A job is finished when job_problem finds nothing; anything else is rerun by --resume.
 bool job_finished(const std::filesystem::path& sweep_dir, const SweepJob& job);
 
-/// InputError when the sweep's name or a job id cannot name a directory (check_path_name).
+/// InputError when the sweep's name or a job id cannot name a directory (check_path_name);
+/// worlds::ConfigError when a declared question does not fit the kind (check_questions).
 void check_sweep_names(const worlds::Sweep& sweep);
 
 /// Runs the sweep (locally, or split over MPI ranks under mpirun) and writes the index.

@@ -5,7 +5,8 @@ add_library(pitch_stats STATIC
   stats.cpp
   bootstrap.cpp
   survival.cpp
-  comparisons.cpp)
+  comparisons.cpp
+  recommend.cpp)
 add_library(pitch::stats ALIAS pitch_stats)
 target_include_directories(pitch_stats PUBLIC ${CMAKE_SOURCE_DIR})
 target_link_libraries(pitch_stats PUBLIC pitch_learning Boost::headers)

@@ -14,4 +14,9 @@ vary:
       "402": {name: ball_finding_402, experiment.grid.cols: 20, experiment.grid.rows: 20}
       "1602": {name: ball_finding_1602, experiment.grid.cols: 40, experiment.grid.rows: 40}
 seeds: {first: 1, count: 10}
+# The paper's question, asked once per axis (each question one Holm family: its comparisons
+# at 402 and at 1602 areas). The report's bottom line answers exactly these.
+questions:
+  - {figure: converged_episode, factor: algo, axis: per-episode}
+  - {figure: decisions_to_convergence, factor: algo, axis: per-environment-step}
 quick: {seeds: [1, 2, 3], set: {training.episodes: 40}}

@@ -17,4 +17,9 @@ vary:
       shaped: {}
       unshaped: {experiment.rewards.progress: 0, learning.initial_q: 0, learning.alpha: 0.5}
 seeds: {first: 1, count: 10}
+# Each SARSA(lambda) against tabular SARSA, per episode and per environment step (each question
+# one Holm family: lambda 0.5 and 0.9 on both tasks, 4 comparisons).
+questions:
+  - {figure: converged_episode, factor: algo, against: sarsa, axis: per-episode}
+  - {figure: decisions_to_convergence, factor: algo, against: sarsa, axis: per-environment-step}
 quick: {seeds: [1, 2], set: {training.episodes: 30}}

@@ -20,4 +20,9 @@ vary:
       "402": {name: ball_finding_402_unshaped, experiment.grid.cols: 20, experiment.grid.rows: 20, training.episodes: 300}
       "1602": {name: ball_finding_1602_unshaped, experiment.grid.cols: 40, experiment.grid.rows: 40, training.episodes: 1000}
 seeds: {first: 1, count: 10}
+# The paper's question, asked once per axis (each question one Holm family: its comparisons
+# at 402 and at 1602 areas). The report's bottom line answers exactly these.
+questions:
+  - {figure: converged_episode, factor: algo, axis: per-episode}
+  - {figure: decisions_to_convergence, factor: algo, axis: per-environment-step}
 quick: {seeds: [1, 2], set: {training.episodes: 30}}

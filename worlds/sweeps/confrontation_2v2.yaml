@@ -11,4 +11,17 @@ vary:
     key: learning.algo
     values: [sarsa, optimized-sarsa]
 seeds: {first: 1, count: 80}
+# The paper's team-play claim (section 4.3): sharing experience triplets raises the home team's
+# possession and steal ratios. Possession from the greedy evaluation episodes; steals over the
+# last 10% of training episodes (the greedy evaluation's steal figure is issue 24's). Each is
+# one test (a family of one): paired by seed, Wilcoxon's signed-rank test.
+questions:
+  - figure: possession_ratio_home
+    factor: algo
+    axis: per-episode
+    goal: higher home possession (greedy evaluation)
+  - figure: final steal_ratio_home
+    factor: algo
+    axis: per-episode
+    goal: higher home steal ratio (last 10% of training)
 quick: {seeds: [1, 2], set: {training.episodes: 30, experiment.eval_episodes: 4}}

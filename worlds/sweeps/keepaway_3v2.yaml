@@ -14,4 +14,9 @@ vary:
     values: [per-keeper, shared]
 set: {training.episodes: 6000}
 seeds: {first: 1, count: 10}
+# One learner per keeper against one shared learner, on the greedy evaluation's episode
+# duration. (Learned against the benchmark keepers is a ratio inside every run,
+# ratio_learned_<benchmark>: shown in the tables, not a factor to compare.)
+questions:
+  - {figure: episode_duration_learned, factor: learners, axis: per-episode}
 quick: {seeds: [1, 2], set: {training.episodes: 300, experiment.eval_episodes: 20}}

@@ -21,4 +21,10 @@ vary:
       "beta0.5": {learning.algo: optimized-sarsa, learning.beta: 0.5}
       "beta1": {learning.algo: optimized-sarsa, learning.beta: 1}
 seeds: {first: 1, count: 10}
+# Every beta against the budget-matched baseline, one SARSA learner on one copy: per environment
+# step (the data actor 0's table learned from) and per episode. Each question one Holm family of
+# 4 comparisons; beta vs beta is exploratory.
+questions:
+  - {figure: decisions_to_convergence, factor: learner, against: sarsa, axis: per-environment-step}
+  - {figure: converged_episode, factor: learner, against: sarsa, axis: per-episode}
 quick: {seeds: [1, 2, 3], set: {training.episodes: 40}}

@@ -7,4 +7,7 @@ vary:
     key: learning.algo
     values: [sarsa, q-learning]
 seeds: {first: 1, count: 10}
+# SARSA against Q-learning on the greedy evaluation's goal rate.
+questions:
+  - {figure: goal_rate_greedy, factor: algo, axis: per-episode}
 quick: {seeds: [1, 2], set: {training.episodes: 60, experiment.eval_episodes: 20}}
