@@ -3,6 +3,7 @@
 
 #include <gtest/gtest.h>
 
+#include <cmath>
 #include <string>
 #include <vector>
 
@@ -116,6 +117,30 @@ TEST(Trainer, OptimizedSarsaEntitiesUseTheirOwnStreamsAndShare) {
   Trainer shared(opt, windy(), 9);
   const auto rsh = run(shared, 20);
   EXPECT_NE(rsh[5].steps + rsh[6].steps + rsh[7].steps, rs[5].steps + rs[6].steps + rs[7].steps);
+}
+
+TEST(Trainer, ChargeAtBetaZeroIsSarsasAndSharingIsChargedEveryCopy) {
+  // Issue 23: at beta 0 actor 0 learns from its own copy alone and is SARSA bit for bit, so it
+  // is charged SARSA's environment steps, not its peers' copies; at beta > 0 every copy's
+  // experience reaches its table and every copy is charged.
+  LearnerConfig opt = book_config(Algorithm::OptimizedSarsa);
+  opt.entities = 4;
+  opt.beta = 0.0;
+  Trainer isolated(opt, windy(), 9), sarsa(book_config(Algorithm::Sarsa), windy(), 9);
+  const auto ri = run(isolated, 20), rs = run(sarsa, 20);
+  std::uint64_t all_copies = 0;
+  for (std::size_t i = 0; i < ri.size(); ++i) {
+    EXPECT_EQ(ri[i].env_steps, rs[i].env_steps) << "episode " << i;
+    EXPECT_EQ(ri[i].env_steps, ri[i].steps);
+    all_copies += static_cast<std::uint64_t>(std::llround(ri[i].mean_steps * 4));
+  }
+  EXPECT_GT(all_copies, 2 * ri.size());  // the peers did run: they are just not charged
+  for (const double beta : {0.25, 1.0}) {
+    opt.beta = beta;
+    Trainer sharing(opt, windy(), 9);
+    for (const EpisodeRecord& r : run(sharing, 5))
+      EXPECT_EQ(double(r.env_steps), r.mean_steps * 4) << "beta " << beta;
+  }
 }
 
 TEST(Trainer, OptimizedSarsaSharingOnTheChainByHand) {

@@ -65,7 +65,10 @@ TEST_F(ReportCli, HasEverySection) {
                         "Kaplan-Meier",
                         "fastest convergence, per episode",
                         "fastest convergence, per environment step",
-                        "best final figure, after equal episodes (not equal data)",
+                        "lowest final steps",
+                        "after equal episodes, not equal data",
+                        "Declared no questions: r. Asked by default about the first factor",
+                        "Exploratory comparisons",
                         "Budgets differ",
                         "Evidence:"})
     EXPECT_NE(md.find(s), std::string::npos) << s;
@@ -156,7 +159,9 @@ TEST_F(ReportCli, ComparesOnlyConfigurationsThatDifferInOneFactor) {
     const double lo = cmp["p_improvement_ci"][0], hi = cmp["p_improvement_ci"][1];
     EXPECT_GE(lo, 0.0);
     EXPECT_LE(hi, 1.0);
-    EXPECT_GE(cmp["holm_p"].get<double>(), cmp["p_value"].get<double>() - 1e-12);
+    // No question asks these: exploratory, in no family, no corrected p.
+    EXPECT_TRUE(cmp["exploratory"].get<bool>()) << cmp.dump();
+    EXPECT_TRUE(cmp["holm_p"].is_null()) << cmp.dump();
     // The sweep gives every configuration the same seeds: uncensored figures pair by seed.
     const bool censored = cmp["figure"] == "converged_episode" ||
                           cmp["figure"] == "decisions_to_convergence" ||
@@ -172,8 +177,19 @@ TEST_F(ReportCli, ComparesOnlyConfigurationsThatDifferInOneFactor) {
   for (const auto& r : e["recommendations"]) {
     if (r.contains("a")) {
       EXPECT_NE(values.at(r["a"]), values.at(r["b"]));
+      EXPECT_GE(r["holm_p"].get<double>(), r["p_value"].get<double>() - 1e-12);
     }
   }
+  // Without declared questions the defaults: the kind's "time to" figures on their axes and
+  // its primary figure, about the first factor of the sweep file (algo), never about areas.
+  std::vector<std::string> asked;
+  for (const auto& b : report["bottom_line"]) {
+    EXPECT_EQ(b["factor"], "algo") << b.dump();
+    EXPECT_FALSE(b["declared"].get<bool>());
+    asked.push_back(b["figure"]);
+  }
+  EXPECT_EQ(asked, (std::vector<std::string>{"converged_episode", "decisions_to_convergence",
+                                             "final steps"}));
   // Counts stay counts: no interval of a figure reaches below zero.
   for (const auto& c : e["configs"]) {
     for (const auto& [name, f] : c["figures"].items()) {
@@ -354,7 +370,18 @@ class ReportCliAdversarial : public ::testing::Test {
            "set: {learning.table: sparse, training.episodes: 2}\n"
            "vary:\n  algo:\n    key: learning.algo\n    values: [sarsa, optimized-sarsa]\n"
            "seeds: [1, 2, 3, 4, 5, 6, 7, 8]\n";
-    for (const char* name : {"fails", "never"}) {
+    // A 2 x 2 sweep declaring one question: algo on decisions_to_convergence at 402 areas.
+    std::ofstream(tmp_->path() / "asked.yaml")
+        << "name: asked\nworld: " PITCH_SOURCE_DIR
+           "/worlds/ball_finding_402.yaml\n"
+           "set: {learning.table: sparse, training.episodes: 12}\n"
+           "vary:\n  algo:\n    key: learning.algo\n    values: [sarsa, optimized-sarsa]\n"
+           "  areas:\n    values:\n      \"402\": {}\n"
+           "      \"100\": {experiment.grid.cols: 10, experiment.grid.rows: 10}\n"
+           "seeds: [1, 2, 3]\n"
+           "questions:\n  - {figure: decisions_to_convergence, factor: algo, axis: "
+           "per-environment-step, at: {areas: \"402\"}}\n";
+    for (const char* name : {"fails", "never", "asked"}) {
       const fs::path dir = tmp_->path();
       const CommandResult sweep =
           run_pitch("sweep " + (dir / name).string() + ".yaml --quiet --out " +
@@ -413,9 +440,18 @@ TEST_F(ReportCliAdversarial, NoConvergedRunAndFourTimesTheBudgetIsNoEvidence) {
     EXPECT_TRUE(c["no_events"].get<bool>()) << c["figure"];
     EXPECT_EQ(c["test"], "gehan");
     EXPECT_DOUBLE_EQ(c["p_value"].get<double>(), 1.0);
-    EXPECT_EQ(c["evidence"], "none (no run got there)");
   }
   EXPECT_EQ(time_to, 2);
+  // The default questions ask both: no evidence, outside any family.
+  int asked = 0;
+  for (const auto& q : r["bottom_line"])
+    for (const auto& c : q["comparisons"]) {
+      if (q["figure"] != "converged_episode" && q["figure"] != "decisions_to_convergence") continue;
+      ++asked;
+      EXPECT_EQ(c["evidence"], "none (no run got there)");
+      EXPECT_FALSE(c["in_family"].get<bool>());
+    }
+  EXPECT_EQ(asked, 2);
   for (const auto& b : r["bottom_line"]) {
     if (b["figure"] != "decisions_to_convergence") continue;
     EXPECT_NE(b["sentence"].get<std::string>().find("cannot decide"), std::string::npos);
@@ -423,7 +459,7 @@ TEST_F(ReportCliAdversarial, NoConvergedRunAndFourTimesTheBudgetIsNoEvidence) {
 }
 
 TEST_F(ReportCliAdversarial, NoComparisonOrFamilyHoldsAWallClockFigure) {
-  for (const char* name : {"fails", "never"}) {
+  for (const char* name : {"fails", "never", "asked"}) {
     const nlohmann::json r = report(name);
     std::size_t in_family = 0;
     for (const auto& e : r["experiments"])
@@ -432,7 +468,12 @@ TEST_F(ReportCliAdversarial, NoComparisonOrFamilyHoldsAWallClockFigure) {
         for (const char* clock : {"wall_seconds", "decisions_per_second",
                                   "physics_steps_per_second", "seconds_to_convergence"})
           EXPECT_NE(figure, clock) << name;
-        in_family += c["evidence"] != "equal" && !c["no_events"].get<bool>();
+      }
+    for (const auto& q : r["bottom_line"])
+      for (const auto& c : q["comparisons"]) {
+        in_family += c["in_family"].get<bool>();
+        EXPECT_EQ(c["in_family"].get<bool>(),
+                  c["evidence"] != "equal" && c["evidence"] != "none (no run got there)");
       }
     EXPECT_EQ(r["comparisons_in_family"].get<std::size_t>(), in_family) << name;
     std::size_t sizes = 0;
@@ -443,6 +484,54 @@ TEST_F(ReportCliAdversarial, NoComparisonOrFamilyHoldsAWallClockFigure) {
     }
     EXPECT_EQ(sizes, in_family) << name;
   }
+}
+
+TEST_F(ReportCliAdversarial, OneFamilyPerDeclaredQuestionAndNoUnaskedComparisonInAny) {
+  // "asked" declares one question (algo on decisions_to_convergence at 402 areas) of a 2 x 2
+  // sweep: its family is that one comparison; the other algo comparison (100 areas) and every
+  // areas comparison are exploratory and in no family.
+  const nlohmann::json r = report("asked");
+  ASSERT_EQ(r["families"].size(), 1u) << r["families"].dump();
+  EXPECT_EQ(r["families"][0]["figure"], "decisions_to_convergence");
+  EXPECT_EQ(r["families"][0]["factor"], "algo");
+  EXPECT_EQ(r["families"][0]["size"], 1);
+  EXPECT_EQ(r["comparisons_in_family"], 1);
+  ASSERT_EQ(r["bottom_line"].size(), 1u);
+  const auto& q = r["bottom_line"][0];
+  ASSERT_EQ(q["comparisons"].size(), 1u);
+  EXPECT_EQ(q["comparisons"][0]["fixed"], (nlohmann::json{{"areas", "402"}}));
+  EXPECT_DOUBLE_EQ(q["alpha"].get<double>(), 0.05);  // a family of one: power at 0.05
+  // With the question's own family of one, the corrected p is its p.
+  EXPECT_DOUBLE_EQ(q["comparisons"][0]["holm_p"].get<double>(),
+                   q["comparisons"][0]["p_value"].get<double>());
+  bool areas_seen = false;
+  for (const auto& c : r["experiments"][0]["comparisons"]) {
+    EXPECT_TRUE(c["exploratory"].get<bool>());
+    EXPECT_TRUE(c["holm_p"].is_null());
+    areas_seen |= c["factor"] == "areas";
+  }
+  EXPECT_TRUE(areas_seen) << "unasked comparisons stay in the tables";
+}
+
+TEST_F(ReportCliAdversarial, TheBottomLineHoldsExactlyTheDeclaredQuestions) {
+  const nlohmann::json r = report("asked");
+  const std::string md = slurp(tmp_->path() / "asked-report" / "report.md");
+  const std::size_t start = md.find("## Bottom line"), end = md.find("\n## ", start + 1);
+  ASSERT_NE(start, std::string::npos);
+  const std::string bottom = md.substr(start, end - start);
+  std::size_t bullets = 0;
+  for (std::size_t at = bottom.find("\n- "); at != std::string::npos;
+       at = bottom.find("\n- ", at + 1))
+    ++bullets;
+  EXPECT_EQ(bullets, 1u) << bottom;
+  EXPECT_NE(bottom.find("fastest convergence, per environment step (decisions_to_convergence), "
+                        "algo at areas = 402"),
+            std::string::npos)
+      << bottom;
+  EXPECT_EQ(bottom.find("402 vs 100"), std::string::npos) << bottom;
+  EXPECT_EQ(bottom.find("per second"), std::string::npos) << bottom;
+  EXPECT_EQ(bottom.find("Declared no questions"), std::string::npos) << bottom;
+  EXPECT_TRUE(r["bottom_line"][0]["declared"].get<bool>());
 }
 
 TEST_F(ReportCliAdversarial, TheBottomLineIsTheFirstSection) {
