@@ -177,6 +177,18 @@ class Tessellator {
     }
     if (closed && pts.size() > 2 && (pts.front() - pts.back()).norm() <= 1e-6) pts.pop_back();
     if (pts.size() < 2) return;
+    // A turn sharper than 120 degrees (a curve's steep spike) would narrow the mitred strip to
+    // nothing at the vertex, so the segments either side of it would look faint or dotted: the
+    // line is split there into strips drawn at full width, joined by a round dot.
+    if (!closed)
+      for (std::size_t i = 1; i + 1 < pts.size(); ++i) {
+        const Vec2 d0 = unit(pts[i] - pts[i - 1]), d1 = unit(pts[i + 1] - pts[i]);
+        if (d0.dot(d1) >= -0.5) continue;
+        stroke({pts.begin(), pts.begin() + static_cast<std::ptrdiff_t>(i) + 1}, w, false);
+        stroke({pts.begin() + static_cast<std::ptrdiff_t>(i), pts.end()}, w, false);
+        if (w <= 2.0) ellipse(pts[i], 0.5 * w, 0.5 * w);  // wider lines get caps anyway
+        return;
+      }
     if (pts.size() == 2 && !closed) {
       segment(pts[0], pts[1], w);
     } else {

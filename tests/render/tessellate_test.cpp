@@ -106,6 +106,22 @@ TEST(TessellateTest, PolylineCoversItsSegmentsWithTheGivenWidth) {
   }
 }
 
+TEST(TessellateTest, ASteepSpikeIsDrawnAtFullWidth) {
+  // A learning curve's one-episode spike: up 140 px and down again over 4 px. The mitred strip
+  // used to narrow to nothing at the tip, leaving both flanks faint and dotted; now every
+  // flank keeps its opaque core (2 px line: a 1 px core, 140 px long, on each side).
+  Scene scene = empty_scene();
+  scene.overlay.add(Polyline{{{10, 150}, {12, 10}, {14, 150}}, rgb(0xff0000), 2.0, false});
+  const DrawList list = tessellate(scene);
+  double opaque = 0.0;
+  for (std::size_t i = 0; i + 2 < list.vertices.size(); i += 3) {
+    const Vertex &a = list.vertices[i], &b = list.vertices[i + 1], &c = list.vertices[i + 2];
+    if (a.a != 255 || b.a != 255 || c.a != 255) continue;
+    opaque += 0.5 * std::abs((b.x - a.x) * (c.y - a.y) - (c.x - a.x) * (b.y - a.y));
+  }
+  EXPECT_GT(opaque, 0.9 * 2 * 140.0) << "the flanks lost their core";
+}
+
 TEST(TessellateTest, EveryShapeProducesTriangles) {
   Scene scene = empty_scene();
   scene.world.add(OrientedBox{{0, 0, 0.5}, 0.2, 0.2, rgb(0x00ff00), rgb(0), 1.0, rgb(0), 2.0});
