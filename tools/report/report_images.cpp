@@ -29,7 +29,14 @@ std::string axis_title(const std::string& column) {
   if (column == "steps") return "decisions to reach the ball in the episode";
   if (column == "greedy_steps") return "greedy path length (decisions)";
   if (column == "success") return "success (share of seeds)";
-  if (column == "episode_duration") return "episode duration (s of play)";
+  if (column == "converged_episode") return "converged episode (episodes)";
+  if (column == "decisions_to_convergence")
+    return "decisions to convergence (environment steps spent)";
+  if (column.rfind("episode_duration", 0) == 0) {
+    std::string s = column;
+    std::replace(s.begin(), s.end(), '_', ' ');
+    return s + " (s of play)";
+  }
   if (column == "goal_difference" || column == "goals_home" || column == "goals_away")
     return column == "goal_difference"
                ? "goal difference (goals per match, home - away)"
@@ -160,6 +167,10 @@ void draw_curve(render::Renderer& r, const ReportExperiment& e, const std::strin
                                                                      "(all copies)")) +
                  "; " + how;
   plot.y.title = axis_title(column);
+  // The legend goes where the curves end up away from: a rising curve (higher is better) ends
+  // in the top right, a falling one in the bottom right.
+  if (kind && !runs::lower_is_better(kind->kind, column).value_or(true))
+    plot.legend = render::Corner::kBottomRight;
   double lo = std::numeric_limits<double>::infinity(), hi = 0.0;
   for (const CurveBand& b : curve_bands(e, column)) {
     render::Series s;
@@ -259,9 +270,17 @@ bool draw_performance_profile(render::Renderer& r, const ReportExperiment& e, co
   taus.insert(taus.begin(), taus.front() - pad);
   taus.push_back(taus.back() + pad);
   render::LinePlot plot;
-  plot.title = e.id() + ": performance profile of " + f.name + " (95% bootstrap band)";
-  plot.x.title = f.name + (f.censored ? " (runs that never converged are never counted)"
-                                      : " (failed runs are never counted)");
+  // Below kMinProfileBandRuns runs a bootstrap band covers most of [0, 1] and the bands of the
+  // configurations overlap into blocks: such a profile is drawn as its steps with a dot at each.
+  bool banded = true;
+  for (const ReportConfig& c : e.configs)
+    banded = banded && profile_sample(c, f).size() >= kMinProfileBandRuns;
+  plot.title = e.id() + ": performance profile of " + f.name +
+               (banded ? " (95% bootstrap band)"
+                       : " (no band: under " + std::to_string(kMinProfileBandRuns) + " runs)");
+  // The axis names the figure's unit (goal difference: goals per match, home - away).
+  plot.x.title = axis_title(f.name) + (f.censored ? "; runs that never converged are never counted"
+                                                  : "; failed runs are never counted");
   plot.y.title =
       f.lower_is_better ? "share of runs at or below the value" : "share of runs above the value";
   plot.y.min = 0.0;
@@ -291,9 +310,13 @@ bool draw_performance_profile(render::Renderer& r, const ReportExperiment& e, co
     s.label = c.label + " (n=" + std::to_string(xs.size()) + ")";
     std::vector<double> unused;
     steps(p.share, s.x, s.y);
-    steps(p.lower, unused, s.lower);
-    unused.clear();
-    steps(p.upper, unused, s.upper);
+    if (banded) {
+      steps(p.lower, unused, s.lower);
+      unused.clear();
+      steps(p.upper, unused, s.upper);
+    } else {
+      s.markers = true;
+    }
     plot.series.push_back(std::move(s));
   }
   if (std::isfinite(f.threshold)) {

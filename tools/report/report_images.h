@@ -2,6 +2,7 @@
 // the trajectory images of representative runs, all drawn with render/.
 #pragma once
 
+#include <cstddef>
 #include <filesystem>
 #include <string>
 #include <vector>
@@ -10,6 +11,10 @@
 #include "tools/report/report_data.h"
 
 namespace pitch::report {
+
+/// Fewer runs than this in a configuration: its performance profile has no bootstrap band (it
+/// would cover most of [0, 1]); the steps are drawn with a dot at each instead.
+inline constexpr std::size_t kMinProfileBandRuns = 5;
 
 /// One curve's numbers per configuration: per-episode mean and 95% CI over seeds.
 struct CurveBand {
