@@ -12,16 +12,15 @@ vary:
     values: [sarsa, optimized-sarsa]
 seeds: {first: 1, count: 80}
 # The paper's team-play claim (section 4.3): sharing experience triplets raises the home team's
-# possession and steal ratios. Possession from the greedy evaluation episodes; steals over the
-# last 10% of training episodes (the greedy evaluation's steal figure is issue 24's). Each is
-# one test (a family of one): paired by seed, Wilcoxon's signed-rank test.
+# possession and steal ratios, both from the same greedy evaluation episodes (summary.json).
+# Each is one test (a family of one): paired by seed, Wilcoxon's signed-rank test.
 questions:
   - figure: possession_ratio_home
     factor: algo
     axis: per-episode
     goal: higher home possession (greedy evaluation)
-  - figure: final steal_ratio_home
+  - figure: steal_ratio_home
     factor: algo
     axis: per-episode
-    goal: higher home steal ratio (last 10% of training)
+    goal: higher home steal ratio (greedy evaluation)
 quick: {seeds: [1, 2], set: {training.episodes: 30, experiment.eval_episodes: 4}}
