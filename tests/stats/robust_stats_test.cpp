@@ -51,6 +51,18 @@ TEST(RobustStats, MinimumDetectableDifferenceByHand) {
   EXPECT_TRUE(std::isinf(minimum_detectable_difference(1.0, 0)));
 }
 
+TEST(RobustStats, SeedsForAProbabilityOfImprovementAgainstNoether) {
+  // Noether (1987), two equal groups: n = (z_{1-alpha/2} + z_.8)^2 / (6 (p - 1/2)^2) per group,
+  // computed independently with Python's statistics.NormalDist: 20.930345958 at p = 0.75 and
+  // alpha 0.05; 10.415337218 at p = 0.11 and alpha 0.025 (a family of 2; |p - 1/2| = 0.39).
+  EXPECT_EQ(seeds_for_probability(0.75), 21.0);
+  EXPECT_EQ(seeds_for_probability(0.11, 0.025), 11.0);
+  EXPECT_EQ(seeds_for_probability(0.25), seeds_for_probability(0.75));  // either direction
+  // Even P = 1 needs ceil(7.848863 / 1.5) = 6 seeds a side at alpha 0.05.
+  EXPECT_EQ(seeds_for_probability(1.0), 6.0);
+  EXPECT_TRUE(std::isinf(seeds_for_probability(0.5)));
+}
+
 TEST(RobustStats, PerformanceProfile) {
   const std::vector<double> x{0.1, 0.4, 0.4, 0.9};
   const std::vector<double> tau{0.0, 0.4, 1.0};

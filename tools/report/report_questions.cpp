@@ -91,11 +91,17 @@ std::string clause(const ReportExperiment& e, const QuestionAnswer& a, const Fac
          " (" + c.level_b + ")" +
          (std::isfinite(c.horizon) ? " within the common horizon of " + num(c.horizon) : "");
   t += ")";
+  const double minutes_per_seed =
+      (mean_wall_seconds(e, c.label_a) + mean_wall_seconds(e, c.label_b)) / 60.0;
+  if (c.rank_only && std::isfinite(r.rank_seeds_needed) &&
+      r.rank_seeds_needed > static_cast<double>(r.seeds))
+    t += "; about " + num(r.rank_seeds_needed) + " seeds (about " +
+         num(std::max(1.0, std::round(r.rank_seeds_needed * minutes_per_seed))) +
+         " min of runs here) would detect P(better) = " + num(r.p_better.value) +
+         " (Noether's approximation for the rank test)";
   if (std::isfinite(r.seeds_needed) && std::isfinite(r.difference) && r.difference > 0.0) {
     if (r.seeds_needed > static_cast<double>(r.seeds)) {
-      const double minutes = r.seeds_needed *
-                             (mean_wall_seconds(e, c.label_a) + mean_wall_seconds(e, c.label_b)) /
-                             60.0;
+      const double minutes = r.seeds_needed * minutes_per_seed;
       t += "; about " + num(r.seeds_needed) + " seeds (about " +
            num(std::max(1.0, std::round(minutes))) +
            " min of runs here) would detect a difference of " + num(r.difference);
@@ -298,6 +304,7 @@ nlohmann::json question_answer_json(const ReportExperiment& e, const QuestionAns
                            {"power_alpha", c.alpha},
                            {"minimum_detectable_difference", c.mdd},
                            {"seeds_needed", c.seeds_needed},
+                           {"rank_seeds_needed", c.rank_seeds_needed},
                            {"evidence", evidence_word(r)},
                            {"better", r.better}});
   }

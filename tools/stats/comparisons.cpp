@@ -68,6 +68,9 @@ void time_to_comparison(const ConfigSample& a, const ConfigSample& b, bool lower
 
 void set_power(FactorComparison& c, double alpha) {
   c.alpha = alpha;
+  c.rank_seeds_needed = c.rank_only && !c.no_events && !c.constant
+                            ? seeds_for_probability(c.improvement.value, alpha)
+                            : kNaN;
   if (c.rank_only || std::isnan(c.spread)) {
     c.mdd = kNaN;
     c.seeds_needed = kNaN;

@@ -44,16 +44,19 @@ struct FactorComparison {
   std::map<std::string, std::string> fixed;  ///< the other factors, held equal
   std::string label_a, label_b;
   std::size_t n_a = 0, n_b = 0;
-  Estimate improvement;         ///< P(a better than b) + ties / 2, in [0, 1]
-  Estimate iqm_difference;      ///< IQM(a) - IQM(b), stratified bootstrap interval
-  bool paired = false;          ///< the same seeds on both sides: a paired design
-  std::size_t pairs = 0;        ///< paired: the number of seeds
-  Estimate mean_difference;     ///< paired: mean over seeds of a - b, bootstrap over seeds
-  double p_value = 1.0;         ///< Mann-Whitney U (paired: Wilcoxon signed-rank), two-sided
-  double p_holm = 1.0;          ///< Holm-adjusted over the family (set by holm_family)
-  double spread = 0.0;          ///< pooled sample SD (paired: SD of the differences)
-  double mdd = 0.0;             ///< minimum detectable difference (80% power, 5%) at these seeds
-  double seeds_needed = 0.0;    ///< per configuration to detect the observed difference
+  Estimate improvement;       ///< P(a better than b) + ties / 2, in [0, 1]
+  Estimate iqm_difference;    ///< IQM(a) - IQM(b), stratified bootstrap interval
+  bool paired = false;        ///< the same seeds on both sides: a paired design
+  std::size_t pairs = 0;      ///< paired: the number of seeds
+  Estimate mean_difference;   ///< paired: mean over seeds of a - b, bootstrap over seeds
+  double p_value = 1.0;       ///< Mann-Whitney U (paired: Wilcoxon signed-rank), two-sided
+  double p_holm = 1.0;        ///< Holm-adjusted over the family (set by holm_family)
+  double spread = 0.0;        ///< pooled sample SD (paired: SD of the differences)
+  double mdd = 0.0;           ///< minimum detectable difference (80% power, 5%) at these seeds
+  double seeds_needed = 0.0;  ///< per configuration to detect the observed difference
+  /// Rank-only: seeds per configuration a rank test at `alpha` needs to detect the observed
+  /// P(A better) with 80% power (seeds_for_probability, Noether); NaN otherwise.
+  double rank_seeds_needed = std::numeric_limits<double>::quiet_NaN();
   bool constant = false;        ///< every value of both is the same number: nothing to test
   double constant_value = 0.0;  ///< that number
   /// A value is a failure (+-inf, the worst outcome) or censored: compared by rank only (no

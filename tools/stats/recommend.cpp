@@ -18,6 +18,7 @@ Recommendation recommend(const FactorComparison& c) {
   r.difference = std::fabs(c.difference);
   r.seeds_needed = c.seeds_needed;
   r.mdd = c.mdd;
+  r.rank_seeds_needed = c.rank_seeds_needed;
   if (c.no_events) {
     r.verdict = Verdict::kNoEvents;
   } else if (c.constant) {

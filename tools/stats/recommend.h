@@ -31,6 +31,8 @@ struct Recommendation {
   double difference = 0.0;    ///< |observed difference| (NaN for a rank-only comparison)
   double seeds_needed = 0.0;  ///< per configuration, at the level applied (NaN: rank-only)
   double mdd = 0.0;           ///< minimum detectable difference at these seeds (NaN: rank-only)
+  /// Rank-only: seeds per configuration to detect the observed P(better) (Noether); else NaN.
+  double rank_seeds_needed = 0.0;
 };
 
 /// The decision `c` supports with its corrected p (p_holm, set by holm_family): pure, the same

@@ -80,6 +80,13 @@ double seeds_for_difference(double difference, double sd, bool paired, double al
   return std::max(2.0, std::ceil((paired ? 1.0 : 2.0) * r * r));
 }
 
+double seeds_for_probability(double p_better, double alpha, double power) {
+  const double d = p_better - 0.5;
+  if (!(std::fabs(d) > 0.0)) return std::numeric_limits<double>::infinity();
+  const double z = power_factor(alpha, power);
+  return std::max(2.0, std::ceil(z * z / (6.0 * d * d)));
+}
+
 std::vector<double> performance_profile(std::span<const double> x,
                                         std::span<const double> thresholds, bool lower_is_better) {
   std::vector<double> out;

@@ -80,6 +80,12 @@ double minimum_detectable_difference(double sd, double n, bool paired = false, d
 double seeds_for_difference(double difference, double sd, bool paired = false, double alpha = 0.05,
                             double power = 0.8);
 
+/// The seeds per group a two-sided rank test (Mann-Whitney, or Gehan's at a common horizon) at
+/// `alpha` needs to detect a probability of improvement `p_better` (P(A better), ties half) with
+/// `power`, two equal groups: Noether's (1987) approximation, n = (z_{1-alpha/2} + z_power)^2 /
+/// (6 (p - 1/2)^2), rounded up, at least 2. +inf at p = 1/2.
+double seeds_for_probability(double p_better, double alpha = 0.05, double power = 0.8);
+
 /// A performance profile: for each threshold tau, the fraction of `x` above tau (at or below
 /// it when `lower_is_better`), in [0, 1].
 std::vector<double> performance_profile(std::span<const double> x,
