@@ -77,10 +77,15 @@ void check_series(const Series& s, std::size_t index) {
   }
 }
 
-}  // namespace
+/// The plot's frame in pixels and the axis maps, from the text that goes into the margins.
+struct Layout {
+  AxisMap mx, my;
+  Vec2 lo, hi;  // the plot area's top-left and bottom-right corners
+  std::vector<double> xticks, yticks;
+};
 
-Scene plot_scene(const LinePlot& plot, int width_px, int height_px) {
-  if (width_px < 64 || height_px < 64) throw std::invalid_argument("plot_scene: image too small");
+/// Phase: the data limits of both axes.
+void fit_axes(const LinePlot& plot, Layout& l) {
   std::vector<double> xs, ys;
   for (std::size_t i = 0; i < plot.series.size(); ++i) {
     const Series& s = plot.series[i];
@@ -90,85 +95,81 @@ Scene plot_scene(const LinePlot& plot, int width_px, int height_px) {
     ys.insert(ys.end(), s.lower.begin(), s.lower.end());
     ys.insert(ys.end(), s.upper.begin(), s.upper.end());
   }
-  AxisMap mx, my;
-  axis_limits(plot.x, xs, false, mx);
-  axis_limits(plot.y, ys, true, my);
+  axis_limits(plot.x, xs, false, l.mx);
+  axis_limits(plot.y, ys, true, l.my);
+}
 
-  // Margins from the text that goes into them.
+/// Phase: the margins from the title, tick labels and axis titles; the ticks of both axes.
+void lay_out(const LinePlot& plot, int width_px, int height_px, Layout& l) {
   const double top = 12.0 + (plot.title.empty() ? 0.0 : text_height(kTitleText) + 6.0);
   const double bottom = 8.0 + kTickLen + text_height(kTickText) + 4.0 +
                         (plot.x.title.empty() ? 0.0 : text_height(kAxisText) + 4.0);
   const double plot_h_guess = height_px - top - bottom;
   const std::vector<double> yticks_guess =
-      axis_ticks(my, std::clamp(int(plot_h_guess / 60), 3, 10));
+      axis_ticks(l.my, std::clamp(int(plot_h_guess / 60), 3, 10));
   double ylabel_w = 0.0;
-  for (const std::string& l : tick_labels(yticks_guess, my))
-    ylabel_w = std::max(ylabel_w, text_width(l, kTickText));
+  for (const std::string& label : tick_labels(yticks_guess, l.my))
+    ylabel_w = std::max(ylabel_w, text_width(label, kTickText));
   const double left = 10.0 + (plot.y.title.empty() ? 0.0 : text_height(kAxisText) + 6.0) +
                       ylabel_w + kTickLen + 5.0;
   const double right = 20.0;
-  const Vec2 lo{std::round(left), std::round(top)};
-  const Vec2 hi{std::round(width_px - right), std::round(height_px - bottom)};
-  mx.p0 = lo.x, mx.p1 = hi.x;
-  my.p0 = hi.y, my.p1 = lo.y;  // y grows upward
+  l.lo = {std::round(left), std::round(top)};
+  l.hi = {std::round(width_px - right), std::round(height_px - bottom)};
+  l.mx.p0 = l.lo.x, l.mx.p1 = l.hi.x;
+  l.my.p0 = l.hi.y, l.my.p1 = l.lo.y;  // y grows upward
+  l.xticks = axis_ticks(l.mx, std::clamp(int((l.hi.x - l.lo.x) / 90), 3, 10));
+  l.yticks = axis_ticks(l.my, std::clamp(int((l.hi.y - l.lo.y) / 60), 3, 10));
+}
 
-  Scene scene;
-  scene.view = {{0.0, 0.0}, {double(width_px), double(height_px)}, width_px, height_px};
-  scene.background = rgb(0xffffff);
-  Layer& ov = scene.overlay;
+/// Phase: the grid lines under the data.
+void draw_grid(const Layout& l, Layer& ov) {
+  for (double t : l.xticks)
+    ov.add(Polyline{{{l.mx.to_px(t), l.lo.y}, {l.mx.to_px(t), l.hi.y}}, kGridColor, 1.0, false});
+  for (double t : l.yticks)
+    ov.add(Polyline{{{l.lo.x, l.my.to_px(t)}, {l.hi.x, l.my.to_px(t)}}, kGridColor, 1.0, false});
+}
 
-  const std::vector<double> xticks = axis_ticks(mx, std::clamp(int((hi.x - lo.x) / 90), 3, 10));
-  const std::vector<double> yticks = axis_ticks(my, std::clamp(int((hi.y - lo.y) / 60), 3, 10));
-  if (plot.grid) {
-    for (double t : xticks)
-      ov.add(Polyline{{{mx.to_px(t), lo.y}, {mx.to_px(t), hi.y}}, kGridColor, 1.0, false});
-    for (double t : yticks)
-      ov.add(Polyline{{{lo.x, my.to_px(t)}, {hi.x, my.to_px(t)}}, kGridColor, 1.0, false});
-  }
-
-  std::vector<LegendEntry> legend;
-  for (std::size_t i = 0; i < plot.series.size(); ++i) {
-    const Series& s = plot.series[i];
-    const Color color = s.color.a > 0.0f ? s.color : palette(static_cast<int>(i));
-    // The band: a quad per interval where both ends are drawable.
-    if (!s.lower.empty()) {
-      Triangles band{{}, with_alpha(color, 0.2f)};
-      for (std::size_t k = 0; k + 1 < s.x.size(); ++k) {
-        const Vec2 a{mx.to_px(s.x[k]), my.to_px(s.lower[k])},
-            b{mx.to_px(s.x[k]), my.to_px(s.upper[k])};
-        const Vec2 c{mx.to_px(s.x[k + 1]), my.to_px(s.upper[k + 1])},
-            d{mx.to_px(s.x[k + 1]), my.to_px(s.lower[k + 1])};
-        if (!(std::isfinite(a.x) && std::isfinite(a.y) && std::isfinite(b.y) &&
-              std::isfinite(c.x) && std::isfinite(c.y) && std::isfinite(d.y))) {
-          continue;
-        }
-        band.vertices.insert(band.vertices.end(), {a, b, c, a, c, d});
+/// Phase: one series' band (a quad per interval where both ends are drawable) and its line,
+/// broken at points that cannot be drawn.
+void draw_series(const Series& s, Color color, const Layout& l, Layer& ov) {
+  const AxisMap &mx = l.mx, &my = l.my;
+  if (!s.lower.empty()) {
+    Triangles band{{}, with_alpha(color, 0.2f)};
+    for (std::size_t k = 0; k + 1 < s.x.size(); ++k) {
+      const Vec2 a{mx.to_px(s.x[k]), my.to_px(s.lower[k])},
+          b{mx.to_px(s.x[k]), my.to_px(s.upper[k])};
+      const Vec2 c{mx.to_px(s.x[k + 1]), my.to_px(s.upper[k + 1])},
+          d{mx.to_px(s.x[k + 1]), my.to_px(s.lower[k + 1])};
+      if (!(std::isfinite(a.x) && std::isfinite(a.y) && std::isfinite(b.y) && std::isfinite(c.x) &&
+            std::isfinite(c.y) && std::isfinite(d.y))) {
+        continue;
       }
-      ov.add(std::move(band));
+      band.vertices.insert(band.vertices.end(), {a, b, c, a, c, d});
     }
-    // The line, broken at points that cannot be drawn.
-    std::vector<Vec2> run;
-    auto flush = [&] {
-      if (run.size() >= 2) ov.add(Polyline{run, color, s.width_px, false});
-      if (run.size() == 1 && !s.markers)
-        ov.add(Marker{run[0], MarkerShape::kDisc, color, 2.0 * s.width_px + 2.0});
-      run.clear();
-    };
-    for (std::size_t k = 0; k < s.x.size(); ++k) {
-      const Vec2 p{mx.to_px(s.x[k]), my.to_px(s.y[k])};
-      if (std::isfinite(p.x) && std::isfinite(p.y)) {
-        run.push_back(p);
-        if (s.markers) ov.add(Marker{p, MarkerShape::kDisc, color, 2.5 * s.width_px + 2.0});
-      } else {
-        flush();
-      }
-    }
-    flush();
-    if (!s.label.empty()) legend.push_back({color, s.label, Swatch::kLine});
+    ov.add(std::move(band));
   }
+  std::vector<Vec2> run;
+  auto flush = [&] {
+    if (run.size() >= 2) ov.add(Polyline{run, color, s.width_px, false});
+    if (run.size() == 1 && !s.markers)
+      ov.add(Marker{run[0], MarkerShape::kDisc, color, 2.0 * s.width_px + 2.0});
+    run.clear();
+  };
+  for (std::size_t k = 0; k < s.x.size(); ++k) {
+    const Vec2 p{mx.to_px(s.x[k]), my.to_px(s.y[k])};
+    if (std::isfinite(p.x) && std::isfinite(p.y)) {
+      run.push_back(p);
+      if (s.markers) ov.add(Marker{p, MarkerShape::kDisc, color, 2.5 * s.width_px + 2.0});
+    } else {
+      flush();
+    }
+  }
+  flush();
+}
 
-  // Hide whatever left the plot area, then draw the frame, ticks and text.
-  const Color paper = scene.background;
+/// Phase: hide whatever left the plot area, then the frame, the ticks and their labels.
+void draw_frame(const Layout& l, int width_px, int height_px, Color paper, Layer& ov) {
+  const Vec2 lo = l.lo, hi = l.hi;
   ov.add(FilledRect{{0.0, 0.0}, {double(width_px), lo.y}, paper});
   ov.add(FilledRect{{0.0, hi.y}, {double(width_px), double(height_px)}, paper});
   ov.add(FilledRect{{0.0, lo.y}, {lo.x, hi.y}, paper});
@@ -178,19 +179,23 @@ Scene plot_scene(const LinePlot& plot, int width_px, int height_px) {
   ov.add(Polyline{{{hi.x, lo.y}, hi}, kFrame, 1.0, false});
   ov.add(Polyline{{hi, {lo.x, hi.y}}, kFrame, 1.0, false});
   ov.add(Polyline{{{lo.x, hi.y}, lo}, kFrame, 1.0, false});
-
-  const std::vector<std::string> xlabels = tick_labels(xticks, mx);
-  for (std::size_t i = 0; i < xticks.size(); ++i) {
-    const double x = mx.to_px(xticks[i]);
+  const std::vector<std::string> xlabels = tick_labels(l.xticks, l.mx);
+  for (std::size_t i = 0; i < l.xticks.size(); ++i) {
+    const double x = l.mx.to_px(l.xticks[i]);
     ov.add(Polyline{{{x, hi.y}, {x, hi.y + kTickLen}}, kFrame, 1.0, false});
     ov.add(Text{{x, hi.y + kTickLen + 2.0}, xlabels[i], kTickText, kInk, Anchor::kTop, false});
   }
-  const std::vector<std::string> ylabels = tick_labels(yticks, my);
-  for (std::size_t i = 0; i < yticks.size(); ++i) {
-    const double y = my.to_px(yticks[i]);
+  const std::vector<std::string> ylabels = tick_labels(l.yticks, l.my);
+  for (std::size_t i = 0; i < l.yticks.size(); ++i) {
+    const double y = l.my.to_px(l.yticks[i]);
     ov.add(Polyline{{{lo.x - kTickLen, y}, {lo.x, y}}, kFrame, 1.0, false});
     ov.add(Text{{lo.x - kTickLen - 3.0, y}, ylabels[i], kTickText, kInk, Anchor::kRight, false});
   }
+}
+
+/// Phase: the axis titles and the plot's title.
+void draw_titles(const LinePlot& plot, const Layout& l, int height_px, Layer& ov) {
+  const Vec2 lo = l.lo, hi = l.hi;
   if (!plot.x.title.empty()) {
     ov.add(Text{{0.5 * (lo.x + hi.x), double(height_px) - 6.0},
                 plot.x.title,
@@ -205,7 +210,30 @@ Scene plot_scene(const LinePlot& plot, int width_px, int height_px) {
   if (!plot.title.empty()) {
     ov.add(Text{{0.5 * (lo.x + hi.x), 8.0}, plot.title, kTitleText, kInk, Anchor::kTop, false});
   }
-  add_legend(ov, legend, lo, hi, plot.legend, 12.0);
+}
+
+}  // namespace
+
+Scene plot_scene(const LinePlot& plot, int width_px, int height_px) {
+  if (width_px < 64 || height_px < 64) throw std::invalid_argument("plot_scene: image too small");
+  Layout l;
+  fit_axes(plot, l);
+  lay_out(plot, width_px, height_px, l);
+  Scene scene;
+  scene.view = {{0.0, 0.0}, {double(width_px), double(height_px)}, width_px, height_px};
+  scene.background = rgb(0xffffff);
+  Layer& ov = scene.overlay;
+  if (plot.grid) draw_grid(l, ov);
+  std::vector<LegendEntry> legend;
+  for (std::size_t i = 0; i < plot.series.size(); ++i) {
+    const Series& s = plot.series[i];
+    const Color color = s.color.a > 0.0f ? s.color : palette(static_cast<int>(i));
+    draw_series(s, color, l, ov);
+    if (!s.label.empty()) legend.push_back({color, s.label, Swatch::kLine});
+  }
+  draw_frame(l, width_px, height_px, scene.background, ov);
+  draw_titles(plot, l, height_px, ov);
+  add_legend(ov, legend, l.lo, l.hi, plot.legend, 12.0);
   return scene;
 }
 
