@@ -57,88 +57,123 @@ agents::AreaGrid grid_of(const worlds::World& w) {
 
 }  // namespace
 
+namespace {
+
+/// One run's values of a column as a curve reads them: per episode, the ranked value (a
+/// failure as the worst) or, over a moving window, the mean of the measured values.
+struct RunCurveReader {
+  worlds::ExperimentKind kind = worlds::ExperimentKind::kNone;
+  std::string column;
+  std::size_t window = 1;
+  double missing = std::numeric_limits<double>::quiet_NaN();
+  bool failures_ranked = false;
+  bool lower_better = true;
+  std::vector<double> sums;
+  std::vector<std::size_t> counts;
+
+  /// Phase: each run's value at episode index i (runs without one left out).
+  std::vector<double> values_at(const ReportConfig& c, std::size_t i) {
+    std::vector<double> xs;
+    for (std::size_t k = 0; k < c.runs.size(); ++k) {
+      const auto& col = c.runs[k]->metrics.at(column);
+      if (window == 1 || failures_ranked) {
+        const runs::FigureReading x = runs::column_reading(kind, column, col[i]);
+        if (x.state != runs::ValueState::kAbsent) xs.push_back(runs::ranked_value(x, lower_better));
+        continue;
+      }
+      // Measured values of episodes i - window + 1 .. i (a window never mixes in "missing").
+      if (!(col[i] == missing)) {
+        sums[k] += col[i];
+        ++counts[k];
+      }
+      if (i >= window && !(col[i - window] == missing)) {
+        sums[k] -= col[i - window];
+        --counts[k];
+      }
+      if (counts[k] > 0) xs.push_back(sums[k] / static_cast<double>(counts[k]));
+    }
+    return xs;
+  }
+};
+
+/// Phase: the point and band of one episode over seeds (mean, or the median when failures
+/// are ranked), 200 seeded resamples; a band end among the failures is drawn at the episode's
+/// worst (or best) measured value. Not finite when half the runs or more failed.
+report::Estimate episode_point(const std::vector<double>& xs, std::size_t i, bool median) {
+  report::BootstrapOptions o;
+  o.resamples = 200;
+  o.seed = learning::derive_seed(0x5EED, i);
+  report::Estimate m = report::bootstrap(
+      xs,
+      median ? +[](std::span<const double> v) { return report::median(v); }
+             : +[](std::span<const double> v) { return report::mean(v); },
+      o);
+  if (!std::isfinite(m.value)) return m;
+  double worst = m.value, best = m.value;
+  for (double x : xs)
+    if (std::isfinite(x)) worst = std::max(worst, x), best = std::min(best, x);
+  if (!std::isfinite(m.ci.hi)) m.ci.hi = worst;
+  if (!std::isfinite(m.ci.lo)) m.ci.lo = best;
+  return m;
+}
+
+/// The band of one configuration.
+CurveBand config_band(const ReportConfig& c, const std::string& column) {
+  CurveBand b;
+  b.config = c.label;
+  std::size_t n = std::numeric_limits<std::size_t>::max();
+  bool budget = true, hours = !c.runs.empty();
+  for (const ReportRun* r : c.runs) {
+    n = std::min(n, r->metrics.at(column).size());
+    budget = budget && r->metrics.columns.count("env_steps");
+    hours = hours && r->metrics.columns.count("simulated_hours");
+  }
+  // Each run's trailing moving average over the kind's window (1: the episodes as they are).
+  // A failure (greedy_steps -1: the greedy path loops or never reaches the ball) is the worst
+  // value of its episode (runs::column_reading), never left out: such a column is drawn as the
+  // median over seeds with failures ranked last, and an episode where half the runs or more
+  // failed has no point.
+  RunCurveReader reader;
+  reader.kind = c.runs.empty() ? worlds::ExperimentKind::kNone : c.runs.front()->files.world.kind;
+  reader.column = column;
+  reader.window =
+      c.runs.empty()
+          ? 1
+          : static_cast<std::size_t>(std::max(1, runs::kind_spec(reader.kind).curve_window));
+  reader.missing = runs::missing_value(reader.kind, column);
+  reader.failures_ranked = !std::isnan(reader.missing);
+  reader.lower_better = runs::lower_is_better(reader.kind, column).value_or(true);
+  reader.sums.assign(c.runs.size(), 0.0);
+  reader.counts.assign(c.runs.size(), 0);
+  b.failures_ranked = reader.failures_ranked;
+  std::vector<double> spent(c.runs.size(), 0.0);
+  for (std::size_t i = 0; i < n; ++i) {
+    const std::vector<double> xs = reader.values_at(c, i);
+    if (budget)
+      for (std::size_t k = 0; k < c.runs.size(); ++k)
+        spent[k] += c.runs[k]->metrics.at("env_steps")[i];
+    if (xs.empty()) continue;
+    const report::Estimate m = episode_point(xs, i, b.failures_ranked);
+    if (!std::isfinite(m.value)) continue;  // half or more failed: no point
+    b.episode.push_back(static_cast<double>(i + 1));
+    b.mean.push_back(m.value);
+    b.lower.push_back(m.ci.lo);
+    b.upper.push_back(m.ci.hi);
+    if (budget) b.env_steps.push_back(report::mean(spent));
+    if (hours) {
+      std::vector<double> h;
+      for (const ReportRun* r : c.runs) h.push_back(r->metrics.at("simulated_hours")[i]);
+      b.simulated_hours.push_back(report::mean(h));
+    }
+  }
+  return b;
+}
+
+}  // namespace
+
 std::vector<CurveBand> curve_bands(const ReportExperiment& e, const std::string& column) {
   std::vector<CurveBand> out;
-  for (const ReportConfig& c : e.configs) {
-    CurveBand b;
-    b.config = c.label;
-    std::size_t n = std::numeric_limits<std::size_t>::max();
-    bool budget = true, hours = !c.runs.empty();
-    for (const ReportRun* r : c.runs) {
-      n = std::min(n, r->metrics.at(column).size());
-      budget = budget && r->metrics.columns.count("env_steps");
-      hours = hours && r->metrics.columns.count("simulated_hours");
-    }
-    std::vector<double> spent(c.runs.size(), 0.0);
-    // Each run's trailing moving average over the kind's window (1: the episodes as they are).
-    const std::size_t window =
-        c.runs.empty() ? 1
-                       : static_cast<std::size_t>(std::max(
-                             1, runs::kind_spec(c.runs.front()->files.world.kind).curve_window));
-    std::vector<double> sums(c.runs.size(), 0.0);
-    std::vector<std::size_t> counts(c.runs.size(), 0);
-    // A failure (greedy_steps -1: the greedy path loops or never reaches the ball) is the
-    // worst value of its episode (runs::column_reading), never left out: such a column is drawn
-    // as the median over seeds with failures ranked last, and an episode where half the runs or
-    // more failed has no point.
-    const worlds::ExperimentKind kind =
-        c.runs.empty() ? worlds::ExperimentKind::kNone : c.runs.front()->files.world.kind;
-    const double missing = runs::missing_value(kind, column);
-    b.failures_ranked = !std::isnan(missing);
-    const bool lower_better = runs::lower_is_better(kind, column).value_or(true);
-    for (std::size_t i = 0; i < n; ++i) {
-      std::vector<double> xs;
-      for (std::size_t k = 0; k < c.runs.size(); ++k) {
-        const auto& col = c.runs[k]->metrics.at(column);
-        if (window == 1 || b.failures_ranked) {
-          const runs::FigureReading x = runs::column_reading(kind, column, col[i]);
-          if (x.state != runs::ValueState::kAbsent)
-            xs.push_back(runs::ranked_value(x, lower_better));
-          continue;
-        }
-        // Measured values of episodes i - window + 1 .. i (a window never mixes in "missing").
-        if (!(col[i] == missing)) {
-          sums[k] += col[i];
-          ++counts[k];
-        }
-        if (i >= window && !(col[i - window] == missing)) {
-          sums[k] -= col[i - window];
-          --counts[k];
-        }
-        if (counts[k] > 0) xs.push_back(sums[k] / static_cast<double>(counts[k]));
-      }
-      if (budget)
-        for (std::size_t k = 0; k < c.runs.size(); ++k)
-          spent[k] += c.runs[k]->metrics.at("env_steps")[i];
-      if (xs.empty()) continue;
-      report::BootstrapOptions o;
-      o.resamples = 200;
-      o.seed = learning::derive_seed(0x5EED, i);
-      report::Estimate m = report::bootstrap(
-          xs,
-          b.failures_ranked ? +[](std::span<const double> v) { return report::median(v); }
-                            : +[](std::span<const double> v) { return report::mean(v); },
-          o);
-      if (!std::isfinite(m.value)) continue;  // half or more failed: no point
-      // A band end among the failures is drawn at the episode's worst measured value.
-      double worst = m.value, best = m.value;
-      for (double x : xs)
-        if (std::isfinite(x)) worst = std::max(worst, x), best = std::min(best, x);
-      if (!std::isfinite(m.ci.hi)) m.ci.hi = worst;
-      if (!std::isfinite(m.ci.lo)) m.ci.lo = best;
-      b.episode.push_back(static_cast<double>(i + 1));
-      b.mean.push_back(m.value);
-      b.lower.push_back(m.ci.lo);
-      b.upper.push_back(m.ci.hi);
-      if (budget) b.env_steps.push_back(report::mean(spent));
-      if (hours) {
-        std::vector<double> h;
-        for (const ReportRun* r : c.runs) h.push_back(r->metrics.at("simulated_hours")[i]);
-        b.simulated_hours.push_back(report::mean(h));
-      }
-    }
-    out.push_back(std::move(b));
-  }
+  for (const ReportConfig& c : e.configs) out.push_back(config_band(c, column));
   return out;
 }
 
