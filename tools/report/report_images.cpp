@@ -196,11 +196,13 @@ void draw_curve(render::Renderer& r, const ReportExperiment& e, const std::strin
       failures     ? "median and 95% CI over seeds, a failed path ranked worst"
       : window > 1 ? std::to_string(window) + "-episode moving average, mean and 95% CI over seeds"
                    : "mean and 95% bootstrap CI over seeds";
-  plot.x.title = (axis == CurveAxis::kEpisodes         ? std::string("episode")
-                  : axis == CurveAxis::kSimulatedHours ? std::string("hours of simulated play")
-                                                       : std::string("environment steps spent "
-                                                                     "(all copies)")) +
-                 "; " + how;
+  plot.x.title =
+      (axis == CurveAxis::kEpisodes         ? std::string("episode")
+       : axis == CurveAxis::kSimulatedHours ? std::string("hours of simulated play")
+                                            : std::string("environment steps charged (every "
+                                                          "copy that shares with the "
+                                                          "evaluated table)")) +
+      "; " + how;
   plot.y.title = axis_title(column);
   // The legend goes where the curves end up away from: a rising curve (higher is better) ends
   // in the top right, a falling one in the bottom right.
