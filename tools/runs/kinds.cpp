@@ -23,7 +23,11 @@ const std::vector<FigureSpec>& common_figures() {
       {.name = "decisions_per_second", .lower_is_better = false, .wall_clock = true},
       {.name = "physics_steps_per_second", .lower_is_better = false, .wall_clock = true},
       {.name = "seconds_to_convergence", .censored = true, .wall_clock = true, .derived = true},
-      {.name = "decisions_to_convergence", .censored = true, .derived = true, .profile = true}};
+      {.name = "decisions_to_convergence",
+       .censored = true,
+       .derived = true,
+       .profile = true,
+       .environment_steps = true}};
   return f;
 }
 
@@ -147,10 +151,10 @@ const std::vector<KindSpec>& experiment_kinds() {
        {"possession_ratio_home", "possession_ratio_away", "steal_ratio_home", "steal_ratio_away",
         "goals_home", "goals_away", "steps", "return"},
        {"goal_difference", "goal_difference_random", "goal_difference_scripted",
-        "goal_difference_chase", "possession_ratio_home", "final possession_ratio_home",
-        "final steal_ratio_home", "final goals_home", "final with_ball_share",
-        "final possession_ratio_away", "final steal_ratio_away", "final goals_away", "wall_seconds",
-        "decisions_per_second", "final return"},
+        "goal_difference_chase", "possession_ratio_home", "steal_ratio_home",
+        "final possession_ratio_home", "final steal_ratio_home", "final goals_home",
+        "final with_ball_share", "final possession_ratio_away", "final steal_ratio_away",
+        "final goals_away", "wall_seconds", "decisions_per_second", "final return"},
        1,
        {},
        evaluate_match_run},
