@@ -30,9 +30,22 @@ constexpr double kRandomSpacing = 0.35;
 constexpr double kRandomFromTakers = 0.6;
 // A pass has left once the ball is this far (centre to centre beyond touching) from the passer.
 constexpr double kPassClear = 0.05;
+// Dribbler passes: a keeper with the ball at hand (in control) but not on its dribbler decides
+// after this many steps anyway (a ball it cannot trap, e.g. against its side).
+constexpr int kLooseDecideTicks = 30;
+// Dribbler passes: the chaser turns to face the ball and creeps onto it from this far beyond
+// touching, m (drive_to brings it there), and at this speed, m/s.
+constexpr double kTrapRange = 0.02;
+constexpr double kCreepSpeed = 0.12;
+// Dribbler passes: a receiver this close to its point on the ball's path faces the ball, m.
+constexpr double kOnPath = 0.03;
 
 void require(bool ok, const std::string& what) {
   if (!ok) throw std::invalid_argument("pitch::agents::KeepawayEnv: " + what);
+}
+
+double wrap(double a) {
+  return std::remainder(a, 2 * std::numbers::pi);
 }
 
 double dist(sim::Vec2 a, sim::Vec2 b) {
@@ -78,6 +91,10 @@ sim::WorldDef prepared(sim::WorldDef w, const KeepawayDef& d) {
     keeper.kicker.impulse = w.ball.mass * d.pass_speed;
   }
   for (sim::RobotDef& taker : w.teams[1].robots) taker.kicker.enabled = false;
+  if (d.pass == KeepawayPassStyle::kDribbler) {  // the keepers' dribblers only
+    for (sim::RobotDef& keeper : w.teams[0].robots) keeper.dribbler.enabled = true;
+    for (sim::RobotDef& taker : w.teams[1].robots) taker.dribbler.enabled = false;
+  }
   w.referee.reset_on_goal = false;
   return w;
 }
@@ -92,7 +109,8 @@ void validate(const KeepawayDef& d) {
   require(positive(d.region) && positive(d.pass_speed) && positive(d.strike_speed) &&
               positive(d.hold_time) && positive(d.keeper_speed) && positive(d.taker_speed) &&
               positive(d.control_gap) && positive(d.control_speed) && positive(d.taker_gap) &&
-              positive(d.max_time) && positive(d.hand_hold_distance),
+              positive(d.max_time) && positive(d.hand_hold_distance) &&
+              positive(d.pass_arrival_speed),
           "sizes, speeds, gaps and times must be positive and finite");
   require(d.start_jitter >= 0 && d.start_jitter < d.region / 4, "start_jitter in [0, region/4)");
   require(d.eval_episodes >= 1, "eval_episodes must be at least 1");
@@ -219,6 +237,7 @@ KeepawayEnv::KeepawayEnv(const sim::WorldDef& world, const KeepawayDef& def, int
   state_.assign(static_cast<std::size_t>(state_size_), 0.0);
   commands_.resize(static_cast<std::size_t>(def.keepers + def.takers));
   open_targets_.resize(static_cast<std::size_t>(def.keepers));
+  loose_ticks_.assign(static_cast<std::size_t>(def.keepers), 0);
 }
 
 double KeepawayEnv::ball_gap(int robot) const {
@@ -234,6 +253,63 @@ double KeepawayEnv::ball_gap(int robot) const {
 
 bool KeepawayEnv::in_control(int k) const {
   return ball_gap(k) < def_.control_gap && match_.state().ball.velocity.norm() < def_.control_speed;
+}
+
+bool KeepawayEnv::has_ball(int k) const {
+  if (def_.pass == KeepawayPassStyle::kWalkRound) return in_control(k);
+  // On the dribbler, or at hand for a while without it (a ball it cannot trap).
+  return in_control(k) && (match_.state().robots[static_cast<std::size_t>(k)].holding ||
+                           loose_ticks_[static_cast<std::size_t>(k)] >= kLooseDecideTicks);
+}
+
+void KeepawayEnv::count_loose_ticks() {
+  if (def_.pass == KeepawayPassStyle::kWalkRound) return;
+  for (int k = 0; k < def_.keepers; ++k) {
+    int& n = loose_ticks_[static_cast<std::size_t>(k)];
+    n = in_control(k) && !match_.state().robots[static_cast<std::size_t>(k)].holding ? n + 1 : 0;
+  }
+}
+
+sim::WheelCommand KeepawayEnv::face_ball(int k, bool creep) const {
+  // Turn to face the ball (the robot's own limits: no ball held yet) and, if asked, creep onto
+  // it once facing it: the dribbler traps what touches the front face.
+  const sim::MatchState& s = match_.state();
+  const sim::Pose& pose = s.robots[static_cast<std::size_t>(k)].pose;
+  const sim::Vec2 to = s.ball.position - pose.position();
+  const double error = wrap(std::atan2(to.y, to.x) - pose.heading);
+  const double w = std::clamp(8.0 * error, -10.0, 10.0);
+  const double v = creep && std::abs(error) < 0.3 ? kCreepSpeed : 0.0;
+  const double spin = w * match_.robot_def(k).wheel_base / 2;
+  return {v - spin, v + spin, false, true, 1.0};
+}
+
+sim::WheelCommand KeepawayEnv::chase_with_dribbler(int k) const {
+  // The chaser of a dribbler world meets the ball with its front face: onto the path of a
+  // moving ball, then facing it; to a resting ball forwards (never backing onto it), then
+  // facing it and creeping onto it.
+  const sim::MatchState& s = match_.state();
+  const sim::Pose& pose = s.robots[static_cast<std::size_t>(k)].pose;
+  const sim::RobotDef& robot = match_.robot_def(k);
+  const double touch = robot.size / 2 + match_.def().ball.radius + 0.005;
+  const sim::Vec2 ball = s.ball.position, v = s.ball.velocity;
+  DriveParams p;
+  p.max_speed = def_.keeper_speed;
+  p.stop_radius = 0.004;
+  sim::WheelCommand c;
+  if (dist(pose.position(), ball) < touch + kTrapRange) {
+    c = face_ball(k, v.norm() < def_.control_speed);
+  } else if (v.norm() > def_.control_speed) {
+    const sim::Vec2 dir = unit(v);
+    const double ahead = (pose.position() - ball).dot(dir);
+    const sim::Vec2 target = ball + std::max(ahead, touch) * dir;
+    c = ahead > touch && dist(pose.position(), target) < kOnPath ? face_ball(k, false)
+                                                                 : drive_to(pose, target, robot, p);
+  } else {
+    p.allow_reverse = false;
+    c = drive_to(pose, ball + touch * unit(pose.position() - ball), robot, p);
+  }
+  c.dribble = true;
+  return c;
 }
 
 void KeepawayEnv::compute_state() {
@@ -261,6 +337,8 @@ void KeepawayEnv::reset(learning::Rng& rng, std::span<double> state) {
   doing_ = Doing::kNothing;
   doer_ = -1;
   pass_.reset();
+  dribbler_pass_.reset();
+  std::fill(loose_ticks_.begin(), loose_ticks_.end(), 0);
   receiver_ = passer_ = -1;
   replan_ticks_ = 0;
   path_ticks_.clear();
@@ -388,12 +466,14 @@ sim::WheelCommand KeepawayEnv::keeper_command(int k) {
   const sim::MatchState& s = match_.state();
   const sim::Pose& pose = s.robots[static_cast<std::size_t>(k)].pose;
   const sim::RobotDef& robot = match_.robot_def(k);
+  const bool dribbler = def_.pass == KeepawayPassStyle::kDribbler;
   if (k == doer_) {
-    if (doing_ == Doing::kPass) return pass_->command(s);
-    return {};  // HoldBall: brake
+    if (doing_ == Doing::kPass) return dribbler ? dribbler_pass_->command(s) : pass_->command(s);
+    return {0.0, 0.0, false, dribbler, 1.0};  // HoldBall: brake (the dribbler spinning)
   }
-  // The receiver of a pass being lined up waits where it was passed to.
-  if (k == receiver_ && doing_ == Doing::kPass) return {};
+  // The receiver of a pass being lined up waits where it was passed to (facing the ball).
+  if (k == receiver_ && doing_ == Doing::kPass)
+    return dribbler ? face_ball(k, false) : sim::WheelCommand{};
   DriveParams p;
   p.max_speed = def_.keeper_speed;
   const sim::Vec2 ball = s.ball.position;
@@ -411,6 +491,7 @@ sim::WheelCommand KeepawayEnv::keeper_command(int k) {
       }
     }
   }
+  if (k == chaser && dribbler) return chase_with_dribbler(k);
   if (k == chaser) {
     const double touch = robot.size / 2 + match_.def().ball.radius + 0.005;
     sim::Vec2 target;
@@ -426,7 +507,9 @@ sim::WheelCommand KeepawayEnv::keeper_command(int k) {
     p.stop_radius = 0.004;
     return drive_to(pose, target, robot, p);
   }
-  return drive_to(pose, open_targets_[static_cast<std::size_t>(k)], robot, p);
+  sim::WheelCommand c = drive_to(pose, open_targets_[static_cast<std::size_t>(k)], robot, p);
+  c.dribble = dribbler;
+  return c;
 }
 
 sim::WheelCommand KeepawayEnv::taker_command(int t) {
@@ -488,10 +571,47 @@ void KeepawayEnv::step_physics() {
       c.right *= 1.0 + noise_.uniform(-a, a);
     }
   match_.step(commands_);
+  count_loose_ticks();
   ++episode_.physics_steps;
   ++total_physics_steps_;
   if (record_every_ > 0 && episode_.physics_steps % static_cast<std::uint64_t>(record_every_) == 0)
     record();
+}
+
+void KeepawayEnv::start_pass(int to) {
+  sim::Vec2 aim = match_.state().robots[static_cast<std::size_t>(to)].pose.position();
+  if (def_.kick_noise > 0) {  // the kick's direction: the aim turned about the ball
+    const double turn = noise_.uniform(-def_.kick_noise, def_.kick_noise);
+    const sim::Vec2 ball = match_.state().ball.position, d = aim - ball;
+    const double c = std::cos(turn), sn = std::sin(turn);
+    aim = ball + sim::Vec2{c * d.x - sn * d.y, sn * d.x + c * d.y};
+  }
+  if (def_.pass == KeepawayPassStyle::kDribbler) {
+    WithBallDef w;
+    w.pass_arrival_speed = def_.pass_arrival_speed;
+    w.timeout = 3.0;
+    dribbler_pass_ = std::make_unique<WithBallAction>(match_.def(), holder_, WithBallKind::kPass,
+                                                      aim, w, match_.state());
+  } else {
+    BallActionDef a;
+    a.approach_speed = def_.keeper_speed;
+    a.shot_speed = def_.strike_speed;
+    a.timeout = 3.0;
+    pass_ = std::make_unique<BallAction>(match_.def(), holder_, BallActionKind::kShot, aim, a,
+                                         match_.state());
+  }
+  receiver_ = to;
+  passer_ = holder_;
+}
+
+bool KeepawayEnv::pass_over(const sim::MatchState& s, double clear) const {
+  // Over once the ball has left the passer after the kick, or the action gave up.
+  const double gone =
+      dist(s.ball.position, s.robots[static_cast<std::size_t>(passer_)].pose.position());
+  if (pass_) return (pass_->struck() && gone > clear) || pass_->done();
+  if (dribbler_pass_->kicked())
+    return gone > clear || (dribbler_pass_->done() && s.ball.velocity.norm() < def_.control_speed);
+  return dribbler_pass_->done();
 }
 
 void KeepawayEnv::finish(KeepawayEnd end) {
@@ -522,21 +642,7 @@ learning::FeatureStep KeepawayEnv::step(std::uint32_t action, learning::Rng& rng
     passes_.push_back({match_.state().tick, holder_, to,
                        match_.state().robots[static_cast<std::size_t>(holder_)].pose.position(),
                        match_.state().robots[static_cast<std::size_t>(to)].pose.position()});
-    BallActionDef a;
-    a.approach_speed = def_.keeper_speed;
-    a.shot_speed = def_.strike_speed;
-    a.timeout = 3.0;
-    sim::Vec2 aim = match_.state().robots[static_cast<std::size_t>(to)].pose.position();
-    if (def_.kick_noise > 0) {  // the kick's direction: the aim turned about the ball
-      const double turn = noise_.uniform(-def_.kick_noise, def_.kick_noise);
-      const sim::Vec2 ball = match_.state().ball.position, d = aim - ball;
-      const double c = std::cos(turn), sn = std::sin(turn);
-      aim = ball + sim::Vec2{c * d.x - sn * d.y, sn * d.x + c * d.y};
-    }
-    pass_ = std::make_unique<BallAction>(match_.def(), holder_, BallActionKind::kShot, aim, a,
-                                         match_.state());
-    receiver_ = to;
-    passer_ = holder_;
+    start_pass(to);
   }
   const sim::RobotDef& rd = match_.robot_def(0);
   const double clear = rd.size / 2 + match_.def().ball.radius + kPassClear;
@@ -571,12 +677,11 @@ learning::FeatureStep KeepawayEnv::step(std::uint32_t action, learning::Rng& rng
       doing_ = Doing::kNothing;
       doer_ = -1;
     } else if (doing_ == Doing::kPass) {
-      const double gone =
-          dist(s.ball.position, s.robots[static_cast<std::size_t>(passer_)].pose.position());
-      if ((pass_->struck() && gone > clear) || pass_->done()) {
+      if (pass_over(s, clear)) {
         doing_ = Doing::kNothing;
         doer_ = -1;
         pass_.reset();
+        dribbler_pass_.reset();
       }
     }
     // A pass in flight ends when the ball slows down (or someone has it).
@@ -584,7 +689,7 @@ learning::FeatureStep KeepawayEnv::step(std::uint32_t action, learning::Rng& rng
       receiver_ = -1;
     if (doing_ != Doing::kNothing) continue;
     for (int k = 0; k < def_.keepers; ++k)
-      if (in_control(k)) {
+      if (has_ball(k)) {
         holder_ = k;
         receiver_ = -1;
         compute_state();

@@ -29,6 +29,7 @@
 
 #include "agents/keepaway_def.h"
 #include "agents/shoot_actions.h"
+#include "agents/with_ball.h"
 #include "learning/feature_environment.h"
 #include "learning/linear_sarsa.h"
 #include "learning/rng.h"
@@ -136,6 +137,12 @@ class KeepawayEnv : public learning::FeatureEnvironment {
   void step_physics();
   void compute_state();
   bool in_control(int robot) const;
+  bool has_ball(int k) const;
+  void count_loose_ticks();
+  void start_pass(int to);
+  bool pass_over(const sim::MatchState& s, double clear) const;
+  sim::WheelCommand face_ball(int k, bool creep) const;
+  sim::WheelCommand chase_with_dribbler(int k) const;
   double ball_gap(int robot) const;
   void plan_get_open();
   sim::WheelCommand keeper_command(int k);
@@ -155,8 +162,10 @@ class KeepawayEnv : public learning::FeatureEnvironment {
   Doing doing_ = Doing::kNothing;
   int doer_ = -1;
   int hold_ticks_ = 0;
-  std::unique_ptr<BallAction> pass_;
-  int receiver_ = -1;  ///< the teammate a pass in flight goes to (-1: none)
+  std::unique_ptr<BallAction> pass_;               ///< a walk-round pass being made
+  std::unique_ptr<WithBallAction> dribbler_pass_;  ///< a dribbler pass being made
+  std::vector<int> loose_ticks_;  ///< dribbler: steps each keeper has had the ball loose at hand
+  int receiver_ = -1;             ///< the teammate a pass in flight goes to (-1: none)
   int passer_ = -1;
   std::vector<sim::Vec2> open_targets_;
   int replan_ticks_ = 0;

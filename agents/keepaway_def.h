@@ -25,6 +25,18 @@ enum class KeepawayStart : std::uint8_t {
   kRandom,   ///< uniformly in a disc of radius region / 4 about them (apart, away from the takers)
 };
 
+/// How a keeper passes (PassBall).
+enum class KeepawayPassStyle : std::uint8_t {
+  /// Walk round the ball to stand behind it on the line to the teammate, then strike it with
+  /// the kicker at pass_speed (agents::BallAction).
+  kWalkRound,
+  /// Trap the ball on the dribbler, turn with it to face the teammate and kick it with the
+  /// power that makes it arrive at pass_arrival_speed (agents::WithBallAction kPass); the
+  /// receiver faces the ball and traps it. The keepers' dribblers are on (robot.dribbler's
+  /// strength), the takers' off.
+  kDribbler,
+};
+
 /// The keepaway task.
 struct KeepawayDef {
   int keepers = 3;                  ///< N >= 2 (home robots)
@@ -51,6 +63,8 @@ struct KeepawayDef {
   bool per_keeper = false;
   /// The study's trace rule (learning::LinearSarsaParams::clear_unchosen_traces).
   bool clear_unchosen_traces = false;
+  KeepawayPassStyle pass = KeepawayPassStyle::kWalkRound;  ///< how PassBall moves the ball
+  double pass_arrival_speed = 0.35;  ///< dribbler pass: the ball reaches the teammate this fast
   KeepawayTiles tiles;
 
   friend bool operator==(const KeepawayDef&, const KeepawayDef&) = default;

@@ -406,119 +406,171 @@ void Trainer::train(std::uint64_t episodes, const EpisodeCallback& on_episode) {
   }
 }
 
+/// One episode of the tabular actors in named phases: start (reset every copy, draw the first
+/// actions), then per environment step of a copy act, observe (returns, visits, off-policy
+/// updates), choose (the next actions) and learn (on-policy updates, advance), then record.
 template <class Q>
-EpisodeRecord Trainer::run_episode_with() {
-  const std::size_t k = table_of_.size();
-  const double epsilon = config_.epsilon.at(episode_);
-  const std::uint64_t max_steps = config_.max_steps_per_episode;
-  auto& learners = [this]() -> std::vector<std::unique_ptr<Learner<Q>>>& {
-    if constexpr (std::is_same_v<Q, QTable>)
-      return dense_learners_;
-    else
-      return sparse_learners_;
-  }();
-  std::vector<EpsilonGreedyPolicy<Q>> policies;
-  for (std::size_t i = 0; i < k; ++i)
-    policies.emplace_back(std::get<Q>(q(static_cast<int>(i))), epsilon);
-
+struct Trainer::EpisodeRun {
+  /// One actor's episode so far.
   struct Live {
     std::uint32_t s = 0, a = 0, a2 = 0;
     std::uint64_t steps = 0;
     double ret = 0.0;
     bool success = false, truncated = false;
   };
-  std::vector<Live> live(k);
-  std::vector<std::uint32_t> states(k), actions(k);
-  std::vector<Step> steps(k);
-  std::vector<bool> copy_done(copies_.size(), false);
-  for (const Copy& c : copies_) {
-    c.env->reset(*c.rng, std::span<std::uint32_t>(states.data() + c.first, c.agents));
-    for (int j = 0; j < c.agents; ++j) {
-      const auto i = static_cast<std::size_t>(c.first + j);
-      live[i].s = states[i];
-      live[i].a = policies[i].action(live[i].s, rngs_[i]);
+
+  Trainer& t;
+  std::vector<std::unique_ptr<Learner<Q>>>& learners;
+  std::vector<EpsilonGreedyPolicy<Q>> policies;
+  std::vector<Live> live;
+  std::vector<std::uint32_t> actions;
+  std::vector<Step> steps;
+  std::uint64_t env_steps = 0;
+
+  EpisodeRun(Trainer& trainer, double epsilon)
+      : t(trainer),
+        learners(learners_of(trainer)),
+        live(trainer.table_of_.size()),
+        actions(trainer.table_of_.size()),
+        steps(trainer.table_of_.size()) {
+    for (std::size_t i = 0; i < t.table_of_.size(); ++i)
+      policies.emplace_back(std::get<Q>(t.q(static_cast<int>(i))), epsilon);
+  }
+
+  static std::vector<std::unique_ptr<Learner<Q>>>& learners_of(Trainer& trainer) {
+    if constexpr (std::is_same_v<Q, QTable>)
+      return trainer.dense_learners_;
+    else
+      return trainer.sparse_learners_;
+  }
+
+  /// Every copy reset; every actor's first state and action.
+  void start() {
+    std::vector<std::uint32_t> states(live.size());
+    for (const Copy& c : t.copies_) {
+      c.env->reset(*c.rng, std::span<std::uint32_t>(states.data() + c.first, c.agents));
+      for (int j = 0; j < c.agents; ++j) {
+        const auto i = static_cast<std::size_t>(c.first + j);
+        live[i].s = states[i];
+        live[i].a = policies[i].action(live[i].s, t.rngs_[i]);
+      }
     }
   }
 
+  /// One environment step of copy `c` with its actors' chosen actions.
+  void act(const Copy& c, std::size_t first, std::size_t n) {
+    for (std::size_t i = first; i < first + n; ++i) actions[i] = live[i].a;
+    c.env->step(std::span<const std::uint32_t>(actions.data() + first, n), *c.rng,
+                std::span<Step>(steps.data() + first, n));
+    ++env_steps;
+  }
+
+  /// The step's rewards and state visits; off-policy actors learn before the next actions.
+  void observe(std::size_t first, std::size_t n) {
+    for (std::size_t i = first; i < first + n; ++i) {
+      const Step& st = steps[i];
+      ++live[i].steps;
+      live[i].ret += st.reward;
+      t.state_visits_[static_cast<std::size_t>(t.table_of_[i])].increment(live[i].s);
+      if (learners[i]->off_policy())
+        learners[i]->update({live[i].s, live[i].a, st.reward, st.next_state, 0, st.terminal},
+                            t.episode_);
+    }
+  }
+
+  /// Every actor's next action (none after a terminal step).
+  void choose(std::size_t first, std::size_t n) {
+    for (std::size_t i = first; i < first + n; ++i)
+      live[i].a2 = steps[i].terminal ? 0 : policies[i].action(steps[i].next_state, t.rngs_[i]);
+  }
+
+  /// On-policy actors learn with the next action; every actor moves on. True when the copy's
+  /// episode ended (a terminal, truncated or cut step of any of its actors).
+  bool learn(std::size_t first, std::size_t n) {
+    const std::uint64_t max_steps = t.config_.max_steps_per_episode;
+    bool ended = false;
+    for (std::size_t i = first; i < first + n; ++i) {
+      const Step& st = steps[i];
+      Live& e = live[i];
+      if (!learners[i]->off_policy())
+        learners[i]->update({e.s, e.a, st.reward, st.next_state, e.a2, st.terminal}, t.episode_);
+      e.s = st.next_state;
+      e.a = e.a2;
+      const bool cut = st.truncated || (max_steps != 0 && e.steps >= max_steps);
+      if (st.terminal || cut) {
+        e.success = st.success;
+        e.truncated = !st.terminal;
+        ended = true;
+      }
+    }
+    return ended;
+  }
+
+  /// One step of copy `c`; true when its episode ended.
+  bool step(const Copy& c) {
+    const auto first = static_cast<std::size_t>(c.first);
+    const auto n = static_cast<std::size_t>(c.agents);
+    act(c, first, n);
+    observe(first, n);
+    choose(first, n);
+    return learn(first, n);
+  }
+
+  /// The episode's record: actor 0's figures, the means over actors, the copies' metrics
+  /// (copy 0's and their mean); adds the actors' steps to the trainer's total.
+  EpisodeRecord record(double epsilon) {
+    EpisodeRecord rec;
+    rec.episode = t.episode_;
+    rec.epsilon = epsilon;
+    rec.steps = live[0].steps;
+    rec.ret = live[0].ret;
+    rec.success = live[0].success;
+    rec.truncated = live[0].truncated;
+    rec.env_steps = env_steps;
+    for (const Live& e : live) {
+      rec.mean_steps += static_cast<double>(e.steps);
+      rec.mean_return += e.ret;
+      rec.success_rate += e.success ? 1.0 : 0.0;
+      t.total_steps_ += e.steps;
+    }
+    for (std::size_t ci = 0; ci < t.copies_.size(); ++ci) {
+      Metrics m;
+      t.copies_[ci].env->episode_metrics(m);
+      if (ci == 0) {
+        rec.extra = m;
+        rec.extra_mean = m;
+      } else {
+        for (std::size_t j = 0; j < m.size() && j < rec.extra_mean.size(); ++j)
+          rec.extra_mean[j].second += m[j].second;
+      }
+    }
+    const double kd = static_cast<double>(live.size());
+    rec.mean_steps /= kd;
+    rec.mean_return /= kd;
+    rec.success_rate /= kd;
+    for (auto& [name, value] : rec.extra_mean) value /= static_cast<double>(t.copies_.size());
+    return rec;
+  }
+};
+
+template <class Q>
+EpisodeRecord Trainer::run_episode_with() {
+  const double epsilon = config_.epsilon.at(episode_);
+  EpisodeRun<Q> run(*this, epsilon);
+  run.start();
+  // Every copy steps in turn until its episode ends.
+  std::vector<bool> copy_done(copies_.size(), false);
   std::size_t running = copies_.size();
-  std::uint64_t env_steps = 0;
-  while (running > 0) {
-    for (std::size_t ci = 0; ci < copies_.size(); ++ci) {
-      if (copy_done[ci]) continue;
-      const Copy& c = copies_[ci];
-      const auto first = static_cast<std::size_t>(c.first);
-      const auto n = static_cast<std::size_t>(c.agents);
-      for (std::size_t i = first; i < first + n; ++i) actions[i] = live[i].a;
-      c.env->step(std::span<const std::uint32_t>(actions.data() + first, n), *c.rng,
-                  std::span<Step>(steps.data() + first, n));
-      ++env_steps;
-      bool ended = false;
-      for (std::size_t i = first; i < first + n; ++i) {
-        const Step& st = steps[i];
-        ++live[i].steps;
-        live[i].ret += st.reward;
-        state_visits_[static_cast<std::size_t>(table_of_[i])].increment(live[i].s);
-        if (learners[i]->off_policy())
-          learners[i]->update({live[i].s, live[i].a, st.reward, st.next_state, 0, st.terminal},
-                              episode_);
-      }
-      for (std::size_t i = first; i < first + n; ++i)
-        live[i].a2 = steps[i].terminal ? 0 : policies[i].action(steps[i].next_state, rngs_[i]);
-      for (std::size_t i = first; i < first + n; ++i) {
-        const Step& st = steps[i];
-        Live& e = live[i];
-        if (!learners[i]->off_policy())
-          learners[i]->update({e.s, e.a, st.reward, st.next_state, e.a2, st.terminal}, episode_);
-        e.s = st.next_state;
-        e.a = e.a2;
-        const bool cut = st.truncated || (max_steps != 0 && e.steps >= max_steps);
-        if (st.terminal || cut) {
-          e.success = st.success;
-          e.truncated = !st.terminal;
-          ended = true;
-        }
-      }
-      if (ended) {
+  while (running > 0)
+    for (std::size_t ci = 0; ci < copies_.size(); ++ci)
+      if (!copy_done[ci] && run.step(copies_[ci])) {
         copy_done[ci] = true;
         --running;
       }
-    }
-  }
-
-  EpisodeRecord rec;
-  rec.episode = episode_;
-  rec.epsilon = epsilon;
-  rec.steps = live[0].steps;
-  rec.ret = live[0].ret;
-  rec.success = live[0].success;
-  rec.truncated = live[0].truncated;
-  rec.env_steps = env_steps;
-  for (std::size_t i = 0; i < k; ++i) {
-    rec.mean_steps += static_cast<double>(live[i].steps);
-    rec.mean_return += live[i].ret;
-    rec.success_rate += live[i].success ? 1.0 : 0.0;
-    total_steps_ += live[i].steps;
-  }
-  for (std::size_t ci = 0; ci < copies_.size(); ++ci) {
-    Metrics m;
-    copies_[ci].env->episode_metrics(m);
-    if (ci == 0) {
-      rec.extra = m;
-      rec.extra_mean = m;
-    } else {
-      for (std::size_t j = 0; j < m.size() && j < rec.extra_mean.size(); ++j)
-        rec.extra_mean[j].second += m[j].second;
-    }
-  }
-  const double kd = static_cast<double>(k);
-  rec.mean_steps /= kd;
-  rec.mean_return /= kd;
-  rec.success_rate /= kd;
-  for (auto& [name, value] : rec.extra_mean) value /= static_cast<double>(copies_.size());
+  EpisodeRecord rec = run.record(epsilon);
   ++episode_;
   return rec;
 }
-
 template EpisodeRecord Trainer::run_episode_with<QTable>();
 template EpisodeRecord Trainer::run_episode_with<SparseQTable>();
 

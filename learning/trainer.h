@@ -258,6 +258,8 @@ class Trainer {
   template <class Q>
   void build_learners(const std::vector<int>& teams);
   template <class Q>
+  struct EpisodeRun;  ///< one episode of the tabular actors, in phases (trainer.cpp)
+  template <class Q>
   EpisodeRecord run_episode_with();
   EpisodeRecord run_linear_episode();
   void build_linear_learner(const TileCodingSpec& coding, bool float_weights);

@@ -39,6 +39,13 @@ void read_keepaway(MapReader& e, const sim::WorldDef& sim, agents::KeepawayDef& 
   d.per_keeper = e.choice("learners", d.per_keeper ? "per-keeper" : "shared",
                           {"per-keeper", "shared"}) == "per-keeper";
   d.clear_unchosen_traces = e.boolean("clear_unchosen_traces", d.clear_unchosen_traces);
+  const bool dribbler = d.pass == agents::KeepawayPassStyle::kDribbler;
+  d.pass = e.choice("pass", dribbler ? "dribbler" : "walk-round", {"walk-round", "dribbler"}) ==
+                   "dribbler"
+               ? agents::KeepawayPassStyle::kDribbler
+               : agents::KeepawayPassStyle::kWalkRound;
+  d.pass_arrival_speed =
+      e.number("pass_arrival_speed", d.pass_arrival_speed, {0.0, 10.0, true, false});
   MapReader tiles = e.child("tiles");
   d.tiles.tilings = static_cast<int>(tiles.integer("tilings", d.tiles.tilings, 1, 256));
   // Tile widths from 1 mm and 0.1 degree: a narrower tile is no finer learning, only tile

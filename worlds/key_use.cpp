@@ -118,6 +118,12 @@ const std::vector<Rule>& rules() {
                           " (it learns tile weights, sized by experiment.tiles.table_size)"
                     : "";
        }},
+      {"experiment.pass_arrival_speed",
+       [](const World& w) -> std::string {
+         return w.keepaway.pass == agents::KeepawayPassStyle::kDribbler
+                    ? ""
+                    : "not used by experiment.pass 'walk-round' (its kick gives pass_speed)";
+       }},
       {"experiment.opponent.keeper",
        [](const World& w) -> std::string {
          return w.confrontation.opponent_learns ? "not used by a learning opponent" : "";

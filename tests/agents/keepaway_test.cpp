@@ -322,5 +322,49 @@ TEST(KeepawayStudy, EveryPolicyIsEvaluatedOnTheSameKickOffs) {
             learned.kickoffs);
 }
 
+// The dribbler pass (experiment.pass: dribbler): trap, turn with the ball, kick.
+TEST(KeepawayDribbler, APassReachesAStillTeammateOnItsDribblerAndASideOneSooner) {
+  const auto pass_time = [](KeepawayPassStyle style, int k, bool* on_dribbler) {
+    KeepawayDef d;
+    d.taker_speed = 1e-6;  // takers stand still in their corner
+    d.start_jitter = 0.0;
+    d.pass = style;
+    KeepawayEnv env(world(d), d);
+    learning::Rng rng(1);
+    std::vector<double> s(13);
+    env.reset(rng, s);
+    const int to = env.teammate(k);
+    const learning::FeatureStep st = env.step(static_cast<std::uint32_t>(k), rng, s);
+    EXPECT_FALSE(st.terminal || st.truncated) << "end " << static_cast<int>(env.episode().end);
+    EXPECT_EQ(env.holder(), to);
+    EXPECT_EQ(env.episode().passes, 1);
+    *on_dribbler = env.match().state().robots[static_cast<std::size_t>(to)].holding;
+    return st.duration;
+  };
+  for (int k = 1; k <= 2; ++k) {
+    bool held = false, walk_held = true;
+    const double dribbler = pass_time(KeepawayPassStyle::kDribbler, k, &held);
+    const double walk = pass_time(KeepawayPassStyle::kWalkRound, k, &walk_held);
+    EXPECT_TRUE(held) << "pass " << k << ": the receiver traps the ball on its dribbler";
+    EXPECT_FALSE(walk_held) << "pass " << k << ": no dribbler in a walk-round world";
+    EXPECT_GT(dribbler, 0.3) << "pass " << k;
+    EXPECT_GT(walk, 0.3) << "pass " << k;
+    // Pass 1 goes to the side (45 degrees off keeper 0's heading): the walk-round pass walks
+    // round the ball first (2.3 s), the dribbler pass turns with it (1.9 s). Pass 2 is straight
+    // ahead, 1.7 m: the soft dribbler pass (0.35 m/s on arrival) rolls longer there.
+    if (k == 1) {
+      EXPECT_LT(dribbler, walk - 0.2);
+    }
+  }
+}
+
+TEST(KeepawayDribbler, TheDribblerPassIsSeededAndPlaysOtherwiseThanTheWalkRoundPass) {
+  KeepawayDef d = study();
+  d.pass = KeepawayPassStyle::kDribbler;
+  EXPECT_EQ(played(d, 5), played(d, 5));
+  EXPECT_NE(played(d, 5), played(d, 6));
+  EXPECT_NE(played(d, 5), played(study(), 5));
+}
+
 }  // namespace
 }  // namespace pitch::agents

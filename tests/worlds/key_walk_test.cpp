@@ -208,6 +208,8 @@ const std::map<std::string, Row>& rows() {
       {"experiment.actuator_noise", values({"0.05", "0.1"})},
       {"experiment.kick_noise", values({"0.1", "0.05"})},
       {"experiment.learners", values({"shared", "per-keeper"})},
+      {"experiment.pass", values({"dribbler", "walk-round"})},
+      {"experiment.pass_arrival_speed", values({"0.5"}, {"experiment.pass=dribbler"})},
       // The study's trace rule only matters where traces outlive a decision (lambda > 0).
       {"experiment.clear_unchosen_traces", values({"false", "true"}, {"learning.lambda=0.5"})},
       {"experiment.tiles.tilings", values({"16"})},

@@ -7,12 +7,11 @@
 
 #include "agents/keepaway.h"
 #include "learning/seed_streams.h"
-#include "learning/table_errors.h"
-#include "learning/weights_file.h"
 #include "render/render.h"
 #include "tools/report/png_file.h"
 #include "tools/runs/errors.h"
 #include "tools/runs/experiment.h"
+#include "tools/runs/keepaway_weights.h"
 
 namespace fs = std::filesystem;
 
@@ -41,12 +40,7 @@ void play_keepaway_kickoffs(
     const runs::RunFiles& run, const std::string& episodes,
     const std::function<void(std::uint64_t, const char*, const agents::KeepawayEnv&)>& visit) {
   const agents::KeepawayDef& def = run.world.keepaway;
-  learning::LinearSarsaLambda learner(agents::keepaway_tile_coding(def), {});
-  try {
-    learning::load_weights(run.dir / "weights.lweights", learner);
-  } catch (const learning::TableFileError& e) {
-    throw runs::InputError(e.what());
-  }
+  const learning::LinearSarsaLambda learner = runs::load_keepaway_weights(run);
   const auto kickoffs = runs::parse_episode_list(episodes.empty() ? "1" : episodes,
                                                  static_cast<std::uint64_t>(def.eval_episodes));
   // The evaluation kick-offs of the run's summary.json (same seed stream).

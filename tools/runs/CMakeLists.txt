@@ -16,6 +16,7 @@ add_library(pitch_runs STATIC
   confrontation_experiment.cpp
   confrontation_eval.cpp
   keepaway_experiment.cpp
+  keepaway_weights.cpp
   checkpoint.cpp
   train_job.cpp
   simulate.cpp

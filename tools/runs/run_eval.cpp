@@ -9,10 +9,10 @@
 #include "agents/keepaway.h"
 #include "learning/gridworld.h"
 #include "learning/table_file.h"
-#include "learning/weights_file.h"
 #include "tools/runs/confrontation_eval.h"
 #include "tools/runs/errors.h"
 #include "tools/runs/figure_values.h"
+#include "tools/runs/keepaway_weights.h"
 #include "tools/runs/kinds.h"
 #include "tools/runs/output_files.h"
 
@@ -130,14 +130,7 @@ void evaluate_keepaway_run(const RunFiles& run, const EvalRequest& request, Eval
   // The learned keepers (greedy on weights.lweights) and the study's three benchmark policies,
   // each on the same K kick-offs drawn from the seed.
   const agents::KeepawayDef& def = run.world.keepaway;
-  learning::LinearSarsaLambda learner(agents::keepaway_tile_coding(def), {});
-  const auto path = run.dir / "weights.lweights";
-  try {
-    if (learning::load_weights(path, learner) != run.world.content_hash)
-      throw InputError(path.string() + ": the weights were trained on another world");
-  } catch (const learning::TableFileError& e) {
-    throw InputError(e.what());
-  }
+  const learning::LinearSarsaLambda learner = load_keepaway_weights(run);
   agents::KeepawayEnv env(run.world.sim, def);
   const int k = request.placements > 0 ? request.placements : def.eval_episodes;
   const std::pair<const char*, agents::KeepawayPolicy> policies[] = {
