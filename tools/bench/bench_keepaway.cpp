@@ -84,4 +84,18 @@ void BM_KeepawayDecision3v2Study(benchmark::State& state) {
 }
 BENCHMARK(BM_KeepawayDecision3v2Study)->MinTime(2.0);
 
+// The study's setting with the dribbler pass (worlds/keepaway_3v2_dribbler.yaml).
+void BM_KeepawayDecision3v2StudyDribbler(benchmark::State& state) {
+  KeepawayDef def;
+  def.keeper_speed = def.taker_speed = 0.6;
+  def.start = pitch::agents::KeepawayStart::kRandom;
+  def.actuator_noise = 0.1;
+  def.kick_noise = 0.05;
+  def.per_keeper = true;
+  def.pass = pitch::agents::KeepawayPassStyle::kDribbler;
+  run_decisions(state, def,
+                {.alpha = 0.125, .gamma = 1.0, .lambda = 0.0, .clear_unchosen_traces = true});
+}
+BENCHMARK(BM_KeepawayDecision3v2StudyDribbler)->MinTime(2.0);
+
 }  // namespace
