@@ -13,6 +13,8 @@
 #include "learning/weights_file.h"
 #include "tests/cli/metrics_csv.h"
 #include "tests/runs/run_test_files.h"
+#include "tools/runs/errors.h"
+#include "tools/runs/keepaway_weights.h"
 #include "tools/runs/output_files.h"
 #include "tools/runs/run_reader.h"
 #include "tools/runs/train_job.h"
@@ -76,6 +78,46 @@ TEST(KeepawayTraining, WritesTheRunFilesWithEpisodeSecondsAndSimulatedHours) {
                    k.learned.mean_duration / k.random.mean_duration);
   EXPECT_DOUBLE_EQ(summary.at("ratio_learned_hold").get<double>(),
                    k.learned.mean_duration / k.hold.mean_duration);
+}
+
+TEST(KeepawayTraining, TheWeightsLoaderChecksTheWorldTheWeightsWereLearnedIn) {
+  TrainJob job;
+  job.out = fresh("keepaway/weights");
+  const worlds::World w = keepaway(5);
+  train_world(w, job);
+  const RunFiles files = read_run(job.out);
+  learning::LinearSarsaLambda direct(agents::keepaway_tile_coding(w.keepaway), {});
+  learning::load_weights(job.out / "weights.lweights", direct);
+  EXPECT_EQ(load_keepaway_weights(files).weights(), direct.weights());
+  // The same weights stamped with another world's hash: refused, naming the file.
+  learning::save_weights(job.out / "weights.lweights", direct, w.content_hash + 1);
+  try {
+    (void)load_keepaway_weights(files);
+    FAIL() << "weights of another world accepted";
+  } catch (const InputError& e) {
+    EXPECT_NE(std::string(e.what()).find("weights.lweights: the weights were trained on another "
+                                         "world"),
+              std::string::npos)
+        << e.what();
+  }
+  fs::remove(job.out / "weights.lweights");
+  EXPECT_THROW((void)load_keepaway_weights(files), InputError);
+}
+
+TEST(KeepawayTraining, TheDribblerPassTrainsEndToEnd) {
+  TrainJob job;
+  job.out = fresh("keepaway/dribbler");
+  const worlds::World w = keepaway(20, {}, "keepaway_3v2_dribbler.yaml");
+  ASSERT_EQ(w.keepaway.pass, agents::KeepawayPassStyle::kDribbler);
+  const RunResult r = train_world(w, job);
+  const auto& k = std::get<KeepawayResult>(r.kind);
+  double passes = 0;
+  for (double p : column(job.out, "passes")) passes += p;
+  EXPECT_GT(passes, 0.0);
+  // Its benchmarks play the dribbler pass: the passing ones outlast always-hold.
+  EXPECT_GT(k.hand_coded.mean_duration, k.hold.mean_duration);
+  EXPECT_GT(k.random.mean_duration, k.hold.mean_duration);
+  EXPECT_GT(k.hand_coded.mean_passes, 1.0);
 }
 
 TEST(KeepawayTraining, SameSeedIsBitIdenticalAndOtherSeedsDiffer) {
