@@ -261,6 +261,8 @@ class Trainer {
   template <class Q>
   void build_learners(const std::vector<int>& teams);
   template <class Q>
+  struct EpisodeRun;  ///< one episode of the tabular actors, in phases (trainer.cpp)
+  template <class Q>
   EpisodeRecord run_episode_with();
   /// Whether copy `copy`'s environment steps are charged to actor 0 (EpisodeRecord::env_steps).
   bool charged_copy(std::size_t copy) const;
