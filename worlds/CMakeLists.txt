@@ -10,6 +10,12 @@ add_library(pitch_worlds
   shoot_reader.cpp
   confrontation_reader.cpp
   keepaway_reader.cpp
+  kind_table.cpp
+  gridworld_kind.cpp
+  ball_finding_kind.cpp
+  shoot_kind.cpp
+  confrontation_kind.cpp
+  keepaway_kind.cpp
   learning_reader.cpp
   experiment_checks.cpp
   world_loader.cpp

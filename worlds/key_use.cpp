@@ -6,12 +6,13 @@
 #include <vector>
 
 #include "worlds/config_error.h"
+#include "worlds/kind_table.h"
 #include "worlds/map_reader.h"
 
 namespace pitch::worlds {
 namespace {
 
-/// Why `key` does not apply to `w`, or "" when it does.
+/// Why `key` does not apply to `w`, or "" when it does (null: never on its own).
 struct Rule {
   const char* path;
   std::function<std::string(const World& w)> unused;
@@ -31,26 +32,20 @@ std::string only_sharing() {
   return "only " + std::string(learning::to_string(learning::Algorithm::OptimizedSarsa)) + " ";
 }
 
-std::string kind_text(const World& w) {
-  return std::string("kind '") + kind_name(w.kind) + "'";
-}
-
+/// A rule of its own per key, after the kind's objection (KindEntry::unused_key); null: the
+/// kind's alone.
 const std::vector<Rule>& rules() {
   static const std::vector<Rule> r = {
       {"learning.entities",
        [](const World& w) -> std::string {
-         if (w.kind == ExperimentKind::kConfrontation)
-           return "not used by " + kind_text(w) +
-                  " (every learning robot is an actor of one match; there are no copies)";
          if (!shares(w.learning.algo))
            return "not used by " + algo_text(w) + " (" + only_sharing() + "runs entities)";
          return "";
        }},
       {"learning.beta",
        [](const World& w) -> std::string {
-         const bool opponent_shares = w.kind == ExperimentKind::kConfrontation &&
-                                      w.confrontation.opponent_learns &&
-                                      shares(w.confrontation.opponent_algo);
+         const bool opponent_shares =
+             w.confrontation.opponent_learns && shares(w.confrontation.opponent_algo);
          if (shares(w.learning.algo) || opponent_shares) return "";
          return "not used by " + algo_text(w) + " (" + only_sharing() + "shares experience)";
        }},
@@ -64,36 +59,9 @@ const std::vector<Rule>& rules() {
        [](const World& w) -> std::string {
          return w.confrontation.opponent_learns ? "not used by a learning opponent" : "";
        }},
-      {"ball.position",
-       [](const World& w) -> std::string {
-         if (w.kind == ExperimentKind::kBallFinding)
-           return "not used by " + kind_text(w) +
-                  " (the ball starts at experiment.ball.position, and a goal does not reset it)";
-         if (w.kind == ExperimentKind::kShoot)
-           return "not used by " + kind_text(w) +
-                  " (every episode places the ball within experiment.placement, and a goal "
-                  "does not reset it)";
-         if (w.kind == ExperimentKind::kKeepaway)
-           return "not used by " + kind_text(w) +
-                  " (every episode puts the ball at the front of keeper 0)";
-         return "";
-       }},
-      {"referee.reset_on_goal",
-       [](const World& w) -> std::string {
-         if (w.kind == ExperimentKind::kBallFinding || w.kind == ExperimentKind::kShoot ||
-             w.kind == ExperimentKind::kKeepaway)
-           return "not used by " + kind_text(w) + " (a goal never resets the field there)";
-         if (w.kind == ExperimentKind::kConfrontation)
-           return "not used by " + kind_text(w) + " (a goal always resets the field there)";
-         return "";
-       }},
-      {"noise.kickoff_jitter",
-       [](const World& w) -> std::string {
-         return w.kind == ExperimentKind::kKeepaway
-                    ? "not used by " + kind_text(w) +
-                          " (every episode places the robots itself: experiment.start_jitter)"
-                    : "";
-       }},
+      {"ball.position", nullptr},
+      {"referee.reset_on_goal", nullptr},
+      {"noise.kickoff_jitter", nullptr},
       {"learning.lambda",
        [](const World& w) -> std::string {
          return w.learning.algo == learning::Algorithm::SarsaLambda
@@ -103,21 +71,11 @@ const std::vector<Rule>& rules() {
       {"learning.table",
        [](const World& w) -> std::string {
          if (w.learning.algo != learning::Algorithm::SarsaLambda) return "";
-         if (w.kind == ExperimentKind::kKeepaway)
-           return "not used by " + algo_text(w) +
-                  " (it learns tile weights, sized by experiment.tiles.table_size)";
          return "not used by " + algo_text(w) +
                 " (its unit-tile weights are one dense vector of every (state, action), and "
                 "its q.qtable is dense)";
        }},
-      {"learning.max_table_mb",
-       [](const World& w) -> std::string {
-         return w.learning.algo == learning::Algorithm::SarsaLambda &&
-                        w.kind == ExperimentKind::kKeepaway
-                    ? "not used by " + algo_text(w) +
-                          " (it learns tile weights, sized by experiment.tiles.table_size)"
-                    : "";
-       }},
+      {"learning.max_table_mb", nullptr},
       {"experiment.opponent.keeper",
        [](const World& w) -> std::string {
          return w.confrontation.opponent_learns ? "not used by a learning opponent" : "";
@@ -152,14 +110,15 @@ constexpr const char* kPhysicsSections[] = {"physics", "field",   "ball", "robot
 
 void refuse_unused_keys(const Value& tree, const World& world) {
   Mark mark;
-  if (world.kind == ExperimentKind::kGridworld)
+  const KindEntry& kind = kind_entry(world);
+  if (!kind.physics)
     for (const char* section : kPhysicsSections)
       if (find_path(tree, section, mark))
-        throw ConfigError(mark, section,
-                          "not used by " + kind_text(world) + " (a gridworld has no physics)");
+        throw ConfigError(mark, section, not_used_by_kind(world, "a gridworld has no physics"));
   for (const Rule& rule : rules()) {
     if (!find_path(tree, rule.path, mark)) continue;
-    const std::string why = rule.unused(world);
+    std::string why = kind.unused_key ? kind.unused_key(world, rule.path) : "";
+    if (why.empty() && rule.unused) why = rule.unused(world);
     if (!why.empty()) throw ConfigError(mark, rule.path, why);
   }
 }

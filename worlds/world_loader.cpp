@@ -4,6 +4,7 @@
 #include <filesystem>
 
 #include "worlds/key_use.h"
+#include "worlds/kind_table.h"
 #include "worlds/name_rule.h"
 #include "worlds/section_readers.h"
 
@@ -101,25 +102,7 @@ World read_world(Value tree, const std::string& path, const std::vector<Override
 
   MapReader experiment = root.child("experiment");
   if (root.has("experiment")) {
-    experiment.require("kind");
-    const std::string kind = experiment.choice(
-        "kind", "", {"gridworld", "ball_finding", "shoot", "confrontation", "keepaway"});
-    if (kind == "gridworld") {
-      w.kind = ExperimentKind::kGridworld;
-      read_gridworld(experiment, w.gridworld);
-    } else if (kind == "ball_finding") {
-      w.kind = ExperimentKind::kBallFinding;
-      read_ball_finding(experiment, w.sim, w.ball_finding);
-    } else if (kind == "shoot") {
-      w.kind = ExperimentKind::kShoot;
-      read_shoot(experiment, w.sim, w.shoot);
-    } else if (kind == "confrontation") {
-      w.kind = ExperimentKind::kConfrontation;
-      read_confrontation(experiment, w.confrontation);
-    } else if (kind == "keepaway") {
-      w.kind = ExperimentKind::kKeepaway;
-      read_keepaway(experiment, w.sim, w.keepaway);
-    }
+    read_experiment(experiment, w);
     experiment.finish();
   }
 
@@ -156,24 +139,6 @@ World read_world(Value tree, const std::string& path, const std::vector<Override
 }
 
 }  // namespace
-
-const char* kind_name(ExperimentKind kind) {
-  switch (kind) {
-    case ExperimentKind::kNone:
-      return "none";
-    case ExperimentKind::kGridworld:
-      return "gridworld";
-    case ExperimentKind::kBallFinding:
-      return "ball_finding";
-    case ExperimentKind::kShoot:
-      return "shoot";
-    case ExperimentKind::kConfrontation:
-      return "confrontation";
-    case ExperimentKind::kKeepaway:
-      return "keepaway";
-  }
-  return "?";
-}
 
 void apply_override(Value& root, const std::string& assignment, int index) {
   apply_override(root, Override::set(assignment), index);
