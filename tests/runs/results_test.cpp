@@ -10,6 +10,7 @@
 
 #include "tests/runs/run_test_files.h"
 #include "tools/runs/errors.h"
+#include "tools/runs/kinds.h"
 #include "tools/runs/results.h"
 #include "tools/runs/run_reader.h"
 #include "tools/runs/train_job.h"

@@ -74,11 +74,11 @@ std::vector<CurveBand> curve_bands(const ReportExperiment& e, const std::string&
     // worst value of its episode (runs::column_reading), never left out: such a column is drawn
     // as the median over seeds with failures ranked last, and an episode where half the runs or
     // more failed has no point.
-    const worlds::ExperimentKind kind =
-        c.runs.empty() ? worlds::ExperimentKind::kNone : c.runs.front()->files.world.kind;
-    const double missing = runs::missing_value(kind, column);
+    const runs::KindSpec& kind = c.runs.empty() ? runs::experiment_kinds().front()  // none
+                                                : runs::kind_spec(c.runs.front()->files.world.kind);
+    const double missing = runs::missing_value(kind.kind, column);
     b.failures_ranked = !std::isnan(missing);
-    const bool lower_better = runs::lower_is_better(kind, column).value_or(true);
+    const bool lower_better = runs::lower_is_better(kind.kind, column).value_or(true);
     for (std::size_t i = 0; i < n; ++i) {
       std::vector<double> xs;
       for (std::size_t k = 0; k < c.runs.size(); ++k) {

@@ -50,30 +50,34 @@ TeamFigures evaluate_team_figures(agents::ConfrontationEnv& env, agents::TeamPol
   return f;
 }
 
+nlohmann::json evaluate_shoot_run_files(const RunFiles& run, int episodes, std::uint64_t seed,
+                                        std::string& report) {
+  char line[256];
+  nlohmann::json out;
+  const int k = episodes > 0 ? episodes : run.world.shoot.eval_episodes;
+  agents::ShootEnv env(run.world.sim, run.world.shoot, 0);
+  const auto q = load(run, "q.qtable", env.num_states(), env.num_actions());
+  double rate[3];
+  const agents::ShooterPolicy policies[3] = {agents::ShooterPolicy::kGreedy,
+                                             agents::ShooterPolicy::kRandom,
+                                             agents::ShooterPolicy::kScripted};
+  for (int i = 0; i < 3; ++i)
+    rate[i] = agents::evaluate_shooter(env, policies[i], &q, k, seed).goal_rate;
+  out = {{"episodes", k},
+         {"goal_rate_greedy", rate[0]},
+         {"goal_rate_random", rate[1]},
+         {"goal_rate_scripted", rate[2]}};
+  std::snprintf(line, sizeof line,
+                "%d placements: goal rate greedy %.2f, random %.2f, scripted %.2f\n", k, rate[0],
+                rate[1], rate[2]);
+  report += line;
+  return out;
+}
+
 nlohmann::json evaluate_confrontation_run(const RunFiles& run, int episodes, std::uint64_t seed,
                                           std::string& report) {
   char line[256];
   nlohmann::json out;
-  if (run.world.kind == worlds::ExperimentKind::kShoot) {
-    const int k = episodes > 0 ? episodes : run.world.shoot.eval_episodes;
-    agents::ShootEnv env(run.world.sim, run.world.shoot, 0);
-    const auto q = load(run, "q.qtable", env.num_states(), env.num_actions());
-    double rate[3];
-    const agents::ShooterPolicy policies[3] = {agents::ShooterPolicy::kGreedy,
-                                               agents::ShooterPolicy::kRandom,
-                                               agents::ShooterPolicy::kScripted};
-    for (int i = 0; i < 3; ++i)
-      rate[i] = agents::evaluate_shooter(env, policies[i], &q, k, seed).goal_rate;
-    out = {{"episodes", k},
-           {"goal_rate_greedy", rate[0]},
-           {"goal_rate_random", rate[1]},
-           {"goal_rate_scripted", rate[2]}};
-    std::snprintf(line, sizeof line,
-                  "%d placements: goal rate greedy %.2f, random %.2f, scripted %.2f\n", k, rate[0],
-                  rate[1], rate[2]);
-    report += line;
-    return out;
-  }
   const auto& def = run.world.confrontation;
   const int k = episodes > 0 ? episodes : def.eval_episodes;
   agents::ConfrontationEnv env(run.world.sim, def);

@@ -21,8 +21,14 @@ TeamFigures evaluate_team_figures(agents::ConfrontationEnv& env, agents::TeamPol
                                   const std::vector<const learning::AnyQTable*>& tables,
                                   int episodes, std::uint64_t seed);
 
-/// Evaluates a shoot or confrontation run over `episodes` episodes (0: the world's
-/// eval_episodes) from `seed`; returns the figures for eval.json and appends a one-line report.
+/// Evaluates a shoot run over `episodes` placements (0: the world's eval_episodes) from `seed`:
+/// the greedy, random and scripted shooters' goal rates; returns the figures for eval.json and
+/// appends a one-line report.
+nlohmann::json evaluate_shoot_run_files(const RunFiles& run, int episodes, std::uint64_t seed,
+                                        std::string& report);
+
+/// Evaluates a confrontation run over `episodes` episodes (0: the world's eval_episodes) from
+/// `seed`; returns the figures for eval.json and appends a one-line report.
 nlohmann::json evaluate_confrontation_run(const RunFiles& run, int episodes, std::uint64_t seed,
                                           std::string& report);
 

@@ -101,8 +101,8 @@ FigureReading figure_reading(const RunFiles& run, const std::string& name) {
   return measured(x);
 }
 
-FigureReading column_reading(worlds::ExperimentKind kind, const std::string& column, double raw) {
-  const double missing = missing_value(kind, column);
+FigureReading column_reading(const KindSpec& kind, const std::string& column, double raw) {
+  const double missing = missing_value(kind.kind, column);
   if (!std::isnan(missing) && raw == missing) return {ValueState::kFailed, kNaN, kNaN};
   if (std::isnan(raw)) return {};
   return measured(raw);

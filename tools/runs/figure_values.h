@@ -43,7 +43,7 @@ FigureReading figure_reading(const RunFiles& run, const std::string& name);
 
 /// The reading of one metrics.csv value of `column` (a learning curve's point): failed when it
 /// is the kind's "no measurement" value (greedy_steps -1).
-FigureReading column_reading(worlds::ExperimentKind kind, const std::string& column, double raw);
+FigureReading column_reading(const KindSpec& kind, const std::string& column, double raw);
 
 /// The value a rank-based summary or test orders: measured as is; failed as the worst possible
 /// outcome (+inf when lower is better, -inf otherwise); censored as +inf (not yet happened);

@@ -35,13 +35,12 @@ std::unique_ptr<Experiment> make_gridworld(const worlds::World& w, const Experim
   return make_gridworld_experiment(w);
 }
 
-}  // namespace
-
-const std::vector<KindSpec>& experiment_kinds() {
-  static const std::vector<KindSpec> kinds = {
-      {ExperimentKind::kNone, "none", make_none, {}, {}, {}, 1, {}},
+/// The table; experiment_kinds() adds the names (worlds::kind_name: one spelling per kind).
+std::vector<KindSpec> kind_table() {
+  return {
+      {ExperimentKind::kNone, "", make_none, {}, {}, {}, 1, {}},
       {ExperimentKind::kGridworld,
-       "gridworld",
+       "",
        make_gridworld,
        {{.name = "greedy_steps", .failed_unless = "greedy_success"},
         {"greedy_return", false},
@@ -51,9 +50,10 @@ const std::vector<KindSpec>& experiment_kinds() {
        {"final steps", "greedy_steps", "wall_seconds", "decisions_per_second", "final return"},
        1,
        {},
-       evaluate_gridworld_run},
+       evaluate_gridworld_run,
+       kind_result_type<GridworldResult>()},
       {ExperimentKind::kBallFinding,
-       "ball_finding",
+       "",
        make_ball_finding_experiment,
        {{.name = "greedy_steps", .missing = -1.0, .failed_unless = "greedy_success"},
         {"greedy_success", false},
@@ -71,9 +71,11 @@ const std::vector<KindSpec>& experiment_kinds() {
         "final return"},
        1,
        {},
-       evaluate_ball_finding_run},
+       evaluate_ball_finding_run,
+       kind_result_type<BallFindingResult>(),
+       true},
       {ExperimentKind::kShoot,
-       "shoot",
+       "",
        make_shoot_experiment,
        {{.name = "goal_rate_greedy", .lower_is_better = false, .profile = true},
         {.name = "goal_rate_random", .lower_is_better = false, .baseline = true},
@@ -99,9 +101,11 @@ const std::vector<KindSpec>& experiment_kinds() {
         "decisions_per_second", "final return"},
        1,
        {},
-       evaluate_match_run},
+       evaluate_shoot_run,
+       kind_result_type<ShootResult>(),
+       true},
       {ExperimentKind::kConfrontation,
-       "confrontation",
+       "",
        make_confrontation_experiment,
        {{.name = "goal_difference", .lower_is_better = false, .profile = true, .threshold = 0.0},
         {.name = "goal_difference_random", .lower_is_better = false, .baseline = true},
@@ -153,9 +157,11 @@ const std::vector<KindSpec>& experiment_kinds() {
         "decisions_per_second", "final return"},
        1,
        {},
-       evaluate_match_run},
+       evaluate_team_run,
+       kind_result_type<ConfrontationResult>(),
+       true},
       {ExperimentKind::kKeepaway,
-       "keepaway",
+       "",
        make_keepaway_experiment,
        {{.name = "episode_duration_learned", .lower_is_better = false, .profile = true},
         {.name = "episode_duration_random", .lower_is_better = false, .baseline = true},
@@ -182,8 +188,19 @@ const std::vector<KindSpec>& experiment_kinds() {
        {{"episode_duration", "episode_duration_hand_coded", "hand-coded keepers (evaluation)"},
         {"episode_duration", "episode_duration_random", "random keepers (evaluation)"},
         {"episode_duration", "episode_duration_hold", "always hold (evaluation)"}},
-       evaluate_keepaway_run},
+       evaluate_keepaway_run,
+       kind_result_type<KeepawayResult>()},
   };
+}
+
+}  // namespace
+
+const std::vector<KindSpec>& experiment_kinds() {
+  static const std::vector<KindSpec> kinds = [] {
+    std::vector<KindSpec> k = kind_table();
+    for (KindSpec& spec : k) spec.name = worlds::kind_name(spec.kind);
+    return k;
+  }();
   return kinds;
 }
 
@@ -209,6 +226,26 @@ std::optional<bool> lower_is_better(worlds::ExperimentKind kind, const std::stri
 double missing_value(worlds::ExperimentKind kind, const std::string& name) {
   const FigureSpec* f = figure_spec(kind, name);
   return f ? f->missing : std::numeric_limits<double>::quiet_NaN();
+}
+
+}  // namespace pitch::runs
+
+namespace pitch::runs {
+
+worlds::ExperimentKind kind_of(const RunResult& result) {
+  for (const KindSpec& k : experiment_kinds())
+    if (k.result.index == result.kind.index()) return k.kind;
+  throw std::logic_error("kind_of: a result without a kind");
+}
+
+RunResult result_from_json(const nlohmann::json& summary, const std::filesystem::path& path,
+                           worlds::ExperimentKind kind) {
+  RunResult r = common_result_from_json(summary, path);
+  const KindSpec& spec = kind_spec(kind);
+  if (!spec.result.read)
+    throw InputError(path.string() + ": the run's world has no experiment to report on");
+  spec.result.read(summary, path, r);
+  return r;
 }
 
 }  // namespace pitch::runs

@@ -3,6 +3,7 @@
 // report look a kind up here instead of switching on it or guessing from figure names.
 #pragma once
 
+#include <filesystem>
 #include <limits>
 #include <memory>
 #include <optional>
@@ -10,6 +11,7 @@
 #include <vector>
 
 #include "tools/runs/experiment.h"
+#include "tools/runs/results.h"
 #include "tools/runs/run_eval.h"
 #include "worlds/world.h"
 
@@ -56,7 +58,7 @@ struct CurveReference {
 /// One experiment kind.
 struct KindSpec {
   worlds::ExperimentKind kind = worlds::ExperimentKind::kNone;
-  std::string name;  ///< experiment.kind in world files
+  std::string name;  ///< experiment.kind in world files (worlds::kind_name, the one spelling)
   /// Makes the kind's experiment; null for a kind that cannot be trained.
   std::unique_ptr<Experiment> (*make)(const worlds::World&, const ExperimentOptions&) = nullptr;
   std::vector<FigureSpec> figures;  ///< every figure it reports (common ones included)
@@ -75,6 +77,10 @@ struct KindSpec {
   /// Evaluates a finished run of the kind (`pitch eval`, tools/runs/run_eval.h); null for a
   /// kind with nothing to evaluate.
   EvaluateFn evaluate = nullptr;
+  /// Its figures in a RunResult and in summary.json (none: kind none).
+  KindResultType result{};
+  /// Its runs record trajectories (`--trajectories`, trajectories/episode_*.csv).
+  bool trajectories = false;
 };
 
 /// Every kind, in the order of worlds::ExperimentKind.
@@ -94,5 +100,14 @@ const FigureSpec* figure_spec(worlds::ExperimentKind kind, const std::string& na
 
 /// The "no measurement" value of figure `name` in runs of `kind` (NaN: none).
 double missing_value(worlds::ExperimentKind kind, const std::string& name);
+
+/// The experiment kind of a result (KindSpec::result).
+worlds::ExperimentKind kind_of(const RunResult& result);
+
+/// Reads a summary.json of a run of `kind`: the figures every run has, then the kind's
+/// (KindSpec::result); InputError "<path>: /<key>: <why>" for a missing or mistyped key (other
+/// keys are ignored), and for a kind without results.
+RunResult result_from_json(const nlohmann::json& summary, const std::filesystem::path& path,
+                           worlds::ExperimentKind kind);
 
 }  // namespace pitch::runs

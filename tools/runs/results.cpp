@@ -330,27 +330,34 @@ KeepawayResult keepaway_of(const Fields& f) {
   return r;
 }
 
+// One reader per kind result, chosen by read_kind_result<R> (the pointer only selects).
+GridworldResult result_of(const Fields& f, const std::string&, std::uint64_t, GridworldResult*) {
+  return gridworld_of(f);
+}
+BallFindingResult result_of(const Fields& f, const std::string&, std::uint64_t episodes,
+                            BallFindingResult*) {
+  BallFindingResult r = ball_finding_of(f);
+  if (const auto c = r.converged_episode; c && !(*c >= 1 && *c <= episodes))
+    f.fail("converged_episode", "must be between 1 and /episodes");
+  return r;
+}
+ShootResult result_of(const Fields& f, const std::string&, std::uint64_t, ShootResult*) {
+  return shoot_of(f);
+}
+ConfrontationResult result_of(const Fields& f, const std::string& where, std::uint64_t,
+                              ConfrontationResult*) {
+  return confrontation_of(f, where);
+}
+KeepawayResult result_of(const Fields& f, const std::string&, std::uint64_t, KeepawayResult*) {
+  return keepaway_of(f);
+}
+
 }  // namespace
 
 double keepaway_ratio(const KeepawayPolicyFigures& learned,
                       const KeepawayPolicyFigures& benchmark) {
   return benchmark.mean_duration > 0 ? learned.mean_duration / benchmark.mean_duration
                                      : std::numeric_limits<double>::quiet_NaN();
-}
-
-worlds::ExperimentKind kind_of(const RunResult& result) {
-  switch (result.kind.index()) {
-    case 0:
-      return worlds::ExperimentKind::kGridworld;
-    case 1:
-      return worlds::ExperimentKind::kBallFinding;
-    case 2:
-      return worlds::ExperimentKind::kShoot;
-    case 4:
-      return worlds::ExperimentKind::kKeepaway;
-    default:
-      return worlds::ExperimentKind::kConfrontation;
-  }
 }
 
 nlohmann::json to_json(const RunResult& r) {
@@ -371,8 +378,8 @@ nlohmann::json to_json(const RunResult& r) {
   return s;
 }
 
-RunResult result_from_json(const nlohmann::json& summary, const std::filesystem::path& path,
-                           worlds::ExperimentKind kind) {
+RunResult common_result_from_json(const nlohmann::json& summary,
+                                  const std::filesystem::path& path) {
   const std::string where = path.string();
   const Fields f(summary, where);
   RunResult r;
@@ -390,30 +397,26 @@ RunResult result_from_json(const nlohmann::json& summary, const std::filesystem:
   r.actions = f.unsigned_("actions");
   r.table_bytes = f.unsigned_("table_bytes");
   if (r.successes > r.episodes) f.fail("successes", "more than /episodes");
-  switch (kind) {
-    case worlds::ExperimentKind::kGridworld:
-      r.kind = gridworld_of(f);
-      break;
-    case worlds::ExperimentKind::kBallFinding:
-      r.kind = ball_finding_of(f);
-      if (const auto c = std::get<BallFindingResult>(r.kind).converged_episode;
-          c && !(*c >= 1 && *c <= r.episodes))
-        f.fail("converged_episode", "must be between 1 and /episodes");
-      break;
-    case worlds::ExperimentKind::kShoot:
-      r.kind = shoot_of(f);
-      break;
-    case worlds::ExperimentKind::kConfrontation:
-      r.kind = confrontation_of(f, where);
-      break;
-    case worlds::ExperimentKind::kKeepaway:
-      r.kind = keepaway_of(f);
-      break;
-    case worlds::ExperimentKind::kNone:
-      throw InputError(where + ": the run's world has no experiment to report on");
-  }
   return r;
 }
+
+template <class R>
+void read_kind_result(const nlohmann::json& summary, const std::filesystem::path& path,
+                      RunResult& result) {
+  const std::string where = path.string();
+  const Fields f(summary, where);
+  result.kind = result_of(f, where, result.episodes, static_cast<R*>(nullptr));
+}
+
+template void read_kind_result<GridworldResult>(const json&, const std::filesystem::path&,
+                                                RunResult&);
+template void read_kind_result<BallFindingResult>(const json&, const std::filesystem::path&,
+                                                  RunResult&);
+template void read_kind_result<ShootResult>(const json&, const std::filesystem::path&, RunResult&);
+template void read_kind_result<ConfrontationResult>(const json&, const std::filesystem::path&,
+                                                    RunResult&);
+template void read_kind_result<KeepawayResult>(const json&, const std::filesystem::path&,
+                                               RunResult&);
 
 nlohmann::json to_json(const CurvePoint& p) {
   json j = figures_json(p.figures);

@@ -9,6 +9,7 @@
 #include <filesystem>
 #include <optional>
 #include <string>
+#include <type_traits>
 #include <variant>
 #include <vector>
 
@@ -172,16 +173,42 @@ struct RunResult {
   bool operator==(const RunResult&) const = default;
 };
 
-/// The experiment kind of a result.
-worlds::ExperimentKind kind_of(const RunResult& result);
-
 /// summary.json's content.
 nlohmann::json to_json(const RunResult& result);
 
-/// Reads a summary.json of a run of `kind`; InputError "<path>: /<key>: <why>" for a missing or
-/// mistyped key (other keys are ignored).
-RunResult result_from_json(const nlohmann::json& summary, const std::filesystem::path& path,
-                           worlds::ExperimentKind kind);
+/// Reads the figures every run has from a summary.json; InputError "<path>: /<key>: <why>" for
+/// a missing or mistyped key (other keys are ignored). The kind's figures are read by its
+/// KindResultType (runs::result_from_json in kinds.h reads both).
+RunResult common_result_from_json(const nlohmann::json& summary, const std::filesystem::path& path);
+
+/// Reads the figures of kind result R (an alternative of KindResult) from a summary.json into
+/// `result.kind`, checked against the common figures already in `result`.
+template <class R>
+void read_kind_result(const nlohmann::json& summary, const std::filesystem::path& path,
+                      RunResult& result);
+
+/// The index of R among the alternatives of KindResult.
+template <class R, std::size_t I = 0>
+constexpr std::size_t kind_result_index() {
+  static_assert(I < std::variant_size_v<KindResult>, "not a kind result");
+  if constexpr (std::is_same_v<std::variant_alternative_t<I, KindResult>, R>)
+    return I;
+  else
+    return kind_result_index<R, I + 1>();
+}
+
+/// One kind's result type: its alternative of KindResult and how summary.json gives it.
+struct KindResultType {
+  std::size_t index = std::variant_npos;  ///< npos: a kind without results (kind none)
+  void (*read)(const nlohmann::json& summary, const std::filesystem::path& path,
+               RunResult& result) = nullptr;
+};
+
+/// The KindResultType of R.
+template <class R>
+constexpr KindResultType kind_result_type() {
+  return {kind_result_index<R>(), read_kind_result<R>};
+}
 
 /// A curve point as summary.json and checkpoints hold it.
 nlohmann::json to_json(const CurvePoint& point);

@@ -121,7 +121,11 @@ void evaluate_gridworld_run(const RunFiles& run, const EvalRequest& request, Eva
   out.report += line;
 }
 
-void evaluate_match_run(const RunFiles& run, const EvalRequest& request, EvalOutcome& out) {
+void evaluate_shoot_run(const RunFiles& run, const EvalRequest& request, EvalOutcome& out) {
+  out.result["eval"] = evaluate_shoot_run_files(run, request.placements, request.seed, out.report);
+}
+
+void evaluate_team_run(const RunFiles& run, const EvalRequest& request, EvalOutcome& out) {
   out.result["eval"] =
       evaluate_confrontation_run(run, request.placements, request.seed, out.report);
 }

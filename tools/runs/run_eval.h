@@ -37,8 +37,10 @@ using EvaluateFn = void (*)(const RunFiles& run, const EvalRequest& request, Eva
 
 void evaluate_gridworld_run(const RunFiles& run, const EvalRequest& request, EvalOutcome& out);
 void evaluate_ball_finding_run(const RunFiles& run, const EvalRequest& request, EvalOutcome& out);
-/// Shooting and team play (runs::evaluate_confrontation_run).
-void evaluate_match_run(const RunFiles& run, const EvalRequest& request, EvalOutcome& out);
+/// Shooting (runs::evaluate_shoot_run_files).
+void evaluate_shoot_run(const RunFiles& run, const EvalRequest& request, EvalOutcome& out);
+/// Team play (runs::evaluate_confrontation_run).
+void evaluate_team_run(const RunFiles& run, const EvalRequest& request, EvalOutcome& out);
 void evaluate_keepaway_run(const RunFiles& run, const EvalRequest& request, EvalOutcome& out);
 
 /// Evaluates `run` with its kind's evaluator; InputError for a kind with none.

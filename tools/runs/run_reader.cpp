@@ -7,6 +7,7 @@
 
 #include "tools/runs/errors.h"
 #include "tools/runs/experiment.h"
+#include "tools/runs/kinds.h"
 #include "tools/runs/output_files.h"
 #include "tools/runs/state_visits_file.h"
 #include "worlds/world_loader.h"
@@ -52,10 +53,7 @@ std::uint64_t episode_of(const std::string& name, bool& main) {
 }
 
 void check_trajectories(const RunFiles& run, std::uint64_t episodes) {
-  const auto kind = run.world.kind;
-  if (kind != worlds::ExperimentKind::kBallFinding && kind != worlds::ExperimentKind::kShoot &&
-      kind != worlds::ExperimentKind::kConfrontation)
-    return;
+  if (!kind_spec(run.world.kind).trajectories) return;
   const std::string command = run.manifest.value("command_line", std::string());
   std::vector<std::uint64_t> wanted;
   try {
