@@ -14,6 +14,6 @@ target_compile_definitions(check_ci_test PRIVATE PITCH_BINARY="$<TARGET_FILE:pit
 add_dependencies(check_ci_test pitch)
 gtest_discover_tests(check_ci_test PROPERTIES TIMEOUT 300)
 # Golden files and path comparison in-process (first divergence, edit and Frechet distances).
-add_executable(pitch_check_tests path_compare_test.cpp)
+add_executable(pitch_check_tests path_compare_test.cpp kind_tables_test.cpp)
 target_link_libraries(pitch_check_tests PRIVATE pitch::check GTest::gtest_main)
 gtest_discover_tests(pitch_check_tests PROPERTIES TIMEOUT 120)

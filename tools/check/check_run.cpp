@@ -16,6 +16,7 @@
 #include "tools/check/path_overlay.h"
 #include "tools/check/table_policy.h"
 #include "tools/report/replay_html.h"
+#include "tools/report/report_kinds.h"
 #include "tools/runs/errors.h"
 #include "tools/runs/figure_values.h"
 #include "tools/runs/kinds.h"
@@ -24,6 +25,7 @@
 #include "tools/runs/sweep_run.h"
 #include "tools/runs/trajectory_file.h"
 #include "tools/stats/stats.h"
+#include "worlds/kind_table.h"
 #include "worlds/map_reader.h"
 #include "worlds/world_loader.h"
 
@@ -40,7 +42,6 @@ using runs::format_double;
 using worlds::AcrossSeeds;
 using worlds::Comparison;
 using worlds::ExpectKind;
-using worlds::ExperimentKind;
 
 /// The world of one seed of a check, as its job trains it.
 worlds::World world_of(const worlds::Check& c, std::uint64_t seed) {
@@ -54,39 +55,18 @@ std::uint64_t world_file_hash(const worlds::Check& c, std::uint64_t seed) {
   return worlds::load_world(c.sweep.world, {"seed=" + std::to_string(seed)}).content_hash;
 }
 
-/// The scalar figures summary.json holds for runs of `kind` (numbers, booleans, null).
-std::set<std::string> figure_names(ExperimentKind kind) {
+/// The scalar figures summary.json holds for runs of the world's kind (numbers, booleans, null):
+/// those of the kind's example result (runs::KindResultType::example).
+std::set<std::string> figure_names(const worlds::World& world) {
+  const runs::KindSpec& spec = runs::kind_spec(world.kind);
+  if (!spec.result.example) return {};
   runs::RunResult r;
-  switch (kind) {
-    case ExperimentKind::kGridworld:
-      r.kind = runs::GridworldResult{};
-      break;
-    case ExperimentKind::kBallFinding: {
-      runs::BallFindingResult b;
-      b.converged_episode = 1;
-      r.kind = b;
-      break;
-    }
-    case ExperimentKind::kShoot:
-      r.kind = runs::ShootResult{};
-      break;
-    case ExperimentKind::kConfrontation: {
-      runs::ConfrontationResult t;
-      t.final_figures = t.random_figures = t.scripted_figures = runs::TeamFigures{};
-      r.kind = t;
-      break;
-    }
-    case ExperimentKind::kKeepaway:
-      r.kind = runs::KeepawayResult{};
-      break;
-    case ExperimentKind::kNone:
-      return {};
-  }
+  r.kind = spec.result.example();
   std::set<std::string> names;
   const nlohmann::json summary = runs::to_json(r);  // bound: items() of a temporary dangles
   for (const auto& [k, v] : summary.items()) {
-    const runs::FigureSpec* spec = runs::figure_spec(kind, k);
-    if ((v.is_number() || v.is_boolean() || v.is_null()) && !(spec && spec->wall_clock))
+    const runs::FigureSpec* spec_of = runs::figure_spec(spec.kind, k);
+    if ((v.is_number() || v.is_boolean() || v.is_null()) && !(spec_of && spec_of->wall_clock))
       names.insert(k);
   }
   return names;
@@ -214,14 +194,15 @@ void check_golden_origin(const runs::Golden& g, const fs::path& file, const worl
 
 void validate_expectation(const worlds::Check& c, const worlds::Expectation& e,
                           const worlds::World& world, bool update_golden) {
-  const ExperimentKind kind = world.kind;
-  const std::set<std::string> names = figure_names(kind);
+  const runs::KindSpec& spec_of_kind = runs::kind_spec(world.kind);
+  const GridPaths* paths = report_kind(world).paths;
+  const std::set<std::string> names = figure_names(world);
   auto refuse = [&](const std::string& why) { throw worlds::ConfigError(e.mark, e.path, why); };
   switch (e.kind) {
     case ExpectKind::kFigure:
       for (const std::string& f : {e.figure, e.bound_figure}) {
         if (f.empty()) continue;
-        const runs::FigureSpec* spec = runs::figure_spec(kind, f);
+        const runs::FigureSpec* spec = runs::figure_spec(spec_of_kind.kind, f);
         if (spec && spec->wall_clock)
           refuse("'" + f + "' is measured on the machine's clock: it changes with the " +
                  "machine and its load, so a bound on it passes on one machine and fails on " +
@@ -229,26 +210,25 @@ void validate_expectation(const worlds::Check& c, const worlds::Expectation& e,
         if (!names.count(f)) {
           const std::string guess =
               worlds::closest_match(f, std::vector<std::string>(names.begin(), names.end()));
-          refuse("'" + f + "' is not a figure of " + worlds::kind_name(kind) + " runs" +
+          refuse("'" + f + "' is not a figure of " + spec_of_kind.name + " runs" +
                  (guess.empty() ? "" : " (did you mean '" + guess + "'?)") +
                  "; summary.json: " + list_names(names));
         }
       }
       return;
     case ExpectKind::kConverged:
-      if (kind != ExperimentKind::kBallFinding)
+      if (!names.count("converged_episode"))
         refuse("converged_by needs a ball_finding world (converged_episode)");
       return;
     case ExpectKind::kGoldenPath:
-      if (kind != ExperimentKind::kBallFinding && kind != ExperimentKind::kGridworld)
-        refuse("golden_path needs a ball_finding or gridworld world (a greedy path)");
+      if (!paths) refuse("golden_path needs a ball_finding or gridworld world (a greedy path)");
       break;
     case ExpectKind::kGoldenTrajectory:
-      if (kind != ExperimentKind::kBallFinding)
+      if (!paths || !paths->physical)
         refuse("golden_trajectory needs a ball_finding world (a physical greedy trajectory)");
       break;
     case ExpectKind::kGoldenTable:
-      if (kind == ExperimentKind::kConfrontation || world.learning.algo == learning::Algorithm::Td0)
+      if (!report_kind(world).one_table || world.learning.algo == learning::Algorithm::Td0)
         refuse("golden_table needs a world with one Q table (q.qtable): not team play or td0");
       break;
   }
@@ -280,7 +260,7 @@ void validate_expectation(const worlds::Check& c, const worlds::Expectation& e,
                                  std::to_string(rows) + " grid (a format 1 golden numbers " +
                                  "today's grid): refusing to compare");
     }
-    if (e.allow_equal_cost && kind == ExperimentKind::kGridworld && !g.greedy_return)
+    if (e.allow_equal_cost && paths->path_return && !g.greedy_return)
       throw worlds::ConfigError(e.golden_mark, e.path,
                                 "allow: equal_cost compares a gridworld path's return, and " +
                                     file.string() +
@@ -300,8 +280,8 @@ std::string no_worse_path(const runs::RunFiles& run, const runs::Golden& g,
   const std::size_t decisions = today.empty() ? 0 : today.size() - 1;
   const std::string counts =
       std::to_string(decisions) + " decisions, the golden's " + std::to_string(golden_decisions);
-  const bool ball = run.world.kind == ExperimentKind::kBallFinding;
-  const std::string target = ball ? "the ball" : "the goal";
+  const GridPaths& paths = *report_kind(run.world).paths;
+  const std::string target = paths.target;
   if (const auto* b = std::get_if<runs::BallFindingResult>(&run.result.kind)) {
     if (b->greedy_loop) return "worse: today's greedy path loops";
     if (!b->greedy_success) return "worse: today's greedy path does not reach the ball";
@@ -312,7 +292,7 @@ std::string no_worse_path(const runs::RunFiles& run, const runs::Golden& g,
     return "no worse: reaches " + target + " in " + std::to_string(decisions) +
            " decisions, the golden's path did not";
   if (decisions > golden_decisions) return "worse: longer, " + counts;
-  if (ball) return "no worse: reaches the ball in " + counts;
+  if (!paths.path_return) return "no worse: reaches " + target + " in " + counts;
   const double today_return = std::get<runs::GridworldResult>(run.result.kind).greedy_return;
   const double golden_return = g.greedy_return.value_or(0.0);
   const std::string returns =
@@ -520,7 +500,7 @@ class CheckRunner {
       case ExpectKind::kGoldenPath: {
         const std::vector<std::int64_t> today = greedy_areas(run);
         const auto [cols, rows] = area_grid_of(run.world);
-        const std::string unit = run.world.kind == ExperimentKind::kGridworld ? " cells" : " m";
+        const std::string unit = report_kind(run.world).paths->unit;
         // A format 1 golden did not record its grid: its areas are taken as today's.
         const int g_cols = g.grid_cols ? g.grid_cols : cols,
                   g_rows = g.grid_cols ? g.grid_rows : rows;
@@ -652,7 +632,7 @@ class CheckRunner {
     out.images.push_back(file);
     // The run's recorded training episodes in the browser (docs/replays.md), beside the image;
     // a gridworld records no trajectories to replay (the overlay shows its cells).
-    if (run.world.kind != ExperimentKind::kBallFinding) return;
+    if (!report_kind(run.world).paths->physical) return;
     fs::path replay = file;
     replay.replace_extension(".html");
     write_replay(run.dir, "", replay);
@@ -679,7 +659,7 @@ void validate_checks(const std::vector<worlds::CheckFile>& files, bool update_go
                                       "check's runs go to <out>/<name>)");
       runs::check_sweep_names(c.sweep);
       const worlds::World world = world_of(c, c.sweep.seeds.front());
-      if (world.kind == ExperimentKind::kNone)
+      if (!worlds::kind_entry(world).read)
         throw worlds::ConfigError(c.mark, "world", c.sweep.world + " has no experiment to train");
       for (const auto& e : c.expect) validate_expectation(c, e, world, update_golden);
     }

@@ -3,6 +3,7 @@
 #include "tools/check/path_compare.h"
 #include "tools/check/path_overlay.h"
 #include "tools/check/table_policy.h"
+#include "tools/report/report_kinds.h"
 #include "tools/runs/trajectory_file.h"
 
 namespace pitch::report {
@@ -18,7 +19,7 @@ std::vector<std::int64_t> greedy_areas(const runs::RunFiles& run) {
 }
 
 std::vector<sim::Vec2> greedy_points(const runs::RunFiles& run) {
-  if (run.world.kind == worlds::ExperimentKind::kBallFinding)
+  if (const GridPaths* paths = report_kind(run.world).paths; paths && paths->physical)
     return runs::positions(runs::read_trajectory(run.dir / "trajectories" / "greedy.csv").agent);
   return area_centres(run.world, greedy_areas(run));
 }

@@ -7,6 +7,7 @@
 #include "tools/check/greedy_policy.h"
 #include "tools/check/path_compare.h"
 #include "tools/check/path_overlay.h"
+#include "tools/report/report_kinds.h"
 #include "tools/runs/errors.h"
 #include "tools/runs/kinds.h"
 #include "tools/runs/output_files.h"
@@ -144,7 +145,8 @@ void diff_paths(const runs::RunFiles& a, const runs::RunFiles& b, PendingOverlay
   const auto ta = greedy_points(a), tb = greedy_points(b);
   overlay = {ta, tb, true};
   const double frechet = runs::frechet_distance(ta, tb);
-  const std::string unit = a.world.kind == worlds::ExperimentKind::kGridworld ? " cells" : " m";
+  const GridPaths* paths = report_kind(a.world).paths;
+  const std::string unit = paths ? paths->unit : " m";
   const auto ga = area_grid_of(a.world), gb = area_grid_of(b.world);
   if (ga != gb) {
     // Area numbers of two grids name different places: only the trajectories compare.

@@ -9,6 +9,9 @@ add_library(pitch_report STATIC
   report_images.cpp
   report_document.cpp
   evidence_text.cpp
+  report_kinds.cpp
+  grid_paths.cpp
+  gridworld_drawing.cpp
   run_render.cpp
   confrontation_render.cpp
   keepaway_render.cpp

@@ -6,6 +6,7 @@
 
 #include "render/render.h"
 #include "tools/report/png_file.h"
+#include "tools/report/report_kinds.h"
 #include "tools/runs/errors.h"
 #include "tools/runs/experiment.h"
 #include "tools/runs/output_files.h"
@@ -84,7 +85,6 @@ std::vector<fs::path> render_confrontation(const RunFiles& run, const RenderRunO
   const std::uint64_t total = run.result.episodes;
   const std::vector<std::uint64_t> wanted =
       o.episodes.empty() ? recorded : parse_episode_list(o.episodes, total);
-  const int per_team = static_cast<int>(run.world.sim.teams[0].robots.size());
   const render::Color team_color[2] = {render::rgb(0x0072B2), render::rgb(0xD55E00)};
   render::Renderer renderer;
   std::vector<fs::path> written;
@@ -98,9 +98,7 @@ std::vector<fs::path> render_confrontation(const RunFiles& run, const RenderRunO
     style.width_px = o.width;
     style.height_px = o.height;
     render::Scene scene = render::field_scene(run.world.sim, style);
-    const int home = run.world.kind == worlds::ExperimentKind::kConfrontation
-                         ? run.world.confrontation.team_size
-                         : per_team;
+    const int home = report_kind(run.world).robots(run.world).home;
     for (std::size_t r = 0; r < t.robots.size(); ++r) {
       render::TrajectoryStyle ts;
       ts.color = team_color[static_cast<int>(r) < home ? 0 : 1];

@@ -9,7 +9,7 @@
 #include <sstream>
 #include <string_view>
 
-#include "tools/report/keepaway_render.h"
+#include "tools/report/kind_parts.h"
 #include "tools/runs/errors.h"
 #include "tools/runs/experiment.h"
 #include "tools/runs/output_files.h"
@@ -333,57 +333,45 @@ std::string decisions_caption(std::uint64_t e, const runs::MetricsColumns& m) {
 
 }  // namespace
 
-Replay read_replay(const fs::path& dir, const std::string& episodes) {
-  const fs::path manifest = dir / "manifest.json";
-  if (fs::exists(manifest)) {
-    const nlohmann::json m = runs::read_json(manifest);
-    if (m.is_object() && m.value("kind", "") == "simulate") return read_simulation(dir, episodes);
-  }
-  const runs::RunFiles run = runs::read_run(dir);
+Replay ball_finding_replay(const runs::RunFiles& run, const std::string& episodes) {
+  const fs::path& dir = run.dir;
   Replay replay;
   replay.world = run.world.sim;
-  const auto kind = run.world.kind;
-  if (kind == worlds::ExperimentKind::kBallFinding) {
-    replay.kind = "ball_finding";
-    replay.grid_cols = run.world.ball_finding.grid.cols;
-    replay.grid_rows = run.world.ball_finding.grid.rows;
-    const auto& defs = run.world.sim.teams[0].robots;
-    replay.robots.push_back(
-        {"r0", 0, defs.empty() ? 0.075 : defs.front().size, kBallFindingAgentRgb});
-    const auto wanted = wanted_episodes(run, episodes, runs::recorded_episodes(dir, ".csv"));
-    for (auto e : wanted) {
-      const runs::Trajectory t =
-          runs::read_trajectory(dir / "trajectories" / runs::episode_file_name(e));
-      ReplayEpisode ep;
-      ep.episode = e;
-      ep.caption = decisions_caption(e, run.metrics);
-      ep.ticks = t.ticks;
-      ep.ball = t.ball;
-      ep.robots.push_back(t.agent);
-      check_recording(dir / "trajectories" / runs::episode_file_name(e), ep, replay.world.field);
-      replay.episodes.push_back(std::move(ep));
-    }
-    const fs::path greedy = dir / "trajectories" / "greedy.csv";
-    if (fs::exists(greedy))
-      for (const auto& p : runs::read_trajectory(greedy).agent)
-        replay.ghost.push_back(p.position());
-    replay.title =
-        run.world.name + ": ball finding, " + std::to_string(run.result.episodes) + " episodes";
-    return replay;
+  replay.kind = worlds::kind_name(run.world.kind);
+  replay.grid_cols = run.world.ball_finding.grid.cols;
+  replay.grid_rows = run.world.ball_finding.grid.rows;
+  const auto& defs = run.world.sim.teams[0].robots;
+  replay.robots.push_back(
+      {"r0", 0, defs.empty() ? 0.075 : defs.front().size, kBallFindingAgentRgb});
+  const auto wanted = wanted_episodes(run, episodes, runs::recorded_episodes(dir, ".csv"));
+  for (auto e : wanted) {
+    const runs::Trajectory t =
+        runs::read_trajectory(dir / "trajectories" / runs::episode_file_name(e));
+    ReplayEpisode ep;
+    ep.episode = e;
+    ep.caption = decisions_caption(e, run.metrics);
+    ep.ticks = t.ticks;
+    ep.ball = t.ball;
+    ep.robots.push_back(t.agent);
+    check_recording(dir / "trajectories" / runs::episode_file_name(e), ep, replay.world.field);
+    replay.episodes.push_back(std::move(ep));
   }
-  // Keepaway records no training trajectories: its replay plays evaluation kick-offs again.
-  if (kind == worlds::ExperimentKind::kKeepaway) return keepaway_replay(run, episodes);
-  if (kind != worlds::ExperimentKind::kShoot && kind != worlds::ExperimentKind::kConfrontation)
-    throw InputError(dir.string() + ": a run of this kind records no trajectories to replay");
-  replay.kind = kind == worlds::ExperimentKind::kShoot ? "shoot" : "confrontation";
-  const int home = kind == worlds::ExperimentKind::kConfrontation
-                       ? run.world.confrontation.team_size
-                       : static_cast<int>(run.world.sim.teams[0].robots.size());
-  // Team play builds its teams from experiment.team_size: 2 x team_size robots, home first.
-  const int all = kind == worlds::ExperimentKind::kConfrontation
-                      ? 2 * home
-                      : static_cast<int>(run.world.sim.teams[0].robots.size() +
-                                         run.world.sim.teams[1].robots.size());
+  const fs::path greedy = dir / "trajectories" / "greedy.csv";
+  if (fs::exists(greedy))
+    for (const auto& p : runs::read_trajectory(greedy).agent) replay.ghost.push_back(p.position());
+  replay.title =
+      run.world.name + ": ball finding, " + std::to_string(run.result.episodes) + " episodes";
+  return replay;
+}
+
+Replay match_replay(const runs::RunFiles& run, const std::string& episodes) {
+  const fs::path& dir = run.dir;
+  Replay replay;
+  replay.world = run.world.sim;
+  replay.kind = worlds::kind_name(run.world.kind);
+  const MatchRobots robots = report_kind(run.world).robots(run.world);
+  const int home = robots.home;
+  const int all = robots.all;
   for (int k = 0; k < all; ++k) {
     const int team = k < home ? 0 : 1;
     const auto& defs = run.world.sim.teams[static_cast<std::size_t>(team)].robots;
@@ -404,6 +392,18 @@ Replay read_replay(const fs::path& dir, const std::string& episodes) {
   replay.title = run.world.name + ": " + (replay.kind == "shoot" ? "shooting" : "team play") +
                  ", " + std::to_string(run.result.episodes) + " episodes";
   return replay;
+}
+
+Replay read_replay(const fs::path& dir, const std::string& episodes) {
+  const fs::path manifest = dir / "manifest.json";
+  if (fs::exists(manifest)) {
+    const nlohmann::json m = runs::read_json(manifest);
+    if (m.is_object() && m.value("kind", "") == "simulate") return read_simulation(dir, episodes);
+  }
+  const runs::RunFiles run = runs::read_run(dir);
+  // Keepaway records no training trajectories: its replay plays evaluation kick-offs again.
+  if (const auto replay = report_kind(run.world).replay) return replay(run, episodes);
+  throw InputError(dir.string() + ": a run of this kind records no trajectories to replay");
 }
 
 }  // namespace pitch::report

@@ -123,8 +123,7 @@ std::vector<ReportExperiment> group_runs(const std::vector<ReportRun>& runs) {
     // Which curves and figures, and which way each is better, come from the kind's descriptor
     // (tools/runs/kinds.h); a curve or figure the runs do not all have is left out.
     const ReportRun& any = *e.configs.front().runs.front();
-    const worlds::ExperimentKind kind = any.files.world.kind;
-    const KindSpec& spec = kind_spec(kind);
+    const KindSpec& spec = kind_spec(any.files.world.kind);
     const auto every_run_has_column = [&](const std::string& col) {
       for (const auto& c : e.configs)
         for (const ReportRun* r : c.runs)
@@ -138,7 +137,7 @@ std::vector<ReportExperiment> group_runs(const std::vector<ReportRun>& runs) {
       const bool from_metrics = name.rfind(final_prefix, 0) == 0;
       const std::string base = from_metrics ? name.substr(final_prefix.size()) : name;
       if (from_metrics && !every_run_has_column(base)) continue;
-      const FigureSpec* f = figure_spec(kind, base);
+      const FigureSpec* f = figure_spec(spec.kind, base);
       if (!f) throw std::logic_error("kinds.cpp: compared figure without a descriptor: " + name);
       if (name == "decisions_to_convergence" && !every_run_has_column("env_steps")) continue;
       if (!from_metrics && !f->derived &&

@@ -10,6 +10,7 @@
 #include "learning/table_file.h"
 #include "render/render.h"
 #include "tools/report/png_file.h"
+#include "tools/report/report_kinds.h"
 #include "tools/report/run_render.h"
 #include "tools/runs/errors.h"
 #include "tools/runs/kinds.h"
@@ -313,7 +314,7 @@ bool draw_performance_profile(render::Renderer& r, const ReportExperiment& e, co
 
 bool draw_policy_map(render::Renderer& r, const ReportRun& run, const fs::path& path) {
   const worlds::World& w = run.files.world;
-  if (w.kind != worlds::ExperimentKind::kBallFinding) return false;
+  if (!report_kind(w).area_maps) return false;
   const agents::AreaGrid grid = grid_of(w);
   const auto areas = static_cast<std::uint32_t>(grid.num_areas());
   const learning::AnyQTable q =
@@ -351,7 +352,7 @@ bool draw_policy_map(render::Renderer& r, const ReportRun& run, const fs::path& 
 
 bool draw_visit_heat_map(render::Renderer& r, const ReportConfig& config, const fs::path& path) {
   const worlds::World& w = config.runs.front()->files.world;
-  if (w.kind != worlds::ExperimentKind::kBallFinding) return false;
+  if (!report_kind(w).area_maps) return false;
   const agents::AreaGrid grid = grid_of(w);
   // Every decision of every training episode, in the agent's area (runs' q.visits.csv).
   std::vector<double> visits(static_cast<std::size_t>(grid.num_cells()), 0.0);
@@ -397,7 +398,7 @@ const ReportRun& representative_run(const ReportConfig& config, const Figure& pr
 }
 
 std::vector<fs::path> trajectory_images(const ReportRun& run, const fs::path& out_dir) {
-  if (run.files.world.kind != worlds::ExperimentKind::kBallFinding) return {};
+  if (!report_kind(run.files.world).area_maps) return {};
   std::vector<fs::path> out;
   const fs::path images = run.files.dir / "images";
   for (const char* name : {"episodes_overlay.png", "greedy.png"}) {

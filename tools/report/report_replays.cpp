@@ -4,6 +4,7 @@
 #include <limits>
 
 #include "tools/report/replay_html.h"
+#include "tools/report/report_kinds.h"
 
 namespace pitch::report {
 namespace {
@@ -22,9 +23,7 @@ std::string file_part(const std::string& s) {
 }
 
 bool replays(const ReportRun& run) {
-  const auto k = run.files.world.kind;
-  return k == worlds::ExperimentKind::kBallFinding || k == worlds::ExperimentKind::kShoot ||
-         k == worlds::ExperimentKind::kConfrontation || k == worlds::ExperimentKind::kKeepaway;
+  return report_kind(run.files.world).replay != nullptr;
 }
 
 }  // namespace

@@ -3,8 +3,8 @@
 #include <algorithm>
 
 #include "render/render.h"
-#include "tools/report/confrontation_render.h"
-#include "tools/report/keepaway_render.h"
+#include "tools/report/gridworld_drawing.h"
+#include "tools/report/kind_parts.h"
 #include "tools/report/png_file.h"
 #include "tools/runs/errors.h"
 #include "tools/runs/experiment.h"
@@ -68,20 +68,98 @@ Trajectory read_ball_finding_trajectory(const RunFiles& run, const fs::path& pat
   return t;
 }
 
-std::vector<fs::path> render_ball_finding(const RunFiles& run, const RenderRunOptions& o) {
-  const fs::path out = o.out.empty() ? run.dir / "images" : o.out;
-  const fs::path greedy_file = run.dir / "trajectories" / "greedy.csv";
-  if (!fs::exists(greedy_file))  // written by every finished ball-finding run
-    throw runs::InputError(greedy_file.string() + ": missing (summary.json says the run finished)");
+/// The episodes to draw, each recorded (runs::InputError otherwise).
+std::vector<std::uint64_t> wanted_ball_finding_episodes(const RunFiles& run,
+                                                        const RenderRunOptions& o) {
   const auto recorded = runs::recorded_episodes(run.dir);
-  const std::uint64_t total = run.result.episodes;
   std::vector<std::uint64_t> wanted =
-      o.episodes.empty() ? recorded : parse_episode_list(o.episodes, total);
+      o.episodes.empty() ? recorded : parse_episode_list(o.episodes, run.result.episodes);
   for (auto e : wanted)
     if (!std::binary_search(recorded.begin(), recorded.end(), e))
       throw runs::InputError(run.dir.string() + ": episode " + std::to_string(e) +
                              " was not recorded (recorded: " + episode_list_text(recorded) +
                              "; train with --record-episodes to keep others)");
+  return wanted;
+}
+
+/// One image per episode (episode_E.png); returns the legend entries of the overlay.
+std::vector<render::LegendEntry> draw_episodes(render::Renderer& renderer, const RunFiles& run,
+                                               const RenderRunOptions& o, const fs::path& out,
+                                               const std::vector<std::uint64_t>& wanted,
+                                               const std::vector<Trajectory>& episodes,
+                                               const MetricsColumns& metrics,
+                                               std::vector<fs::path>& written) {
+  std::vector<render::LegendEntry> legend;
+  for (std::size_t k = 0; k < wanted.size(); ++k) {
+    const std::uint64_t e = wanted[k];
+    const Trajectory& t = episodes[k];
+    render::Scene scene = base_scene(run.world, o);
+    render::add_trajectory(scene, t.agent, {});
+    add_start_and_ball(scene, run.world, t);
+    render::add_title(scene, episode_caption(e, metrics, e - 1));
+    const fs::path file = out / ("episode_" + std::to_string(e) + ".png");
+    render_png(renderer, scene, file);
+    written.push_back(file);
+    legend.push_back({{},
+                      "episode " + std::to_string(e) + " (" +
+                          std::to_string(static_cast<long long>(metrics.at("steps")[e - 1])) +
+                          " decisions)"});
+  }
+  return legend;
+}
+
+/// Every episode on one image (episodes_overlay.png).
+void draw_overlay(render::Renderer& renderer, const RunFiles& run, const RenderRunOptions& o,
+                  const fs::path& out, const std::vector<Trajectory>& episodes,
+                  std::vector<render::LegendEntry> legend, std::vector<fs::path>& written) {
+  if (episodes.empty()) return;
+  std::vector<std::vector<sim::Pose>> paths;
+  for (const Trajectory& t : episodes) paths.push_back(t.agent);
+  render::Scene scene = base_scene(run.world, o);
+  const auto colors = render::add_trajectories(scene, paths);
+  for (std::size_t i = 0; i < legend.size(); ++i) legend[i].color = colors[i];
+  add_start_and_ball(scene, run.world, episodes.back());
+  render::add_legend(scene, legend, render::Corner::kBottomRight);
+  render::add_title(scene, run.world.name + ": training episodes overlaid");
+  const fs::path file = out / "episodes_overlay.png";
+  render_png(renderer, scene, file);
+  written.push_back(file);
+}
+
+/// The greedy path after training (greedy.png), titled with its outcome.
+void draw_greedy(render::Renderer& renderer, const RunFiles& run, const RenderRunOptions& o,
+                 const fs::path& out, const Trajectory& greedy, std::vector<fs::path>& written) {
+  render::Scene scene = base_scene(run.world, o);
+  render::TrajectoryStyle style;
+  style.color = render::rgb(0x56B4E9);
+  render::add_trajectory(scene, greedy.agent, style);
+  add_start_and_ball(scene, run.world, greedy);
+  const auto& figures = std::get<runs::BallFindingResult>(run.result.kind);
+  const std::string outcome =
+      figures.greedy_success ? std::to_string(figures.greedy_steps) + " decisions (optimum " +
+                                   std::to_string(figures.optimal_steps) + ")"
+      : figures.greedy_loop
+          ? "ball not reached: a " + std::to_string(figures.greedy_loop_length) +
+                "-decision loop after " +
+                std::to_string(figures.greedy_area_path.size() - 1 -
+                               static_cast<std::size_t>(figures.greedy_loop_length)) +
+                " decisions"
+          : "ball not reached within the decision cap";
+  render::add_title(scene, "greedy policy after " + std::to_string(run.result.episodes) +
+                               " episodes: " + outcome);
+  const fs::path file = out / "greedy.png";
+  render_png(renderer, scene, file);
+  written.push_back(file);
+}
+
+}  // namespace
+
+std::vector<fs::path> render_ball_finding(const RunFiles& run, const RenderRunOptions& o) {
+  const fs::path out = o.out.empty() ? run.dir / "images" : o.out;
+  const fs::path greedy_file = run.dir / "trajectories" / "greedy.csv";
+  if (!fs::exists(greedy_file))  // written by every finished ball-finding run
+    throw runs::InputError(greedy_file.string() + ": missing (summary.json says the run finished)");
+  const std::vector<std::uint64_t> wanted = wanted_ball_finding_episodes(run, o);
   const MetricsColumns metrics = read_metrics(run.dir / "metrics.csv");
   // Every file is read and checked before the first image is written.
   std::vector<Trajectory> episodes;
@@ -93,61 +171,9 @@ std::vector<fs::path> render_ball_finding(const RunFiles& run, const RenderRunOp
 
   render::Renderer renderer;
   std::vector<fs::path> written;
-  std::vector<std::vector<sim::Pose>> paths;
-  std::vector<render::LegendEntry> legend;
-  Trajectory last;
-  for (std::size_t k = 0; k < wanted.size(); ++k) {
-    const std::uint64_t e = wanted[k];
-    const Trajectory& t = episodes[k];
-    render::Scene scene = base_scene(run.world, o);
-    render::add_trajectory(scene, t.agent, {});
-    add_start_and_ball(scene, run.world, t);
-    render::add_title(scene, episode_caption(e, metrics, e - 1));
-    const fs::path file = out / ("episode_" + std::to_string(e) + ".png");
-    render_png(renderer, scene, file);
-    written.push_back(file);
-    paths.push_back(t.agent);
-    legend.push_back({{},
-                      "episode " + std::to_string(e) + " (" +
-                          std::to_string(static_cast<long long>(metrics.at("steps")[e - 1])) +
-                          " decisions)"});
-    last = t;
-  }
-  if (!paths.empty()) {
-    render::Scene scene = base_scene(run.world, o);
-    const auto colors = render::add_trajectories(scene, paths);
-    for (std::size_t i = 0; i < legend.size(); ++i) legend[i].color = colors[i];
-    add_start_and_ball(scene, run.world, last);
-    render::add_legend(scene, legend, render::Corner::kBottomRight);
-    render::add_title(scene, run.world.name + ": training episodes overlaid");
-    const fs::path file = out / "episodes_overlay.png";
-    render_png(renderer, scene, file);
-    written.push_back(file);
-  }
-  {
-    const Trajectory& t = greedy;
-    render::Scene scene = base_scene(run.world, o);
-    render::TrajectoryStyle style;
-    style.color = render::rgb(0x56B4E9);
-    render::add_trajectory(scene, t.agent, style);
-    add_start_and_ball(scene, run.world, t);
-    const auto& figures = std::get<runs::BallFindingResult>(run.result.kind);
-    const std::string outcome =
-        figures.greedy_success ? std::to_string(figures.greedy_steps) + " decisions (optimum " +
-                                     std::to_string(figures.optimal_steps) + ")"
-        : figures.greedy_loop
-            ? "ball not reached: a " + std::to_string(figures.greedy_loop_length) +
-                  "-decision loop after " +
-                  std::to_string(figures.greedy_area_path.size() - 1 -
-                                 static_cast<std::size_t>(figures.greedy_loop_length)) +
-                  " decisions"
-            : "ball not reached within the decision cap";
-    render::add_title(scene,
-                      "greedy policy after " + std::to_string(total) + " episodes: " + outcome);
-    const fs::path file = out / "greedy.png";
-    render_png(renderer, scene, file);
-    written.push_back(file);
-  }
+  auto legend = draw_episodes(renderer, run, o, out, wanted, episodes, metrics, written);
+  draw_overlay(renderer, run, o, out, episodes, std::move(legend), written);
+  draw_greedy(renderer, run, o, out, greedy, written);
   return written;
 }
 
@@ -155,16 +181,8 @@ std::vector<fs::path> render_gridworld(const RunFiles& run, const RenderRunOptio
   const fs::path out = o.out.empty() ? run.dir / "images" : o.out;
   fs::create_directories(out);
   const auto& g = run.world.gridworld;
-  render::Scene scene =
-      render::grid_world_scene(g.cols, g.rows, std::max(16, std::min(48, o.width / g.cols)));
-  const render::GridLayout layout = render::grid_world_layout(g.cols, g.rows);
-  std::vector<int> cliff;
-  for (const auto& c : g.cliff) cliff.push_back(c.row * g.cols + c.col);
-  render::add_cells(scene, layout, cliff, render::rgb(0x555555));
-  const int start[] = {g.start.row * g.cols + g.start.col};
-  const int goal[] = {g.goal.row * g.cols + g.goal.col};
-  render::add_cells(scene, layout, start, render::rgb(0x56B4E9));
-  render::add_cells(scene, layout, goal, render::rgb(0x009E73));
+  render::Scene scene = gridworld_scene(g, o.width);
+  const render::GridLayout layout = gridworld_layout(g);
   std::vector<sim::Vec2> path;
   const auto& figures = std::get<runs::GridworldResult>(run.result.kind);
   for (const auto& [r, c] : figures.greedy_path) {
@@ -183,23 +201,9 @@ std::vector<fs::path> render_gridworld(const RunFiles& run, const RenderRunOptio
   return {file};
 }
 
-}  // namespace
-
 std::vector<fs::path> render_run(const fs::path& dir, const RenderRunOptions& options) {
   const RunFiles run = read_run(dir);
-  switch (run.world.kind) {
-    case worlds::ExperimentKind::kBallFinding:
-      return render_ball_finding(run, options);
-    case worlds::ExperimentKind::kGridworld:
-      return render_gridworld(run, options);
-    case worlds::ExperimentKind::kShoot:
-    case worlds::ExperimentKind::kConfrontation:
-      return render_confrontation(run, options);
-    case worlds::ExperimentKind::kKeepaway:
-      return render_keepaway(run, options);
-    case worlds::ExperimentKind::kNone:
-      break;
-  }
+  if (const auto render = report_kind(run.world).render) return render(run, options);
   throw runs::InputError(dir.string() + ": nothing to render for a run without an experiment");
 }
 

@@ -330,6 +330,27 @@ KeepawayResult keepaway_of(const Fields& f) {
   return r;
 }
 
+// The example of each kind result (KindResultType::example): every optional figure present.
+GridworldResult example_of(GridworldResult*) {
+  return {};
+}
+BallFindingResult example_of(BallFindingResult*) {
+  BallFindingResult b;
+  b.converged_episode = 1;
+  return b;
+}
+ShootResult example_of(ShootResult*) {
+  return {};
+}
+ConfrontationResult example_of(ConfrontationResult*) {
+  ConfrontationResult t;
+  t.final_figures = t.random_figures = t.scripted_figures = TeamFigures{};
+  return t;
+}
+KeepawayResult example_of(KeepawayResult*) {
+  return {};
+}
+
 // One reader per kind result, chosen by read_kind_result<R> (the pointer only selects).
 GridworldResult result_of(const Fields& f, const std::string&, std::uint64_t, GridworldResult*) {
   return gridworld_of(f);
@@ -407,6 +428,17 @@ void read_kind_result(const nlohmann::json& summary, const std::filesystem::path
   const Fields f(summary, where);
   result.kind = result_of(f, where, result.episodes, static_cast<R*>(nullptr));
 }
+
+template <class R>
+KindResult example_kind_result() {
+  return example_of(static_cast<R*>(nullptr));
+}
+
+template KindResult example_kind_result<GridworldResult>();
+template KindResult example_kind_result<BallFindingResult>();
+template KindResult example_kind_result<ShootResult>();
+template KindResult example_kind_result<ConfrontationResult>();
+template KindResult example_kind_result<KeepawayResult>();
 
 template void read_kind_result<GridworldResult>(const json&, const std::filesystem::path&,
                                                 RunResult&);

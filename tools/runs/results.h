@@ -202,12 +202,19 @@ struct KindResultType {
   std::size_t index = std::variant_npos;  ///< npos: a kind without results (kind none)
   void (*read)(const nlohmann::json& summary, const std::filesystem::path& path,
                RunResult& result) = nullptr;
+  /// A result of the kind with its optional figures present: the scalar figures its
+  /// summary.json can hold (what a check may bound).
+  KindResult (*example)() = nullptr;
 };
+
+/// KindResultType::example of R.
+template <class R>
+KindResult example_kind_result();
 
 /// The KindResultType of R.
 template <class R>
 constexpr KindResultType kind_result_type() {
-  return {kind_result_index<R>(), read_kind_result<R>};
+  return {kind_result_index<R>(), read_kind_result<R>, example_kind_result<R>};
 }
 
 /// A curve point as summary.json and checkpoints hold it.
