@@ -101,9 +101,14 @@ double max_kickoff_jitter(const sim::WorldDef& def, std::string& why) {
   return limit;
 }
 
-}  // namespace
+/// A robot of a team as placed, for the overlap check.
+struct Placed {
+  sim::RobotDef robot;
+  std::string path;
+  Mark mark;
+};
 
-void read_sim(MapReader& root, sim::WorldDef& def) {
+void read_physics(MapReader& root, sim::WorldDef& def) {
   MapReader physics = root.child("physics");
   def.physics.dt = physics.number("dt", def.physics.dt, {0.0, 0.1, true, false});
   def.physics.velocity_iterations = static_cast<int>(
@@ -111,7 +116,9 @@ void read_sim(MapReader& root, sim::WorldDef& def) {
   def.physics.position_iterations = static_cast<int>(
       physics.integer("position_iterations", def.physics.position_iterations, 1, 100));
   physics.finish();
+}
 
+void read_field(MapReader& root, sim::WorldDef& def) {
   MapReader field = root.child("field");
   def.field.length = field.number("length", def.field.length, {0.2, 100.0, false, false});
   def.field.width = field.number("width", def.field.width, {0.2, 100.0, false, false});
@@ -126,7 +133,9 @@ void read_sim(MapReader& root, sim::WorldDef& def) {
         "goal wider than its wall (field.width is " + std::to_string(def.field.width) + ")");
   goal.finish();
   field.finish();
+}
 
+void read_ball(MapReader& root, sim::WorldDef& def) {
   MapReader ball = root.child("ball");
   def.ball.radius = ball.number("radius", def.ball.radius, {0.0, 0.5, true, false});
   def.ball.mass = ball.number("mass", def.ball.mass, kPositive);
@@ -141,12 +150,18 @@ void read_sim(MapReader& root, sim::WorldDef& def) {
     throw ConfigError(ball.mark_of("radius"), ball.path_of("radius"),
                       "ball does not fit through the goal mouth");
   ball.finish();
+}
 
+/// `robot`: the defaults of every robot of the teams.
+sim::RobotDef read_robot_defaults(MapReader& root) {
   sim::RobotDef robot_defaults;
   MapReader robot = root.child("robot");
   read_robot_keys(robot, robot_defaults);
   robot.finish();
+  return robot_defaults;
+}
 
+void read_referee(MapReader& root, sim::WorldDef& def) {
   MapReader referee = root.child("referee");
   def.referee.possession_gap =
       referee.number("possession_gap", def.referee.possession_gap, kNonNegative);
@@ -159,12 +174,11 @@ void read_sim(MapReader& root, sim::WorldDef& def) {
   def.referee.contest_by_dribbler =
       referee.boolean("contest_by_dribbler", def.referee.contest_by_dribbler);
   referee.finish();
+}
 
-  struct Placed {
-    sim::RobotDef robot;
-    std::string path;
-    Mark mark;
-  };
+/// `teams`: each robot from the defaults, its own keys and its start; returns them as placed.
+std::vector<Placed> read_teams(MapReader& root, const sim::RobotDef& robot_defaults,
+                               sim::WorldDef& def) {
   std::vector<Placed> placed;
   MapReader teams = root.child("teams");
   const char* team_names[2] = {"home", "away"};
@@ -195,8 +209,11 @@ void read_sim(MapReader& root, sim::WorldDef& def) {
     team.finish();
   }
   teams.finish();
+  return placed;
+}
 
-  // Robots may not start on top of each other or of the ball (Box2D would fling them apart).
+/// Robots may not start on top of each other or of the ball (Box2D would fling them apart).
+void check_overlaps(const std::vector<Placed>& placed, const sim::WorldDef& def) {
   for (std::size_t a = 0; a < placed.size(); ++a) {
     const sim::RobotDef& ra = placed[a].robot;
     for (std::size_t b = 0; b < a; ++b) {
@@ -210,7 +227,9 @@ void read_sim(MapReader& root, sim::WorldDef& def) {
     if (db < ra.size * 0.5 * std::sqrt(2.0) + def.ball.radius)
       throw ConfigError(placed[a].mark, placed[a].path, "overlaps the ball position");
   }
+}
 
+void read_noise(MapReader& root, sim::WorldDef& def) {
   MapReader noise = root.child("noise");
   def.noise.kickoff_jitter =
       noise.number("kickoff_jitter", def.noise.kickoff_jitter, {0.0, 0.5, false, false});
@@ -225,6 +244,19 @@ void read_sim(MapReader& root, sim::WorldDef& def) {
                             std::to_string(std::max(limit, 0.0)) + " m here)");
   }
   noise.finish();
+}
+
+}  // namespace
+
+void read_sim(MapReader& root, sim::WorldDef& def) {
+  read_physics(root, def);
+  read_field(root, def);
+  read_ball(root, def);
+  const sim::RobotDef robot_defaults = read_robot_defaults(root);
+  read_referee(root, def);
+  const std::vector<Placed> placed = read_teams(root, robot_defaults, def);
+  check_overlaps(placed, def);
+  read_noise(root, def);
 }
 
 }  // namespace pitch::worlds

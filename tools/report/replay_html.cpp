@@ -83,17 +83,13 @@ const char* event_name(ReplayEventKind k) {
   return "possession";
 }
 
-}  // namespace
-
-std::string replay_json(const Replay& replay, const ReplayPageOptions& options) {
+/// The page's header: the format, the view, the field's sizes and colours (the PNGs' field).
+nlohmann::json replay_header_json(const Replay& replay, const ReplayPageOptions& options) {
   const sim::FieldDef& f = replay.world.field;
   render::FieldStyle style;  // the PNGs' field: the same view, sizes and colours
   style.width_px = options.width;
   style.height_px = options.height;
   const render::View view = render::field_scene(replay.world, style).view;
-  const double extent = std::max({f.length + 2 * f.goal.depth, f.width, 1.0});
-  const double q = std::max(0.001, extent / 30000.0);
-
   nlohmann::json j;
   j["format"] = "pitch-replay";
   j["version"] = 1;
@@ -120,9 +116,10 @@ std::string replay_json(const Replay& replay, const ReplayPageOptions& options) 
   j["grid"] = options.grid && replay.grid_cols > 0 && replay.grid_rows > 0
                   ? nlohmann::json{{"cols", replay.grid_cols}, {"rows", replay.grid_rows}}
                   : nlohmann::json(nullptr);
-  j["ball_radius"] = replay.world.ball.radius;
-  j["q"] = q;
-  j["hq"] = kHeadingQuantum;
+  return j;
+}
+
+nlohmann::json robots_json(const Replay& replay) {
   nlohmann::json robots = nlohmann::json::array();
   for (const auto& r : replay.robots) {
     nlohmann::json robot = {
@@ -130,40 +127,55 @@ std::string replay_json(const Replay& replay, const ReplayPageOptions& options) 
     if (r.dribbler) robot["dribbler"] = true;  // only then: replays without one stay as they were
     robots.push_back(std::move(robot));
   }
-  j["robots"] = robots;
+  return robots;
+}
+
+/// One episode, its columns packed (ticks as deltas, positions quantised by q).
+nlohmann::json episode_json(const ReplayEpisode& ep, double q) {
+  Packer ticks(4), ball(2), poses(2), possession(1), holder(1);
+  std::int64_t last = 0;
+  for (std::size_t i = 0; i < ep.ticks.size(); ++i) {
+    ticks.add(ep.ticks[i] - last);  // deltas: small and regular
+    last = ep.ticks[i];
+    ball.add(quantise(ep.ball[i].x, q));
+    ball.add(quantise(ep.ball[i].y, q));
+    for (const auto& robot : ep.robots) {
+      poses.add(quantise(robot[i].x, q));
+      poses.add(quantise(robot[i].y, q));
+      poses.add(std::llround(wrap_heading(robot[i].heading) / kHeadingQuantum));
+    }
+  }
+  for (int p : ep.possession) possession.add(p);
+  for (int h : ep.holder) holder.add(h);
+  nlohmann::json events = nlohmann::json::array();
+  for (const auto& e : ep.events) events.push_back({e.row, event_name(e.kind), e.team});
+  return {{"episode", ep.episode},
+          {"caption", ep.caption},
+          {"n", ep.ticks.size()},
+          {"ticks", ticks.base64()},
+          {"ball", ball.base64()},
+          {"poses", poses.base64()},
+          {"possession", ep.possession.empty() ? "" : possession.base64()},
+          {"holder", ep.holder.empty() ? "" : holder.base64()},
+          {"events", events}};
+}
+
+}  // namespace
+
+std::string replay_json(const Replay& replay, const ReplayPageOptions& options) {
+  const sim::FieldDef& f = replay.world.field;
+  const double extent = std::max({f.length + 2 * f.goal.depth, f.width, 1.0});
+  const double q = std::max(0.001, extent / 30000.0);
+  nlohmann::json j = replay_header_json(replay, options);
+  j["ball_radius"] = replay.world.ball.radius;
+  j["q"] = q;
+  j["hq"] = kHeadingQuantum;
+  j["robots"] = robots_json(replay);
   Packer ghost(2);
   for (const auto& p : replay.ghost) ghost.add(quantise(p.x, q)), ghost.add(quantise(p.y, q));
   j["ghost"] = ghost.base64();
-
   nlohmann::json episodes = nlohmann::json::array();
-  for (const auto& ep : replay.episodes) {
-    Packer ticks(4), ball(2), poses(2), possession(1), holder(1);
-    std::int64_t last = 0;
-    for (std::size_t i = 0; i < ep.ticks.size(); ++i) {
-      ticks.add(ep.ticks[i] - last);  // deltas: small and regular
-      last = ep.ticks[i];
-      ball.add(quantise(ep.ball[i].x, q));
-      ball.add(quantise(ep.ball[i].y, q));
-      for (const auto& robot : ep.robots) {
-        poses.add(quantise(robot[i].x, q));
-        poses.add(quantise(robot[i].y, q));
-        poses.add(std::llround(wrap_heading(robot[i].heading) / kHeadingQuantum));
-      }
-    }
-    for (int p : ep.possession) possession.add(p);
-    for (int h : ep.holder) holder.add(h);
-    nlohmann::json events = nlohmann::json::array();
-    for (const auto& e : ep.events) events.push_back({e.row, event_name(e.kind), e.team});
-    episodes.push_back({{"episode", ep.episode},
-                        {"caption", ep.caption},
-                        {"n", ep.ticks.size()},
-                        {"ticks", ticks.base64()},
-                        {"ball", ball.base64()},
-                        {"poses", poses.base64()},
-                        {"possession", ep.possession.empty() ? "" : possession.base64()},
-                        {"holder", ep.holder.empty() ? "" : holder.base64()},
-                        {"events", events}});
-  }
+  for (const auto& ep : replay.episodes) episodes.push_back(episode_json(ep, q));
   j["episodes"] = episodes;
   return json_for_script(j);  // inside a <script> element: html.h's rule
 }
