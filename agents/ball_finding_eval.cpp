@@ -54,13 +54,13 @@ std::vector<GreedyEvaluation> evaluate_greedy_placements(
 
 GreedySummary summarize(const std::vector<GreedyEvaluation>& runs) {
   GreedySummary s;
-  s.runs = static_cast<int>(runs.size());
+  s.runs = runs.size();
   if (runs.empty()) return s;
   int found = 0, optimal = 0;
   double excess = 0.0;
   for (const GreedyEvaluation& r : runs) {
     s.mean_steps += r.steps;
-    s.mean_optimal += r.optimal_steps;
+    s.mean_optimal_steps += r.optimal_steps;
     if (r.success) {
       ++found;
       excess += r.steps - r.optimal_steps;
@@ -71,8 +71,8 @@ GreedySummary summarize(const std::vector<GreedyEvaluation>& runs) {
   s.success_rate = found / n;
   s.optimal_rate = optimal / n;
   s.mean_steps /= n;
-  s.mean_optimal /= n;
-  s.mean_excess = found > 0 ? excess / found : 0.0;
+  s.mean_optimal_steps /= n;
+  s.mean_excess_steps = found > 0 ? excess / found : 0.0;
   return s;
 }
 

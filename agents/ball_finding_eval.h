@@ -28,14 +28,17 @@ struct GreedyEvaluation {
   std::vector<sim::Vec2> ball_path;  ///< the physical ball trajectory
 };
 
-/// Figures over several greedy episodes.
+/// Figures over several greedy episodes: the one type of a placements summary (summary.json's
+/// and eval.json's `placements`, runs::BallFindingResult::placements).
 struct GreedySummary {
-  int runs = 0;
-  double success_rate = 0.0;  ///< share of runs that found the ball
-  double optimal_rate = 0.0;  ///< share of runs that found it in the optimal number of steps
-  double mean_steps = 0.0;    ///< mean decisions
-  double mean_optimal = 0.0;  ///< mean optimal_steps
-  double mean_excess = 0.0;   ///< mean (steps - optimal_steps) over successful runs (0 if none)
+  std::uint64_t runs = 0;
+  double success_rate = 0.0;        ///< share of runs that found the ball
+  double optimal_rate = 0.0;        ///< share of runs that found it in the optimal number of steps
+  double mean_steps = 0.0;          ///< mean decisions
+  double mean_optimal_steps = 0.0;  ///< mean optimal_steps
+  /// Mean (steps - optimal_steps) over successful runs (0 if none).
+  double mean_excess_steps = 0.0;
+  bool operator==(const GreedySummary&) const = default;
 };
 
 /// Resets env with rng and follows q's greedy policy (ties broken by rng) for at most

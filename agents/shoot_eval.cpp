@@ -13,7 +13,7 @@ ShootEvaluation evaluate_shooter(ShootEnv& env, ShooterPolicy policy, const lear
   if (policy == ShooterPolicy::kGreedy && !q)
     throw std::invalid_argument("evaluate_shooter: the greedy policy needs a Q table");
   ShootEvaluation out;
-  out.episodes = episodes;
+  out.episodes = static_cast<std::uint64_t>(episodes);
   double shots = 0, time = 0;
   for (int i = 0; i < episodes; ++i) {
     learning::Rng place(

@@ -12,15 +12,17 @@ namespace pitch::agents {
 /// Which attacker plays the evaluation episodes.
 enum class ShooterPolicy { kGreedy, kRandom, kScripted };
 
-/// Figures of one evaluation.
+/// Figures of one evaluation: the one type of a policy's shooting evaluation (summary.json's
+/// eval_<policy>, runs::ShootResult).
 struct ShootEvaluation {
-  int episodes = 0;
-  int goals = 0;
-  int saves = 0;
-  int timeouts = 0;
-  double goal_rate = 0.0;
+  std::uint64_t episodes = 0;
+  std::uint64_t goals = 0;
+  std::uint64_t saves = 0;
+  std::uint64_t timeouts = 0;
+  double goal_rate = 0.0;  ///< summary.json's goal_rate_<policy>
   double mean_shots = 0.0;
   double mean_time_to_goal = 0.0;  ///< over the scoring episodes (0 if none)
+  bool operator==(const ShootEvaluation&) const = default;
 };
 
 /// Plays `episodes` episodes in `env`; episode i is placed from derive_seed(seed, i) and the

@@ -139,13 +139,7 @@ class BallFindingExperiment : public Experiment {
       const auto runs = agents::evaluate_greedy_placements(
           world_.sim, world_.ball_finding, trainer.q(0), options_.placements,
           learning::derive_seed(trainer.seed(), learning::kPlacementStream));
-      const agents::GreedySummary s = agents::summarize(runs);
-      r.placements = PlacementsResult{static_cast<std::uint64_t>(s.runs),
-                                      s.success_rate,
-                                      s.optimal_rate,
-                                      s.mean_steps,
-                                      s.mean_optimal,
-                                      s.mean_excess};
+      r.placements = agents::summarize(runs);
     }
     result.kind = r;
   }

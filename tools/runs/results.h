@@ -15,6 +15,8 @@
 
 #include <nlohmann/json.hpp>
 
+#include "agents/ball_finding_eval.h"
+#include "agents/shoot_eval.h"
 #include "worlds/world.h"
 
 namespace pitch::runs {
@@ -28,16 +30,8 @@ struct GridworldResult {
   bool operator==(const GridworldResult&) const = default;
 };
 
-/// The greedy policy from K seeded random placements (`--placements K`).
-struct PlacementsResult {
-  std::uint64_t runs = 0;
-  double success_rate = 0.0;
-  double optimal_rate = 0.0;
-  double mean_steps = 0.0;
-  double mean_optimal_steps = 0.0;
-  double mean_excess_steps = 0.0;
-  bool operator==(const PlacementsResult&) const = default;
-};
+/// The greedy policy from K seeded random placements (`--placements K`): agents' one type.
+using PlacementsResult = agents::GreedySummary;
 
 /// Ball finding on the physics.
 struct BallFindingResult {
@@ -60,17 +54,8 @@ struct BallFindingResult {
   bool operator==(const BallFindingResult&) const = default;
 };
 
-/// One policy's evaluation episodes of a shooting run.
-struct ShotEvaluation {
-  std::uint64_t episodes = 0;
-  std::uint64_t goals = 0;
-  std::uint64_t saves = 0;
-  std::uint64_t timeouts = 0;
-  double goal_rate = 0.0;  ///< summary.json's goal_rate_<policy>
-  double mean_shots = 0.0;
-  double mean_time_to_goal = 0.0;
-  bool operator==(const ShotEvaluation&) const = default;
-};
+/// One policy's evaluation episodes of a shooting run: agents' one type.
+using ShotEvaluation = agents::ShootEvaluation;
 
 /// Shooting against a scripted goalkeeper.
 struct ShootResult {

@@ -56,15 +56,17 @@ void summarize_placements(const std::vector<agents::GreedyEvaluation>& runs, Eva
       {"success_rate", s.success_rate},
       {"optimal_rate", s.optimal_rate},
       // No mean of failures.
-      {"mean_steps", reached < s.runs ? nlohmann::json() : nlohmann::json(s.mean_steps)},
-      {"mean_optimal_steps", s.mean_optimal},
-      {"mean_excess_steps", s.mean_excess},
+      {"mean_steps", static_cast<std::uint64_t>(reached) < s.runs ? nlohmann::json()
+                                                                  : nlohmann::json(s.mean_steps)},
+      {"mean_optimal_steps", s.mean_optimal_steps},
+      {"mean_excess_steps", s.mean_excess_steps},
       {"each", each},
       {"reached", reached},
       {"median_steps",
        std::isfinite(median_steps) ? nlohmann::json(median_steps) : nlohmann::json()},
       {"median_optimal_steps", ranked_median(optimum)}};
-  const int optimal = static_cast<int>(std::lround(s.optimal_rate * s.runs));
+  const int placements = static_cast<int>(s.runs);
+  const int optimal = static_cast<int>(std::lround(s.optimal_rate * placements));
   const std::string median_text = std::isfinite(median_steps)
                                       ? format_double(median_steps) + " decisions"
                                       : std::string("failed (half or more never reach the ball)");
@@ -72,7 +74,7 @@ void summarize_placements(const std::vector<agents::GreedyEvaluation>& runs, Eva
   std::snprintf(line, sizeof line,
                 "%d random placements: reached the ball in %d of %d, optimal in %d of %d; "
                 "median %s vs optimum median %s (failures ranked worst)\n",
-                s.runs, reached, s.runs, optimal, s.runs, median_text.c_str(),
+                placements, reached, placements, optimal, placements, median_text.c_str(),
                 format_double(ranked_median(optimum)).c_str());
   out.report += line;
 }

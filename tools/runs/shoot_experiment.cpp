@@ -95,16 +95,7 @@ class ShootExperiment : public Experiment {
     const int k = world_.shoot.eval_episodes;
     const std::uint64_t seed = learning::derive_seed(trainer.seed(), learning::kShootEvalStream);
     const auto eval = [&](agents::ShooterPolicy p) {
-      const auto e = agents::evaluate_shooter(env, p, &trainer.q(0), k, seed);
-      ShotEvaluation out;
-      out.episodes = static_cast<std::uint64_t>(e.episodes);
-      out.goals = static_cast<std::uint64_t>(e.goals);
-      out.saves = static_cast<std::uint64_t>(e.saves);
-      out.timeouts = static_cast<std::uint64_t>(e.timeouts);
-      out.goal_rate = e.goal_rate;
-      out.mean_shots = e.mean_shots;
-      out.mean_time_to_goal = e.mean_time_to_goal;
-      return out;
+      return agents::evaluate_shooter(env, p, &trainer.q(0), k, seed);
     };
     r.greedy = eval(agents::ShooterPolicy::kGreedy);
     r.random = eval(agents::ShooterPolicy::kRandom);
