@@ -11,10 +11,11 @@
 #include "tools/check/path_compare.h"
 #include "tools/runs/errors.h"
 
-namespace pitch::runs {
+namespace pitch::check {
 namespace {
 
 namespace fs = std::filesystem;
+using runs::InputError;
 
 TEST(PathCompare, FirstDivergenceAndEditDistanceOfHandMadePaths) {
   const std::vector<std::int64_t> a = {1, 2, 3, 4, 5};
@@ -166,4 +167,4 @@ TEST_F(GoldenFile, RefusesMalformedFilesAtTheirLine) {
 }
 
 }  // namespace
-}  // namespace pitch::runs
+}  // namespace pitch::check

@@ -65,7 +65,7 @@ Paths paths(const worlds::World& w, const std::string& name,
   trainer->train(static_cast<std::uint64_t>(w.training.episodes));
   const learning::LinearSarsaLambda& learner = trainer->linear_learner();
   const std::uint32_t states = trainer->num_states(), actions = trainer->num_actions();
-  const learning::AnyQTable table = load_run_table(job.out / "q.qtable", states, actions);
+  const learning::AnyQTable table = check::load_run_table(job.out / "q.qtable", states, actions);
   const auto& q = std::get<learning::QTable>(table);
   std::uint64_t differ = 0, moved = 0;
   for (std::uint32_t s = 0; s < states; ++s)

@@ -29,7 +29,14 @@
 #include "worlds/map_reader.h"
 #include "worlds/world_loader.h"
 
-namespace pitch::report {
+namespace pitch::check {
+
+using report::GridPaths;
+using report::Interval;  // pitch::stats keeps the namespace pitch::report this round
+using report::mean;
+using report::mean_ci;
+using report::report_kind;
+using report::write_replay;
 namespace {
 
 namespace fs = std::filesystem;
@@ -78,10 +85,10 @@ std::string list_names(const std::set<std::string>& names) {
   return out;
 }
 
-runs::GoldenType golden_type(ExpectKind kind) {
-  return kind == ExpectKind::kGoldenPath         ? runs::GoldenType::kPath
-         : kind == ExpectKind::kGoldenTrajectory ? runs::GoldenType::kTrajectory
-                                                 : runs::GoldenType::kTable;
+GoldenType golden_type(ExpectKind kind) {
+  return kind == ExpectKind::kGoldenPath         ? GoldenType::kPath
+         : kind == ExpectKind::kGoldenTrajectory ? GoldenType::kTrajectory
+                                                 : GoldenType::kTable;
 }
 
 bool is_golden(ExpectKind kind) {
@@ -146,9 +153,9 @@ bool compare(double x, Comparison c, double bound) {
                                     : x == bound;
 }
 
-runs::Golden golden_of(runs::GoldenType type, const runs::RunFiles& run, std::uint64_t world_hash,
-                       const std::string& source) {
-  runs::Golden g;
+Golden golden_of(GoldenType type, const runs::RunFiles& run, std::uint64_t world_hash,
+                 const std::string& source) {
+  Golden g;
   g.type = type;
   g.pitch_version = run.manifest.value("pitch_version", std::string("?"));
   g.world = run.world.name;
@@ -157,16 +164,16 @@ runs::Golden golden_of(runs::GoldenType type, const runs::RunFiles& run, std::ui
   g.seed = run.world.seed;
   g.source = source;
   switch (type) {
-    case runs::GoldenType::kPath:
+    case GoldenType::kPath:
       g.path = greedy_areas(run);
       std::tie(g.grid_cols, g.grid_rows) = area_grid_of(run.world);
       if (const auto* gw = std::get_if<runs::GridworldResult>(&run.result.kind))
         g.greedy_return = gw->greedy_return;
       break;
-    case runs::GoldenType::kTrajectory:
+    case GoldenType::kTrajectory:
       g.trajectory = greedy_points(run);
       break;
-    case runs::GoldenType::kTable:
+    case GoldenType::kTable:
       g.states = run.result.states;
       g.actions = run.result.actions;
       g.greedy_actions = run_greedy_actions(run);
@@ -176,7 +183,7 @@ runs::Golden golden_of(runs::GoldenType type, const runs::RunFiles& run, std::ui
 }
 
 /// Refuses a golden that was not made from this world content and seed.
-void check_golden_origin(const runs::Golden& g, const fs::path& file, const worlds::Check& c,
+void check_golden_origin(const Golden& g, const fs::path& file, const worlds::Check& c,
                          std::uint64_t seed) {
   if (g.seed != seed)
     throw runs::InputError(file.string() + ": a golden of seed " + std::to_string(g.seed) +
@@ -247,7 +254,7 @@ void validate_expectation(const worlds::Check& c, const worlds::Expectation& e,
           "no golden file " + file.string() + " (record it with pitch check --update-golden)");
     if (const std::string p = input_file_problem(file); !p.empty())
       throw runs::InputError(file.string() + ": " + p + " (a golden is a regular file)");
-    const runs::Golden g = runs::read_golden(file, golden_type(e.kind));
+    const Golden g = read_golden(file, golden_type(e.kind));
     check_golden_origin(g, file, c, seed);
     if (e.kind != ExpectKind::kGoldenPath) continue;
     const auto [cols, rows] = area_grid_of(world);
@@ -274,7 +281,7 @@ void validate_expectation(const worlds::Check& c, const worlds::Expectation& e,
 /// gridworld also with no lower return. A golden that did not get there (it ends elsewhere than
 /// today's successful path, which ends at the ball or goal) is beaten by any path that does.
 /// "no worse: ..." or "worse: ..." with the figures.
-std::string no_worse_path(const runs::RunFiles& run, const runs::Golden& g,
+std::string no_worse_path(const runs::RunFiles& run, const Golden& g,
                           const std::vector<std::int64_t>& today) {
   const std::size_t golden_decisions = g.path.empty() ? 0 : g.path.size() - 1;
   const std::size_t decisions = today.empty() ? 0 : today.size() - 1;
@@ -461,11 +468,11 @@ class CheckRunner {
   void update(const worlds::Expectation& e, std::uint64_t seed, const runs::RunFiles& run,
               ExpectationOutcome& out) {
     const fs::path file = worlds::golden_file_for(e, seed);
-    const runs::Golden g = golden_of(golden_type(e.kind), run, world_file_hash(c_, seed), source());
+    const Golden g = golden_of(golden_type(e.kind), run, world_file_hash(c_, seed), source());
     bool same = false;
     if (fs::exists(file)) {
       try {
-        same = runs::same_golden_content(runs::read_golden(file, g.type), g);
+        same = same_golden_content(read_golden(file, g.type), g);
       } catch (const std::exception&) {
         same = false;  // unreadable or another type: rewritten
       }
@@ -476,7 +483,7 @@ class CheckRunner {
       return;
     }
     if (!file.parent_path().empty()) fs::create_directories(file.parent_path());
-    runs::write_file_atomic(file, runs::golden_text(g));
+    runs::write_file_atomic(file, golden_text(g));
     report_.updated_goldens.push_back(file);
     out.measured = "golden written (--update-golden): " + file.string();
   }
@@ -489,7 +496,7 @@ class CheckRunner {
   void compare_golden(std::size_t index, const worlds::Expectation& e, std::uint64_t seed,
                       const runs::RunFiles& run, ExpectationOutcome& out) {
     const fs::path file = worlds::golden_file_for(e, seed);
-    const runs::Golden g = runs::read_golden(file, golden_type(e.kind));
+    const Golden g = read_golden(file, golden_type(e.kind));
     check_golden_origin(g, file, c_, seed);
     if (g.run_hash != run.world.content_hash)
       out.details.push_back("the check's overrides changed since the golden was made (run hash " +
@@ -513,8 +520,7 @@ class CheckRunner {
         if (g_cols != cols || g_rows != rows) {
           // The check's `set` changed the grid: area numbers of two grids name different places.
           out.passed = false;
-          const double frechet =
-              runs::frechet_distance(golden_points, area_centres(run.world, today));
+          const double frechet = frechet_distance(golden_points, area_centres(run.world, today));
           out.measured = "the golden numbers areas of a " + std::to_string(g_cols) + " x " +
                          std::to_string(g_rows) + " grid, today's path a " + std::to_string(cols) +
                          " x " + std::to_string(rows) + " grid: not compared area by area; " +
@@ -524,7 +530,7 @@ class CheckRunner {
                {"today's greedy path (area centres)", area_centres(run.world, today)}, out);
           break;
         }
-        const std::int64_t at = runs::first_divergence(g.path, today);
+        const std::int64_t at = first_divergence(g.path, today);
         out.passed = at < 0;
         if (out.passed) {
           out.measured = "equal (" + std::to_string(today.size()) + " areas)";
@@ -534,10 +540,10 @@ class CheckRunner {
           return i < static_cast<std::int64_t>(p.size()) ? std::to_string(p[i]) : "end";
         };
         const std::vector<sim::Vec2> today_points = area_centres(run.world, today);
-        const double frechet = runs::frechet_distance(golden_points, today_points);
+        const double frechet = frechet_distance(golden_points, today_points);
         out.measured = "differs at decision " + std::to_string(at) + " (golden " +
                        area(g.path, at) + ", today " + area(today, at) + "), edit distance " +
-                       count_of(runs::edit_distance(g.path, today), "area") + ", Frechet " +
+                       count_of(edit_distance(g.path, today), "area") + ", Frechet " +
                        format_double(std::round(frechet * 1e4) / 1e4) + unit;
         if (e.allow_equal_cost) {
           out.bound = "equal, or no worse";
@@ -553,7 +559,7 @@ class CheckRunner {
       }
       case ExpectKind::kGoldenTrajectory: {
         const std::vector<sim::Vec2> today = greedy_points(run);
-        const double d = runs::frechet_distance(g.trajectory, today);
+        const double d = frechet_distance(g.trajectory, today);
         out.bound = "<= " + format_double(e.within) + " m";
         out.passed = d <= e.within;
         out.measured = "Frechet " + format_double(std::round(d * 1e4) / 1e4) + " m";
@@ -707,4 +713,4 @@ std::string outcome_line(const ExpectationOutcome& o) {
   return line;
 }
 
-}  // namespace pitch::report
+}  // namespace pitch::check

@@ -1,4 +1,4 @@
-// pitch::report checks (`pitch check`): every check of some check files trained through the
+// pitch::check checks (`pitch check`): every check of some check files trained through the
 // sweep machinery (one sweep directory per check, its seeds on threads), then every expectation
 // decided on the runs: figure bounds over seeds, intervals of the mean, convergence, golden
 // paths, trajectories and tables (with an overlay PNG of every failed path expectation), and
@@ -12,7 +12,7 @@
 
 #include "worlds/check_loader.h"
 
-namespace pitch::report {
+namespace pitch::check {
 
 /// How to run checks.
 struct CheckOptions {
@@ -65,4 +65,4 @@ CheckReport run_checks(const std::vector<worlds::CheckFile>& files, const CheckO
 /// One line per outcome: "PASS|DRIFT|FAIL <check>: <statement>: <measured> (bound <bound>)".
 std::string outcome_line(const ExpectationOutcome& outcome);
 
-}  // namespace pitch::report
+}  // namespace pitch::check

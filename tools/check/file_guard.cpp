@@ -9,7 +9,7 @@
 #include <cstdint>
 #include <system_error>
 
-namespace pitch::report {
+namespace pitch::check {
 namespace {
 
 namespace fs = std::filesystem;
@@ -73,4 +73,4 @@ std::string input_file_problem(const fs::path& path) {
   return learning::input_file_problem(path, UINT64_MAX);
 }
 
-}  // namespace pitch::report
+}  // namespace pitch::check

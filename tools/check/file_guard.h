@@ -1,4 +1,4 @@
-// pitch::report files `pitch check` may replace: a JUnit file or a golden is rewritten only when
+// pitch::check files `pitch check` may replace: a JUnit file or a golden is rewritten only when
 // it is absent or a regular file that pitch can prove it wrote (its own marker in its first
 // bytes), never a device, a FIFO, a symbolic link, a directory or the check file itself; a
 // golden only inside its check file's folder. The file types are the run engine's one writing
@@ -10,7 +10,7 @@
 #include <string>
 #include <vector>
 
-namespace pitch::report {
+namespace pitch::check {
 
 /// Why `path` is not a file pitch may create or replace ("" when it may): it must be absent or
 /// a regular file (not followed through a symbolic link) whose first 4 KB hold one of
@@ -30,4 +30,4 @@ std::string golden_write_problem(const std::filesystem::path& golden,
 /// (a FIFO or a device would block or never end).
 std::string input_file_problem(const std::filesystem::path& path);
 
-}  // namespace pitch::report
+}  // namespace pitch::check

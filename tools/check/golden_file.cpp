@@ -8,7 +8,14 @@
 #include "tools/runs/errors.h"
 #include "tools/runs/output_files.h"
 
-namespace pitch::runs {
+namespace pitch::check {
+
+using runs::format_double;
+using runs::hex64;
+using runs::InputError;
+using runs::parse_hex64;
+using runs::parse_whole;
+using runs::read_file;
 namespace {
 
 /// 2: path goldens record their grid. Format 1 files are still read (a path then has no grid).
@@ -263,4 +270,4 @@ bool same_golden_content(const Golden& a, const Golden& b) {
   return golden_text(x) == golden_text(y);
 }
 
-}  // namespace pitch::runs
+}  // namespace pitch::check

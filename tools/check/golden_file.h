@@ -12,7 +12,7 @@
 
 #include "sim/types.h"
 
-namespace pitch::runs {
+namespace pitch::check {
 
 /// The largest |x| or |y| of a golden trajectory's point, metres: no field is larger.
 inline constexpr double kMaxGoldenCoordinate = 1000.0;
@@ -58,4 +58,4 @@ Golden read_golden(const std::filesystem::path& path, GoldenType type);
 /// Whether `a` and `b` hold the same content (headers' version and source aside).
 bool same_golden_content(const Golden& a, const Golden& b);
 
-}  // namespace pitch::runs
+}  // namespace pitch::check

@@ -6,7 +6,10 @@
 #include "tools/report/report_kinds.h"
 #include "tools/runs/trajectory_file.h"
 
-namespace pitch::report {
+namespace pitch::check {
+
+using report::GridPaths;
+using report::report_kind;
 
 std::vector<std::int64_t> greedy_areas(const runs::RunFiles& run) {
   if (const auto* b = std::get_if<runs::BallFindingResult>(&run.result.kind))
@@ -20,13 +23,13 @@ std::vector<std::int64_t> greedy_areas(const runs::RunFiles& run) {
 
 std::vector<sim::Vec2> greedy_points(const runs::RunFiles& run) {
   if (const GridPaths* paths = report_kind(run.world).paths; paths && paths->physical)
-    return runs::positions(runs::read_trajectory(run.dir / "trajectories" / "greedy.csv").agent);
+    return positions(runs::read_trajectory(run.dir / "trajectories" / "greedy.csv").agent);
   return area_centres(run.world, greedy_areas(run));
 }
 
 std::vector<std::pair<std::uint64_t, int>> run_greedy_actions(const runs::RunFiles& run) {
-  return runs::greedy_actions(
-      runs::load_run_table(run.dir / "q.qtable", run.result.states, run.result.actions));
+  return greedy_actions(
+      load_run_table(run.dir / "q.qtable", run.result.states, run.result.actions));
 }
 
 /// States whose greedy action differs between two (state, action) lists (a state in one only
@@ -60,4 +63,4 @@ VisitShare visit_share(const std::map<std::uint64_t, std::uint64_t>& visits,
   return v;
 }
 
-}  // namespace pitch::report
+}  // namespace pitch::check

@@ -1,4 +1,4 @@
-// pitch::report greedy policies of finished runs, as `pitch check` and `pitch diff` compare
+// pitch::check greedy policies of finished runs, as `pitch check` and `pitch diff` compare
 // them: the greedy area path, the greedy trajectory, the table's greedy actions.
 #pragma once
 
@@ -10,7 +10,7 @@
 #include "sim/types.h"
 #include "tools/runs/run_reader.h"
 
-namespace pitch::report {
+namespace pitch::check {
 
 /// The greedy area path of a ball-finding run, or a gridworld's cells as row * cols + col;
 /// empty for other kinds.
@@ -40,4 +40,4 @@ struct VisitShare {
 VisitShare visit_share(const std::map<std::uint64_t, std::uint64_t>& visits,
                        const std::vector<std::uint64_t>& states);
 
-}  // namespace pitch::report
+}  // namespace pitch::check

@@ -4,7 +4,7 @@
 #include <map>
 #include <sstream>
 
-namespace pitch::report {
+namespace pitch::check {
 namespace {
 
 std::string seconds(double s) {
@@ -112,4 +112,4 @@ std::string junit_xml(const CheckReport& report, const std::string& timestamp,
   return x.str();
 }
 
-}  // namespace pitch::report
+}  // namespace pitch::check

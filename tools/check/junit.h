@@ -1,4 +1,4 @@
-// pitch::report JUnit XML of a `pitch check`: one <testsuite> per check, one <testcase> per
+// pitch::check JUnit XML of a `pitch check`: one <testsuite> per check, one <testcase> per
 // expectation (its time: its share of the check's training plus its own decision), a <failure>
 // with the measured value and the bound for each that failed, a drift (`allow: equal_cost`) as
 // a suite property and system-out lines; valid against the Ant JUnit schema
@@ -9,7 +9,7 @@
 
 #include "tools/check/check_run.h"
 
-namespace pitch::report {
+namespace pitch::check {
 
 /// The comment that opens every JUnit file pitch writes: what proves a file is one of pitch's
 /// (`--junit` replaces no other file).
@@ -23,4 +23,4 @@ std::string junit_xml(const CheckReport& report, const std::string& timestamp,
 /// Text with &, <, >, " and ' escaped, control characters (but tab and line breaks) dropped.
 std::string xml_escape(const std::string& text);
 
-}  // namespace pitch::report
+}  // namespace pitch::check

@@ -6,7 +6,7 @@
 
 #include "tools/runs/errors.h"
 
-namespace pitch::report {
+namespace pitch::check {
 
 struct NameFilter::Node {
   enum class Op { kWord, kNot, kAnd, kOr } op = Op::kWord;
@@ -135,4 +135,4 @@ bool NameFilter::matches(const std::string& name) const {
   return eval(*root_, lower(name));
 }
 
-}  // namespace pitch::report
+}  // namespace pitch::check

@@ -1,4 +1,4 @@
-// pitch::report check selection (`pitch check -k PATTERN`), as pytest's -k: a word matches a
+// pitch::check check selection (`pitch check -k PATTERN`), as pytest's -k: a word matches a
 // check whose name holds it (ignoring case), and words combine with `and`, `or`, `not` and
 // parentheses ("402 and not unshaped").
 #pragma once
@@ -6,7 +6,7 @@
 #include <memory>
 #include <string>
 
-namespace pitch::report {
+namespace pitch::check {
 
 /// A parsed -k expression.
 class NameFilter {
@@ -26,4 +26,4 @@ class NameFilter {
   std::unique_ptr<Node> root_;
 };
 
-}  // namespace pitch::report
+}  // namespace pitch::check

@@ -4,7 +4,7 @@
 #include <cmath>
 #include <limits>
 
-namespace pitch::runs {
+namespace pitch::check {
 
 std::int64_t first_divergence(std::span<const std::int64_t> a, std::span<const std::int64_t> b) {
   const std::size_t n = std::min(a.size(), b.size());
@@ -58,4 +58,4 @@ std::vector<sim::Vec2> positions(std::span<const sim::Pose> poses) {
   return out;
 }
 
-}  // namespace pitch::runs
+}  // namespace pitch::check

@@ -1,4 +1,4 @@
-// pitch::runs path comparisons: how far two greedy paths are apart, as area sequences (first
+// pitch::check path comparisons: how far two greedy paths are apart, as area sequences (first
 // divergence, edit distance) and as physical trajectories (the discrete Frechet distance).
 #pragma once
 
@@ -8,7 +8,7 @@
 
 #include "sim/types.h"
 
-namespace pitch::runs {
+namespace pitch::check {
 
 /// The first index at which `a` and `b` differ (the shorter length when one is a prefix of the
 /// other); -1 when they are equal.
@@ -24,4 +24,4 @@ double frechet_distance(std::span<const sim::Vec2> a, std::span<const sim::Vec2>
 /// The positions of poses (headings dropped).
 std::vector<sim::Vec2> positions(std::span<const sim::Pose> poses);
 
-}  // namespace pitch::runs
+}  // namespace pitch::check

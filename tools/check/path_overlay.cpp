@@ -7,7 +7,11 @@
 #include "tools/report/png_file.h"
 #include "tools/report/report_kinds.h"
 
-namespace pitch::report {
+namespace pitch::check {
+
+using report::GridPaths;
+using report::render_png;
+using report::report_kind;
 
 std::pair<int, int> area_grid_of(const worlds::World& w) {
   const GridPaths* paths = report_kind(w).paths;
@@ -62,4 +66,4 @@ void write_path_overlay(const worlds::World& w, const OverlayPath& first, const 
   render_png(renderer, scene, file);
 }
 
-}  // namespace pitch::report
+}  // namespace pitch::check

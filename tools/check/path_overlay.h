@@ -1,4 +1,4 @@
-// pitch::report path overlays: one PNG of two greedy paths on the field (a golden one and
+// pitch::check path overlays: one PNG of two greedy paths on the field (a golden one and
 // today's for `pitch check`, run A's and run B's for `pitch diff`), so a change is seen at once.
 #pragma once
 
@@ -10,7 +10,7 @@
 #include "sim/types.h"
 #include "worlds/world.h"
 
-namespace pitch::report {
+namespace pitch::check {
 
 /// One path of an overlay.
 struct OverlayPath {
@@ -40,4 +40,4 @@ std::vector<sim::Vec2> area_centres(const worlds::World& world,
 std::vector<sim::Vec2> area_centres(const worlds::World& world,
                                     const std::vector<std::int64_t>& areas, int cols, int rows);
 
-}  // namespace pitch::report
+}  // namespace pitch::check

@@ -15,7 +15,10 @@
 #include "worlds/sweep_loader.h"
 #include "worlds/yaml_tree.h"
 
-namespace pitch::report {
+namespace pitch::check {
+
+using report::GridPaths;
+using report::report_kind;
 namespace {
 
 namespace fs = std::filesystem;
@@ -144,7 +147,7 @@ void diff_paths(const runs::RunFiles& a, const runs::RunFiles& b, PendingOverlay
   if (pa.empty() && pb.empty()) return;
   const auto ta = greedy_points(a), tb = greedy_points(b);
   overlay = {ta, tb, true};
-  const double frechet = runs::frechet_distance(ta, tb);
+  const double frechet = frechet_distance(ta, tb);
   const GridPaths* paths = report_kind(a.world).paths;
   const std::string unit = paths ? paths->unit : " m";
   const auto ga = area_grid_of(a.world), gb = area_grid_of(b.world);
@@ -158,14 +161,14 @@ void diff_paths(const runs::RunFiles& a, const runs::RunFiles& b, PendingOverlay
                       " between their trajectories");
     return;
   }
-  const std::int64_t at = runs::first_divergence(pa, pb);
+  const std::int64_t at = first_divergence(pa, pb);
   if (at >= 0) {
     auto area = [](const std::vector<std::int64_t>& p, std::int64_t i) {
       return i < static_cast<std::int64_t>(p.size()) ? std::to_string(p[i]) : "end";
     };
     d.lines.push_back("greedy path: first diverges at decision " + std::to_string(at) + " (A " +
                       area(pa, at) + ", B " + area(pb, at) + "), edit distance " +
-                      count_of(runs::edit_distance(pa, pb), "area") + ", Frechet " +
+                      count_of(edit_distance(pa, pb), "area") + ", Frechet " +
                       format_double(std::round(frechet * 1e4) / 1e4) + unit);
   } else if (frechet > 0) {
     d.lines.push_back("greedy path: the same areas; trajectories " +
@@ -257,4 +260,4 @@ RunDiff diff_runs(const fs::path& dir_a, const fs::path& dir_b, const fs::path& 
   return d;
 }
 
-}  // namespace pitch::report
+}  // namespace pitch::check

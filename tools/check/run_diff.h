@@ -1,4 +1,4 @@
-// pitch::report run differences (`pitch diff RUN_A RUN_B`): what differs between two runs of the
+// pitch::check run differences (`pitch diff RUN_A RUN_B`): what differs between two runs of the
 // same kind: configuration keys, per-episode figures (the first episode that differs and by how
 // much), final figures, greedy paths (first divergence, edit distance, Frechet distance) and
 // the tables' greedy actions (weighted by the decisions each run made in the differing states,
@@ -9,7 +9,7 @@
 #include <string>
 #include <vector>
 
-namespace pitch::report {
+namespace pitch::check {
 
 /// What differs.
 struct RunDiff {
@@ -25,4 +25,4 @@ struct RunDiff {
 RunDiff diff_runs(const std::filesystem::path& a, const std::filesystem::path& b,
                   const std::filesystem::path& out);
 
-}  // namespace pitch::report
+}  // namespace pitch::check

@@ -6,7 +6,7 @@
 #include "learning/table_file.h"
 #include "tools/check/file_guard.h"
 
-namespace pitch::runs {
+namespace pitch::check {
 
 std::vector<std::pair<std::uint64_t, int>> greedy_actions(const learning::AnyQTable& any) {
   std::vector<std::pair<std::uint64_t, int>> out;
@@ -32,7 +32,7 @@ learning::AnyQTable load_run_table(const std::filesystem::path& file, std::uint6
                                    std::uint64_t actions) {
   constexpr std::uint64_t kMax = std::numeric_limits<std::uint32_t>::max();
   // A FIFO or a device would block the reader or never end.
-  if (const std::string p = report::input_file_problem(file); !p.empty())
+  if (const std::string p = input_file_problem(file); !p.empty())
     throw learning::TableFileError(file.string(), p + " (a table is a regular file)");
   if (states == 0 || actions == 0 || states > kMax || actions > kMax)
     throw learning::TableFileError(
@@ -41,4 +41,4 @@ learning::AnyQTable load_run_table(const std::filesystem::path& file, std::uint6
                                     static_cast<std::uint32_t>(actions));
 }
 
-}  // namespace pitch::runs
+}  // namespace pitch::check

@@ -1,4 +1,4 @@
-// pitch::runs table policies: the greedy action of every state a run's Q table learned about,
+// pitch::check table policies: the greedy action of every state a run's Q table learned about,
 // for golden tables (`pitch check`) and table comparisons (`pitch diff`).
 #pragma once
 
@@ -9,7 +9,7 @@
 
 #include "learning/rollout.h"
 
-namespace pitch::runs {
+namespace pitch::check {
 
 /// (state, greedy action) of every state whose row differs from the table's initial value
 /// (states never updated are left out), ascending; the greedy action is the first maximum.
@@ -19,4 +19,4 @@ std::vector<std::pair<std::uint64_t, int>> greedy_actions(const learning::AnyQTa
 learning::AnyQTable load_run_table(const std::filesystem::path& file, std::uint64_t states,
                                    std::uint64_t actions);
 
-}  // namespace pitch::runs
+}  // namespace pitch::check

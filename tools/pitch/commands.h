@@ -9,12 +9,14 @@
 
 namespace pitch::runs {}
 namespace pitch::report {}
+namespace pitch::check {}
 
 namespace pitch::cli {
 
 // The subcommands are thin front ends over the run engine and the report.
 using namespace pitch::runs;    // NOLINT(google-build-using-namespace)
 using namespace pitch::report;  // NOLINT(google-build-using-namespace)
+using namespace pitch::check;   // NOLINT(google-build-using-namespace)
 
 /// A whole number written in plain decimal digits that fits an int64 (CLI11 2.1 alone takes
 /// 0x10 and 010 as 16 and 8, and clamps 2^64 silently).
