@@ -16,6 +16,7 @@
 #include "tools/check/path_overlay.h"
 #include "tools/check/table_policy.h"
 #include "tools/report/replay_html.h"
+#include "tools/report/report_kinds.h"
 #include "tools/runs/errors.h"
 #include "tools/runs/figure_values.h"
 #include "tools/runs/kinds.h"
@@ -24,10 +25,18 @@
 #include "tools/runs/sweep_run.h"
 #include "tools/runs/trajectory_file.h"
 #include "tools/stats/stats.h"
+#include "worlds/kind_table.h"
 #include "worlds/map_reader.h"
 #include "worlds/world_loader.h"
 
-namespace pitch::report {
+namespace pitch::check {
+
+using report::GridPaths;
+using report::Interval;  // pitch::stats keeps the namespace pitch::report this round
+using report::mean;
+using report::mean_ci;
+using report::report_kind;
+using report::write_replay;
 namespace {
 
 namespace fs = std::filesystem;
@@ -40,7 +49,6 @@ using runs::format_double;
 using worlds::AcrossSeeds;
 using worlds::Comparison;
 using worlds::ExpectKind;
-using worlds::ExperimentKind;
 
 /// The world of one seed of a check, as its job trains it.
 worlds::World world_of(const worlds::Check& c, std::uint64_t seed) {
@@ -54,39 +62,18 @@ std::uint64_t world_file_hash(const worlds::Check& c, std::uint64_t seed) {
   return worlds::load_world(c.sweep.world, {"seed=" + std::to_string(seed)}).content_hash;
 }
 
-/// The scalar figures summary.json holds for runs of `kind` (numbers, booleans, null).
-std::set<std::string> figure_names(ExperimentKind kind) {
+/// The scalar figures summary.json holds for runs of the world's kind (numbers, booleans, null):
+/// those of the kind's example result (runs::KindResultType::example).
+std::set<std::string> figure_names(const worlds::World& world) {
+  const runs::KindSpec& spec = runs::kind_spec(world.kind);
+  if (!spec.result.example) return {};
   runs::RunResult r;
-  switch (kind) {
-    case ExperimentKind::kGridworld:
-      r.kind = runs::GridworldResult{};
-      break;
-    case ExperimentKind::kBallFinding: {
-      runs::BallFindingResult b;
-      b.converged_episode = 1;
-      r.kind = b;
-      break;
-    }
-    case ExperimentKind::kShoot:
-      r.kind = runs::ShootResult{};
-      break;
-    case ExperimentKind::kConfrontation: {
-      runs::ConfrontationResult t;
-      t.final_figures = t.random_figures = t.scripted_figures = runs::TeamFigures{};
-      r.kind = t;
-      break;
-    }
-    case ExperimentKind::kKeepaway:
-      r.kind = runs::KeepawayResult{};
-      break;
-    case ExperimentKind::kNone:
-      return {};
-  }
+  r.kind = spec.result.example();
   std::set<std::string> names;
   const nlohmann::json summary = runs::to_json(r);  // bound: items() of a temporary dangles
   for (const auto& [k, v] : summary.items()) {
-    const runs::FigureSpec* spec = runs::figure_spec(kind, k);
-    if ((v.is_number() || v.is_boolean() || v.is_null()) && !(spec && spec->wall_clock))
+    const runs::FigureSpec* spec_of = runs::figure_spec(spec.kind, k);
+    if ((v.is_number() || v.is_boolean() || v.is_null()) && !(spec_of && spec_of->wall_clock))
       names.insert(k);
   }
   return names;
@@ -98,10 +85,10 @@ std::string list_names(const std::set<std::string>& names) {
   return out;
 }
 
-runs::GoldenType golden_type(ExpectKind kind) {
-  return kind == ExpectKind::kGoldenPath         ? runs::GoldenType::kPath
-         : kind == ExpectKind::kGoldenTrajectory ? runs::GoldenType::kTrajectory
-                                                 : runs::GoldenType::kTable;
+GoldenType golden_type(ExpectKind kind) {
+  return kind == ExpectKind::kGoldenPath         ? GoldenType::kPath
+         : kind == ExpectKind::kGoldenTrajectory ? GoldenType::kTrajectory
+                                                 : GoldenType::kTable;
 }
 
 bool is_golden(ExpectKind kind) {
@@ -166,9 +153,9 @@ bool compare(double x, Comparison c, double bound) {
                                     : x == bound;
 }
 
-runs::Golden golden_of(runs::GoldenType type, const runs::RunFiles& run, std::uint64_t world_hash,
-                       const std::string& source) {
-  runs::Golden g;
+Golden golden_of(GoldenType type, const runs::RunFiles& run, std::uint64_t world_hash,
+                 const std::string& source) {
+  Golden g;
   g.type = type;
   g.pitch_version = run.manifest.value("pitch_version", std::string("?"));
   g.world = run.world.name;
@@ -177,16 +164,16 @@ runs::Golden golden_of(runs::GoldenType type, const runs::RunFiles& run, std::ui
   g.seed = run.world.seed;
   g.source = source;
   switch (type) {
-    case runs::GoldenType::kPath:
+    case GoldenType::kPath:
       g.path = greedy_areas(run);
       std::tie(g.grid_cols, g.grid_rows) = area_grid_of(run.world);
       if (const auto* gw = std::get_if<runs::GridworldResult>(&run.result.kind))
         g.greedy_return = gw->greedy_return;
       break;
-    case runs::GoldenType::kTrajectory:
+    case GoldenType::kTrajectory:
       g.trajectory = greedy_points(run);
       break;
-    case runs::GoldenType::kTable:
+    case GoldenType::kTable:
       g.states = run.result.states;
       g.actions = run.result.actions;
       g.greedy_actions = run_greedy_actions(run);
@@ -196,7 +183,7 @@ runs::Golden golden_of(runs::GoldenType type, const runs::RunFiles& run, std::ui
 }
 
 /// Refuses a golden that was not made from this world content and seed.
-void check_golden_origin(const runs::Golden& g, const fs::path& file, const worlds::Check& c,
+void check_golden_origin(const Golden& g, const fs::path& file, const worlds::Check& c,
                          std::uint64_t seed) {
   if (g.seed != seed)
     throw runs::InputError(file.string() + ": a golden of seed " + std::to_string(g.seed) +
@@ -214,14 +201,15 @@ void check_golden_origin(const runs::Golden& g, const fs::path& file, const worl
 
 void validate_expectation(const worlds::Check& c, const worlds::Expectation& e,
                           const worlds::World& world, bool update_golden) {
-  const ExperimentKind kind = world.kind;
-  const std::set<std::string> names = figure_names(kind);
+  const runs::KindSpec& spec_of_kind = runs::kind_spec(world.kind);
+  const GridPaths* paths = report_kind(world).paths;
+  const std::set<std::string> names = figure_names(world);
   auto refuse = [&](const std::string& why) { throw worlds::ConfigError(e.mark, e.path, why); };
   switch (e.kind) {
     case ExpectKind::kFigure:
       for (const std::string& f : {e.figure, e.bound_figure}) {
         if (f.empty()) continue;
-        const runs::FigureSpec* spec = runs::figure_spec(kind, f);
+        const runs::FigureSpec* spec = runs::figure_spec(spec_of_kind.kind, f);
         if (spec && spec->wall_clock)
           refuse("'" + f + "' is measured on the machine's clock: it changes with the " +
                  "machine and its load, so a bound on it passes on one machine and fails on " +
@@ -229,26 +217,25 @@ void validate_expectation(const worlds::Check& c, const worlds::Expectation& e,
         if (!names.count(f)) {
           const std::string guess =
               worlds::closest_match(f, std::vector<std::string>(names.begin(), names.end()));
-          refuse("'" + f + "' is not a figure of " + worlds::kind_name(kind) + " runs" +
+          refuse("'" + f + "' is not a figure of " + spec_of_kind.name + " runs" +
                  (guess.empty() ? "" : " (did you mean '" + guess + "'?)") +
                  "; summary.json: " + list_names(names));
         }
       }
       return;
     case ExpectKind::kConverged:
-      if (kind != ExperimentKind::kBallFinding)
+      if (!names.count("converged_episode"))
         refuse("converged_by needs a ball_finding world (converged_episode)");
       return;
     case ExpectKind::kGoldenPath:
-      if (kind != ExperimentKind::kBallFinding && kind != ExperimentKind::kGridworld)
-        refuse("golden_path needs a ball_finding or gridworld world (a greedy path)");
+      if (!paths) refuse("golden_path needs a ball_finding or gridworld world (a greedy path)");
       break;
     case ExpectKind::kGoldenTrajectory:
-      if (kind != ExperimentKind::kBallFinding)
+      if (!paths || !paths->physical)
         refuse("golden_trajectory needs a ball_finding world (a physical greedy trajectory)");
       break;
     case ExpectKind::kGoldenTable:
-      if (kind == ExperimentKind::kConfrontation || world.learning.algo == learning::Algorithm::Td0)
+      if (!report_kind(world).one_table || world.learning.algo == learning::Algorithm::Td0)
         refuse("golden_table needs a world with one Q table (q.qtable): not team play or td0");
       break;
   }
@@ -267,7 +254,7 @@ void validate_expectation(const worlds::Check& c, const worlds::Expectation& e,
           "no golden file " + file.string() + " (record it with pitch check --update-golden)");
     if (const std::string p = input_file_problem(file); !p.empty())
       throw runs::InputError(file.string() + ": " + p + " (a golden is a regular file)");
-    const runs::Golden g = runs::read_golden(file, golden_type(e.kind));
+    const Golden g = read_golden(file, golden_type(e.kind));
     check_golden_origin(g, file, c, seed);
     if (e.kind != ExpectKind::kGoldenPath) continue;
     const auto [cols, rows] = area_grid_of(world);
@@ -280,7 +267,7 @@ void validate_expectation(const worlds::Check& c, const worlds::Expectation& e,
                                  std::to_string(rows) + " grid (a format 1 golden numbers " +
                                  "today's grid): refusing to compare");
     }
-    if (e.allow_equal_cost && kind == ExperimentKind::kGridworld && !g.greedy_return)
+    if (e.allow_equal_cost && paths->path_return && !g.greedy_return)
       throw worlds::ConfigError(e.golden_mark, e.path,
                                 "allow: equal_cost compares a gridworld path's return, and " +
                                     file.string() +
@@ -294,14 +281,14 @@ void validate_expectation(const worlds::Check& c, const worlds::Expectation& e,
 /// gridworld also with no lower return. A golden that did not get there (it ends elsewhere than
 /// today's successful path, which ends at the ball or goal) is beaten by any path that does.
 /// "no worse: ..." or "worse: ..." with the figures.
-std::string no_worse_path(const runs::RunFiles& run, const runs::Golden& g,
+std::string no_worse_path(const runs::RunFiles& run, const Golden& g,
                           const std::vector<std::int64_t>& today) {
   const std::size_t golden_decisions = g.path.empty() ? 0 : g.path.size() - 1;
   const std::size_t decisions = today.empty() ? 0 : today.size() - 1;
   const std::string counts =
       std::to_string(decisions) + " decisions, the golden's " + std::to_string(golden_decisions);
-  const bool ball = run.world.kind == ExperimentKind::kBallFinding;
-  const std::string target = ball ? "the ball" : "the goal";
+  const GridPaths& paths = *report_kind(run.world).paths;
+  const std::string target = paths.target;
   if (const auto* b = std::get_if<runs::BallFindingResult>(&run.result.kind)) {
     if (b->greedy_loop) return "worse: today's greedy path loops";
     if (!b->greedy_success) return "worse: today's greedy path does not reach the ball";
@@ -312,7 +299,7 @@ std::string no_worse_path(const runs::RunFiles& run, const runs::Golden& g,
     return "no worse: reaches " + target + " in " + std::to_string(decisions) +
            " decisions, the golden's path did not";
   if (decisions > golden_decisions) return "worse: longer, " + counts;
-  if (ball) return "no worse: reaches the ball in " + counts;
+  if (!paths.path_return) return "no worse: reaches " + target + " in " + counts;
   const double today_return = std::get<runs::GridworldResult>(run.result.kind).greedy_return;
   const double golden_return = g.greedy_return.value_or(0.0);
   const std::string returns =
@@ -481,11 +468,11 @@ class CheckRunner {
   void update(const worlds::Expectation& e, std::uint64_t seed, const runs::RunFiles& run,
               ExpectationOutcome& out) {
     const fs::path file = worlds::golden_file_for(e, seed);
-    const runs::Golden g = golden_of(golden_type(e.kind), run, world_file_hash(c_, seed), source());
+    const Golden g = golden_of(golden_type(e.kind), run, world_file_hash(c_, seed), source());
     bool same = false;
     if (fs::exists(file)) {
       try {
-        same = runs::same_golden_content(runs::read_golden(file, g.type), g);
+        same = same_golden_content(read_golden(file, g.type), g);
       } catch (const std::exception&) {
         same = false;  // unreadable or another type: rewritten
       }
@@ -496,7 +483,7 @@ class CheckRunner {
       return;
     }
     if (!file.parent_path().empty()) fs::create_directories(file.parent_path());
-    runs::write_file_atomic(file, runs::golden_text(g));
+    runs::write_file_atomic(file, golden_text(g));
     report_.updated_goldens.push_back(file);
     out.measured = "golden written (--update-golden): " + file.string();
   }
@@ -509,7 +496,7 @@ class CheckRunner {
   void compare_golden(std::size_t index, const worlds::Expectation& e, std::uint64_t seed,
                       const runs::RunFiles& run, ExpectationOutcome& out) {
     const fs::path file = worlds::golden_file_for(e, seed);
-    const runs::Golden g = runs::read_golden(file, golden_type(e.kind));
+    const Golden g = read_golden(file, golden_type(e.kind));
     check_golden_origin(g, file, c_, seed);
     if (g.run_hash != run.world.content_hash)
       out.details.push_back("the check's overrides changed since the golden was made (run hash " +
@@ -520,7 +507,7 @@ class CheckRunner {
       case ExpectKind::kGoldenPath: {
         const std::vector<std::int64_t> today = greedy_areas(run);
         const auto [cols, rows] = area_grid_of(run.world);
-        const std::string unit = run.world.kind == ExperimentKind::kGridworld ? " cells" : " m";
+        const std::string unit = report_kind(run.world).paths->unit;
         // A format 1 golden did not record its grid: its areas are taken as today's.
         const int g_cols = g.grid_cols ? g.grid_cols : cols,
                   g_rows = g.grid_cols ? g.grid_rows : rows;
@@ -533,8 +520,7 @@ class CheckRunner {
         if (g_cols != cols || g_rows != rows) {
           // The check's `set` changed the grid: area numbers of two grids name different places.
           out.passed = false;
-          const double frechet =
-              runs::frechet_distance(golden_points, area_centres(run.world, today));
+          const double frechet = frechet_distance(golden_points, area_centres(run.world, today));
           out.measured = "the golden numbers areas of a " + std::to_string(g_cols) + " x " +
                          std::to_string(g_rows) + " grid, today's path a " + std::to_string(cols) +
                          " x " + std::to_string(rows) + " grid: not compared area by area; " +
@@ -544,7 +530,7 @@ class CheckRunner {
                {"today's greedy path (area centres)", area_centres(run.world, today)}, out);
           break;
         }
-        const std::int64_t at = runs::first_divergence(g.path, today);
+        const std::int64_t at = first_divergence(g.path, today);
         out.passed = at < 0;
         if (out.passed) {
           out.measured = "equal (" + std::to_string(today.size()) + " areas)";
@@ -554,10 +540,10 @@ class CheckRunner {
           return i < static_cast<std::int64_t>(p.size()) ? std::to_string(p[i]) : "end";
         };
         const std::vector<sim::Vec2> today_points = area_centres(run.world, today);
-        const double frechet = runs::frechet_distance(golden_points, today_points);
+        const double frechet = frechet_distance(golden_points, today_points);
         out.measured = "differs at decision " + std::to_string(at) + " (golden " +
                        area(g.path, at) + ", today " + area(today, at) + "), edit distance " +
-                       count_of(runs::edit_distance(g.path, today), "area") + ", Frechet " +
+                       count_of(edit_distance(g.path, today), "area") + ", Frechet " +
                        format_double(std::round(frechet * 1e4) / 1e4) + unit;
         if (e.allow_equal_cost) {
           out.bound = "equal, or no worse";
@@ -573,7 +559,7 @@ class CheckRunner {
       }
       case ExpectKind::kGoldenTrajectory: {
         const std::vector<sim::Vec2> today = greedy_points(run);
-        const double d = runs::frechet_distance(g.trajectory, today);
+        const double d = frechet_distance(g.trajectory, today);
         out.bound = "<= " + format_double(e.within) + " m";
         out.passed = d <= e.within;
         out.measured = "Frechet " + format_double(std::round(d * 1e4) / 1e4) + " m";
@@ -652,7 +638,7 @@ class CheckRunner {
     out.images.push_back(file);
     // The run's recorded training episodes in the browser (docs/replays.md), beside the image;
     // a gridworld records no trajectories to replay (the overlay shows its cells).
-    if (run.world.kind != ExperimentKind::kBallFinding) return;
+    if (!report_kind(run.world).paths->physical) return;
     fs::path replay = file;
     replay.replace_extension(".html");
     write_replay(run.dir, "", replay);
@@ -679,7 +665,7 @@ void validate_checks(const std::vector<worlds::CheckFile>& files, bool update_go
                                       "check's runs go to <out>/<name>)");
       runs::check_sweep_names(c.sweep);
       const worlds::World world = world_of(c, c.sweep.seeds.front());
-      if (world.kind == ExperimentKind::kNone)
+      if (!worlds::kind_entry(world).read)
         throw worlds::ConfigError(c.mark, "world", c.sweep.world + " has no experiment to train");
       for (const auto& e : c.expect) validate_expectation(c, e, world, update_golden);
     }
@@ -727,4 +713,4 @@ std::string outcome_line(const ExpectationOutcome& o) {
   return line;
 }
 
-}  // namespace pitch::report
+}  // namespace pitch::check

@@ -10,6 +10,7 @@
 #include "learning/table_file.h"
 #include "render/render.h"
 #include "tools/report/png_file.h"
+#include "tools/report/report_kinds.h"
 #include "tools/report/run_render.h"
 #include "tools/runs/errors.h"
 #include "tools/runs/kinds.h"
@@ -62,7 +63,7 @@ namespace {
 /// One run's values of a column as a curve reads them: per episode, the ranked value (a
 /// failure as the worst) or, over a moving window, the mean of the measured values.
 struct RunCurveReader {
-  worlds::ExperimentKind kind = worlds::ExperimentKind::kNone;
+  const runs::KindSpec* kind = &runs::experiment_kinds().front();  // none
   std::string column;
   std::size_t window = 1;
   double missing = std::numeric_limits<double>::quiet_NaN();
@@ -77,7 +78,7 @@ struct RunCurveReader {
     for (std::size_t k = 0; k < c.runs.size(); ++k) {
       const auto& col = c.runs[k]->metrics.at(column);
       if (window == 1 || failures_ranked) {
-        const runs::FigureReading x = runs::column_reading(kind, column, col[i]);
+        const runs::FigureReading x = runs::column_reading(*kind, column, col[i]);
         if (x.state != runs::ValueState::kAbsent) xs.push_back(runs::ranked_value(x, lower_better));
         continue;
       }
@@ -134,15 +135,15 @@ CurveBand config_band(const ReportConfig& c, const std::string& column) {
   // median over seeds with failures ranked last, and an episode where half the runs or more
   // failed has no point.
   RunCurveReader reader;
-  reader.kind = c.runs.empty() ? worlds::ExperimentKind::kNone : c.runs.front()->files.world.kind;
+  if (!c.runs.empty()) reader.kind = &runs::kind_spec(c.runs.front()->files.world.kind);
   reader.column = column;
   reader.window =
       c.runs.empty()
           ? 1
-          : static_cast<std::size_t>(std::max(1, runs::kind_spec(reader.kind).curve_window));
-  reader.missing = runs::missing_value(reader.kind, column);
+          : static_cast<std::size_t>(std::max(1, reader.kind->curve_window));
+  reader.missing = runs::missing_value(reader.kind->kind, column);
   reader.failures_ranked = !std::isnan(reader.missing);
-  reader.lower_better = runs::lower_is_better(reader.kind, column).value_or(true);
+  reader.lower_better = runs::lower_is_better(reader.kind->kind, column).value_or(true);
   reader.sums.assign(c.runs.size(), 0.0);
   reader.counts.assign(c.runs.size(), 0);
   b.failures_ranked = reader.failures_ranked;
@@ -373,7 +374,7 @@ bool draw_performance_profile(render::Renderer& r, const ReportExperiment& e, co
 
 bool draw_policy_map(render::Renderer& r, const ReportRun& run, const fs::path& path) {
   const worlds::World& w = run.files.world;
-  if (w.kind != worlds::ExperimentKind::kBallFinding) return false;
+  if (!report_kind(w).area_maps) return false;
   const agents::AreaGrid grid = grid_of(w);
   const auto areas = static_cast<std::uint32_t>(grid.num_areas());
   const learning::AnyQTable q =
@@ -411,7 +412,7 @@ bool draw_policy_map(render::Renderer& r, const ReportRun& run, const fs::path& 
 
 bool draw_visit_heat_map(render::Renderer& r, const ReportConfig& config, const fs::path& path) {
   const worlds::World& w = config.runs.front()->files.world;
-  if (w.kind != worlds::ExperimentKind::kBallFinding) return false;
+  if (!report_kind(w).area_maps) return false;
   const agents::AreaGrid grid = grid_of(w);
   // Every decision of every training episode, in the agent's area (runs' q.visits.csv).
   std::vector<double> visits(static_cast<std::size_t>(grid.num_cells()), 0.0);
@@ -457,7 +458,7 @@ const ReportRun& representative_run(const ReportConfig& config, const Figure& pr
 }
 
 std::vector<fs::path> trajectory_images(const ReportRun& run, const fs::path& out_dir) {
-  if (run.files.world.kind != worlds::ExperimentKind::kBallFinding) return {};
+  if (!report_kind(run.files.world).area_maps) return {};
   std::vector<fs::path> out;
   const fs::path images = run.files.dir / "images";
   for (const char* name : {"episodes_overlay.png", "greedy.png"}) {

@@ -9,11 +9,14 @@
 #include <filesystem>
 #include <optional>
 #include <string>
+#include <type_traits>
 #include <variant>
 #include <vector>
 
 #include <nlohmann/json.hpp>
 
+#include "agents/ball_finding_eval.h"
+#include "agents/shoot_eval.h"
 #include "worlds/world.h"
 
 namespace pitch::runs {
@@ -27,16 +30,8 @@ struct GridworldResult {
   bool operator==(const GridworldResult&) const = default;
 };
 
-/// The greedy policy from K seeded random placements (`--placements K`).
-struct PlacementsResult {
-  std::uint64_t runs = 0;
-  double success_rate = 0.0;
-  double optimal_rate = 0.0;
-  double mean_steps = 0.0;
-  double mean_optimal_steps = 0.0;
-  double mean_excess_steps = 0.0;
-  bool operator==(const PlacementsResult&) const = default;
-};
+/// The greedy policy from K seeded random placements (`--placements K`): agents' one type.
+using PlacementsResult = agents::GreedySummary;
 
 /// Ball finding on the physics.
 struct BallFindingResult {
@@ -59,17 +54,8 @@ struct BallFindingResult {
   bool operator==(const BallFindingResult&) const = default;
 };
 
-/// One policy's evaluation episodes of a shooting run.
-struct ShotEvaluation {
-  std::uint64_t episodes = 0;
-  std::uint64_t goals = 0;
-  std::uint64_t saves = 0;
-  std::uint64_t timeouts = 0;
-  double goal_rate = 0.0;  ///< summary.json's goal_rate_<policy>
-  double mean_shots = 0.0;
-  double mean_time_to_goal = 0.0;
-  bool operator==(const ShotEvaluation&) const = default;
-};
+/// One policy's evaluation episodes of a shooting run: agents' one type.
+using ShotEvaluation = agents::ShootEvaluation;
 
 /// Shooting against a scripted goalkeeper.
 struct ShootResult {
@@ -172,16 +158,49 @@ struct RunResult {
   bool operator==(const RunResult&) const = default;
 };
 
-/// The experiment kind of a result.
-worlds::ExperimentKind kind_of(const RunResult& result);
-
 /// summary.json's content.
 nlohmann::json to_json(const RunResult& result);
 
-/// Reads a summary.json of a run of `kind`; InputError "<path>: /<key>: <why>" for a missing or
-/// mistyped key (other keys are ignored).
-RunResult result_from_json(const nlohmann::json& summary, const std::filesystem::path& path,
-                           worlds::ExperimentKind kind);
+/// Reads the figures every run has from a summary.json; InputError "<path>: /<key>: <why>" for
+/// a missing or mistyped key (other keys are ignored). The kind's figures are read by its
+/// KindResultType (runs::result_from_json in kinds.h reads both).
+RunResult common_result_from_json(const nlohmann::json& summary, const std::filesystem::path& path);
+
+/// Reads the figures of kind result R (an alternative of KindResult) from a summary.json into
+/// `result.kind`, checked against the common figures already in `result`.
+template <class R>
+void read_kind_result(const nlohmann::json& summary, const std::filesystem::path& path,
+                      RunResult& result);
+
+/// The index of R among the alternatives of KindResult.
+template <class R, std::size_t I = 0>
+constexpr std::size_t kind_result_index() {
+  static_assert(I < std::variant_size_v<KindResult>, "not a kind result");
+  if constexpr (std::is_same_v<std::variant_alternative_t<I, KindResult>, R>)
+    return I;
+  else
+    return kind_result_index<R, I + 1>();
+}
+
+/// One kind's result type: its alternative of KindResult and how summary.json gives it.
+struct KindResultType {
+  std::size_t index = std::variant_npos;  ///< npos: a kind without results (kind none)
+  void (*read)(const nlohmann::json& summary, const std::filesystem::path& path,
+               RunResult& result) = nullptr;
+  /// A result of the kind with its optional figures present: the scalar figures its
+  /// summary.json can hold (what a check may bound).
+  KindResult (*example)() = nullptr;
+};
+
+/// KindResultType::example of R.
+template <class R>
+KindResult example_kind_result();
+
+/// The KindResultType of R.
+template <class R>
+constexpr KindResultType kind_result_type() {
+  return {kind_result_index<R>(), read_kind_result<R>, example_kind_result<R>};
+}
 
 /// A curve point as summary.json and checkpoints hold it.
 nlohmann::json to_json(const CurvePoint& point);
