@@ -7,6 +7,7 @@
 #include "tools/report/evidence_text.h"
 #include "tools/runs/errors.h"
 #include "tools/runs/output_files.h"
+#include "tools/runs/kinds.h"
 #include "tools/runs/sweep_questions.h"
 
 namespace pitch::report {
@@ -163,7 +164,7 @@ std::vector<Question> questions_of(const ReportExperiment& e, const DeclaredQues
   if (factor.empty()) return {};
   std::vector<Question> out;
   const ReportRun& any = *e.configs.front().runs.front();
-  for (const auto& j : runs::default_questions(any.files.world.kind, factor))
+  for (const auto& j : runs::default_questions(runs::kind_spec(any.files.world.kind), factor))
     out.push_back(question_from_json(j));
   return out;
 }

@@ -15,17 +15,17 @@ using worlds::QuestionAxis;
 using worlds::SweepQuestion;
 
 /// The registry entry of a compared figure ("final X": column X's).
-const FigureSpec* compared_spec(worlds::ExperimentKind kind, const std::string& name) {
+const FigureSpec* compared_spec(const KindSpec& spec, const std::string& name) {
   const std::string prefix = "final ";
   const std::string base = name.rfind(prefix, 0) == 0 ? name.substr(prefix.size()) : name;
-  return figure_spec(kind, base);
+  return figure_spec(spec.kind, base);
 }
 
 /// The figures a question may ask about: the kind's compared ones that are results.
 std::string askable(const KindSpec& spec) {
   std::string t;
   for (const std::string& name : spec.compared) {
-    const FigureSpec* f = compared_spec(spec.kind, name);
+    const FigureSpec* f = compared_spec(spec, name);
     if (f && !f->wall_clock && !f->baseline) t += (t.empty() ? "" : ", ") + name;
   }
   return t;
@@ -33,14 +33,14 @@ std::string askable(const KindSpec& spec) {
 
 /// The experiment kind of the sweep's first configuration (every configuration is one kind:
 /// the report groups runs by kind, and a question about two kinds would compare nothing).
-worlds::ExperimentKind kind_of(const worlds::Sweep& sweep) {
+const KindSpec& kind_of(const worlds::Sweep& sweep) {
   const std::vector<SweepJob> jobs = plan_jobs(sweep);
   std::vector<std::string> overrides = jobs.front().overrides;
-  return worlds::load_world(sweep.world, overrides).kind;
+  return kind_spec(worlds::load_world(sweep.world, overrides).kind);
 }
 
-bool default_lower(worlds::ExperimentKind kind, const std::string& figure) {
-  const FigureSpec* f = compared_spec(kind, figure);
+bool default_lower(const KindSpec& spec, const std::string& figure) {
+  const FigureSpec* f = compared_spec(spec, figure);
   return f ? f->lower_is_better : true;
 }
 
@@ -65,12 +65,11 @@ nlohmann::json question_json(const std::string& figure, const std::string& facto
 
 void check_questions(const worlds::Sweep& sweep) {
   if (sweep.questions.empty()) return;
-  const worlds::ExperimentKind kind = kind_of(sweep);
-  const KindSpec& spec = kind_spec(kind);
+  const KindSpec& spec = kind_of(sweep);
   for (const SweepQuestion& q : sweep.questions) {
     const bool compared =
         std::find(spec.compared.begin(), spec.compared.end(), q.figure) != spec.compared.end();
-    const FigureSpec* f = compared ? compared_spec(kind, q.figure) : nullptr;
+    const FigureSpec* f = compared ? compared_spec(spec, q.figure) : nullptr;
     if (!f)
       throw ConfigError(q.figure_mark, q.path + ".figure",
                         "'" + worlds::excerpt(q.figure) + "' is not a figure " + spec.name +
@@ -112,19 +111,18 @@ void check_questions(const worlds::Sweep& sweep) {
 nlohmann::json questions_json(const worlds::Sweep& sweep) {
   nlohmann::json out = nlohmann::json::array();
   if (sweep.questions.empty()) return out;
-  const worlds::ExperimentKind kind = kind_of(sweep);
+  const KindSpec& spec = kind_of(sweep);
   for (const SweepQuestion& q : sweep.questions)
     out.push_back(question_json(q.figure, q.factor, q.against, q.at, q.axis,
-                                q.lower_is_better.value_or(default_lower(kind, q.figure)), q.goal,
+                                q.lower_is_better.value_or(default_lower(spec, q.figure)), q.goal,
                                 true));
   return out;
 }
 
-nlohmann::json default_questions(worlds::ExperimentKind kind, const std::string& factor) {
-  const KindSpec& spec = kind_spec(kind);
+nlohmann::json default_questions(const KindSpec& spec, const std::string& factor) {
   nlohmann::json out = nlohmann::json::array();
   for (const std::string& name : spec.compared) {
-    const FigureSpec* f = compared_spec(kind, name);
+    const FigureSpec* f = compared_spec(spec, name);
     if (!f || !f->censored || f->wall_clock || f->baseline) continue;
     out.push_back(question_json(
         name, factor, "", {},
@@ -132,7 +130,7 @@ nlohmann::json default_questions(worlds::ExperimentKind kind, const std::string&
         f->lower_is_better, "", false));
   }
   for (const std::string& name : spec.compared) {
-    const FigureSpec* f = compared_spec(kind, name);
+    const FigureSpec* f = compared_spec(spec, name);
     if (!f || f->wall_clock || f->baseline) continue;
     if (!f->censored)
       out.push_back(question_json(name, factor, "", {}, QuestionAxis::kPerEpisode,

@@ -8,6 +8,7 @@
 
 #include <nlohmann/json.hpp>
 
+#include "tools/runs/kinds.h"
 #include "worlds/sweep_loader.h"
 #include "worlds/world.h"
 
@@ -29,6 +30,6 @@ nlohmann::json questions_json(const worlds::Sweep& sweep);
 /// The questions a sweep that declares none is asked, about `factor` (the first factor the
 /// sweep varies; `algo` for run directories): the kind's "time to" figures on their axes, then
 /// its primary figure per episode (the same JSON form, `declared: false`).
-nlohmann::json default_questions(worlds::ExperimentKind kind, const std::string& factor);
+nlohmann::json default_questions(const KindSpec& spec, const std::string& factor);
 
 }  // namespace pitch::runs
