@@ -6,12 +6,12 @@
 #include <string>
 
 #include "learning/policy.h"
+#include "learning/schedule.h"
 
 namespace pitch::learning {
 
 void validate(const LinearSarsaParams& p) {
-  if (!(p.alpha > 0.0 && p.alpha <= 1.0))
-    throw std::invalid_argument("alpha " + std::to_string(p.alpha) + " not in (0, 1]");
+  check_alpha("alpha", p.alpha);
   if (!(p.gamma >= 0.0 && p.gamma <= 1.0))
     throw std::invalid_argument("gamma " + std::to_string(p.gamma) + " not in [0, 1]");
   if (!(p.lambda >= 0.0 && p.lambda <= 1.0))

@@ -46,6 +46,16 @@ void check_range(std::string_view name, double value, double lo, double hi, bool
                                 format_value(value) + ")");
 }
 
+std::string visits_refusal(Algorithm algo, ScheduleDecay alpha_decay) {
+  if (algo != Algorithm::SarsaLambda || alpha_decay != ScheduleDecay::Visits) return "";
+  return "sarsa-lambda keeps no visit counts: alpha 'visits' (1/n) is for the tabular "
+         "algorithms (give a number or {start, end, decay, episodes})";
+}
+
+void check_alpha(std::string_view name, double alpha) {
+  check_range(name, alpha, AlphaRange::kLo, AlphaRange::kHi, /*lo_open=*/true);
+}
+
 std::string_view to_string(ScheduleDecay decay) {
   return name_in(alpha_decay_names(), decay);
 }
@@ -100,7 +110,7 @@ std::string EpsilonSchedule::describe() const {
 }
 
 AlphaSchedule AlphaSchedule::constant(double alpha) {
-  check_range("alpha", alpha, 0.0, 1.0, /*lo_open=*/true);
+  check_alpha("alpha", alpha);
   AlphaSchedule s;
   s.start_ = s.floor_ = alpha;
   return s;
@@ -117,8 +127,8 @@ AlphaSchedule AlphaSchedule::visit_count(double alpha_min) {
 
 AlphaSchedule AlphaSchedule::decaying(double alpha0, double alpha_min, std::uint64_t episodes,
                                       Decay decay) {
-  check_range("alpha0", alpha0, 0.0, 1.0, /*lo_open=*/true);
-  check_range("alpha_min", alpha_min, 0.0, 1.0, /*lo_open=*/true);
+  check_alpha("alpha0", alpha0);
+  check_alpha("alpha_min", alpha_min);
   check_decay("alpha", alpha0, alpha_min, episodes, decay);
   AlphaSchedule s;
   s.kind_ = Kind::Decaying;

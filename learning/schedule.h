@@ -8,6 +8,7 @@
 #include <string>
 #include <string_view>
 
+#include "learning/algorithm.h"
 #include "learning/names.h"
 
 namespace pitch::learning {
@@ -127,5 +128,20 @@ class AlphaSchedule {
 /// Throws std::invalid_argument("<name> must be in <range> (got <value>)") unless lo <= v <= hi
 /// (lo < v when lo_open); NaN is always refused.
 void check_range(std::string_view name, double value, double lo, double hi, bool lo_open = false);
+
+/// The one range of a step size (every alpha: constant, a decay's start and floor, linear
+/// SARSA(lambda)'s, a world file's `learning.alpha`): (0, 1].
+struct AlphaRange {
+  static constexpr double kLo = 0.0;  ///< excluded
+  static constexpr double kHi = 1.0;  ///< included
+};
+
+/// The one rule of alpha 1/n (decay `visits`): it needs visit counts, which sarsa-lambda (linear
+/// over tiles, or unit tiles over a table) does not keep. Why `algo` cannot take `alpha_decay`
+/// ("sarsa-lambda keeps no visit counts: ..."), "" when it can.
+std::string visits_refusal(Algorithm algo, ScheduleDecay alpha_decay);
+
+/// check_range(name, alpha, AlphaRange): std::invalid_argument unless alpha is in (0, 1].
+void check_alpha(std::string_view name, double alpha);
 
 }  // namespace pitch::learning

@@ -124,7 +124,8 @@ Trainer::Trainer(const LearnerConfig& config, const FeatureEnvironmentFactory& f
     throw std::invalid_argument("Trainer: a feature environment needs sarsa-lambda (got " +
                                 std::string(to_string(config_.algo)) + ")");
   if (config_.alpha.needs_visits())
-    throw std::invalid_argument("Trainer: sarsa-lambda has no visit counts (alpha 1/n)");
+    throw std::invalid_argument("Trainer: " +
+                                visits_refusal(Algorithm::SarsaLambda, ScheduleDecay::Visits));
   if (!factory) throw std::invalid_argument("Trainer: the environment factory is empty");
   feature_env_ = factory();
   if (!feature_env_) throw std::invalid_argument("Trainer: the environment factory returned null");
@@ -149,7 +150,8 @@ void Trainer::build_linear_learner(const TileCodingSpec& coding, bool float_weig
 
 void Trainer::build_unit_tile_actor(const EnvironmentFactory& factory) {
   if (config_.alpha.needs_visits())
-    throw std::invalid_argument("Trainer: sarsa-lambda has no visit counts (alpha 1/n)");
+    throw std::invalid_argument("Trainer: " +
+                                visits_refusal(Algorithm::SarsaLambda, ScheduleDecay::Visits));
   std::unique_ptr<Environment> env = factory();
   if (!env) throw std::invalid_argument("Trainer: the environment factory returned null");
   states_ = env->num_states();

@@ -125,10 +125,15 @@ struct NoiseDef {
   friend bool operator==(const NoiseDef&, const NoiseDef&) = default;
 };
 
+/// The one default seed: of a world without `seed:` (and so of its noise, drivers and
+/// learners) and of an evaluation without `--seed`.
+inline constexpr std::uint64_t kDefaultSeed = 1;
+
 /// A whole world: what Match needs to build and run the physics.
 struct WorldDef {
   std::string name = "world";
-  std::uint64_t seed = 1;  ///< seeds the noise (and, in the layers above, drivers and learners)
+  std::uint64_t seed =
+      kDefaultSeed;  ///< seeds the noise (and, in the layers above, drivers and learners)
   PhysicsDef physics;
   FieldDef field;
   BallDef ball;

@@ -155,12 +155,11 @@ void check_table_size(const World& w, const Value& tree) {
 /// counts) and a tile index over 32 bits.
 void check_unit_tiles(const World& w, const Value& tree) {
   if (!unit_tiles(w)) return;
-  if (w.learning.alpha.decay == learning::ScheduleDecay::Visits) {
+  if (const std::string why = learning::visits_refusal(w.learning.algo, w.learning.alpha.decay);
+      !why.empty()) {
     const Blame b =
         blame(tree, {{"learning.alpha", {"learning", "alpha"}}}, {tree.mark, "learning.alpha"});
-    throw ConfigError(b.mark, b.path,
-                      "sarsa-lambda keeps no visit counts: alpha 'visits' (1/n) is for the "
-                      "tabular algorithms (give a number or {start, end, decay, episodes})");
+    throw ConfigError(b.mark, b.path, why);
   }
   const TableShape t = table_shape(w);
   if (t.states * t.actions > 0xFFFFFFFFULL) {
@@ -321,12 +320,11 @@ void check_keepaway(const World& w, const Value& tree) {
                       "sarsa-lambda over tile coding, not with the table of " +
                           std::string(learning::to_string(w.learning.algo)) + ")");
   }
-  if (w.learning.alpha.decay == learning::ScheduleDecay::Visits) {
+  if (const std::string why = learning::visits_refusal(w.learning.algo, w.learning.alpha.decay);
+      !why.empty()) {
     const Blame b =
         blame(tree, {{"learning.alpha", {"learning", "alpha"}}}, {tree.mark, "learning.alpha"});
-    throw ConfigError(b.mark, b.path,
-                      "keepaway's sarsa-lambda keeps no visit counts: alpha 'visits' (1/n) is for "
-                      "the tabular algorithms (give a number or {start, end, decay, episodes})");
+    throw ConfigError(b.mark, b.path, "keepaway's " + why);
   }
 }
 

@@ -40,7 +40,8 @@ void read_schedule(MapReader& parent, std::string_view key, ScheduleDef& def, Ra
 
 void read_learning(MapReader& r, LearningDef& def) {
   def.algo = r.choice("algo", def.algo, learning::algorithm_names());
-  read_schedule(r, "alpha", def.alpha, {0.0, 1.0, true, false}, true);
+  constexpr Range kAlpha{learning::AlphaRange::kLo, learning::AlphaRange::kHi, true, false};
+  read_schedule(r, "alpha", def.alpha, kAlpha, true);
   def.gamma = r.number("gamma", def.gamma, kUnit);
   read_schedule(r, "epsilon", def.epsilon, kUnit, false);
   def.entities = r.integer("entities", def.entities, 1, 64);
