@@ -118,6 +118,15 @@ const std::vector<Rule>& rules() {
                           " (it learns tile weights, sized by experiment.tiles.table_size)"
                     : "";
        }},
+      {"evaluation.placements",
+       [](const World& w) -> std::string {
+         if (w.kind == ExperimentKind::kGridworld)
+           return "not used by " + kind_text(w) +
+                  " (its greedy path starts from the fixed start; pitch eval RUN evaluates it)";
+         if (w.kind == ExperimentKind::kNone)
+           return "not used by a world without an experiment (nothing is evaluated)";
+         return "";
+       }},
       {"experiment.opponent.keeper",
        [](const World& w) -> std::string {
          return w.confrontation.opponent_learns ? "not used by a learning opponent" : "";

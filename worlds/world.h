@@ -51,6 +51,18 @@ struct TrainingDef {
   std::int64_t checkpoint_every = 0;  ///< 0: no checkpoints
 };
 
+/// The most placements or kick-offs a final evaluation takes (`evaluation.placements`,
+/// `pitch train --placements`, `pitch eval --placements`, a checkpoint's options).
+inline constexpr std::int64_t kMaxPlacements = 100'000;
+
+/// The `evaluation` section: how the finished run's greedy policy is evaluated.
+struct EvaluationDef {
+  /// Ball finding: also from this many seeded random placements (0: from the start only);
+  /// shoot, team play, keepaway: this many evaluation episodes instead of the experiment's
+  /// `eval_episodes` (0: those). Not used by a gridworld.
+  std::int64_t placements = 0;
+};
+
 /// Which experiment the world sets up (`experiment.kind`).
 enum class ExperimentKind { kNone, kGridworld, kBallFinding, kShoot, kConfrontation, kKeepaway };
 
@@ -58,7 +70,7 @@ enum class ExperimentKind { kNone, kGridworld, kBallFinding, kShoot, kConfrontat
 struct World {
   std::string path;  ///< the file it was loaded from
   std::string name;
-  std::uint64_t seed = 1;
+  std::uint64_t seed = sim::kDefaultSeed;
   sim::WorldDef sim;  ///< the physics (defaults when the world has none)
   ExperimentKind kind = ExperimentKind::kNone;
   learning::GridworldSpec gridworld;       ///< when kind == kGridworld
@@ -68,6 +80,7 @@ struct World {
   agents::KeepawayDef keepaway;            ///< when kind == kKeepaway
   LearningDef learning;
   TrainingDef training;
+  EvaluationDef evaluation;
   std::string resolved_yaml;       ///< the merged config, canonical YAML
   std::uint64_t content_hash = 0;  ///< FNV-1a 64 of resolved_yaml
 };

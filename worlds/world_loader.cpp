@@ -92,7 +92,8 @@ World read_world(Value tree, const std::string& path, const std::vector<Override
   const std::string stem = std::filesystem::path(path).stem().string();
   w.name = root.text("name", stem.empty() ? "world" : stem);
   check_name(w.name, root.has("name") ? root.mark_of("name") : Mark{path, 0, 0});
-  w.seed = static_cast<std::uint64_t>(root.integer("seed", 1, 0, kMaxSeed));
+  w.seed = static_cast<std::uint64_t>(
+      root.integer("seed", static_cast<std::int64_t>(sim::kDefaultSeed), 0, kMaxSeed));
   root.has("extends");  // resolved by load_with_bases; only reaches here in text worlds
 
   read_sim(root, w.sim);
@@ -131,6 +132,10 @@ World read_world(Value tree, const std::string& path, const std::vector<Override
   MapReader training = root.child("training");
   read_training(training, w.training);
   training.finish();
+  MapReader evaluation = root.child("evaluation");
+  w.evaluation.placements =
+      evaluation.integer("placements", w.evaluation.placements, 0, kMaxPlacements);
+  evaluation.finish();
   root.finish();
   check_experiment(w, tree);
   refuse_unused_keys(tree, w);

@@ -217,6 +217,7 @@ const std::map<std::string, Row>& rows() {
       // training
       {"training.episodes", values({"7"})},
       {"training.checkpoint_every", values({"5"})},
+      {"evaluation.placements", values({"5"})},
   };
   return r;
 }
@@ -327,6 +328,7 @@ struct RunInputs {
   learning::LearnerConfig learner;
   std::int64_t episodes = 0;
   std::int64_t checkpoint_every = 0;
+  std::int64_t placements = 0;
 
   friend bool operator==(const RunInputs&, const RunInputs&) = default;
 };
@@ -361,6 +363,7 @@ RunInputs run_inputs(const World& w) {
   if (!home_shares && !away_shares) in.learner.beta = 0.0;
   in.episodes = w.training.episodes;
   in.checkpoint_every = w.training.checkpoint_every;
+  in.placements = w.evaluation.placements;
   learning::Rng rng(12345);
   switch (w.kind) {
     case ExperimentKind::kGridworld:
