@@ -252,6 +252,43 @@ TEST(Resume, SigtermAndSigintStopALongPlacementsEvaluation) {
   }
 }
 
+TEST(Resume, SigtermDuringTrainsFinalPlacementsEvaluationStopsWithACheckpoint) {
+  // `train --placements K` evaluates K placements after the last episode: a signal there stops
+  // the evaluation, writes no summary.json and checkpoints the trained run, which --resume
+  // takes up again (only the evaluation is left to do).
+  TempDir tmp("train_eval_signal");
+  const fs::path run = tmp.path() / "run";
+  const fs::path log = tmp.path() / "log.txt";
+  Child child(words("train " + kBall +
+                    " --episodes 3 --record-episodes none --placements 100000 --quiet --out " +
+                    run.string()),
+              log);
+  wait_for_file(child, run / "metrics.csv");  // written after the last episode
+  child.signal(SIGTERM);
+  ASSERT_EQ(child.wait(), 143) << slurp(log);
+  EXPECT_NE(slurp(log).find("stopped by SIGTERM during the final evaluation (100000 "
+                            "placements) after episode 3"),
+            std::string::npos)
+      << slurp(log);
+  EXPECT_NE(slurp(log).find("pitch train --resume " + run.string()), std::string::npos);
+  EXPECT_FALSE(fs::exists(run / "summary.json")) << "a stopped evaluation wrote the summary";
+  ASSERT_TRUE(fs::exists(run / "checkpoint.json"));
+  EXPECT_EQ(nlohmann::json::parse(slurp(run / "checkpoint.json")).at("episode").get<int>(), 3);
+  // config.yaml records the placements (the world key --placements stands for).
+  EXPECT_NE(slurp(run / "config.yaml").find("placements: 100000"), std::string::npos)
+      << slurp(run / "config.yaml");
+  EXPECT_EQ(run_pitch("eval " + run.string() + " --quiet").exit_code, 2);
+  // The resume goes straight to the evaluation; SIGINT stops it the same way.
+  Child again(words("train --resume " + run.string() + " --quiet"), log);
+  again.wait_for_handler(SIGINT);
+  again.signal(SIGINT);
+  ASSERT_EQ(again.wait(), 130) << slurp(log);
+  EXPECT_NE(slurp(log).find("stopped by SIGINT during the final evaluation"), std::string::npos)
+      << slurp(log);
+  EXPECT_FALSE(fs::exists(run / "summary.json"));
+  EXPECT_TRUE(fs::exists(run / "checkpoint.json"));
+}
+
 TEST(Resume, ASarsaLambdaRunStoppedBySigintResumesToTheSameFiles) {
   // The unit-tile learner's weights are checkpointed (beside the table they are copied into):
   // the resumed run equals the uninterrupted one byte for byte.

@@ -33,10 +33,10 @@ struct Trained {
 Trained train(const std::string& name, const std::string& world, int episodes,
               std::vector<std::string> overrides = {}, int placements = 0) {
   overrides.push_back("training.episodes=" + std::to_string(episodes));
+  if (placements > 0) overrides.push_back("evaluation.placements=" + std::to_string(placements));
   Trained t{worlds::load_world(kWorlds + world, overrides), fresh(name), {}};
   TrainJob job;
   job.out = t.dir;
-  job.experiment.placements = placements;
   t.result = train_world(t.world, job);
   return t;
 }

@@ -135,10 +135,13 @@ class BallFindingExperiment : public Experiment {
     r.greedy_area_path.assign(greedy.area_path.begin(), greedy.area_path.end());
 
     // ... and, when asked, from K seeded random placements.
-    if (options_.placements > 0) {
+    // A stop request ends them early (train_world then writes no summary).
+    if (world_.evaluation.placements > 0) {
       const auto runs = agents::evaluate_greedy_placements(
-          world_.sim, world_.ball_finding, trainer.q(0), options_.placements,
-          learning::derive_seed(trainer.seed(), learning::kPlacementStream));
+          world_.sim, world_.ball_finding, trainer.q(0),
+          static_cast<int>(world_.evaluation.placements),
+          learning::derive_seed(trainer.seed(), learning::kPlacementStream), 0, options_.stop);
+      if (options_.stop && options_.stop()) return;
       const agents::GreedySummary s = agents::summarize(runs);
       r.placements = PlacementsResult{static_cast<std::uint64_t>(s.runs),
                                       s.success_rate,

@@ -12,6 +12,7 @@
 #include "tools/runs/errors.h"
 #include "tools/runs/output_files.h"
 #include "tools/runs/run_files.h"
+#include "worlds/world.h"
 
 namespace pitch::runs {
 namespace fs = std::filesystem;
@@ -23,7 +24,6 @@ constexpr int kVersion = 3;  // 2: the /checksum field; 3: state visits in the v
 constexpr std::uint64_t kMaxCheckpointJsonBytes = 64ull << 20;
 constexpr std::uint64_t kMaxEntities = 4096;
 constexpr auto kMaxEpisodes = static_cast<std::uint64_t>(learning::kMaxEpisodes);
-constexpr std::int64_t kMaxPlacements = 100'000;  // pitch train --placements
 constexpr std::size_t kMaxEpisodeList = 4096;
 constexpr char kVisitsMagic[8] = {'P', 'I', 'T', 'C', 'H', 'V', 'I', 'S'};
 /// 2: each table's state visits follow its Q and V visit counts.
@@ -343,7 +343,8 @@ Checkpoint read_checkpoint(const fs::path& dir) {
   (void)get_string(c.meta.options, "record_episodes", kMaxEpisodeList, path, "/options");
   if (!field(c.meta.options, "record_strict", path, "/options").is_boolean())
     bad(path, "/options/record_strict", "must be true or false");
-  (void)get_u64(c.meta.options, "placements", kMaxPlacements, path, "/options");
+  (void)get_u64(c.meta.options, "placements", static_cast<std::uint64_t>(worlds::kMaxPlacements),
+                path, "/options");
   c.meta.experiment = field(m, "experiment", path, "");
 
   const nlohmann::json& files = field(m, "files", path, "");

@@ -54,7 +54,8 @@ class ConfrontationExperiment : public Experiment {
         recorded_(parse_episode_list(options.record_episodes,
                                      static_cast<std::uint64_t>(world.training.episodes),
                                      !options.record_strict)) {
-    if (options.placements > 0) world_.confrontation.eval_episodes = options.placements;
+    if (world.evaluation.placements > 0)
+      world_.confrontation.eval_episodes = static_cast<int>(world.evaluation.placements);
     try {
       agents::validate(world_.confrontation);
       agents::ConfrontationEnv probe(world_.sim, world_.confrontation);

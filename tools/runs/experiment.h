@@ -3,6 +3,7 @@
 #pragma once
 
 #include <filesystem>
+#include <functional>
 #include <memory>
 
 #include <nlohmann/json.hpp>
@@ -58,7 +59,10 @@ class Experiment {
 struct ExperimentOptions {
   std::string record_episodes = "1,10,20,last";  ///< episodes whose trajectories are written
   bool record_strict = false;  ///< refuse (not drop) listed episodes past the last one
-  int placements = 0;  ///< greedy evaluation from this many random placements (0: the start)
+  /// Polled during the final evaluation (finish); true ends it early, and train_world then
+  /// stops the run without its summary. The evaluation's size is the world's
+  /// `evaluation.placements`.
+  std::function<bool()> stop;
 };
 
 /// The experiment of `world`; InputError when the world has none the CLI can train.

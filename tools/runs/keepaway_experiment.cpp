@@ -29,8 +29,10 @@ KeepawayPolicyFigures figures_of(const agents::KeepawayEvaluation& e) {
 
 class KeepawayExperiment : public Experiment {
  public:
-  KeepawayExperiment(const worlds::World& world, const ExperimentOptions& options) : world_(world) {
-    if (options.placements > 0) world_.keepaway.eval_episodes = options.placements;
+  /// Its evaluation polls no stop request (train_world checks one after it).
+  KeepawayExperiment(const worlds::World& world, const ExperimentOptions&) : world_(world) {
+    if (world.evaluation.placements > 0)
+      world_.keepaway.eval_episodes = static_cast<int>(world.evaluation.placements);
   }
 
   /// Keepaway has no tabular environment: make_trainer builds the linear one.

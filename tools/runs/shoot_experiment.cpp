@@ -45,7 +45,8 @@ class ShootExperiment : public Experiment {
         recorded_(parse_episode_list(options.record_episodes,
                                      static_cast<std::uint64_t>(world.training.episodes),
                                      !options.record_strict)) {
-    if (options.placements > 0) world_.shoot.eval_episodes = options.placements;
+    if (world.evaluation.placements > 0)
+      world_.shoot.eval_episodes = static_cast<int>(world.evaluation.placements);
   }
 
   learning::EnvironmentFactory factory() const override {
