@@ -7,34 +7,31 @@
 #include "tools/pitch/cli_error.h"
 #include "tools/pitch/commands.h"
 #include "tools/pitch/signals.h"
-#include "tools/runs/output_files.h"
-#include "tools/runs/run_eval.h"
-#include "tools/runs/run_files.h"
-#include "tools/runs/run_reader.h"
+#include "tools/runs/request.h"
 
 namespace pitch::cli {
 namespace {
 
 struct EvalOptions {
-  std::string run;
+  std::string run, out;
   int placements = 0;
-  std::int64_t seed = 1;
-  std::string out;
+  std::int64_t seed = static_cast<std::int64_t>(kDefaultSeed);
   bool quiet = false;
 };
 
 void run_eval(const EvalOptions& opt, CliContext& ctx) {
-  const RunFiles run = read_run(opt.run);
-  // SIGINT / SIGTERM end a long evaluation between placements: nothing is written, exit
-  // 130 / 143 (docs/cli.md), as a stopped training does.
-  runs::EvalRequest request;
+  EvaluateRequest request;
+  request.run = opt.run;
   request.placements = opt.placements;
   request.seed = static_cast<std::uint64_t>(opt.seed);
+  request.out = opt.out;
+  // SIGINT / SIGTERM end a long evaluation between placements: nothing is written, exit
+  // 130 / 143 (docs/cli.md), as a stopped training does.
   request.stop = [] { return stop_signal().load() != 0; };
   install_stop_handlers();
-  runs::EvalOutcome outcome;
+  EvaluateOutcome outcome;
   try {
-    outcome = runs::evaluate_run(run, request);
+    outcome = run_evaluate(request);
   } catch (...) {
     remove_stop_handlers();
     throw;
@@ -44,27 +41,14 @@ void run_eval(const EvalOptions& opt, CliContext& ctx) {
   // how far they got.
   if (const int sig = stop_signal().load(); sig != 0) {
     std::cerr << "pitch: eval stopped by " << (sig == SIGINT ? "SIGINT" : "SIGTERM");
-    if (outcome.stopped)
-      std::cerr << " after " << outcome.done << " of " << opt.placements << " placements";
+    if (outcome.eval.stopped)
+      std::cerr << " after " << outcome.eval.done << " of " << opt.placements << " placements";
     std::cerr << "; nothing written\n";
     ctx.exit_code = exit_code_for_signal(sig);
     return;
   }
-  const nlohmann::json& result = outcome.result;
-  const std::string& report = outcome.report;
-  namespace fs = std::filesystem;
-  const fs::path out = opt.out.empty() ? run.dir : fs::path(opt.out);
-  std::error_code ec;
-  const bool into_run = opt.out.empty() || fs::equivalent(out, run.dir, ec);
-  // Another directory follows the one output-directory rule (an eval directory of its own).
-  if (!into_run) prepare_output_dir(out, "eval");
-  write_json(out / "eval.json", result);
-  if (!into_run) {
-    nlohmann::json manifest = directory_manifest("eval");
-    manifest["run"] = run.dir.string();
-    write_json(out / kManifestFile, manifest);
-  }
-  if (!opt.quiet) std::cout << report << "written to " << (out / "eval.json").string() << "\n";
+  if (!opt.quiet)
+    std::cout << outcome.eval.report << "written to " << outcome.written.string() << "\n";
   ctx.exit_code = kExitOk;
 }
 
@@ -77,7 +61,7 @@ void add_eval(CLI::App& app, CliContext& ctx) {
   sub->add_option("run", opt->run, "Run directory (from pitch train)")->required();
   sub->add_option("--placements", opt->placements, "Also from K seeded random placements")
       ->check(kDecimal)
-      ->check(CLI::Range(0, 100000));
+      ->check(CLI::Range(0, static_cast<int>(kMaxPlacements)));
   sub->add_option("--seed", opt->seed, "Seed of the placements and tie-breaking (default 1)")
       ->check(kDecimal)
       ->check(CLI::Range(std::int64_t{0}, INT64_MAX));

@@ -7,8 +7,7 @@
 #include "tools/pitch/commands.h"
 #include "tools/pitch/progress.h"
 #include "tools/runs/output_files.h"
-#include "tools/runs/simulate.h"
-#include "worlds/world_loader.h"
+#include "tools/runs/request.h"
 
 namespace pitch::cli {
 namespace {
@@ -16,31 +15,24 @@ namespace {
 struct SimulateFlags {
   std::string world;
   std::int64_t seed = -1;
-  std::vector<std::string> overrides;
   std::string out;
   bool quiet = false;
-  runs::SimulateOptions run;
+  SimulateRequest request;
 };
 
 void run_simulate(const SimulateFlags& opt, CliContext& ctx) {
-  if (!(opt.run.seconds >= 1e-3 && opt.run.seconds <= 1e6))  // NaN passes CLI11's range check
-    throw UsageError("--seconds: " + format_double(opt.run.seconds) +
-                     " is not a number of seconds in [0.001, 1000000]");
-  std::vector<worlds::Override> overrides;
-  for (const auto& o : opt.overrides) overrides.push_back(worlds::Override::set(o));
-  if (opt.seed >= 0)
-    overrides.push_back(worlds::Override::flag("--seed", "seed=" + std::to_string(opt.seed)));
-  const worlds::World world = worlds::load_world_labelled(opt.world, overrides);
-  runs::SimulateOptions run = opt.run;
-  run.out = opt.out;
-  run.command = ctx.command;
-  run.seed_requested = opt.seed >= 0;
+  SimulateRequest request = opt.request;
+  request.world.world = opt.world;
+  if (opt.seed >= 0) request.world.seed = opt.seed;
+  request.options.out = opt.out;
+  request.options.command = ctx.command;
+  const worlds::World world = plan_simulate(request);
   std::optional<Progress> progress;  // made at the first report, which gives the total
-  run.progress = [&](std::int64_t done, std::int64_t total) {
+  request.options.progress = [&](std::int64_t done, std::int64_t total) {
     if (!progress) progress.emplace("simulate " + world.name, total, "steps", opt.quiet);
     progress->update(done);
   };
-  const runs::SimulateResult result = runs::simulate_world(world, run);
+  const SimulateResult result = runs::run_simulate(world, request);
   if (progress) progress->finish();
   if (!opt.quiet) std::cout << "snapshots written to " << result.dir.string() << "\n";
   std::cout << hex64(result.final_hash) << "\n";
@@ -54,22 +46,25 @@ void add_simulate(CLI::App& app, CliContext& ctx) {
   CLI::App* sub = app.add_subcommand(
       "simulate", "Step the physics with scripted robots; print the final state hash");
   sub->add_option("world", opt->world, "World file (YAML)")->required();
-  sub->add_option("--seconds", opt->run.seconds, "Simulated time (default 10)")
+  sub->add_option("--seconds", opt->request.options.seconds, "Simulated time (default 10)")
       ->check(CLI::Range(1e-3, 1e6));
   sub->add_option("--seed", opt->seed,
                   "Seed (overrides seed); refused when the run has no randomness (noise.*, "
                   "--drive random)")
       ->check(kDecimal)
       ->check(CLI::Range(std::int64_t{0}, INT64_MAX));
-  sub->add_option("--drive", opt->run.drive,
+  sub->add_option("--drive", opt->request.options.drive,
                   "Scripted drivers: idle, random or chase (default chase)")
       ->check(CLI::IsMember({"idle", "random", "chase"}));
-  sub->add_option("--format", opt->run.format, "Snapshot file format: csv or jsonl (default csv)")
+  sub->add_option("--format", opt->request.options.format,
+                  "Snapshot file format: csv or jsonl (default csv)")
       ->check(CLI::IsMember({"csv", "jsonl"}));
-  sub->add_option("--every", opt->run.every, "Write every N-th snapshot (default 1: all)")
+  sub->add_option("--every", opt->request.options.every,
+                  "Write every N-th snapshot (default 1: all)")
       ->check(kDecimal)
       ->check(CLI::Range(std::int64_t{1}, std::int64_t{1'000'000}));
-  sub->add_option("--set", opt->overrides, "Override a key: key.path=value (value as YAML)");
+  sub->add_option("--set", opt->request.world.sets,
+                  "Override a key: key.path=value (value as YAML)");
   sub->add_option("--out", opt->out, "Output directory (default runs/<world>-simulate-<seed>)");
   sub->add_flag("--quiet", opt->quiet, "No progress output");
   sub->callback([opt, &ctx] { run_simulate(*opt, ctx); });

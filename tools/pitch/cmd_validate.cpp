@@ -2,22 +2,19 @@
 #include <iostream>
 
 #include "tools/pitch/commands.h"
-#include "worlds/world_loader.h"
+#include "tools/runs/request.h"
 
 namespace pitch::cli {
 
 void add_validate(CLI::App& app, CliContext& ctx) {
-  struct Options {
-    std::string world;
-    std::vector<std::string> overrides;
-  };
-  auto opt = std::make_shared<Options>();
+  auto opt = std::make_shared<WorldRequest>();
+  auto world = std::make_shared<std::string>();
   CLI::App* sub = app.add_subcommand("validate", "Check a world file and print its summary");
-  sub->add_option("world", opt->world, "World file (YAML)")->required();
-  sub->add_option("--set", opt->overrides, "Override a key: key.path=value (value as YAML)");
-  sub->callback([opt, &ctx] {
-    const worlds::World w = worlds::load_world(opt->world, opt->overrides);
-    std::cout << worlds::describe(w) << "ok\n";
+  sub->add_option("world", *world, "World file (YAML)")->required();
+  sub->add_option("--set", opt->sets, "Override a key: key.path=value (value as YAML)");
+  sub->callback([opt, world, &ctx] {
+    opt->world = *world;
+    std::cout << validate_world(*opt) << "ok\n";
     ctx.exit_code = 0;
   });
 }

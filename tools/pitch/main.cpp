@@ -2,12 +2,10 @@
 #include <cstdio>
 #include <iostream>
 
-#include "learning/table_errors.h"
 #include "tools/pitch/cli_error.h"
 #include "tools/pitch/commands.h"
-#include "tools/runs/errors.h"
+#include "tools/runs/request.h"
 #include "tools/runs/run_files.h"
-#include "worlds/config_error.h"
 
 int main(int argc, char** argv) {
   using namespace pitch::cli;
@@ -44,21 +42,13 @@ int main(int argc, char** argv) {
     if (e.get_exit_code() == 0) return app.exit(e);  // --help, --version
     std::cerr << "pitch: " << e.what() << " (see pitch --help)\n";
     return kExitUsage;
-  } catch (const pitch::worlds::ConfigError& e) {
-    std::cerr << e.what() << "\n";
-    return kExitUsage;
-  } catch (const pitch::runs::InputError& e) {
-    std::cerr << "pitch: " << e.what() << "\n";
-    return kExitUsage;
   } catch (const UsageError& e) {
     std::cerr << "pitch: " << e.what() << "\n";
     return kExitUsage;
-  } catch (const pitch::learning::TableFileError& e) {
-    std::cerr << "pitch: " << e.what() << "\n";
-    return kExitUsage;
-  } catch (const std::exception& e) {
-    std::cerr << "pitch: error: " << e.what() << "\n";
-    return kExitRuntime;
+  } catch (...) {  // the run engine's errors: bad input exits 2, a runtime failure 1
+    const pitch::runs::ErrorReport report = pitch::runs::report_error();
+    std::cerr << report.line << "\n";
+    return report.input ? kExitUsage : kExitRuntime;
   }
   return ctx.exit_code;
 }

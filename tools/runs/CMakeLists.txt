@@ -22,11 +22,14 @@ add_library(pitch_runs STATIC
   sweep_cluster.cpp
   sweep_run.cpp
   state_visits_file.cpp
-  run_eval.cpp)
+  run_eval.cpp
+  request.cpp
+  reproduce.cpp)
 add_library(pitch::runs ALIAS pitch_runs)
 target_include_directories(pitch_runs PUBLIC ${CMAKE_SOURCE_DIR})
 target_compile_definitions(pitch_runs PRIVATE PITCH_VERSION="${PROJECT_VERSION}"
-                                              PITCH_GIT_REVISION="${PITCH_GIT_REVISION}")
+                                              PITCH_GIT_REVISION="${PITCH_GIT_REVISION}"
+                                              PITCH_SOURCE_DIR="${CMAKE_SOURCE_DIR}")
 target_link_libraries(pitch_runs PUBLIC pitch_worlds pitch_agents pitch_sim pitch_learning
                                         nlohmann_json::nlohmann_json)
 if(MPI_FOUND)
