@@ -54,3 +54,42 @@ def test_sweep_and_report(tmp_path):
     assert json.loads((tmp_path / "report" / "report.json").read_text()) == rep
     with pytest.raises(pitch.ConfigError):
         pitch.report(tmp_path / "nothing", out=tmp_path / "r2")
+
+
+def test_eval_matches_the_cli(pitch_bin, tmp_path):
+    # pitch.eval and `pitch eval` are one call (runs::run_evaluate): the same eval.json, the
+    # same lines; bad arguments raise pitch.ConfigError with the CLI's limits.
+    run = pitch.train("BallFinding402", episodes=5, seed=2, out=tmp_path / "run", progress=False,
+                      record_episodes="none")
+    r = pitch.eval(run, placements=4, seed=3, out=tmp_path / "py")
+    cli = subprocess.run([pitch_bin, "eval", str(tmp_path / "run"), "--placements", "4", "--seed",
+                          "3", "--out", str(tmp_path / "cli")],
+                         capture_output=True, text=True, check=True)
+    py_json = json.loads((tmp_path / "py" / "eval.json").read_text())
+    cli_json = json.loads((tmp_path / "cli" / "eval.json").read_text())
+    assert py_json == cli_json
+    assert r["placements"] == cli_json["placements"] and r["written"].endswith("eval.json")
+    assert cli.stdout.startswith(r["report"])
+    assert pitch.eval(tmp_path / "run", placements=4, seed=4)["placements"] != r["placements"]
+    for bad in (dict(placements=-1), dict(placements=100001), dict(seed=-1)):
+        with pytest.raises(pitch.ConfigError):
+            pitch.eval(run, **bad)
+    (tmp_path / "file").write_text("x")
+    with pytest.raises(pitch.ConfigError, match="file"):
+        pitch.eval(run, out=tmp_path / "file")
+    with pytest.raises(pitch.ConfigError):
+        pitch.eval(tmp_path / "nothing")
+
+
+def test_train_placements_is_the_world_key(tmp_path):
+    # placements=K is `--placements K`: evaluation.placements in config.yaml (so in the run's
+    # hash), refused where it has no effect.
+    run = pitch.train("BallFinding402", episodes=3, placements=2, out=tmp_path / "run",
+                      progress=False, record_episodes="none")
+    assert "placements: 2" in (tmp_path / "run" / "config.yaml").read_text()
+    assert run.summary["placements"]["runs"] == 2
+    with pytest.raises(pitch.ConfigError, match="^--placements: evaluation.placements"):
+        pitch.train(world("gridworld/cliff.yaml"), placements=2, out=tmp_path / "g",
+                    progress=False)
+    with pytest.raises(pitch.ConfigError, match="^--placements: evaluation.placements"):
+        pitch.train("BallFinding402", placements=10**9, out=tmp_path / "x", progress=False)

@@ -23,6 +23,7 @@
 #include "tools/report/run_render.h"
 #include "tools/runs/experiment.h"
 #include "tools/runs/output_files.h"
+#include "tools/runs/request.h"
 #include "tools/runs/run_reader.h"
 #include "tools/runs/state_visits_file.h"
 #include "tools/runs/train_job.h"
@@ -133,45 +134,25 @@ std::unique_ptr<Run> train(const std::string& path, const std::optional<std::str
                            std::optional<std::int64_t> episodes, std::optional<std::int64_t> seed,
                            const std::optional<std::string>& out, const py::object& progress,
                            std::optional<std::int64_t> checkpoint_every,
-                           const std::optional<std::string>& record_episodes, int placements,
-                           const py::object& overrides, const py::kwargs& kwargs) {
-  // The CLI's flags become the same overrides (tools/pitch/cmd_train.cpp), so config.yaml and
-  // metrics.csv are the CLI's for the same arguments.
-  std::vector<worlds::Override> flags;
-  if (algo) flags.push_back(worlds::Override::flag("--algo", "learning.algo=" + *algo));
-  if (episodes)
-    flags.push_back(
-        worlds::Override::flag("--episodes", "training.episodes=" + std::to_string(*episodes)));
-  if (seed) flags.push_back(worlds::Override::flag("--seed", "seed=" + std::to_string(*seed)));
-  const worlds::World world = load_world_args(path, override_assignments(overrides, kwargs), flags);
-
-  runs::TrainJob job;
-  job.out =
-      out ? std::filesystem::path(*out)
-          : runs::default_run_dir(world.name, std::string(learning::to_string(world.learning.algo)),
-                                  world.seed);
-  if (record_episodes) {
-    job.experiment.record_episodes = *record_episodes;
-    job.experiment.record_strict = true;
-  }
-  // The CLI's limits (tools/pitch/cmd_train.cpp), refused as pitch.ConfigError.
-  if (placements < 0 || placements > 100000)
-    throw runs::InputError("placements: " + std::to_string(placements) +
-                           " is outside [0, 100000] (pitch train --placements)");
-  if (checkpoint_every && (*checkpoint_every < 0 || *checkpoint_every > learning::kMaxEpisodes))
-    throw runs::InputError("checkpoint_every: " + std::to_string(*checkpoint_every) +
-                           " is outside [0, " + std::to_string(learning::kMaxEpisodes) +
-                           "] (pitch train --checkpoint-every)");
-  job.experiment.placements = placements;
-  job.command = "pitch.train(" + path + ")";
-  if (checkpoint_every) job.checkpoint_every = *checkpoint_every;
-  try {
-    runs::parse_episode_list(job.experiment.record_episodes,
-                             static_cast<std::uint64_t>(world.training.episodes),
-                             !job.experiment.record_strict);
-  } catch (const runs::InputError& e) {
-    throw runs::InputError(std::string("record_episodes: ") + e.what());
-  }
+                           const std::optional<std::string>& record_episodes,
+                           std::optional<std::int64_t> placements, const py::object& overrides,
+                           const py::kwargs& kwargs) {
+  // The CLI's request (runs::plan_train): the same overrides, limits and default directory, so
+  // config.yaml and metrics.csv are the CLI's for the same arguments.
+  runs::TrainRequest request;
+  request.world.world = path;
+  request.world.sets = override_assignments(overrides, kwargs);
+  request.world.algo = algo;
+  request.world.episodes = episodes;
+  request.world.seed = seed;
+  request.world.placements = placements;
+  request.record_episodes = record_episodes;
+  request.checkpoint_every = checkpoint_every;
+  if (out) request.out = *out;
+  request.command = "pitch.train(" + path + ")";
+  runs::TrainPlan plan = runs::plan_train(request);
+  const worlds::World& world = plan.world;
+  runs::TrainJob& job = plan.job;
 
   // Progress and stop requests run with the GIL; a Python exception in either (Ctrl-C's
   // KeyboardInterrupt from PyErr_CheckSignals, or one raised by a progress callable) becomes a
@@ -200,7 +181,7 @@ std::unique_ptr<Run> train(const std::string& path, const std::optional<std::str
   try {
     {
       py::gil_scoped_release release;
-      runs::train_world(world, job);
+      runs::run_train(plan);
     }
     if (pending) {  // raised during the last episode: the run is complete, still re-raise it
       pending->restore();
@@ -267,7 +248,7 @@ void bind_runs(py::module_& m) {
   m.def("train", &train, py::arg("world_path"), py::kw_only(), py::arg("algo") = py::none(),
         py::arg("episodes") = py::none(), py::arg("seed") = py::none(), py::arg("out") = py::none(),
         py::arg("progress") = true, py::arg("checkpoint_every") = py::none(),
-        py::arg("record_episodes") = py::none(), py::arg("placements") = 0,
+        py::arg("record_episodes") = py::none(), py::arg("placements") = py::none(),
         py::arg("overrides") = py::none(), "Trains like `pitch train` and returns the Run.");
   m.def(
       "render_run",

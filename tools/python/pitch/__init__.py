@@ -18,7 +18,7 @@ from .team import TeamEnv
 from .parallel import ParallelEnv, parallel_env
 from .registration import register
 from .spaces import Box, Discrete, MultiDiscrete
-from .tools import report, simulate, sweep
+from .tools import eval, report, simulate, sweep  # noqa: A004 (eval: the CLI's name)
 
 GYMNASIUM_IDS = register()
 
@@ -26,7 +26,8 @@ GYMNASIUM_IDS = register()
 def train(world, **kwargs):
     """Trains like `pitch train` (world: a file or a name of pitch.WORLDS) and returns the Run:
     train(world, *, algo=None, episodes=None, seed=None, out=None, progress=True,
-    checkpoint_every=None, record_episodes=None, placements=0, overrides=None, **overrides).
+    checkpoint_every=None, record_episodes=None, placements=None, overrides=None, **overrides);
+    placements K is `--placements K` (evaluation.placements, recorded in config.yaml).
     Ctrl-C stops at the next episode boundary with a checkpoint (KeyboardInterrupt)."""
     progress = kwargs.get("progress", True)
     if not (progress is None or isinstance(progress, bool) or callable(progress)):
@@ -36,4 +37,4 @@ def train(world, **kwargs):
 __all__ = ["ConfigError", "Run", "load_run", "render_run", "train", "WORLDS", "PARALLEL_WORLDS",
            "KEEPAWAY_WORLDS", "AutoresetMode", "Env", "VectorEnv", "KeepawayEnv", "TeamEnv", "make",
            "world_path", "ParallelEnv", "parallel_env", "Box", "Discrete", "MultiDiscrete",
-           "GYMNASIUM_IDS", "simulate", "sweep", "report"]
+           "GYMNASIUM_IDS", "simulate", "sweep", "eval", "report"]

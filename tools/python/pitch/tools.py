@@ -1,6 +1,7 @@
-"""pitch.tools: `pitch simulate`, `pitch sweep` and `pitch report` as functions, over the run
-engine's own calls (runs::simulate_world, runs::run_sweep, report::write_report): the same
-directories and files as the CLI; the figures come back as dicts."""
+"""pitch.tools: `pitch simulate`, `pitch sweep`, `pitch eval` and `pitch report` as functions,
+over the requests the CLI makes (tools/runs/request.h: runs::plan_simulate,
+runs::run_sweep_request, runs::run_evaluate) and report::write_report: the same directories and
+files as the CLI; the figures come back as dicts."""
 
 import json
 import os
@@ -28,6 +29,21 @@ def sweep(sweep_file, *, out=None, jobs=0, resume=False, log=None):
     ran, skipped, failed, wall_seconds. `log`: a callable receiving the CLI's progress lines."""
     return json.loads(_pitch.sweep(os.fspath(sweep_file), out="" if out is None else os.fspath(out),
                                    jobs=jobs, resume=resume, log=log))
+
+
+def eval(run, *, placements=0, seed=1, out=None):  # noqa: A001 (the CLI's name)
+    """pitch eval RUN: follows the run's greedy policy (and, with `placements` K, from K seeded
+    random placements or kick-offs) with its kind's evaluator, writes eval.json (into the run,
+    or into `out`, an eval directory of its own) and returns its content as a dict, with the
+    CLI's printed lines under "report" and the file under "written". `run`: a directory or a
+    Run. Ctrl-C ends the placements early: KeyboardInterrupt, nothing written."""
+    path = run.path if hasattr(run, "path") and not isinstance(run, (str, os.PathLike)) else run
+    result, lines, written = _pitch.eval(os.fspath(path), placements=placements, seed=seed,
+                                         out="" if out is None else os.fspath(out))
+    figures = json.loads(result)
+    figures["report"] = lines
+    figures["written"] = written
+    return figures
 
 
 def report(*inputs, out):
