@@ -16,11 +16,22 @@
 #include "tools/python/render_state.h"
 #include "tools/python/vector_core.h"
 #include "tools/python/world_args.h"
+#include "tools/runs/errors.h"
 
 namespace py = pybind11;
 
 namespace pitch::python {
 namespace {
+
+/// Environment i is seeded seed + i: a seed is one of the CLI's (`--seed`, at most 2^63 - 1),
+/// so that seed + i never wraps; a larger one is refused (pitch.ConfigError).
+std::optional<std::uint64_t> checked_seed(std::optional<std::uint64_t> seed) {
+  if (seed && *seed > static_cast<std::uint64_t>(worlds::kMaxSeed))
+    throw runs::InputError("seed: " + std::to_string(*seed) + " is outside [0, " +
+                           std::to_string(worlds::kMaxSeed) +
+                           "] (environment i is seeded seed + i, which must not wrap)");
+  return seed;
+}
 
 class PyVectorEnv {
  public:
@@ -31,6 +42,7 @@ class PyVectorEnv {
   py::tuple reset(std::optional<std::uint64_t> seed, const py::object& options) {
     if (!options.is_none() && !(py::isinstance<py::dict>(options) && py::len(options) == 0))
       throw py::value_error("reset(): this environment takes no options");
+    seed = checked_seed(seed);
     BatchOut out;
     py::array obs = observations(out);
     {
@@ -60,6 +72,12 @@ class PyVectorEnv {
       py::gil_scoped_release release;
       core_.step(nullptr, w, out);
     } else {
+      // Macro-action indices are integers: a float array would be truncated by the cast (the
+      // single env raises TypeError for a float action too).
+      if (const py::array given = py::array::ensure(action_obj);
+          given && given.size() > 0 && given.dtype().kind() != 'i' && given.dtype().kind() != 'u')
+        throw py::type_error("step(): the actions are ints of the Discrete space, got dtype " +
+                             py::str(given.dtype()).cast<std::string>());
       const auto actions =
           py::array_t<std::int64_t, py::array::c_style | py::array::forcecast>::ensure(action_obj);
       if (!actions || actions.ndim() != 1 || actions.shape(0) != n)
@@ -139,7 +157,7 @@ void bind_vector_env(py::module_& m) {
              const worlds::World world =
                  load_world_args(path, override_assignments(overrides, kwargs));
              return std::make_unique<PyVectorEnv>(world, num_envs, num_threads,
-                                                  seed.value_or(world.seed), options);
+                                                  checked_seed(seed).value_or(world.seed), options);
            }),
            py::arg("world_path"), py::arg("num_envs") = 8, py::arg("num_threads") = 1,
            py::arg("seed") = py::none(), py::arg("overrides") = py::none(),
