@@ -10,6 +10,7 @@ array in an integer Box(0, [A-1, A-1, 3, roles-1]) (PettingZoo's API test asks f
 Discrete spaces and NumPy observations), observation="index" the index itself (Discrete)."""
 
 import functools
+import operator
 
 import numpy as np
 
@@ -20,6 +21,16 @@ try:  # pragma: no cover - pettingzoo is not installed on the build machine
     from pettingzoo import ParallelEnv as _Base
 except ImportError:
     _Base = object
+
+
+def _action_index(agent, action):
+    """An agent's action as an int of its Discrete space (an int or numpy integer); a float is
+    a TypeError, as in the single env, not truncated."""
+    try:
+        return operator.index(action)
+    except TypeError:
+        raise TypeError(f"step(): {agent}'s action is an int of the Discrete space, got "
+                        f"{action!r}") from None
 
 
 class ParallelEnv(_Base):
@@ -102,7 +113,8 @@ class ParallelEnv(_Base):
         if missing or extra:
             raise ValueError(f"step(): actions needed for exactly {self.agents}; "
                              f"missing {missing}, unknown {extra}")
-        obs, rew, term, trunc = self._core.step([int(actions[a]) for a in self.agents])
+        obs, rew, term, trunc = self._core.step([_action_index(a, actions[a])
+                                                 for a in self.agents])
         self._state = np.asarray(obs, dtype=np.int64)
         agents = self.agents
         infos = {a: {} for a in agents}
