@@ -292,21 +292,23 @@ bool has_checkpoint(const fs::path& dir) {
   return fs::exists(dir / kCheckpointFile, ec);
 }
 
-Checkpoint read_checkpoint(const fs::path& dir) {
-  const fs::path path = dir / kCheckpointFile;
-  Checkpoint c;
+namespace {
+
+/// checkpoint.json read, parsed and checked as a whole: a pitch checkpoint of this version
+/// whose checksum matches its content.
+nlohmann::json read_checkpoint_json(const fs::path& path) {
   std::string text;
   try {
     text = read_file(path, kMaxCheckpointJsonBytes);
   } catch (const InputError& e) {
     throw InputError(std::string(e.what()) + " (checkpoint missing, unreadable or too large)");
   }
+  nlohmann::json m;
   try {
-    c.manifest = nlohmann::json::parse(text);
+    m = nlohmann::json::parse(text);
   } catch (const nlohmann::json::exception& e) {
     throw InputError(path.string() + ": malformed checkpoint (not JSON): " + e.what());
   }
-  const auto& m = c.manifest;
   if (!m.is_object()) bad(path, "/", "a checkpoint is a JSON object");
   if (!m.contains("format") || m["format"] != kFormat)
     bad(path, "/format", "not a pitch checkpoint");
@@ -319,7 +321,12 @@ Checkpoint read_checkpoint(const fs::path& dir) {
     bad(path, "/checksum",
         sum + " does not match the file's content (" + checksum_of(m) +
             "): checkpoint.json was changed or corrupted; resume refused");
+  return m;
+}
 
+/// The counters, the world hash, every entity's Rng state, the options and the experiment's
+/// state, each within its stated limit.
+void read_checkpoint_state(const nlohmann::json& m, const fs::path& path, Checkpoint& c) {
   c.meta.episodes = get_u64(m, "episodes", kMaxEpisodes, path);
   c.trainer.episode = get_u64(m, "episode", c.meta.episodes, path);
   c.trainer.total_steps = get_u64(m, "total_steps", UINT64_MAX / 4, path);
@@ -346,7 +353,12 @@ Checkpoint read_checkpoint(const fs::path& dir) {
   (void)get_u64(c.meta.options, "placements", static_cast<std::uint64_t>(worlds::kMaxPlacements),
                 path, "/options");
   c.meta.experiment = field(m, "experiment", path, "");
+}
 
+/// Every file the checkpoint names: a checkpoint-* name, a known role, no repeats, the stated
+/// size and hash; the metrics text kept. Then the roles a checkpoint cannot lack.
+void check_checkpoint_files(const fs::path& dir, const nlohmann::json& m, const fs::path& path,
+                            Checkpoint& c) {
   const nlohmann::json& files = field(m, "files", path, "");
   if (!files.is_array() || files.size() > 2 * kMaxEntities + 2)
     bad(path, "/files",
@@ -386,6 +398,16 @@ Checkpoint read_checkpoint(const fs::path& dir) {
   // restore_checkpoint).
   if (!roles.count("q0") && !roles.count("weights"))
     bad(path, "/files", "no file of role q0 (a table) or weights (a linear learner)");
+}
+
+}  // namespace
+
+Checkpoint read_checkpoint(const fs::path& dir) {
+  const fs::path path = dir / kCheckpointFile;
+  Checkpoint c;
+  c.manifest = read_checkpoint_json(path);
+  read_checkpoint_state(c.manifest, path, c);
+  check_checkpoint_files(dir, c.manifest, path, c);
   return c;
 }
 

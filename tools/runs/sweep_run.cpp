@@ -247,30 +247,12 @@ void write_index(const fs::path& dir, const nlohmann::json& index) {
   write_file_atomic(dir / "index.csv", csv.str());
 }
 
-SweepOutcome run_sweep(const worlds::Sweep& sweep, const SweepOptions& o) {
-  std::string note;
-  Cluster cluster = cluster_start(note);
-  struct Stop {
-    Cluster& c;
-    ~Stop() { cluster_stop(c); }
-  } stop{cluster};
-  SweepOutcome outcome;
-  outcome.writer = cluster.rank == 0;
-  if (!note.empty() && cluster.rank == 0 && o.log) o.log(note);
-  if (!note.empty() && cluster.rank != 0) {
-    outcome.writer = false;
-    return outcome;
-  }
-  check_sweep_names(sweep);  // every rank: before anything is written
-  std::string message = cluster.rank == 0 ? prepare_sweep_dir(sweep, o) : "";
-  if (!cluster_broadcast(cluster, message.empty(), message)) {
-    if (cluster.rank == 0) throw InputError(message);
-    outcome.writer = false;
-    return outcome;
-  }
+namespace {
 
-  const std::vector<SweepJob> all = plan_jobs(sweep);
-  outcome.total = static_cast<int>(all.size());
+/// This rank's share of the jobs (job i on rank i mod size), without those a resume finds
+/// finished (counted in outcome.skipped).
+std::vector<const SweepJob*> jobs_of_rank(const std::vector<SweepJob>& all, const Cluster& cluster,
+                                          const SweepOptions& o, SweepOutcome& outcome) {
   std::vector<const SweepJob*> mine;
   for (std::size_t i = 0; i < all.size(); ++i)
     if (static_cast<int>(i % static_cast<std::size_t>(cluster.size)) == cluster.rank) {
@@ -279,21 +261,35 @@ SweepOutcome run_sweep(const worlds::Sweep& sweep, const SweepOptions& o) {
       else
         mine.push_back(&all[i]);
     }
-  int threads =
+  return mine;
+}
+
+/// Worker threads: --jobs, else the cores (one per rank under MPI), at most one per job.
+int thread_count(const SweepOptions& o, const Cluster& cluster, std::size_t jobs) {
+  const int threads =
       o.jobs > 0
           ? o.jobs
           : (cluster.mpi ? 1 : static_cast<int>(std::max(1u, std::thread::hardware_concurrency())));
-  threads = std::max(1, std::min<int>(threads, static_cast<int>(mine.size())));
-  if (o.log && cluster.rank == 0) {
-    std::ostringstream line;
-    line << "sweep " << sweep.name << ": " << all.size() << " jobs ("
-         << all.size() / sweep.seeds.size() << " configurations x " << sweep.seeds.size()
-         << " seeds), " << (cluster.mpi ? std::to_string(cluster.size) + " ranks x " : "")
-         << threads << " threads" << (outcome.skipped ? ", resuming" : "");
-    o.log(line.str());
-  }
+  return std::max(1, std::min<int>(threads, static_cast<int>(jobs)));
+}
 
-  const auto start = std::chrono::steady_clock::now();
+/// The plan's line: "sweep NAME: N jobs (C configurations x S seeds), T threads".
+std::string plan_line(const worlds::Sweep& sweep, std::size_t jobs, const Cluster& cluster,
+                      int threads, bool resuming) {
+  std::ostringstream line;
+  line << "sweep " << sweep.name << ": " << jobs << " jobs (" << jobs / sweep.seeds.size()
+       << " configurations x " << sweep.seeds.size() << " seeds), "
+       << (cluster.mpi ? std::to_string(cluster.size) + " ranks x " : "") << threads << " threads"
+       << (resuming ? ", resuming" : "");
+  return line.str();
+}
+
+/// Runs `mine` on `threads` threads; the failed jobs' errors by job id. Locally the index is
+/// rewritten after every job (a killed sweep shows how far it got).
+std::map<std::string, std::string> run_jobs(const worlds::Sweep& sweep,
+                                            const std::vector<const SweepJob*>& mine,
+                                            const SweepOptions& o, const Cluster& cluster,
+                                            int threads) {
   std::atomic<std::size_t> next{0};
   std::mutex mutex;
   std::map<std::string, std::string> errors;
@@ -318,20 +314,14 @@ SweepOutcome run_sweep(const worlds::Sweep& sweep, const SweepOptions& o) {
   for (int t = 1; t < threads; ++t) pool.emplace_back(worker);
   worker();
   for (auto& t : pool) t.join();
+  return errors;
+}
 
-  // Failures travel to rank 0 as JSON; the finished runs are on the (shared) disk.
-  const std::vector<std::string> gathered = cluster_gather(cluster, nlohmann::json(errors).dump());
-  int ran = static_cast<int>(mine.size()) - static_cast<int>(errors.size());
-  const std::vector<std::string> counts =
-      cluster_gather(cluster, std::to_string(ran) + " " + std::to_string(outcome.skipped));
-  outcome.wall_seconds =
-      std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
-  if (cluster.rank != 0) {
-    outcome.writer = false;
-    return outcome;
-  }
-  std::map<std::string, std::string> all_errors;
-  for (const auto& g : gathered) {
+/// Rank 0's totals over every rank: the errors (as JSON) and "ran skipped" counts gathered.
+void add_gathered(const std::vector<std::string>& errors_json,
+                  const std::vector<std::string>& counts,
+                  std::map<std::string, std::string>& all_errors, SweepOutcome& outcome) {
+  for (const auto& g : errors_json) {
     // Bind the parsed object: a range-for over parse(g).items() would iterate a destroyed
     // temporary (found by AddressSanitizer).
     const nlohmann::json errors = nlohmann::json::parse(g);
@@ -346,6 +336,55 @@ SweepOutcome run_sweep(const worlds::Sweep& sweep, const SweepOptions& o) {
     outcome.ran += r;
     outcome.skipped += s;
   }
+}
+
+}  // namespace
+
+SweepOutcome run_sweep(const worlds::Sweep& sweep, const SweepOptions& o) {
+  std::string note;
+  Cluster cluster = cluster_start(note);
+  struct Stop {
+    Cluster& c;
+    ~Stop() { cluster_stop(c); }
+  } stop{cluster};
+  SweepOutcome outcome;
+  outcome.writer = cluster.rank == 0;
+  if (!note.empty() && cluster.rank == 0 && o.log) o.log(note);
+  if (!note.empty() && cluster.rank != 0) {
+    outcome.writer = false;
+    return outcome;
+  }
+  check_sweep_names(sweep);  // every rank: before anything is written
+  std::string message = cluster.rank == 0 ? prepare_sweep_dir(sweep, o) : "";
+  if (!cluster_broadcast(cluster, message.empty(), message)) {
+    if (cluster.rank == 0) throw InputError(message);
+    outcome.writer = false;
+    return outcome;
+  }
+
+  const std::vector<SweepJob> all = plan_jobs(sweep);
+  outcome.total = static_cast<int>(all.size());
+  const std::vector<const SweepJob*> mine = jobs_of_rank(all, cluster, o, outcome);
+  const int threads = thread_count(o, cluster, mine.size());
+  if (o.log && cluster.rank == 0)
+    o.log(plan_line(sweep, all.size(), cluster, threads, outcome.skipped > 0));
+
+  const auto start = std::chrono::steady_clock::now();
+  const std::map<std::string, std::string> errors = run_jobs(sweep, mine, o, cluster, threads);
+
+  // Failures travel to rank 0 as JSON; the finished runs are on the (shared) disk.
+  const std::vector<std::string> gathered = cluster_gather(cluster, nlohmann::json(errors).dump());
+  const int ran = static_cast<int>(mine.size()) - static_cast<int>(errors.size());
+  const std::vector<std::string> counts =
+      cluster_gather(cluster, std::to_string(ran) + " " + std::to_string(outcome.skipped));
+  outcome.wall_seconds =
+      std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+  if (cluster.rank != 0) {
+    outcome.writer = false;
+    return outcome;
+  }
+  std::map<std::string, std::string> all_errors;
+  add_gathered(gathered, counts, all_errors, outcome);
   // Success is what the disk proves: every job verifiably complete (a resumed sweep reran the
   // rest), not only "no job threw".
   const nlohmann::json index = build_index(sweep, o.out, all_errors);
