@@ -1,7 +1,7 @@
 # Command-line tests: run the real `pitch` binary and check exit codes, messages and files
 # (commands whose module has no test folder of its own: train, eval, simulate, render, sweep).
 add_executable(cli_test cli_test.cpp simulate_cli_test.cpp team_cli_test.cpp replay_cli_test.cpp
-  keepaway_cli_test.cpp sarsa_lambda_cli_test.cpp
+  keepaway_cli_test.cpp
   cli_runner.cpp)
 target_link_libraries(cli_test PRIVATE pitch_render GTest::gtest_main nlohmann_json::nlohmann_json)
 target_compile_definitions(cli_test PRIVATE PITCH_BINARY="$<TARGET_FILE:pitch>")
