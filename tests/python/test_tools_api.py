@@ -59,8 +59,8 @@ def test_sweep_and_report(tmp_path):
 def test_eval_matches_the_cli(pitch_bin, tmp_path):
     # pitch.eval and `pitch eval` are one call (runs::run_evaluate): the same eval.json, the
     # same lines; bad arguments raise pitch.ConfigError with the CLI's limits.
-    run = pitch.train("BallFinding402", episodes=5, seed=2, out=tmp_path / "run", progress=False,
-                      record_episodes="none")
+    run = pitch.train("BallFinding402", episodes=5, seed=2, out=str(tmp_path / "run"),
+                      progress=False, record_episodes="none")
     r = pitch.eval(run, placements=4, seed=3, out=tmp_path / "py")
     cli = subprocess.run([pitch_bin, "eval", str(tmp_path / "run"), "--placements", "4", "--seed",
                           "3", "--out", str(tmp_path / "cli")],
@@ -84,12 +84,20 @@ def test_eval_matches_the_cli(pitch_bin, tmp_path):
 def test_train_placements_is_the_world_key(tmp_path):
     # placements=K is `--placements K`: evaluation.placements in config.yaml (so in the run's
     # hash), refused where it has no effect.
-    run = pitch.train("BallFinding402", episodes=3, placements=2, out=tmp_path / "run",
+    run = pitch.train("BallFinding402", episodes=3, placements=2, out=str(tmp_path / "run"),
                       progress=False, record_episodes="none")
     assert "placements: 2" in (tmp_path / "run" / "config.yaml").read_text()
     assert run.summary["placements"]["runs"] == 2
     with pytest.raises(pitch.ConfigError, match="^--placements: evaluation.placements"):
-        pitch.train(world("gridworld/cliff.yaml"), placements=2, out=tmp_path / "g",
+        pitch.train(world("gridworld/cliff.yaml"), placements=2, out=str(tmp_path / "g"),
                     progress=False)
     with pytest.raises(pitch.ConfigError, match="^--placements: evaluation.placements"):
-        pitch.train("BallFinding402", placements=10**9, out=tmp_path / "x", progress=False)
+        pitch.train("BallFinding402", placements=10**9, out=str(tmp_path / "x"), progress=False)
+
+
+def test_render_run_into_a_file_is_a_config_error(tmp_path):
+    run = pitch.train("BallFinding402", episodes=2, out=str(tmp_path / "run"), progress=False,
+                      record_episodes="none")
+    (tmp_path / "file").write_text("x")
+    with pytest.raises(pitch.ConfigError, match="exists and is not a directory"):
+        pitch.render_run(run, out=str(tmp_path / "file"))

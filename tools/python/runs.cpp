@@ -149,7 +149,9 @@ std::unique_ptr<Run> train(const std::string& path, const std::optional<std::str
   request.record_episodes = record_episodes;
   request.checkpoint_every = checkpoint_every;
   if (out) request.out = *out;
-  request.command = "pitch.train(" + path + ")";
+  // manifest.json's command line is what the run reader takes the recorded episodes from.
+  request.command = "pitch.train(" + path + ")" +
+                    (record_episodes ? " --record-episodes " + *record_episodes : "");
   runs::TrainPlan plan = runs::plan_train(request);
   const worlds::World& world = plan.world;
   runs::TrainJob& job = plan.job;
@@ -258,7 +260,11 @@ void bind_runs(py::module_& m) {
                                     : py::str(run).cast<std::string>();
         report::RenderRunOptions o;
         o.episodes = episodes_text(episodes);
-        if (out) o.out = *out;
+        if (out) {  // the output-directory rule's refusal, as pitch render --out (not an OSError)
+          if (const std::string why = runs::output_dir_problem(*out, "images"); !why.empty())
+            throw runs::InputError(*out + ": " + why);
+          o.out = *out;
+        }
         std::vector<std::string> files;
         {
           py::gil_scoped_release release;
