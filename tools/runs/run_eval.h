@@ -10,6 +10,7 @@
 
 #include <nlohmann/json.hpp>
 
+#include "sim/world_def.h"
 #include "tools/runs/run_reader.h"
 
 namespace pitch::runs {
@@ -18,7 +19,7 @@ namespace pitch::runs {
 /// of placements and tie-breaking, and a stop request polled between placements.
 struct EvalRequest {
   int placements = 0;
-  std::uint64_t seed = 1;
+  std::uint64_t seed = sim::kDefaultSeed;
   std::function<bool()> stop;
 };
 
