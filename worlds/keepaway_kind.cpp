@@ -4,6 +4,7 @@
 #include <string>
 
 #include "agents/keepaway.h"
+#include "learning/schedule.h"
 #include "sim/field.h"
 #include "worlds/check_helpers.h"
 #include "worlds/kind_parts.h"
@@ -95,12 +96,11 @@ void check_keepaway_kind(const World& w, const Value& tree) {
                       "sarsa-lambda over tile coding, not with the table of " +
                           std::string(learning::to_string(w.learning.algo)) + ")");
   }
-  if (w.learning.alpha.decay == learning::ScheduleDecay::Visits) {
+  if (const std::string why = learning::visits_refusal(w.learning.algo, w.learning.alpha.decay);
+      !why.empty()) {
     const Blame b =
         blame(tree, {{"learning.alpha", {"learning", "alpha"}}}, {tree.mark, "learning.alpha"});
-    throw ConfigError(b.mark, b.path,
-                      "keepaway's sarsa-lambda keeps no visit counts: alpha 'visits' (1/n) is for "
-                      "the tabular algorithms (give a number or {start, end, decay, episodes})");
+    throw ConfigError(b.mark, b.path, "keepaway's " + why);
   }
 }
 

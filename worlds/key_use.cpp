@@ -82,6 +82,15 @@ const std::vector<Rule>& rules() {
                     ? ""
                     : "not used by experiment.pass 'walk-round' (its kick gives pass_speed)";
        }},
+      {"evaluation.placements",
+       [](const World& w) -> std::string {
+         if (w.kind == ExperimentKind::kGridworld)
+           return "not used by " + kind_text(w) +
+                  " (its greedy path starts from the fixed start; pitch eval RUN evaluates it)";
+         if (w.kind == ExperimentKind::kNone)
+           return "not used by a world without an experiment (nothing is evaluated)";
+         return "";
+       }},
       {"experiment.opponent.keeper",
        [](const World& w) -> std::string {
          return w.confrontation.opponent_learns ? "not used by a learning opponent" : "";

@@ -12,6 +12,7 @@
 #include "tools/runs/errors.h"
 #include "tools/runs/output_files.h"
 #include "tools/runs/run_files.h"
+#include "worlds/world.h"
 
 namespace pitch::runs {
 namespace fs = std::filesystem;
@@ -23,7 +24,6 @@ constexpr int kVersion = 3;  // 2: the /checksum field; 3: state visits in the v
 constexpr std::uint64_t kMaxCheckpointJsonBytes = 64ull << 20;
 constexpr std::uint64_t kMaxEntities = 4096;
 constexpr auto kMaxEpisodes = static_cast<std::uint64_t>(learning::kMaxEpisodes);
-constexpr std::int64_t kMaxPlacements = 100'000;  // pitch train --placements
 constexpr std::size_t kMaxEpisodeList = 4096;
 constexpr char kVisitsMagic[8] = {'P', 'I', 'T', 'C', 'H', 'V', 'I', 'S'};
 /// 2: each table's state visits follow its Q and V visit counts.
@@ -292,21 +292,23 @@ bool has_checkpoint(const fs::path& dir) {
   return fs::exists(dir / kCheckpointFile, ec);
 }
 
-Checkpoint read_checkpoint(const fs::path& dir) {
-  const fs::path path = dir / kCheckpointFile;
-  Checkpoint c;
+namespace {
+
+/// checkpoint.json read, parsed and checked as a whole: a pitch checkpoint of this version
+/// whose checksum matches its content.
+nlohmann::json read_checkpoint_json(const fs::path& path) {
   std::string text;
   try {
     text = read_file(path, kMaxCheckpointJsonBytes);
   } catch (const InputError& e) {
     throw InputError(std::string(e.what()) + " (checkpoint missing, unreadable or too large)");
   }
+  nlohmann::json m;
   try {
-    c.manifest = nlohmann::json::parse(text);
+    m = nlohmann::json::parse(text);
   } catch (const nlohmann::json::exception& e) {
     throw InputError(path.string() + ": malformed checkpoint (not JSON): " + e.what());
   }
-  const auto& m = c.manifest;
   if (!m.is_object()) bad(path, "/", "a checkpoint is a JSON object");
   if (!m.contains("format") || m["format"] != kFormat)
     bad(path, "/format", "not a pitch checkpoint");
@@ -319,7 +321,12 @@ Checkpoint read_checkpoint(const fs::path& dir) {
     bad(path, "/checksum",
         sum + " does not match the file's content (" + checksum_of(m) +
             "): checkpoint.json was changed or corrupted; resume refused");
+  return m;
+}
 
+/// The counters, the world hash, every entity's Rng state, the options and the experiment's
+/// state, each within its stated limit.
+void read_checkpoint_state(const nlohmann::json& m, const fs::path& path, Checkpoint& c) {
   c.meta.episodes = get_u64(m, "episodes", kMaxEpisodes, path);
   c.trainer.episode = get_u64(m, "episode", c.meta.episodes, path);
   c.trainer.total_steps = get_u64(m, "total_steps", UINT64_MAX / 4, path);
@@ -343,9 +350,15 @@ Checkpoint read_checkpoint(const fs::path& dir) {
   (void)get_string(c.meta.options, "record_episodes", kMaxEpisodeList, path, "/options");
   if (!field(c.meta.options, "record_strict", path, "/options").is_boolean())
     bad(path, "/options/record_strict", "must be true or false");
-  (void)get_u64(c.meta.options, "placements", kMaxPlacements, path, "/options");
+  (void)get_u64(c.meta.options, "placements", static_cast<std::uint64_t>(worlds::kMaxPlacements),
+                path, "/options");
   c.meta.experiment = field(m, "experiment", path, "");
+}
 
+/// Every file the checkpoint names: a checkpoint-* name, a known role, no repeats, the stated
+/// size and hash; the metrics text kept. Then the roles a checkpoint cannot lack.
+void check_checkpoint_files(const fs::path& dir, const nlohmann::json& m, const fs::path& path,
+                            Checkpoint& c) {
   const nlohmann::json& files = field(m, "files", path, "");
   if (!files.is_array() || files.size() > 2 * kMaxEntities + 2)
     bad(path, "/files",
@@ -385,6 +398,16 @@ Checkpoint read_checkpoint(const fs::path& dir) {
   // restore_checkpoint).
   if (!roles.count("q0") && !roles.count("weights"))
     bad(path, "/files", "no file of role q0 (a table) or weights (a linear learner)");
+}
+
+}  // namespace
+
+Checkpoint read_checkpoint(const fs::path& dir) {
+  const fs::path path = dir / kCheckpointFile;
+  Checkpoint c;
+  c.manifest = read_checkpoint_json(path);
+  read_checkpoint_state(c.manifest, path, c);
+  check_checkpoint_files(dir, c.manifest, path, c);
   return c;
 }
 

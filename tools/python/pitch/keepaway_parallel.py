@@ -19,7 +19,7 @@ import numpy as np
 
 from . import _pitch, spaces
 from .envs import world_path
-from .parallel import AgentsBase
+from .parallel import AgentsBase, _action_index
 
 class KeepawayParallelEnv(AgentsBase):
     """PettingZoo's ParallelEnv over one keepaway match, one agent per keeper."""
@@ -78,7 +78,8 @@ class KeepawayParallelEnv(AgentsBase):
         terminations, truncations, infos)."""
         self._check_actions(actions)
         decider = self.possible_agents[self._holder]
-        state, reward, terminated, truncated, info = self._core.step(actions[decider])
+        state, reward, terminated, truncated, info = self._core.step(
+            _action_index(decider, actions[decider]))
         self._holder = int(info.pop("holder"))
         self._state = state
         agents = self.agents
