@@ -27,7 +27,10 @@ void check_gridworld_kind(const World& w, const Value& tree) {
 }
 
 /// The physics sections are refused by key_use.cpp as a whole (KindEntry::physics).
-std::string gridworld_unused_key(const World&, std::string_view) {
+std::string gridworld_unused_key(const World& w, std::string_view path) {
+  if (path == "evaluation.placements")
+    return not_used_by_kind(
+        w, "its greedy path starts from the fixed start; pitch eval RUN evaluates it");
   return "";
 }
 

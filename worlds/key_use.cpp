@@ -84,12 +84,10 @@ const std::vector<Rule>& rules() {
        }},
       {"evaluation.placements",
        [](const World& w) -> std::string {
-         if (w.kind == ExperimentKind::kGridworld)
-           return "not used by " + kind_text(w) +
-                  " (its greedy path starts from the fixed start; pitch eval RUN evaluates it)";
-         if (w.kind == ExperimentKind::kNone)
-           return "not used by a world without an experiment (nothing is evaluated)";
-         return "";
+         // After the kind's objection (gridworld: gridworld_unused_key).
+         return kind_entry(w).read == nullptr
+                    ? "not used by a world without an experiment (nothing is evaluated)"
+                    : "";
        }},
       {"experiment.opponent.keeper",
        [](const World& w) -> std::string {

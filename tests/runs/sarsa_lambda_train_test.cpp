@@ -144,7 +144,7 @@ TEST(SarsaLambdaTrain, BallFinding402FindsTheBallAndItsRunServesEvalRenderAndDif
   report::render_run(run, {});
   EXPECT_GT(fs::file_size(run / "images" / "greedy.png"), 5000u);
   train(kBall402, 60, 1, sarsa);
-  const report::RunDiff d = report::diff_runs(sarsa, run, fresh("sl_ball/diff"));
+  const check::RunDiff d = check::diff_runs(sarsa, run, fresh("sl_ball/diff"));
   // The runs differ; the tables and greedy paths of both are read and compared.
   ASSERT_FALSE(d.identical);
   std::string lines;
