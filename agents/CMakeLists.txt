@@ -13,6 +13,7 @@ add_library(pitch_agents
   with_ball.cpp
   keepaway.cpp
   confrontation.cpp
+  team_features.cpp
   macro_action.cpp
   scripted_drivers.cpp
   wheel_control.cpp)

@@ -44,6 +44,7 @@ void validate(const ConfrontationDef& d) {
         "opponent_skill in (0, 1]");
   validate(d.keeper);
   validate(d.actions);
+  validate(d.tiles);
 }
 
 int confrontation_roles(int team_size) {
@@ -214,24 +215,38 @@ void ConfrontationEnv::reset(learning::Rng& rng) {
   if (record_every_ > 0) recorded_.push_back(match_.state());
 }
 
+PossessionFlag ConfrontationEnv::flag(int robot) const {
+  const sim::MatchState& s = match_.state();
+  const int team = robot < n_ ? 0 : 1;
+  if (s.possession.robot == robot) return PossessionFlag::kMe;
+  if (s.possession.team == team) return PossessionFlag::kTeammate;
+  if (s.possession.team >= 0) return PossessionFlag::kOpponent;
+  return PossessionFlag::kFree;
+}
+
+int ConfrontationEnv::role_slot(int robot) const {
+  const Role role = roles_[static_cast<std::size_t>(robot)];
+  if (confrontation_roles(n_) == 3) return static_cast<int>(role);
+  return role == Role::kDefender ? 1 : 0;
+}
+
 std::uint32_t ConfrontationEnv::state(int robot) const {
   const sim::MatchState& s = match_.state();
   const int team = robot < n_ ? 0 : 1;
-  PossessionFlag flag = PossessionFlag::kFree;
-  if (s.possession.robot == robot)
-    flag = PossessionFlag::kMe;
-  else if (s.possession.team == team)
-    flag = PossessionFlag::kTeammate;
-  else if (s.possession.team >= 0)
-    flag = PossessionFlag::kOpponent;
   // Away learners see a mirrored field so both teams learn "toward +x".
   sim::Vec2 me = s.robots[static_cast<std::size_t>(robot)].pose.position(), ball = s.ball.position;
   if (team == 1) {
     me = {-me.x, -me.y};
     ball = {-ball.x, -ball.y};
   }
-  return confrontation_state(grid_, n_, area_of(grid_, me), area_of(grid_, ball), flag,
+  return confrontation_state(grid_, n_, area_of(grid_, me), area_of(grid_, ball), flag(robot),
                              roles_[static_cast<std::size_t>(robot)]);
+}
+
+void ConfrontationEnv::features(int agent, std::span<double> out) const {
+  const int r = learners_[static_cast<std::size_t>(agent)];
+  team_features(match_.state(), match_.def().field, n_, r, static_cast<int>(flag(r)), role_slot(r),
+                out);
 }
 
 bool ConfrontationEnv::step(const std::vector<std::uint32_t>& actions,
@@ -501,8 +516,24 @@ TeamEvaluation evaluate_team_greedy(ConfrontationEnv& env,
 TeamEvaluation evaluate_team(ConfrontationEnv& env, TeamPolicy policy,
                              const std::vector<const learning::AnyQTable*>& tables,
                              learning::Rng& rng) {
+  if (tables.size() != env.learners().size())
+    throw std::invalid_argument("evaluate_team: one table per learner");
+  return evaluate_team(
+      env, policy,
+      [&](std::size_t k, learning::Rng& r) {
+        const std::uint32_t s = env.state(env.learners()[k]);
+        return std::visit(
+            [&](const auto& q) {
+              return learning::argmax_random_tie(q.row(s), env.num_actions(), r);
+            },
+            *tables[k]);
+      },
+      rng);
+}
+
+TeamEvaluation evaluate_team(ConfrontationEnv& env, TeamPolicy policy, const TeamChooser& greedy,
+                             learning::Rng& rng) {
   const std::size_t n = env.learners().size();
-  if (tables.size() != n) throw std::invalid_argument("evaluate_team: one table per learner");
   env.reset(rng);
   env.set_home_scripted(policy == TeamPolicy::kScripted);
   std::vector<std::uint32_t> a(n);
@@ -511,20 +542,12 @@ TeamEvaluation evaluate_team(ConfrontationEnv& env, TeamPolicy policy,
   while (!done) {
     for (std::size_t k = 0; k < n; ++k) {
       const bool home = env.team(static_cast<int>(k)) == 0;
-      if (home && (policy == TeamPolicy::kScripted || policy == TeamPolicy::kChase)) {
+      if (home && (policy == TeamPolicy::kScripted || policy == TeamPolicy::kChase))
         a[k] = 0;
-        continue;
-      }
-      if (home && policy == TeamPolicy::kRandom) {
+      else if (home && policy == TeamPolicy::kRandom)
         a[k] = rng.below(env.num_actions());
-        continue;
-      }
-      const std::uint32_t s = env.state(env.learners()[k]);
-      a[k] = std::visit(
-          [&](const auto& q) {
-            return learning::argmax_random_tie(q.row(s), env.num_actions(), rng);
-          },
-          *tables[k]);
+      else
+        a[k] = greedy(k, rng);
     }
     done = env.step(a, rewards);
   }

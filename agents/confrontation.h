@@ -15,6 +15,7 @@
 
 #include <array>
 #include <cstdint>
+#include <functional>
 #include <memory>
 #include <optional>
 #include <string>
@@ -24,6 +25,7 @@
 #include "agents/goalkeeper.h"
 #include "agents/scripted_drivers.h"
 #include "agents/shoot_actions.h"
+#include "agents/team_features.h"
 #include "agents/with_ball.h"
 #include "learning/algorithm.h"
 #include "learning/multi_agent_environment.h"
@@ -32,6 +34,9 @@
 #include "sim/match.h"
 
 namespace pitch::agents {
+
+/// Actions of every team-play learner (grid moves or with-ball actions, five either way).
+inline constexpr std::uint32_t kTeamActions = 5;
 
 /// Roles of a team's robots.
 enum class Role : std::uint8_t { kAttacker = 0, kSupporter = 1, kDefender = 2 };
@@ -73,6 +78,10 @@ struct ConfrontationDef {
   /// Tuning of the with-ball actions of learners whose robots have a dribbler.
   WithBallDef with_ball;
   ConfrontationRewards rewards;
+  /// learning.algo sarsa-lambda: the tile coding of the continuous features (team_features.h).
+  TeamTiles tiles;
+  /// learning.algo sarsa-lambda: one learner per team (shared weights) instead of one per robot.
+  bool shared_learner = false;
   int eval_episodes = 20;  ///< K greedy evaluation episodes after training (and at checkpoints)
   int checkpoints = 5;     ///< evaluation points spread evenly over training
 
@@ -123,8 +132,8 @@ class ConfrontationEnv : public learning::MultiAgentEnvironment {
   ConfrontationEnv(const sim::WorldDef& world, const ConfrontationDef& def, int record_every = 0);
   /// Number of learner states.
   std::uint32_t num_states() const override { return states_; }
-  /// 5.
-  std::uint32_t num_actions() const override { return 5; }
+  /// kTeamActions.
+  std::uint32_t num_actions() const override { return kTeamActions; }
   /// Number of learners.
   int num_agents() const override { return static_cast<int>(learners_.size()); }
   /// 0 for home learners, 1 for away learners.
@@ -143,6 +152,15 @@ class ConfrontationEnv : public learning::MultiAgentEnvironment {
   void episode_metrics(learning::Metrics& out) const override;
   /// The names episode_metrics() appends.
   std::vector<std::string> metric_names() const override;
+  /// team_feature_count(team_size): the continuous state of the linear learners.
+  int num_variables() const override { return team_feature_count(n_); }
+  /// Learner `agent`'s continuous state (team_features of learners()[agent]).
+  void features(int agent, std::span<double> out) const override;
+  /// The possession flag of robot `robot` in the current state.
+  PossessionFlag flag(int robot) const;
+  /// Robot `robot`'s role slot in the state numbering: 0 attacker, then supporter, defender
+  /// last (only the roles the team size has).
+  int role_slot(int robot) const;
   /// Robots that learn: home robots, and away robots in head-to-head.
   const std::vector<int>& learners() const { return learners_; }
   /// Starts an episode: kick-off positions jittered by up to 10 cm from `rng`.
@@ -218,6 +236,14 @@ enum class TeamPolicy : std::uint8_t {
   kScripted,  ///< the scripted team's behaviour on the home side (set_home_scripted)
   kChase,     ///< the learners, always action 0: go for the ball, then its with-ball action 0
 };
+
+/// Chooses learner k's action (k indexes learners()) in the env's current state.
+using TeamChooser = std::function<std::uint32_t(std::size_t k, learning::Rng& rng)>;
+
+/// evaluate_team with the greedy policy given by `greedy` (used for kGreedy and for away
+/// learners) instead of tables.
+TeamEvaluation evaluate_team(ConfrontationEnv& env, TeamPolicy policy, const TeamChooser& greedy,
+                             learning::Rng& rng);
 
 /// Runs one episode of `env` (reset from `rng`, so the same rng seed gives the same kick-off for
 /// every policy) with the home team played by `policy`, without learning. Away learners (head

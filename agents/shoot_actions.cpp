@@ -79,90 +79,117 @@ sim::Vec2 BallAction::contact_point(const sim::MatchState& s) const {
   return s.ball.position - (robot_def_.size / 2 + ball_radius_ + kContactGap) * dir_;
 }
 
+// The step is a short list of named phases (walk round the ball, align, strike or push,
+// follow or settle); a phase that finishes hands over to the next within the same step through
+// command() again (which counts the step again: the action's timing as it always was).
 sim::WheelCommand BallAction::command(const sim::MatchState& s) {
-  const sim::Pose& pose = s.robots[robot_].pose;
   ++ticks_;
   ++phase_ticks_;
   if (ticks_ >= max_ticks_) phase_ = Phase::kDone;
-  const double heading = std::atan2(dir_.y, dir_.x);
-  DriveParams approach;
-  approach.max_speed = def_.approach_speed;
+  return phase_command(s);
+}
 
+void BallAction::enter(Phase next) {
+  phase_ = next;
+  phase_ticks_ = 0;
+}
+
+sim::WheelCommand BallAction::phase_command(const sim::MatchState& s) {
   switch (phase_) {
-    case Phase::kWaypoints: {
-      if (next_waypoint_ >= waypoints_.size()) {
-        phase_ = Phase::kAlign;
-        phase_ticks_ = 0;
-        return command(s);
-      }
-      const sim::Vec2 w = waypoints_[next_waypoint_];
-      if ((pose.position() - w).norm() < kWaypointReach) {
-        ++next_waypoint_;
-        return command(s);
-      }
-      DriveParams p = approach;
-      p.stop_radius = 0.0;
-      return drive_to(pose, w, robot_def_, p);
-    }
-    case Phase::kAlign: {
-      const sim::Vec2 c = contact_point(s);
-      if ((pose.position() - c).norm() > 0.012) return drive_to(pose, c, robot_def_, approach);
-      if (std::abs(wrap(heading - pose.heading)) > kAlignAngle && phase_ticks_ < 90)
-        return turn_to(pose, heading, robot_def_);
-      phase_ = kind_ == BallActionKind::kShot ? Phase::kStrike : Phase::kPush;
-      phase_ticks_ = 0;
-      return command(s);
-    }
-    case Phase::kStrike: {
-      struck_ = true;
-      // Drive through the ball; the kicker fires when the ball touches the front.
-      const double gap = (s.ball.position - pose.position()).norm();
-      if (gap > robot_def_.size / 2 + ball_radius_ + 0.06 || phase_ticks_ > 45) {
-        phase_ = Phase::kFollow;
-        phase_ticks_ = 0;
-        return {0.0, 0.0, false};
-      }
-      DriveParams p;
-      p.max_speed = def_.shot_speed;
-      p.stop_radius = 0.0;
-      p.allow_reverse = false;
-      sim::WheelCommand c = drive_to(pose, s.ball.position + 0.3 * dir_, robot_def_, p);
-      c.kick = true;
-      return c;
-    }
+    case Phase::kWaypoints:
+      return walk_round(s);
+    case Phase::kAlign:
+      return align(s);
+    case Phase::kStrike:
+      return strike(s);
     case Phase::kFollow:
       // Brake and watch the shot until the ball is (nearly) at rest.
       if (s.ball.velocity.norm() < 0.05 && phase_ticks_ > 10) phase_ = Phase::kDone;
       return {0.0, 0.0, false};
-    case Phase::kPush: {
-      const double moved = (s.ball.position - ball_start_).dot(dir_);
-      if (moved >= def_.dribble_distance) {
-        phase_ = Phase::kSettle;
-        phase_ticks_ = 0;
-        return command(s);
-      }
-      DriveParams p;
-      p.max_speed = def_.dribble_speed;
-      p.stop_radius = 0.0;
-      p.allow_reverse = false;
-      return drive_to(pose, s.ball.position + 0.05 * dir_, robot_def_, p);
-    }
-    case Phase::kSettle: {
-      // Stop behind the ball again, touching it, so the referee sees control.
-      const sim::Vec2 c = contact_point(s);
-      if (((pose.position() - c).norm() < 0.01 && s.ball.velocity.norm() < 0.03) ||
-          phase_ticks_ > 60) {
-        phase_ = Phase::kDone;
-        return {0.0, 0.0, false};
-      }
-      DriveParams p;
-      p.max_speed = def_.dribble_speed;
-      return drive_to(pose, c, robot_def_, p);
-    }
+    case Phase::kPush:
+      return push(s);
+    case Phase::kSettle:
+      return settle(s);
     case Phase::kDone:
       break;
   }
   return {0.0, 0.0, false};
+}
+
+// Walk round the ball through the waypoints to the side behind it.
+sim::WheelCommand BallAction::walk_round(const sim::MatchState& s) {
+  const sim::Pose& pose = s.robots[robot_].pose;
+  if (next_waypoint_ >= waypoints_.size()) {
+    enter(Phase::kAlign);
+    return command(s);
+  }
+  if ((pose.position() - waypoints_[next_waypoint_]).norm() < kWaypointReach) {
+    ++next_waypoint_;
+    return command(s);
+  }
+  DriveParams p;
+  p.max_speed = def_.approach_speed;
+  p.stop_radius = 0.0;
+  return drive_to(pose, waypoints_[next_waypoint_], robot_def_, p);
+}
+
+// Stand at the contact point and face the shot's or dribble's direction.
+sim::WheelCommand BallAction::align(const sim::MatchState& s) {
+  const sim::Pose& pose = s.robots[robot_].pose;
+  const double heading = std::atan2(dir_.y, dir_.x);
+  DriveParams approach;
+  approach.max_speed = def_.approach_speed;
+  const sim::Vec2 c = contact_point(s);
+  if ((pose.position() - c).norm() > 0.012) return drive_to(pose, c, robot_def_, approach);
+  if (std::abs(wrap(heading - pose.heading)) > kAlignAngle && phase_ticks_ < 90)
+    return turn_to(pose, heading, robot_def_);
+  enter(kind_ == BallActionKind::kShot ? Phase::kStrike : Phase::kPush);
+  return command(s);
+}
+
+// Drive through the ball; the kicker fires when the ball touches the front.
+sim::WheelCommand BallAction::strike(const sim::MatchState& s) {
+  const sim::Pose& pose = s.robots[robot_].pose;
+  struck_ = true;
+  const double gap = (s.ball.position - pose.position()).norm();
+  if (gap > robot_def_.size / 2 + ball_radius_ + 0.06 || phase_ticks_ > 45) {
+    enter(Phase::kFollow);
+    return {0.0, 0.0, false};
+  }
+  DriveParams p;
+  p.max_speed = def_.shot_speed;
+  p.stop_radius = 0.0;
+  p.allow_reverse = false;
+  sim::WheelCommand c = drive_to(pose, s.ball.position + 0.3 * dir_, robot_def_, p);
+  c.kick = true;
+  return c;
+}
+
+// Push the ball dribble_distance along the direction.
+sim::WheelCommand BallAction::push(const sim::MatchState& s) {
+  const double moved = (s.ball.position - ball_start_).dot(dir_);
+  if (moved >= def_.dribble_distance) {
+    enter(Phase::kSettle);
+    return command(s);
+  }
+  DriveParams p;
+  p.max_speed = def_.dribble_speed;
+  p.stop_radius = 0.0;
+  p.allow_reverse = false;
+  return drive_to(s.robots[robot_].pose, s.ball.position + 0.05 * dir_, robot_def_, p);
+}
+
+// Stop behind the ball again, touching it, so the referee sees control.
+sim::WheelCommand BallAction::settle(const sim::MatchState& s) {
+  const sim::Pose& pose = s.robots[robot_].pose;
+  const sim::Vec2 c = contact_point(s);
+  if (((pose.position() - c).norm() < 0.01 && s.ball.velocity.norm() < 0.03) || phase_ticks_ > 60) {
+    phase_ = Phase::kDone;
+    return {0.0, 0.0, false};
+  }
+  DriveParams p;
+  p.max_speed = def_.dribble_speed;
+  return drive_to(pose, c, robot_def_, p);
 }
 
 GridMove::GridMove(const sim::WorldDef& world, const AreaGrid& grid, const EpochDef& epoch,

@@ -52,6 +52,13 @@ class BallAction {
   enum class Phase { kWaypoints, kAlign, kStrike, kPush, kFollow, kSettle, kDone };
 
   sim::Vec2 contact_point(const sim::MatchState& s) const;
+  void enter(Phase next);
+  sim::WheelCommand phase_command(const sim::MatchState& s);
+  sim::WheelCommand walk_round(const sim::MatchState& s);
+  sim::WheelCommand align(const sim::MatchState& s);
+  sim::WheelCommand strike(const sim::MatchState& s);
+  sim::WheelCommand push(const sim::MatchState& s);
+  sim::WheelCommand settle(const sim::MatchState& s);
 
   sim::RobotDef robot_def_;
   double ball_radius_ = 0.0;

@@ -13,6 +13,7 @@ add_library(pitch_learning
   tabular_features.cpp
   tile_coding.cpp
   trainer.cpp
+  trainer_team_linear.cpp
   weights_file.cpp)
 add_library(pitch::learning ALIAS pitch_learning)
 target_include_directories(pitch_learning PUBLIC ${CMAKE_SOURCE_DIR})

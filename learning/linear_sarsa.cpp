@@ -37,6 +37,21 @@ void LinearSarsaLambda::begin_episode() {
   active_.clear();
 }
 
+LinearTraces LinearSarsaLambda::make_traces() const {
+  LinearTraces t;
+  t.traces = Eigen::VectorXd::Zero(weights_.size());
+  t.is_active.assign(static_cast<std::size_t>(weights_.size()), 0);
+  return t;
+}
+
+void LinearSarsaLambda::swap_traces(LinearTraces& other) {
+  if (other.traces.size() != traces_.size() || other.is_active.size() != is_active_.size())
+    throw std::invalid_argument("LinearSarsaLambda::swap_traces: traces of another size");
+  traces_.swap(other.traces);
+  active_.swap(other.active);
+  is_active_.swap(other.is_active);
+}
+
 void LinearSarsaLambda::set_alpha(double alpha) {
   LinearSarsaParams p = params_;
   p.alpha = alpha;

@@ -37,6 +37,14 @@ struct LinearSarsaParams {
 /// not in [0, 1], initial_value not finite).
 void validate(const LinearSarsaParams& params);
 
+/// Eligibility traces held outside a learner: several actors that update one set of weights (a
+/// team's shared learner) each keep their own and swap them in for their update.
+struct LinearTraces {
+  Eigen::VectorXd traces;
+  std::vector<Eigen::Index> active;
+  std::vector<char> is_active;
+};
+
 /// SARSA(lambda) with replacing traces over tile-coded features.
 class LinearSarsaLambda {
  public:
@@ -80,6 +88,10 @@ class LinearSarsaLambda {
   Eigen::VectorXd& weights() { return weights_; }
   /// The eligibility traces.
   const Eigen::VectorXd& traces() const { return traces_; }
+  /// A set of zero traces of this learner's size (for swap_traces).
+  LinearTraces make_traces() const;
+  /// Exchanges the learner's traces with `other` (made by make_traces()); constant time.
+  void swap_traces(LinearTraces& other);
   /// Bytes of weights and traces.
   std::uint64_t memory_bytes() const {
     return static_cast<std::uint64_t>(weights_.size() + traces_.size()) * sizeof(double);

@@ -36,6 +36,15 @@ class MultiAgentEnvironment {
   virtual void episode_metrics(Metrics& out) const { (void)out; }
   /// Names of the columns episode_metrics() appends.
   virtual std::vector<std::string> metric_names() const { return {}; }
+  /// Length of each agent's vector of real state variables (0: the environment offers none;
+  /// the Trainer's linear team actors need them).
+  virtual int num_variables() const { return 0; }
+  /// Writes agent `agent`'s num_variables() state variables of the current state (after reset
+  /// or step) into `out`.
+  virtual void features(int agent, std::span<double> out) const {
+    (void)agent;
+    (void)out;
+  }
 };
 
 }  // namespace pitch::learning

@@ -395,6 +395,7 @@ void Trainer::set_state(const TrainerState& state) {
 
 EpisodeRecord Trainer::run_episode() {
   if (linear_) return run_linear_episode();
+  if (!team_linear_.empty()) return run_team_linear_episode();
   if (config_.table == TableKind::Dense) return run_episode_with<QTable>();
   return run_episode_with<SparseQTable>();
 }

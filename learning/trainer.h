@@ -154,6 +154,13 @@ class Trainer {
   /// and actions those of the environment) and builds one linear actor over the environment.
   Trainer(const LearnerConfig& config, const FeatureEnvironmentFactory& factory,
           const TileCodingSpec& coding, std::uint64_t seed);
+  /// Validates `config` (algo SarsaLambda; alpha not 1/n; opponent_algo unset or SarsaLambda)
+  /// and `coding` (its variables and actions those of the environment) and builds one
+  /// multi-agent environment with linear team actors: with `shared` one LinearSarsaLambda per
+  /// team (each actor keeps its own traces), else one per actor; each actor's Rng as for the
+  /// tabular team actors (trainer_team_linear.cpp).
+  Trainer(const LearnerConfig& config, const MultiAgentFactory& factory,
+          const TileCodingSpec& coding, bool shared, std::uint64_t seed);
   ~Trainer();
   Trainer(const Trainer&) = delete;
   Trainer& operator=(const Trainer&) = delete;
@@ -168,7 +175,10 @@ class Trainer {
   /// The seed entity streams derive from.
   std::uint64_t seed() const { return seed_; }
   /// Number of actors (K for a single-agent environment, its agents for a multi-agent one).
-  int num_entities() const { return linear_ ? 1 : static_cast<int>(table_of_.size()); }
+  int num_entities() const {
+    if (linear_) return 1;
+    return static_cast<int>(team_linear_.empty() ? table_of_.size() : linear_of_.size());
+  }
   /// Whether the environment is a multi-agent one.
   bool multi_agent() const { return multi_ != nullptr; }
   /// States of the environment.
@@ -237,6 +247,16 @@ class Trainer {
   /// The feature environment (std::logic_error unless linear(); TabularFeatures for
   /// unit_tiles()).
   FeatureEnvironment& feature_environment();
+  /// Whether the actors are linear team actors over a multi-agent environment.
+  bool team_linear() const { return !team_linear_.empty(); }
+  /// Number of linear team learners (one per team when shared, else one per actor).
+  int num_team_learners() const { return static_cast<int>(team_linear_.size()); }
+  /// Linear team learner i (std::out_of_range past num_team_learners()).
+  const LinearSarsaLambda& team_learner(int i) const { return *team_linear_.at(i); }
+  /// Linear team learner i, writable (a loaded policy).
+  LinearSarsaLambda& team_learner(int i) { return *team_linear_.at(i); }
+  /// The linear team learner actor `entity` acts on and updates.
+  int team_learner_of(int entity) const { return linear_of_.at(entity); }
   /// Actor i's algorithm.
   Algorithm algorithm(int entity) const;
 
@@ -260,6 +280,9 @@ class Trainer {
   template <class Q>
   EpisodeRecord run_episode_with();
   EpisodeRecord run_linear_episode();
+  EpisodeRecord run_team_linear_episode();
+  double team_linear_update(std::size_t agent, const double* s, std::uint32_t a, const Step& st,
+                            const double* s2, std::uint32_t a2);
   void build_linear_learner(const TileCodingSpec& coding, bool float_weights);
   void build_unit_tile_actor(const EnvironmentFactory& factory);
   void copy_weights_to_table();
@@ -286,6 +309,9 @@ class Trainer {
   std::unique_ptr<FeatureEnvironment> feature_env_;
   std::unique_ptr<LinearSarsaLambda> linear_;
   std::vector<std::uint32_t> touched_;  ///< unit tiles: the states decided in this episode
+  std::vector<std::unique_ptr<LinearSarsaLambda>> team_linear_;  ///< linear team learners
+  std::vector<int> linear_of_;             ///< linear team actor -> its learner
+  std::vector<LinearTraces> team_traces_;  ///< shared learners: each actor's own traces
   std::uint64_t episode_ = 0;
   std::uint64_t total_steps_ = 0;
 };

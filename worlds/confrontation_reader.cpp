@@ -1,9 +1,31 @@
 // Reads and checks `experiment` of kind confrontation (two teams; the home team learns).
+#include <numbers>
 #include <string>
 
 #include "worlds/section_readers.h"
 
 namespace pitch::worlds {
+
+namespace {
+
+// The linear learner's keys (learning.algo sarsa-lambda; key_use.cpp refuses them otherwise):
+// `learners: per-robot | shared` and `tiles: {tilings, distance, angle_deg, table_size}`.
+void read_team_tiles(MapReader& e, agents::ConfrontationDef& d) {
+  d.shared_learner = e.choice("learners", d.shared_learner ? "shared" : "per-robot",
+                              {"per-robot", "shared"}) == "shared";
+  MapReader tiles = e.child("tiles");
+  agents::TeamTiles& t = d.tiles;
+  t.tilings = static_cast<int>(tiles.integer("tilings", t.tilings, 1, 256));
+  t.distance = tiles.number("distance", t.distance, {0.001, 100.0, false, false});
+  const double deg =
+      tiles.number("angle_deg", t.angle * 180 / std::numbers::pi, {0.1, 360.0, false, false});
+  t.angle = deg * std::numbers::pi / 180;
+  t.table_size =
+      static_cast<unsigned>(tiles.integer("table_size", t.table_size, 1, std::int64_t{1} << 26));
+  tiles.finish();
+}
+
+}  // namespace
 
 void read_confrontation(MapReader& e, agents::ConfrontationDef& d) {
   d.team_size = static_cast<int>(e.integer("team_size", d.team_size, 1, 5));
@@ -51,6 +73,7 @@ void read_confrontation(MapReader& e, agents::ConfrontationDef& d) {
   w.step = r.number("step", w.step);
   w.possession = r.number("possession", w.possession);
   r.finish();
+  read_team_tiles(e, d);
   d.eval_episodes = static_cast<int>(e.integer("eval_episodes", d.eval_episodes, 1, 100'000));
   d.checkpoints = static_cast<int>(e.integer("checkpoints", d.checkpoints, 1, 1000));
 }

@@ -116,6 +116,13 @@ TableShape table_shape(const World& w) {
   return t;
 }
 
+/// Whether the world's learner is sarsa-lambda over team play's continuous features
+/// (agents/team_features.h; issue 24).
+bool team_features(const World& w) {
+  return w.kind == ExperimentKind::kConfrontation &&
+         w.learning.algo == learning::Algorithm::SarsaLambda;
+}
+
 /// Whether the world's learner is sarsa-lambda over the unit tiles of a tabular kind.
 bool unit_tiles(const World& w) {
   return w.learning.algo == learning::Algorithm::SarsaLambda &&
@@ -173,6 +180,16 @@ void check_unit_tiles(const World& w, const Value& tree) {
                           std::to_string(t.actions) +
                           " actions: over the 32-bit tile index of sarsa-lambda's unit tiles");
   }
+}
+
+/// What the linear team learners cannot do: alpha 1/n (they keep no visit counts).
+void check_team_features(const World& w, const Value& tree) {
+  if (!team_features(w) || w.learning.alpha.decay != learning::ScheduleDecay::Visits) return;
+  const Blame b =
+      blame(tree, {{"learning.alpha", {"learning", "alpha"}}}, {tree.mark, "learning.alpha"});
+  throw ConfigError(b.mark, b.path,
+                    "sarsa-lambda keeps no visit counts: alpha 'visits' (1/n) is for the "
+                    "tabular algorithms (give a number or {start, end, decay, episodes})");
 }
 
 /// What BallFindingEnv refuses at construction or at its first reset, refused here with marks.
@@ -353,6 +370,7 @@ void check_experiment(const World& w, const Value& tree) {
       break;
     case ExperimentKind::kConfrontation:  // every algorithm trains team play (one loop)
       backstop(tree, "experiment", [&] { agents::validate(w.confrontation); });
+      check_team_features(w, tree);
       break;
     case ExperimentKind::kKeepaway:
       check_keepaway(w, tree);
@@ -361,18 +379,24 @@ void check_experiment(const World& w, const Value& tree) {
   if (w.kind != ExperimentKind::kKeepaway) {
     const bool opponent = w.kind == ExperimentKind::kConfrontation &&
                           w.confrontation.opponent_learns &&
-                          w.confrontation.opponent_algo == learning::Algorithm::SarsaLambda;
-    if ((w.learning.algo == learning::Algorithm::SarsaLambda && !unit_tiles(w)) || opponent) {
+                          (w.confrontation.opponent_algo == learning::Algorithm::SarsaLambda) !=
+                              (w.learning.algo == learning::Algorithm::SarsaLambda);
+    if ((w.learning.algo == learning::Algorithm::SarsaLambda && !unit_tiles(w) &&
+         !team_features(w)) ||
+        opponent) {
       const Blame b =
           opponent ? blame(tree, {{"experiment.opponent.algo", {"experiment", "opponent", "algo"}}},
                            {tree.mark, "experiment.opponent.algo"})
                    : blame(tree, {{"learning.algo", {"learning", "algo"}}},
                            {tree.mark, "learning.algo"});
       throw ConfigError(b.mark, b.path,
-                        "sarsa-lambda learns over tile-coded state variables: kind "
-                        "'keepaway' (real variables) and kinds 'gridworld' and 'ball_finding' "
-                        "(the state index over unit tiles) have them; kind '" +
-                            std::string(kind_name(w.kind)) + "' learns tables");
+                        opponent ? "head to head, sarsa-lambda (linear learners over team "
+                                   "features) needs learning.algo sarsa-lambda on both teams"
+                                 : "sarsa-lambda learns over tile-coded state variables: kinds "
+                                   "'keepaway' and 'confrontation' (real variables) and kinds "
+                                   "'gridworld' and 'ball_finding' (the state index over unit "
+                                   "tiles) have them; kind '" +
+                                       std::string(kind_name(w.kind)) + "' learns tables");
     }
   }
   backstop(tree, "learning", [&] { learning::validate(to_learner_config(w.learning)); });

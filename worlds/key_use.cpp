@@ -118,6 +118,23 @@ const std::vector<Rule>& rules() {
                           " (it learns tile weights, sized by experiment.tiles.table_size)"
                     : "";
        }},
+      // Issue 24: the linear team learners' keys (keepaway always uses its own).
+      {"experiment.tiles",
+       [](const World& w) -> std::string {
+         return w.kind == ExperimentKind::kConfrontation &&
+                        w.learning.algo != learning::Algorithm::SarsaLambda
+                    ? "not used by " + algo_text(w) + " (only sarsa-lambda learns tile weights)"
+                    : "";
+       }},
+      {"experiment.learners",
+       [](const World& w) -> std::string {
+         return w.kind == ExperimentKind::kConfrontation &&
+                        w.learning.algo != learning::Algorithm::SarsaLambda
+                    ? "not used by " + algo_text(w) +
+                          " (per-robot or shared weights: sarsa-lambda only; optimized-sarsa "
+                          "shares its table by beta)"
+                    : "";
+       }},
       {"experiment.opponent.keeper",
        [](const World& w) -> std::string {
          return w.confrontation.opponent_learns ? "not used by a learning opponent" : "";
@@ -148,6 +165,31 @@ const Value* find_path(const Value& root, const std::string& path, Mark& key_mar
 constexpr const char* kPhysicsSections[] = {"physics", "field",   "ball", "robot",
                                             "teams",   "referee", "noise"};
 
+/// Issue 24: only team play spins a dribbler (agents/confrontation.cpp): in every other kind a
+/// robot's `dribbler` (robot.dribbler, teams.<team>.robots.<i>.dribbler) would do nothing.
+void refuse_unused_dribbler(const Value& tree, const World& world) {
+  if (world.kind == ExperimentKind::kConfrontation || world.kind == ExperimentKind::kGridworld)
+    return;  // used; a gridworld refuses the whole robot section
+  const std::string why =
+      "not used by " + kind_text(world) + " (only kind 'confrontation' spins a dribbler)";
+  Mark mark;
+  if (find_path(tree, "robot.dribbler", mark)) throw ConfigError(mark, "robot.dribbler", why);
+  for (const char* team : {"home", "away"}) {
+    const std::string robots = std::string("teams.") + team + ".robots";
+    const Value* list = find_path(tree, robots, mark);
+    if (!list || list->kind != Value::Kind::kSeq) continue;
+    for (std::size_t i = 0; i < list->seq.size(); ++i) {
+      const Value& robot = list->seq[i];
+      const int k = robot.kind == Value::Kind::kMap ? robot.index_of("dribbler") : -1;
+      if (k < 0) continue;
+      const Mark at = robot.key_marks.size() > static_cast<std::size_t>(k)
+                          ? robot.key_marks[static_cast<std::size_t>(k)]
+                          : robot.mark;
+      throw ConfigError(at, robots + "." + std::to_string(i) + ".dribbler", why);
+    }
+  }
+}
+
 }  // namespace
 
 void refuse_unused_keys(const Value& tree, const World& world) {
@@ -157,6 +199,7 @@ void refuse_unused_keys(const Value& tree, const World& world) {
       if (find_path(tree, section, mark))
         throw ConfigError(mark, section,
                           "not used by " + kind_text(world) + " (a gridworld has no physics)");
+  refuse_unused_dribbler(tree, world);
   for (const Rule& rule : rules()) {
     if (!find_path(tree, rule.path, mark)) continue;
     const std::string why = rule.unused(world);

@@ -21,6 +21,11 @@ TeamFigures evaluate_team_figures(agents::ConfrontationEnv& env, agents::TeamPol
                                   const std::vector<const learning::AnyQTable*>& tables,
                                   int episodes, std::uint64_t seed);
 
+/// evaluate_team_figures with the greedy home team (and away learners) chosen by `greedy`.
+TeamFigures evaluate_team_figures(agents::ConfrontationEnv& env, agents::TeamPolicy policy,
+                                  const agents::TeamChooser& greedy, int episodes,
+                                  std::uint64_t seed);
+
 /// Evaluates a shoot or confrontation run over `episodes` episodes (0: the world's
 /// eval_episodes) from `seed`; returns the figures for eval.json and appends a one-line report.
 nlohmann::json evaluate_confrontation_run(const RunFiles& run, int episodes, std::uint64_t seed,

@@ -6,7 +6,9 @@
 #include <sstream>
 
 #include "agents/confrontation.h"
+#include "learning/policy.h"
 #include "learning/seed_streams.h"
+#include "learning/weights_file.h"
 #include "tools/runs/confrontation_eval.h"
 #include "tools/runs/experiment.h"
 #include "tools/runs/output_files.h"
@@ -39,9 +41,22 @@ std::string team_trajectory_csv(const std::vector<sim::MatchState>& states) {
   return o.str();
 }
 
+/// The greedy choice of learner k on its linear learner's values (ties broken by `rng`).
+agents::TeamChooser linear_greedy(const agents::ConfrontationEnv& env,
+                                  const learning::Trainer& trainer) {
+  return [&env, &trainer, x = std::vector<double>(static_cast<std::size_t>(env.num_variables())),
+          q = std::vector<double>()](std::size_t k, learning::Rng& rng) mutable {
+    env.features(static_cast<int>(k), x);
+    trainer.team_learner(trainer.team_learner_of(static_cast<int>(k))).values(x.data(), q);
+    return learning::argmax_random_tie(q.data(), env.num_actions(), rng);
+  };
+}
+
 /// Mean figures of `episodes` evaluation episodes with the home team played by `policy`.
 TeamFigures evaluate(agents::ConfrontationEnv& env, learning::Trainer& trainer, int episodes,
                      std::uint64_t seed, agents::TeamPolicy policy) {
+  if (trainer.team_linear())
+    return evaluate_team_figures(env, policy, linear_greedy(env, trainer), episodes, seed);
   std::vector<const learning::AnyQTable*> tables;
   for (int k = 0; k < trainer.num_entities(); ++k) tables.push_back(&trainer.q(k));
   return evaluate_team_figures(env, policy, tables, episodes, seed);
@@ -75,11 +90,13 @@ class ConfrontationExperiment : public Experiment {
     if (world_.confrontation.opponent_learns) c.opponent_algo = world_.confrontation.opponent_algo;
     const sim::WorldDef sim = world_.sim;
     const agents::ConfrontationDef def = world_.confrontation;
-    return std::make_unique<learning::Trainer>(c, learning::MultiAgentFactory([sim, def] {
-                                                 return std::make_unique<agents::ConfrontationEnv>(
-                                                     sim, def);
-                                               }),
-                                               seed);
+    const learning::MultiAgentFactory factory(
+        [sim, def] { return std::make_unique<agents::ConfrontationEnv>(sim, def); });
+    if (c.algo == learning::Algorithm::SarsaLambda)  // linear learners over team_features
+      return std::make_unique<learning::Trainer>(
+          c, factory, agents::team_tile_coding(def.team_size, agents::kTeamActions, def.tiles),
+          def.shared_learner, seed);
+    return std::make_unique<learning::Trainer>(c, factory, seed);
   }
 
   std::string table_name(int actor) const override {
@@ -110,13 +127,20 @@ class ConfrontationExperiment : public Experiment {
     }
   }
 
-  nlohmann::json save_state(learning::Trainer&) const override {
+  nlohmann::json save_state(learning::Trainer& trainer) const override {
     nlohmann::json curve = nlohmann::json::array();
     for (const CurvePoint& p : curve_) curve.push_back(to_json(p));
-    return {{"physics_steps", physics_steps_}, {"curve", curve}};
+    nlohmann::json out = {{"physics_steps", physics_steps_}, {"curve", curve}};
+    if (trainer.team_linear()) out["linear_team"] = true;
+    return out;
   }
 
   void restore_state(const nlohmann::json& state) override {
+    // The checkpoint files hold tables or one linear learner's weights, not a team's.
+    if (state.is_object() && state.contains("linear_team"))
+      throw InputError(
+          "/experiment/linear_team: team play with sarsa-lambda cannot resume (its checkpoint "
+          "has no weights); train again");
     try {
       physics_steps_ = state_count(state, "physics_steps");
       const nlohmann::json& curve = state.at("curve");
@@ -131,10 +155,22 @@ class ConfrontationExperiment : public Experiment {
   }
 
   void finish(learning::Trainer& trainer, RunResult& result,
-              const std::filesystem::path&) const override {
+              const std::filesystem::path& run_dir) const override {
     const auto& def = world_.confrontation;
     agents::ConfrontationEnv& team = env(trainer);
     result.physics_steps = physics_steps_;
+    if (trainer.team_linear()) {  // weights_robot<first robot on it>.lweights per learner
+      result.table_bytes = 0;
+      for (int i = 0; i < trainer.num_team_learners(); ++i) {
+        int owner = 0;
+        while (trainer.team_learner_of(owner) != i) ++owner;
+        learning::save_weights(
+            run_dir / ("weights_robot" +
+                       std::to_string(learners_[static_cast<std::size_t>(owner)]) + ".lweights"),
+            trainer.team_learner(i), world_.content_hash);
+        result.table_bytes += trainer.team_learner(i).memory_bytes();
+      }
+    }
     ConfrontationResult r;
     r.opponent = def.opponent_learns
                      ? "learning-" + std::string(learning::to_string(def.opponent_algo))

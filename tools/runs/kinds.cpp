@@ -35,6 +35,19 @@ std::unique_ptr<Experiment> make_gridworld(const worlds::World& w, const Experim
   return make_gridworld_experiment(w);
 }
 
+/// Team play: every baseline (random, scripted, chase) as a line on the home team's curves.
+std::vector<CurveReference> confrontation_references() {
+  std::vector<CurveReference> refs;
+  for (const char* column :
+       {"possession_ratio_home", "steal_ratio_home", "goals_home", "goals_away"})
+    for (const auto& [suffix, label] :
+         {std::pair<const char*, const char*>{"_scripted", "scripted team (evaluation)"},
+          {"_chase", "always go for the ball (evaluation)"},
+          {"_random", "random actions (evaluation)"}})
+      refs.push_back({column, std::string(column) + suffix, label});
+  return refs;
+}
+
 }  // namespace
 
 const std::vector<KindSpec>& experiment_kinds() {
@@ -152,7 +165,8 @@ const std::vector<KindSpec>& experiment_kinds() {
         "final possession_ratio_away", "final steal_ratio_away", "final goals_away", "wall_seconds",
         "decisions_per_second", "final return"},
        1,
-       {},
+       // Issue 24: the baselines' greedy-evaluation figures (same kick-offs) on the team curves.
+       confrontation_references(),
        evaluate_match_run},
       {ExperimentKind::kKeepaway,
        "keepaway",
