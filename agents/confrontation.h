@@ -80,8 +80,9 @@ struct ConfrontationDef {
   ConfrontationRewards rewards;
   /// learning.algo sarsa-lambda: the tile coding of the continuous features (team_features.h).
   TeamTiles tiles;
-  /// learning.algo sarsa-lambda: one learner per team (shared weights) instead of one per robot.
-  bool shared_learner = false;
+  /// learning.algo sarsa-lambda: one learner per team (shared weights; each robot its own traces)
+  /// rather than one per robot.
+  bool shared_learner = true;
   int eval_episodes = 20;  ///< K greedy evaluation episodes after training (and at checkpoints)
   int checkpoints = 5;     ///< evaluation points spread evenly over training
 

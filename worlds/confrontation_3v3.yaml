@@ -1,16 +1,19 @@
-# Three against three (DESIGN.md sections 3 and 5): the home team learns (learning.algo: sarsa or
-# optimized-sarsa, teammates sharing experience with weight beta); the away team is scripted
-# (chasers pushing the ball toward the home goal, the last robot a keeper) or learns too
-# (opponent.kind: learning). 3v3 has all three roles (26^2 x 4 x 3 = 8,112 states). Every key
-# is documented in docs/confrontation.md.
+# Three against three (DESIGN.md sections 3 and 5, issue 24): the home team learns against the
+# scripted away team (chasers pushing the ball toward the home goal, the last robot a keeper),
+# set up as worlds/confrontation_2v2.yaml: dribblers, the contest rule, the guard action and
+# linear SARSA over the tile-coded team features (agents/team_features.h; 22 state variables
+# with two teammates and three opponents). 3v3 has all three roles (attacker, supporter,
+# defender). For the paper's tabular learners (26^2 x 4 x 3 = 8,112 states) set
+# learning.algo to sarsa / optimized-sarsa and drop learning.lambda. Every key is documented
+# in docs/confrontation.md.
 extends: msrs_field.yaml
 name: confrontation_3v3
 ball: {restitution: 0.1}
-robot: {kicker: {enabled: true, impulse: 0.05}}
+robot: {kicker: {enabled: true, impulse: 0.05}, dribbler: {enabled: true}}
 teams:
   home: {robots: [{start: [-0.4, 0.0, 0.0]}]}
   away: {robots: [{start: [0.4, 0.0, 3.14159]}]}
-referee: {possession_gap: 0.03}
+referee: {possession_gap: 0.03, contest_by_dribbler: true}
 experiment:
   kind: confrontation
   team_size: 3
@@ -19,6 +22,7 @@ experiment:
   epoch_time: 0.4                   # every decision epoch, all robots at once
   role_hysteresis: 0.1
   chase: collect                    # action 0 goes for the ball and stops touching it
+  guard: true                       # without the ball, action 3 guards the own goal line
   max_decisions: 150                # 60 s of play per episode
   opponent:
     kind: scripted                  # or learning (head to head)
@@ -27,15 +31,18 @@ experiment:
     # keeper: {speed: 0.4, reaction_delay: 0.3, line_offset: 0.05, gain: 8.0}   # the default
     # (the scripted-opponent keys are refused with kind: learning, so the defaults stay unset)
   actions: {approach_speed: 0.8, shot_speed: 1.2, dribble_speed: 0.35, dribble_distance: 0.25, timeout: 3.0}
-  rewards: {goal: 10.0, conceded: -10.0, steal: 2.0, lost: -2.0, attacker_progress: 1.0,
-            defender_goal_side: 0.05, step: -0.01}
+  # As the 2v2 world (issue 24): holding the ball pays 0.3 per epoch, a steal nothing extra.
+  rewards: {goal: 10.0, conceded: -10.0, steal: 0.0, lost: 0.0, attacker_progress: 1.0,
+            defender_goal_side: 0.05, step: -0.01, possession: 0.3}
+  # learners: shared                # sarsa-lambda: one learner per team (the default), or per-robot
+  # tiles: {tilings: 8, distance: 0.4, angle_deg: 30, table_size: 131072}   # the default
   eval_episodes: 10
   checkpoints: 6
 learning:
-  algo: sarsa
-  alpha: 0.2
+  algo: sarsa-lambda                # linear SARSA over the team features, as the 2v2 world
+  alpha: 0.2                        # shared among the 20 x 8 active tiles
   gamma: 0.95
-  epsilon: {start: 0.2, end: 0.05, decay: linear, episodes: 300}
-  # beta: 1.0                     # optimized-sarsa only: weight of a teammate's experience
+  lambda: 0.7
+  epsilon: {start: 0.2, end: 0.05, decay: linear, episodes: 800}
   initial_q: 0.0
-training: {episodes: 300}
+training: {episodes: 800}

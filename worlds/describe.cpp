@@ -92,10 +92,10 @@ std::string describe(const World& w) {
     << (l.alpha.decay == learning::ScheduleDecay::Visits ? std::string("1/n")
                                                          : fixed(l.alpha.start, 3))
     << ", gamma " << l.gamma << ", epsilon " << l.epsilon.start;
-  if (l.algo == learning::Algorithm::SarsaLambda) o << ", lambda " << l.lambda;
   if (l.epsilon.decay != learning::ScheduleDecay::Constant)
     o << " -> " << l.epsilon.end << " (" << learning::to_string(l.epsilon.decay) << " over "
       << l.epsilon.episodes << " episodes)";
+  if (l.algo == learning::Algorithm::SarsaLambda) o << ", lambda " << l.lambda;
   o << "\n";
   o << "training   " << w.training.episodes << " episodes\n";
   return o.str();

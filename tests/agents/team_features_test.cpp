@@ -3,12 +3,16 @@
 // seed repeats every figure, another seed differs; shared and per-robot learners differ.
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <cmath>
+#include <cstdio>
+#include <iterator>
 #include <numbers>
 #include <vector>
 
 #include "agents/confrontation.h"
 #include "agents/team_features.h"
+#include "learning/linear_sarsa.h"
 #include "learning/trainer.h"
 #include "sim/match_state.h"
 
@@ -149,6 +153,46 @@ TEST(TeamFeatures, LinearTeamTrainingRepeatsBySeed) {
   EXPECT_EQ(a, run(5, false));
   EXPECT_NE(a, run(6, false));
   EXPECT_NE(a, run(5, true));
+}
+
+// The shipped 2v2 world's learner and rewards (worlds/confrontation_2v2.yaml), trained for 120
+// episodes instead of 800: its greedy team beats the random-action team on the same 10
+// evaluation kick-offs (summed goal difference; a random team loses by about 2.5 per episode).
+TEST(TeamFeatures, AShortLinearTrainingBeatsTheRandomTeam) {
+  ConfrontationDef d;
+  d.guard = true;
+  d.rewards.steal = 0.0;
+  d.rewards.lost = 0.0;
+  d.rewards.possession = 0.3;
+  learning::LearnerConfig c;
+  c.algo = learning::Algorithm::SarsaLambda;
+  c.alpha = learning::AlphaSchedule::constant(0.2);
+  c.gamma = 0.95;
+  c.lambda = 0.7;
+  c.epsilon = learning::EpsilonSchedule::decaying(0.2, 0.05, 120, learning::Decay::Linear);
+  const sim::WorldDef w = dribbler_world();
+  learning::Trainer t(
+      c, learning::MultiAgentFactory([w, d] { return std::make_unique<ConfrontationEnv>(w, d); }),
+      team_tile_coding(d.team_size, kTeamActions, d.tiles), true, 7);
+  t.train(120);
+  ConfrontationEnv env(w, d);
+  std::vector<double> x(static_cast<std::size_t>(env.num_variables())), q;
+  const TeamChooser greedy = [&](std::size_t k, learning::Rng& rng) {
+    env.features(static_cast<int>(k), x);
+    t.team_learner(t.team_learner_of(static_cast<int>(k))).values(x.data(), q);
+    return learning::argmax_random_tie(q.data(), env.num_actions(), rng);
+  };
+  int learned = 0, random = 0;
+  for (int e = 0; e < 10; ++e) {
+    learning::Rng a(1000 + e), b(1000 + e);  // the same kick-off for both teams
+    const TeamEvaluation g = evaluate_team(env, TeamPolicy::kGreedy, greedy, a);
+    const TeamEvaluation r = evaluate_team(env, TeamPolicy::kRandom, greedy, b);
+    learned += g.goals_home - g.goals_away;
+    random += r.goals_home - r.goals_away;
+  }
+  std::printf("10 kick-offs after 120 episodes: goal difference learned %+d, random %+d\n", learned,
+              random);
+  EXPECT_GT(learned, random);
 }
 
 TEST(TeamFeatures, SharedLearnerIsOnePerTeam) {

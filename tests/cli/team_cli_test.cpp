@@ -12,7 +12,7 @@
 namespace pitch::testing {
 namespace {
 
-const std::string kTeam = std::string(PITCH_SOURCE_DIR) + "/worlds/confrontation_2v2.yaml";
+const std::string kTeam = std::string(PITCH_SOURCE_DIR) + "/worlds/confrontation_2v2_tabular.yaml";
 
 /// Runs `pitch ARGS` under timeout(1) sending SIGINT after `seconds`; its exit code.
 int run_interrupted(const std::string& args, double seconds) {

@@ -286,7 +286,7 @@ TEST(ReportCliProfiles, ThresholdShareCountsTheRunsPastIt) {
   TempDir tmp("report_profiles");
   const auto j =
       sweep_and_report(tmp, "name: p\nworld: " PITCH_SOURCE_DIR
-                            "/worlds/confrontation_2v2.yaml\n"
+                            "/worlds/confrontation_2v2_tabular.yaml\n"
                             "set: {training.episodes: 3, experiment.eval_episodes: 3}\n"
                             "vary:\n  algo:\n    key: learning.algo\n    values: [sarsa, "
                             "optimized-sarsa]\n"

@@ -66,7 +66,7 @@ TEST(KeyEffect, ASampleOfKeysChangesATinyRunOfEveryKind) {
        {"training.episodes=4", "experiment.eval_episodes=2"},
        {"experiment.rewards.step=-0.5", "experiment.placement.x=[0.4, 1.0]", "seed=3"}},
       {"confrontation",
-       "confrontation_2v2.yaml",
+       "confrontation_2v2_tabular.yaml",
        {"training.episodes=2", "experiment.eval_episodes=1", "experiment.max_decisions=40"},
        {"experiment.rewards.step=-0.5", "experiment.opponent.skill=0.9", "ball.position=[0.2, 0.1]",
         "experiment.chase=push", "experiment.rewards.possession=0.5", "experiment.guard=true"}},

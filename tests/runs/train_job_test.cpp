@@ -41,7 +41,7 @@ std::vector<Kind> kinds() {
       {"ball_finding", "ball_finding_402.yaml", 6, {}, {"greedy_steps", "converged_episode"}},
       {"shoot", "shoot_vs_keeper.yaml", 12, {"experiment.eval_episodes=4"}, {"goal_rate_greedy"}},
       {"confrontation",
-       "confrontation_2v2.yaml",
+       "confrontation_2v2_tabular.yaml",  // the tabular team learners (checkpoints, tables)
        6,
        {"experiment.eval_episodes=2"},
        {"possession_ratio_home", "curve"}},
@@ -269,13 +269,14 @@ TEST(KeyUse, KeysWithoutEffectAreRefusedWithTheirPlace) {
   EXPECT_EQ(refusal("ball_finding_402.yaml",
                     {"learning.algo=optimized-sarsa", "learning.entities=3", "learning.beta=0.5"}),
             "");
-  EXPECT_EQ(refusal("confrontation_2v2.yaml",
+  EXPECT_EQ(refusal("confrontation_2v2_tabular.yaml",
                     {"experiment.opponent.kind=learning",
                      "experiment.opponent.algo=optimized-sarsa", "learning.beta=0.5"}),
             "");
-  for (const char* w : {"ball_finding_402.yaml", "ball_finding_1602.yaml", "shoot_vs_keeper.yaml",
-                        "confrontation_2v2.yaml", "confrontation_3v3.yaml", "gridworld/cliff.yaml",
-                        "gridworld/windy.yaml", "msrs_field.yaml"})
+  for (const char* w :
+       {"ball_finding_402.yaml", "ball_finding_1602.yaml", "shoot_vs_keeper.yaml",
+        "confrontation_2v2.yaml", "confrontation_2v2_tabular.yaml", "confrontation_3v3.yaml",
+        "gridworld/cliff.yaml", "gridworld/windy.yaml", "msrs_field.yaml"})
     EXPECT_EQ(refusal(w, {}), "") << w;
 }
 

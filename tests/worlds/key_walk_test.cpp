@@ -207,7 +207,7 @@ const std::map<std::string, Row>& rows() {
       {"experiment.start_placement", values({"corners", "random"})},
       {"experiment.actuator_noise", values({"0.05", "0.1"})},
       {"experiment.kick_noise", values({"0.1", "0.05"})},
-      {"experiment.learners", values({"shared", "per-keeper"})},
+      {"experiment.learners", values({"per-robot", "shared", "per-keeper"})},
       // The study's trace rule only matters where traces outlive a decision (lambda > 0).
       {"experiment.clear_unchosen_traces", values({"false", "true"}, {"learning.lambda=0.5"})},
       {"experiment.tiles.tilings", values({"16"})},
@@ -301,9 +301,11 @@ const std::vector<Base>& bases() {
       {"windy+sarsa-lambda", "worlds/gridworld/windy.yaml", {"learning.algo=sarsa-lambda"}},
       {"ball_finding+sarsa-lambda", "worlds/ball_finding_402.yaml", {"learning.algo=sarsa-lambda"}},
       {"shoot", "worlds/shoot_vs_keeper.yaml", {}},
-      {"confrontation", "worlds/confrontation_2v2.yaml", {}},
+      {"confrontation", "worlds/confrontation_2v2_tabular.yaml", {}},
+      // the shipped 2v2 world: linear sarsa-lambda over team features (issue 24)
+      {"confrontation+sarsa-lambda", "worlds/confrontation_2v2.yaml", {}},
       {"confrontation+learning",
-       "worlds/confrontation_2v2.yaml",
+       "worlds/confrontation_2v2_tabular.yaml",
        {"experiment.opponent.kind=learning", "experiment.opponent.algo=optimized-sarsa"}},
       {"keepaway", "worlds/keepaway_3v2.yaml", {}},
   };

@@ -97,12 +97,13 @@ TEST(TypedLearning, EveryScheduleDecayLoadsAsItsEnum) {
 
 TEST(TypedLearning, OpponentAlgorithmLoadsAsItsEnum) {
   const World w =
-      load_world(kSource + "/worlds/confrontation_2v2.yaml",
+      load_world(kSource + "/worlds/confrontation_2v2_tabular.yaml",
                  {"experiment.opponent.kind=learning", "experiment.opponent.algo=q-learning"});
   EXPECT_TRUE(w.confrontation.opponent_learns);
   EXPECT_EQ(w.confrontation.opponent_algo, Algorithm::QLearning);
-  EXPECT_EQ(load_world(kSource + "/worlds/confrontation_2v2.yaml").confrontation.opponent_algo,
-            Algorithm::Sarsa);
+  EXPECT_EQ(
+      load_world(kSource + "/worlds/confrontation_2v2_tabular.yaml").confrontation.opponent_algo,
+      Algorithm::Sarsa);
 }
 
 TEST(TypedLearning, BadSpellingsAreLocatedErrors) {

@@ -10,9 +10,12 @@
 namespace {
 
 // state.range(0) = 1: every robot has a dribbler, the contest-by-dribbler rule and the
-// with-ball actions on it (issue 24); 0: the world as before.
+// with-ball actions on it (issue 24); 2: the same with the shipped learner, linear SARSA over
+// tile-coded team features (one shared learner per team, agents/team_features.h) instead of
+// optimized SARSA's tables; 0: the world as before.
 void BM_ConfrontationDecision2v2(benchmark::State& state) {
   const bool dribbler = state.range(0) != 0;
+  const bool linear = state.range(0) == 2;
   pitch::sim::WorldDef w;
   w.ball.restitution = 0.1;
   w.referee.possession_gap = 0.03;
@@ -30,11 +33,20 @@ void BM_ConfrontationDecision2v2(benchmark::State& state) {
   config.alpha = pitch::learning::AlphaSchedule::constant(0.2);
   config.gamma = 0.95;
   config.epsilon = pitch::learning::EpsilonSchedule::constant(0.1);
-  pitch::learning::Trainer trainer(config, pitch::learning::MultiAgentFactory([w, def] {
-                                     return std::make_unique<pitch::agents::ConfrontationEnv>(w,
-                                                                                              def);
-                                   }),
-                                   1);
+  if (linear) {
+    config.algo = pitch::learning::Algorithm::SarsaLambda;
+    config.opponent_algo = pitch::learning::Algorithm::SarsaLambda;
+    def.guard = true;
+  }
+  const pitch::learning::MultiAgentFactory factory(
+      [w, def] { return std::make_unique<pitch::agents::ConfrontationEnv>(w, def); });
+  const auto trainer_ptr = linear ? std::make_unique<pitch::learning::Trainer>(
+                                        config, factory,
+                                        pitch::agents::team_tile_coding(
+                                            def.team_size, pitch::agents::kTeamActions, def.tiles),
+                                        true, 1)
+                                  : std::make_unique<pitch::learning::Trainer>(config, factory, 1);
+  pitch::learning::Trainer& trainer = *trainer_ptr;
   const auto& env = static_cast<pitch::agents::ConfrontationEnv&>(trainer.multi_environment());
   std::int64_t epochs = 0;
   std::uint64_t steps = 0;
@@ -50,4 +62,4 @@ void BM_ConfrontationDecision2v2(benchmark::State& state) {
 
 }  // namespace
 
-BENCHMARK(BM_ConfrontationDecision2v2)->Arg(0)->Arg(1);
+BENCHMARK(BM_ConfrontationDecision2v2)->Arg(0)->Arg(1)->Arg(2);

@@ -5,7 +5,7 @@
 # possession ratio at 80% power (docs/confrontation.md; about 8 CPU-minutes per algorithm).
 # Run by `pitch reproduce`.
 name: confrontation_2v2
-world: ../confrontation_2v2.yaml
+world: ../confrontation_2v2_tabular.yaml
 vary:
   algo:
     key: learning.algo
