@@ -70,6 +70,21 @@ bool starts_with(const std::string& s, const std::string& prefix) {
   return s.rfind(prefix, 0) == 0;
 }
 
+// Issue 24: only team play spins a dribbler; elsewhere its keys are refused at their place.
+TEST(HostileInput, DribblerKeysOutsideTeamPlayAreRefusedAtTheKey) {
+  const std::string ball_finding =
+      "experiment: {kind: ball_finding}\nteams: {home: {robots: [{start: [-0.5, 0]}]}}\n";
+  EXPECT_EQ(text_error(ball_finding + "robot: {dribbler: {enabled: true}}\n"),
+            "w.yaml:3:9: robot.dribbler: not used by kind 'ball_finding' (only kind "
+            "'confrontation' spins a dribbler)");
+  EXPECT_EQ(text_error("experiment: {kind: ball_finding}\nteams: {home: {robots: [{start: [-0.5, "
+                       "0], dribbler: {enabled: true}}]}}\n"),
+            "w.yaml:2:44: teams.home.robots.0.dribbler: not used by kind 'ball_finding' (only "
+            "kind 'confrontation' spins a dribbler)");
+  EXPECT_NO_THROW(load_world_text(
+      "experiment: {kind: confrontation}\nrobot: {dribbler: {enabled: true}}\n", "w.yaml"));
+}
+
 /// Runs `f` and returns how long it took, in seconds.
 template <class F>
 double seconds(F&& f) {

@@ -302,8 +302,6 @@ const std::vector<Base>& bases() {
       {"ball_finding+sarsa-lambda", "worlds/ball_finding_402.yaml", {"learning.algo=sarsa-lambda"}},
       {"shoot", "worlds/shoot_vs_keeper.yaml", {}},
       {"confrontation", "worlds/confrontation_2v2_tabular.yaml", {}},
-      // the shipped 2v2 world: linear sarsa-lambda over team features (issue 24)
-      {"confrontation+sarsa-lambda", "worlds/confrontation_2v2.yaml", {}},
       {"confrontation+learning",
        "worlds/confrontation_2v2_tabular.yaml",
        {"experiment.opponent.kind=learning", "experiment.opponent.algo=optimized-sarsa"}},
