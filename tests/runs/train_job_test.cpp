@@ -259,7 +259,7 @@ TEST(KeyUse, KeysWithoutEffectAreRefusedWithTheirPlace) {
   EXPECT_NE(refusal("confrontation_2v2.yaml", {"experiment.opponent.algo=sarsa"})
                 .find("not used by a scripted opponent"),
             std::string::npos);
-  EXPECT_NE(refusal("confrontation_2v2.yaml",
+  EXPECT_NE(refusal("confrontation_2v2_tabular.yaml",
                     {"experiment.opponent.kind=learning", "experiment.opponent.skill=0.7"})
                 .find("experiment.opponent.skill: not used by a learning opponent"),
             std::string::npos);
