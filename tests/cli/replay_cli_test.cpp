@@ -79,7 +79,8 @@ std::vector<std::vector<double>> csv_rows(const fs::path& file, std::vector<std:
 TEST(ReplayCli, TeamReplayCarriesEveryRecordedRowAndIsTheSameBytesForTheSameRun) {
   TempDir dir("replay_team");
   const fs::path run = dir.path() / "team";
-  ASSERT_EQ(run_pitch("train " + kWorlds + "confrontation_2v2.yaml --episodes 6 --seed 3 " +
+  // Seed 4: its recorded episodes 1 and 6 of the shipped world have goals and steals to check.
+  ASSERT_EQ(run_pitch("train " + kWorlds + "confrontation_2v2.yaml --episodes 6 --seed 4 " +
                       "--record-episodes 1,last --quiet --out " + run.string())
                 .exit_code,
             0);
