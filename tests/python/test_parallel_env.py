@@ -67,7 +67,9 @@ def test_team_play_against_the_scripted_team():
 def test_head_to_head_3v3():
     env = pitch.parallel_env(world("confrontation_3v3.yaml"), experiment__max_decisions=12,
                              observation="index",
-                             experiment__opponent__kind="learning")
+                             experiment__opponent__kind="learning",
+                             # the shipped 3v3 learner is sarsa-lambda: both teams must use it
+                             experiment__opponent__algo="sarsa-lambda")
     check_parallel_env(env, ["home_0", "home_1", "home_2", "away_0", "away_1", "away_2"])
 
 
