@@ -379,8 +379,8 @@ void check_experiment(const World& w, const Value& tree) {
   if (w.kind != ExperimentKind::kKeepaway) {
     const bool opponent = w.kind == ExperimentKind::kConfrontation &&
                           w.confrontation.opponent_learns &&
-                          (w.confrontation.opponent_algo == learning::Algorithm::SarsaLambda) !=
-                              (w.learning.algo == learning::Algorithm::SarsaLambda);
+                          w.confrontation.opponent_algo == learning::Algorithm::SarsaLambda &&
+                          w.learning.algo != learning::Algorithm::SarsaLambda;
     if ((w.learning.algo == learning::Algorithm::SarsaLambda && !unit_tiles(w) &&
          !team_features(w)) ||
         opponent) {
@@ -391,7 +391,7 @@ void check_experiment(const World& w, const Value& tree) {
                            {tree.mark, "learning.algo"});
       throw ConfigError(b.mark, b.path,
                         opponent ? "head to head, sarsa-lambda (linear learners over team "
-                                   "features) needs learning.algo sarsa-lambda on both teams"
+                                   "features) needs learning.algo sarsa-lambda too"
                                  : "sarsa-lambda learns over tile-coded state variables: kinds "
                                    "'keepaway' and 'confrontation' (real variables) and kinds "
                                    "'gridworld' and 'ball_finding' (the state index over unit "

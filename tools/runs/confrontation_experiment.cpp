@@ -70,6 +70,14 @@ class ConfrontationExperiment : public Experiment {
                                      static_cast<std::uint64_t>(world.training.episodes),
                                      !options.record_strict)) {
     if (options.placements > 0) world_.confrontation.eval_episodes = options.placements;
+    // The linear team actors train both teams of a head-to-head match (a Python front end may
+    // play the away team itself, so the world loads).
+    if (world.learning.algo == learning::Algorithm::SarsaLambda &&
+        world.confrontation.opponent_learns &&
+        world.confrontation.opponent_algo != learning::Algorithm::SarsaLambda)
+      throw InputError(world.path +
+                       ": experiment.opponent.algo: head to head with learning.algo sarsa-lambda "
+                       "needs experiment.opponent.algo: sarsa-lambda");
     try {
       agents::validate(world_.confrontation);
       agents::ConfrontationEnv probe(world_.sim, world_.confrontation);
