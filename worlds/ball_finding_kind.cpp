@@ -99,6 +99,9 @@ void check_ball_finding_kind(const World& w, const Value& tree) {
 }
 
 std::string ball_finding_unused_key(const World& w, std::string_view path) {
+  if (path == "robot.dribbler")
+    return not_used_by_kind(
+        w, "only kind 'confrontation' and keepaway's experiment.pass 'dribbler' spin a dribbler");
   if (path == "ball.position")
     return not_used_by_kind(
         w, "the ball starts at experiment.ball.position, and a goal does not reset it");

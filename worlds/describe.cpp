@@ -50,10 +50,10 @@ void describe_learning(const World& w, std::ostream& o) {
     << (l.alpha.decay == learning::ScheduleDecay::Visits ? std::string("1/n")
                                                          : fixed_digits(l.alpha.start, 3))
     << ", gamma " << l.gamma << ", epsilon " << l.epsilon.start;
-  if (l.algo == learning::Algorithm::SarsaLambda) o << ", lambda " << l.lambda;
   if (l.epsilon.decay != learning::ScheduleDecay::Constant)
     o << " -> " << l.epsilon.end << " (" << learning::to_string(l.epsilon.decay) << " over "
       << l.epsilon.episodes << " episodes)";
+  if (l.algo == learning::Algorithm::SarsaLambda) o << ", lambda " << l.lambda;
   o << "\n";
 }
 

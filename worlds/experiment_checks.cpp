@@ -110,22 +110,28 @@ void check_unit_tiles(const World& w, const Value& tree) {
   }
 }
 
-/// A kind whose learners are tabular learns sarsa-lambda only over unit tiles (KindEntry).
+/// A kind whose learners are tabular learns sarsa-lambda only over unit tiles, or over its own
+/// continuous features where it has them (KindEntry::linear_features: team play).
 void check_sarsa_lambda(const World& w, const Value& tree) {
   if (!kind_entry(w).tables) return;
+  const bool lambda = w.learning.algo == learning::Algorithm::SarsaLambda;
   const bool opponent = w.confrontation.opponent_learns &&
-                        w.confrontation.opponent_algo == learning::Algorithm::SarsaLambda;
-  if ((w.learning.algo == learning::Algorithm::SarsaLambda && !unit_tiles(w)) || opponent) {
+                        w.confrontation.opponent_algo == learning::Algorithm::SarsaLambda &&
+                        !lambda;
+  if ((lambda && !unit_tiles(w) && !kind_entry(w).linear_features) || opponent) {
     const Blame b =
         opponent
             ? blame(tree, {{"experiment.opponent.algo", {"experiment", "opponent", "algo"}}},
                     {tree.mark, "experiment.opponent.algo"})
             : blame(tree, {{"learning.algo", {"learning", "algo"}}}, {tree.mark, "learning.algo"});
     throw ConfigError(b.mark, b.path,
-                      "sarsa-lambda learns over tile-coded state variables: kind "
-                      "'keepaway' (real variables) and kinds 'gridworld' and 'ball_finding' "
-                      "(the state index over unit tiles) have them; kind '" +
-                          std::string(kind_name(w.kind)) + "' learns tables");
+                      opponent ? "head to head, sarsa-lambda (linear learners over team "
+                                 "features) needs learning.algo sarsa-lambda too"
+                               : "sarsa-lambda learns over tile-coded state variables: kinds "
+                                 "'keepaway' and 'confrontation' (real variables) and kinds "
+                                 "'gridworld' and 'ball_finding' (the state index over unit "
+                                 "tiles) have them; kind '" +
+                                     std::string(kind_name(w.kind)) + "' learns tables");
   }
 }
 

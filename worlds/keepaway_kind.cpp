@@ -11,14 +11,6 @@
 #include "worlds/section_readers.h"
 
 namespace pitch::worlds {
-namespace {
-
-/// "learning.algo 'sarsa-lambda'".
-std::string algo_text(const World& w) {
-  return "learning.algo '" + std::string(learning::to_string(w.learning.algo)) + "'";
-}
-
-}  // namespace
 
 void read_keepaway_kind(MapReader& experiment, World& w) {
   read_keepaway(experiment, w.sim, w.keepaway);
@@ -106,6 +98,9 @@ void check_keepaway_kind(const World& w, const Value& tree) {
 
 /// The learner is sarsa-lambda here (check_keepaway_kind refuses any other at load).
 std::string keepaway_unused_key(const World& w, std::string_view path) {
+  if (path == "robot.dribbler" && w.keepaway.pass != agents::KeepawayPassStyle::kDribbler)
+    return "not used by experiment.pass 'walk-round' (only the dribbler pass spins the keepers' "
+           "dribblers)";
   if (path == "ball.position")
     return not_used_by_kind(w, "every episode puts the ball at the front of keeper 0");
   if (path == "referee.reset_on_goal")

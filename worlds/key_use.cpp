@@ -22,10 +22,6 @@ bool shares(learning::Algorithm algo) {
   return algo == learning::Algorithm::OptimizedSarsa;
 }
 
-/// "learning.algo 'sarsa'".
-std::string algo_text(const World& w) {
-  return "learning.algo '" + std::string(learning::to_string(w.learning.algo)) + "'";
-}
 
 /// "only optimized-sarsa " (the algorithm that shares experience).
 std::string only_sharing() {
@@ -89,6 +85,10 @@ const std::vector<Rule>& rules() {
                     ? "not used by a world without an experiment (nothing is evaluated)"
                     : "";
        }},
+      // Issue 24: the linear team learners' keys (confrontation_unused_key; keepaway always
+      // uses its own).
+      {"experiment.tiles", nullptr},
+      {"experiment.learners", nullptr},
       {"experiment.opponent.keeper",
        [](const World& w) -> std::string {
          return w.confrontation.opponent_learns ? "not used by a learning opponent" : "";
@@ -119,6 +119,32 @@ const Value* find_path(const Value& root, const std::string& path, Mark& key_mar
 constexpr const char* kPhysicsSections[] = {"physics", "field",   "ball", "robot",
                                             "teams",   "referee", "noise"};
 
+/// Issue 24: only team play and keepaway's dribbler pass spin a dribbler; where the kind says
+/// it would do nothing (KindEntry::unused_key of "robot.dribbler"), a robot's `dribbler`
+/// (robot.dribbler, teams.<team>.robots.<i>.dribbler) is refused at its place.
+void refuse_unused_dribbler(const Value& tree, const World& world) {
+  const KindEntry& kind = kind_entry(world);
+  // The kind's objection (a gridworld refuses the whole robot section as it is).
+  const std::string why = kind.unused_key ? kind.unused_key(world, "robot.dribbler") : "";
+  if (why.empty()) return;
+  Mark mark;
+  if (find_path(tree, "robot.dribbler", mark)) throw ConfigError(mark, "robot.dribbler", why);
+  for (const char* team : {"home", "away"}) {
+    const std::string robots = std::string("teams.") + team + ".robots";
+    const Value* list = find_path(tree, robots, mark);
+    if (!list || list->kind != Value::Kind::kSeq) continue;
+    for (std::size_t i = 0; i < list->seq.size(); ++i) {
+      const Value& robot = list->seq[i];
+      const int k = robot.kind == Value::Kind::kMap ? robot.index_of("dribbler") : -1;
+      if (k < 0) continue;
+      const Mark at = robot.key_marks.size() > static_cast<std::size_t>(k)
+                          ? robot.key_marks[static_cast<std::size_t>(k)]
+                          : robot.mark;
+      throw ConfigError(at, robots + "." + std::to_string(i) + ".dribbler", why);
+    }
+  }
+}
+
 }  // namespace
 
 void refuse_unused_keys(const Value& tree, const World& world) {
@@ -128,6 +154,7 @@ void refuse_unused_keys(const Value& tree, const World& world) {
     for (const char* section : kPhysicsSections)
       if (find_path(tree, section, mark))
         throw ConfigError(mark, section, not_used_by_kind(world, "a gridworld has no physics"));
+  refuse_unused_dribbler(tree, world);
   for (const Rule& rule : rules()) {
     if (!find_path(tree, rule.path, mark)) continue;
     std::string why = kind.unused_key ? kind.unused_key(world, rule.path) : "";

@@ -37,7 +37,8 @@ const std::vector<KindEntry>& kind_entries() {
        .read = read_confrontation_kind,
        .table_shape = confrontation_table_shape,
        .check = check_confrontation_kind,
-       .unused_key = confrontation_unused_key},
+       .unused_key = confrontation_unused_key,
+       .linear_features = true},
       {.name = "keepaway",
        .read = read_keepaway_kind,
        .check = check_keepaway_kind,
@@ -75,6 +76,10 @@ void read_experiment(MapReader& experiment, World& w) {
 
 std::string not_used_by_kind(const World& w, const std::string& why) {
   return std::string("not used by kind '") + kind_name(w.kind) + "' (" + why + ")";
+}
+
+std::string algo_text(const World& w) {
+  return "learning.algo '" + std::string(learning::to_string(w.learning.algo)) + "'";
 }
 
 std::string fixed_digits(double x, int digits) {

@@ -40,6 +40,9 @@ struct KindEntry {
   bool physics = true;      ///< the world has a physics part (sim::WorldDef, its sections)
   bool tables = true;       ///< its learners are tabular (keepaway: tile-coded weights)
   bool unit_tiles = false;  ///< sarsa-lambda may learn it over the unit tiles of its state index
+  /// sarsa-lambda may learn it over the kind's own continuous features (team play:
+  /// agents/team_features.h)
+  bool linear_features = false;
 };
 
 /// Every kind, in the order of the enum of World::kind (kind none first).
@@ -50,6 +53,9 @@ const KindEntry& kind_entry(const World& w);
 
 /// "not used by kind 'keepaway' (why)": a key a kind refuses (KindEntry::unused_key).
 std::string not_used_by_kind(const World& w, const std::string& why);
+
+/// "learning.algo 'sarsa'": the learner a key is not used by.
+std::string algo_text(const World& w);
 
 /// `x` with `digits` decimals ("%.*f"), for the summaries of KindEntry::describe.
 std::string fixed_digits(double x, int digits = 3);

@@ -34,6 +34,9 @@ void check_shoot_kind(const World& w, const Value& tree) {
 }
 
 std::string shoot_unused_key(const World& w, std::string_view path) {
+  if (path == "robot.dribbler")
+    return not_used_by_kind(
+        w, "only kind 'confrontation' and keepaway's experiment.pass 'dribbler' spin a dribbler");
   if (path == "ball.position")
     return not_used_by_kind(w,
                             "every episode places the ball within experiment.placement, and a "

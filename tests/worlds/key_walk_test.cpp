@@ -207,7 +207,7 @@ const std::map<std::string, Row>& rows() {
       {"experiment.start_placement", values({"corners", "random"})},
       {"experiment.actuator_noise", values({"0.05", "0.1"})},
       {"experiment.kick_noise", values({"0.1", "0.05"})},
-      {"experiment.learners", values({"shared", "per-keeper"})},
+      {"experiment.learners", values({"per-robot", "shared", "per-keeper"})},
       {"experiment.pass", values({"dribbler", "walk-round"})},
       {"experiment.pass_arrival_speed", values({"0.5"}, {"experiment.pass=dribbler"})},
       // The study's trace rule only matters where traces outlive a decision (lambda > 0).
@@ -304,9 +304,9 @@ const std::vector<Base>& bases() {
       {"windy+sarsa-lambda", "worlds/gridworld/windy.yaml", {"learning.algo=sarsa-lambda"}},
       {"ball_finding+sarsa-lambda", "worlds/ball_finding_402.yaml", {"learning.algo=sarsa-lambda"}},
       {"shoot", "worlds/shoot_vs_keeper.yaml", {}},
-      {"confrontation", "worlds/confrontation_2v2.yaml", {}},
+      {"confrontation", "worlds/confrontation_2v2_tabular.yaml", {}},
       {"confrontation+learning",
-       "worlds/confrontation_2v2.yaml",
+       "worlds/confrontation_2v2_tabular.yaml",
        {"experiment.opponent.kind=learning", "experiment.opponent.algo=optimized-sarsa"}},
       {"keepaway", "worlds/keepaway_3v2.yaml", {}},
   };

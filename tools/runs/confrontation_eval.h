@@ -21,6 +21,11 @@ TeamFigures evaluate_team_figures(agents::ConfrontationEnv& env, agents::TeamPol
                                   const std::vector<const learning::AnyQTable*>& tables,
                                   int episodes, std::uint64_t seed);
 
+/// evaluate_team_figures with the greedy home team (and away learners) chosen by `greedy`.
+TeamFigures evaluate_team_figures(agents::ConfrontationEnv& env, agents::TeamPolicy policy,
+                                  const agents::TeamChooser& greedy, int episodes,
+                                  std::uint64_t seed);
+
 /// Evaluates a shoot run over `episodes` placements (0: the world's eval_episodes) from `seed`:
 /// the greedy, random and scripted shooters' goal rates; returns the figures for eval.json and
 /// appends a one-line report.

@@ -39,6 +39,19 @@ std::unique_ptr<Experiment> make_gridworld(const worlds::World& w, const Experim
   return make_gridworld_experiment(w);
 }
 
+/// Team play: every baseline (random, scripted, chase) as a line on the home team's curves.
+std::vector<CurveReference> confrontation_references() {
+  std::vector<CurveReference> refs;
+  for (const char* column :
+       {"possession_ratio_home", "steal_ratio_home", "goals_home", "goals_away"})
+    for (const auto& [suffix, label] :
+         {std::pair<const char*, const char*>{"_scripted", "scripted team (evaluation)"},
+          {"_chase", "always go for the ball (evaluation)"},
+          {"_random", "random actions (evaluation)"}})
+      refs.push_back({column, std::string(column) + suffix, label});
+  return refs;
+}
+
 /// The table; experiment_kinds() adds the names (worlds::kind_name: one spelling per kind).
 std::vector<KindSpec> kind_table() {
   return {
@@ -160,7 +173,8 @@ std::vector<KindSpec> kind_table() {
         "final with_ball_share", "final possession_ratio_away", "final steal_ratio_away",
         "final goals_away", "wall_seconds", "decisions_per_second", "final return"},
        1,
-       {},
+       // Issue 24: the baselines' greedy-evaluation figures (same kick-offs) on the team curves.
+       confrontation_references(),
        evaluate_team_run,
        kind_result_type<ConfrontationResult>(),
        true},
