@@ -44,6 +44,7 @@ WORLDS = {
 PARALLEL_WORLDS = {
     "Confrontation2v2": "worlds/confrontation_2v2.yaml",
     "Confrontation3v3": "worlds/confrontation_3v3.yaml",
+    "Confrontation2v2Tabular": "worlds/confrontation_2v2_tabular.yaml",
 }
 
 #: The shipped keepaway worlds by name (pitch.make("Keepaway3v2"): pitch.KeepawayEnv;
@@ -51,6 +52,7 @@ PARALLEL_WORLDS = {
 KEEPAWAY_WORLDS = {
     "Keepaway3v2": "worlds/keepaway_3v2.yaml",
     "Keepaway3v2Fast": "worlds/keepaway_3v2_fast.yaml",
+    "Keepaway3v2Dribbler": "worlds/keepaway_3v2_dribbler.yaml",
     "Keepaway4v3": "worlds/keepaway_4v3.yaml",
     "Keepaway5v4": "worlds/keepaway_5v4.yaml",
 }
