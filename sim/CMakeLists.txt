@@ -1,6 +1,7 @@
 # pitch::sim — the physics: field, robots, ball, referee, snapshots. The only module that sees Box2D.
 add_library(pitch_sim
   ball.cpp
+  box2d_timer.cpp
   field.cpp
   match.cpp
   match_state.cpp

@@ -94,6 +94,7 @@ void ContactMaterials::BeginContact(b2Contact* contact) {
 }
 
 Physics::Physics(const WorldDef& def) : world(b2Vec2(0.0f, 0.0f)), materials(def.field, def.ball) {
+  quiet_box2d_timers();  // box2d_timer.cpp linked in: no clock reads in the step
   // Sleeping would freeze a resting ball that a robot later pushes via our own forces only
   // after a wake-up; keeping every body awake is simpler and equally deterministic.
   world.SetAllowSleeping(false);

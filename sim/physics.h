@@ -37,6 +37,10 @@ class ContactMaterials : public b2ContactListener {
 };
 
 /// The Box2D side of a match. Bodies are owned by the world.
+/// Links box2d_timer.cpp's b2Timer (no clock reads) into every user of pitch::sim; does
+/// nothing at run time.
+void quiet_box2d_timers();
+
 struct Physics {
   explicit Physics(const WorldDef& def);
   Physics(const Physics&) = delete;

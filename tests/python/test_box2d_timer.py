@@ -1,4 +1,4 @@
-"""Box2D's profiling timers inside the module read no clock (tools/python/box2d_timer.cpp):
+"""Box2D's profiling timers inside the module read no clock (sim/box2d_timer.cpp):
 libbox2d's own calls bind to the extension's b2Timer, so b2TimeOfImpact's running total of its
 timings stays 0 while it is called; and the physics is unchanged: pitch.train's metrics.csv is
 byte-identical to the `pitch` command line's, whose Box2D keeps its timers

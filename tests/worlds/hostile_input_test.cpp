@@ -76,13 +76,24 @@ TEST(HostileInput, DribblerKeysOutsideTeamPlayAreRefusedAtTheKey) {
       "experiment: {kind: ball_finding}\nteams: {home: {robots: [{start: [-0.5, 0]}]}}\n";
   EXPECT_EQ(text_error(ball_finding + "robot: {dribbler: {enabled: true}}\n"),
             "w.yaml:3:9: robot.dribbler: not used by kind 'ball_finding' (only kind "
-            "'confrontation' spins a dribbler)");
+            "'confrontation' and keepaway's experiment.pass 'dribbler' spin a dribbler)");
   EXPECT_EQ(text_error("experiment: {kind: ball_finding}\nteams: {home: {robots: [{start: [-0.5, "
                        "0], dribbler: {enabled: true}}]}}\n"),
             "w.yaml:2:44: teams.home.robots.0.dribbler: not used by kind 'ball_finding' (only "
-            "kind 'confrontation' spins a dribbler)");
+            "kind 'confrontation' and keepaway's experiment.pass 'dribbler' spin a dribbler)");
   EXPECT_NO_THROW(load_world_text(
       "experiment: {kind: confrontation}\nrobot: {dribbler: {enabled: true}}\n", "w.yaml"));
+  // Keepaway's dribbler pass holds the ball with robot.dribbler's limits; its walk-round pass
+  // spins no dribbler.
+  TempDir dir("keepaway_dribbler");
+  const std::string base = "extends: " + kSource + "/worlds/keepaway_3v2.yaml\n";
+  const std::string walk = dir.write("walk.yaml", base + "robot: {dribbler: {hold_force: 0.2}}\n");
+  EXPECT_EQ(error_of([&] { load_world(walk); }),
+            walk + ":2:9: robot.dribbler: not used by experiment.pass 'walk-round' (only the "
+                   "dribbler pass spins the keepers' dribblers)");
+  const std::string pass = dir.write(
+      "pass.yaml", base + "experiment: {pass: dribbler}\nrobot: {dribbler: {hold_force: 0.2}}\n");
+  EXPECT_NO_THROW(load_world(pass));
 }
 
 /// Runs `f` and returns how long it took, in seconds.

@@ -18,7 +18,6 @@ pybind11_add_module(pitch_python MODULE NO_EXTRAS
   egocentric.cpp
   render_state.cpp
   single_env.cpp
-  box2d_timer.cpp
   thread_pool.cpp
   vector_core.cpp
   vector_env.cpp
