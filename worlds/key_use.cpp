@@ -22,7 +22,6 @@ bool shares(learning::Algorithm algo) {
   return algo == learning::Algorithm::OptimizedSarsa;
 }
 
-
 /// "only optimized-sarsa " (the algorithm that shares experience).
 std::string only_sharing() {
   return "only " + std::string(learning::to_string(learning::Algorithm::OptimizedSarsa)) + " ";

@@ -89,8 +89,9 @@ TEST(HostileInput, DribblerKeysOutsideTeamPlayAreRefusedAtTheKey) {
   const std::string base = "extends: " + kSource + "/worlds/keepaway_3v2.yaml\n";
   const std::string walk = dir.write("walk.yaml", base + "robot: {dribbler: {hold_force: 0.2}}\n");
   EXPECT_EQ(error_of([&] { load_world(walk); }),
-            walk + ":2:9: robot.dribbler: not used by experiment.pass 'walk-round' (only the "
-                   "dribbler pass spins the keepers' dribblers)");
+            walk +
+                ":2:9: robot.dribbler: not used by experiment.pass 'walk-round' (only the "
+                "dribbler pass spins the keepers' dribblers)");
   const std::string pass = dir.write(
       "pass.yaml", base + "experiment: {pass: dribbler}\nrobot: {dribbler: {hold_force: 0.2}}\n");
   EXPECT_NO_THROW(load_world(pass));

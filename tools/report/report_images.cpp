@@ -138,9 +138,7 @@ CurveBand config_band(const ReportConfig& c, const std::string& column) {
   if (!c.runs.empty()) reader.kind = &runs::kind_spec(c.runs.front()->files.world.kind);
   reader.column = column;
   reader.window =
-      c.runs.empty()
-          ? 1
-          : static_cast<std::size_t>(std::max(1, reader.kind->curve_window));
+      c.runs.empty() ? 1 : static_cast<std::size_t>(std::max(1, reader.kind->curve_window));
   reader.missing = runs::missing_value(reader.kind->kind, column);
   reader.failures_ranked = !std::isnan(reader.missing);
   reader.lower_better = runs::lower_is_better(reader.kind->kind, column).value_or(true);

@@ -6,8 +6,8 @@
 
 #include "tools/report/evidence_text.h"
 #include "tools/runs/errors.h"
-#include "tools/runs/output_files.h"
 #include "tools/runs/kinds.h"
+#include "tools/runs/output_files.h"
 #include "tools/runs/sweep_questions.h"
 
 namespace pitch::report {
