@@ -513,22 +513,22 @@ TeamEvaluation evaluate_team_greedy(ConfrontationEnv& env,
   return evaluate_team(env, TeamPolicy::kGreedy, tables, rng);
 }
 
+TeamChooser table_chooser(const ConfrontationEnv& env,
+                          const std::vector<const learning::AnyQTable*>& tables) {
+  if (tables.size() != env.learners().size())
+    throw std::invalid_argument("evaluate_team: one table per learner");
+  return [&env, tables](std::size_t k, learning::Rng& r) {
+    const std::uint32_t s = env.state(env.learners()[k]);
+    return std::visit(
+        [&](const auto& q) { return learning::argmax_random_tie(q.row(s), env.num_actions(), r); },
+        *tables[k]);
+  };
+}
+
 TeamEvaluation evaluate_team(ConfrontationEnv& env, TeamPolicy policy,
                              const std::vector<const learning::AnyQTable*>& tables,
                              learning::Rng& rng) {
-  if (tables.size() != env.learners().size())
-    throw std::invalid_argument("evaluate_team: one table per learner");
-  return evaluate_team(
-      env, policy,
-      [&](std::size_t k, learning::Rng& r) {
-        const std::uint32_t s = env.state(env.learners()[k]);
-        return std::visit(
-            [&](const auto& q) {
-              return learning::argmax_random_tie(q.row(s), env.num_actions(), r);
-            },
-            *tables[k]);
-      },
-      rng);
+  return evaluate_team(env, policy, table_chooser(env, tables), rng);
 }
 
 TeamEvaluation evaluate_team(ConfrontationEnv& env, TeamPolicy policy, const TeamChooser& greedy,

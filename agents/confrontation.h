@@ -241,6 +241,11 @@ enum class TeamPolicy : std::uint8_t {
 /// Chooses learner k's action (k indexes learners()) in the env's current state.
 using TeamChooser = std::function<std::uint32_t(std::size_t k, learning::Rng& rng)>;
 
+/// The greedy chooser of tabular learners: learner k's greedy action on tables[k] (ties broken
+/// at random); tables must hold one table per learner (std::invalid_argument otherwise).
+TeamChooser table_chooser(const ConfrontationEnv& env,
+                          const std::vector<const learning::AnyQTable*>& tables);
+
 /// evaluate_team with the greedy policy given by `greedy` (used for kGreedy and for away
 /// learners) instead of tables.
 TeamEvaluation evaluate_team(ConfrontationEnv& env, TeamPolicy policy, const TeamChooser& greedy,

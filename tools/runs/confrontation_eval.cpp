@@ -79,19 +79,7 @@ std::vector<const learning::AnyQTable*> load_weights_of(
 TeamFigures evaluate_team_figures(agents::ConfrontationEnv& env, agents::TeamPolicy policy,
                                   const std::vector<const learning::AnyQTable*>& tables,
                                   int episodes, std::uint64_t seed) {
-  if (tables.size() != env.learners().size())
-    throw std::invalid_argument("evaluate_team: one table per learner");
-  return evaluate_team_figures(
-      env, policy,
-      [&](std::size_t k, learning::Rng& r) {
-        const std::uint32_t s = env.state(env.learners()[k]);
-        return std::visit(
-            [&](const auto& q) {
-              return learning::argmax_random_tie(q.row(s), env.num_actions(), r);
-            },
-            *tables[k]);
-      },
-      episodes, seed);
+  return evaluate_team_figures(env, policy, agents::table_chooser(env, tables), episodes, seed);
 }
 
 TeamFigures evaluate_team_figures(agents::ConfrontationEnv& env, agents::TeamPolicy policy,
