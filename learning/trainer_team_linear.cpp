@@ -20,7 +20,8 @@ Trainer::Trainer(const LearnerConfig& config, const MultiAgentFactory& factory,
       (config_.opponent_algo && *config_.opponent_algo != Algorithm::SarsaLambda))
     throw std::invalid_argument("Trainer: linear team actors need sarsa-lambda on both teams");
   if (config_.alpha.needs_visits())
-    throw std::invalid_argument("Trainer: sarsa-lambda has no visit counts (alpha 1/n)");
+    throw std::invalid_argument("Trainer: " +
+                                visits_refusal(Algorithm::SarsaLambda, ScheduleDecay::Visits));
   if (!factory) throw std::invalid_argument("Trainer: the environment factory is empty");
   multi_ = factory();
   if (!multi_) throw std::invalid_argument("Trainer: the environment factory returned null");
