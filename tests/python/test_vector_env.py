@@ -1,6 +1,8 @@
 """pitch.VectorEnv: batched arrays, NEXT_STEP auto-reset, and environment i equal to a single
 environment seeded seed + i under the same actions, at 1 and 2 threads."""
 
+import time
+
 import numpy as np
 import pytest
 
@@ -92,3 +94,45 @@ def test_bad_actions():
         v.step(np.array([0, 9, 0]))
     with pytest.raises(ValueError):
         pitch.VectorEnv("CliffWalking", num_envs=0)
+
+
+@pytest.mark.parametrize("mode", ["discrete", "continuous"])
+def test_pool_hand_over(mode):
+    """The pool's hand-over between calls (a polling worker, then one that sleeps when the caller
+    comes back late): many short batch steps back to back and some after a pause give, at 2 and
+    3 threads, what 1 thread gives, observations, rewards and flags alike."""
+    path = world("ball_finding_402.yaml")
+    kw = dict(experiment__agent__start="random", experiment__max_decisions=6, mode=mode)
+    rng = np.random.default_rng(3)
+    n, steps = 13, 120
+    acts = (rng.integers(0, 5, size=(steps, n)) if mode == "discrete"
+            else rng.uniform(-1, 1, size=(steps, n, 2)).astype(np.float32))
+    runs = []
+    for threads in (1, 2, 3):
+        v = pitch.VectorEnv(path, num_envs=n, num_threads=threads, seed=4, **kw)
+        out = [v.reset()[0].tolist()]
+        for t, a in enumerate(acts):
+            if t % 40 == 39:
+                time.sleep(0.002)  # longer than the polling: the workers sleep, then wake
+            obs, r, term, trunc, info = v.step(a)
+            out.append((obs.tolist(), r.tolist(), term.tolist(), trunc.tolist(),
+                        info["success"].tolist()))
+        runs.append(out)
+    assert any(any(row[2]) or any(row[3]) for row in runs[0][1:]), "no episode ended"
+    assert runs[0] == runs[1] == runs[2]
+
+
+def test_vector_loop_seconds():
+    """The benchmark's C++-only VectorEnv loop: (wall, CPU) seconds, both positive; wrong action
+    shapes are refused."""
+    from pitch import _pitch
+    path = world("ball_finding_402.yaml")
+    rng = np.random.default_rng(0)
+    for mode, acts in (("discrete", rng.integers(0, 5, size=(20, 8))),
+                       ("continuous", rng.uniform(-1, 1, size=(20, 8, 2)))):
+        wall, cpu = _pitch.vector_loop_seconds(path, acts, num_threads=2, seed=1, mode=mode)
+        assert wall > 0 and cpu > 0
+    with pytest.raises(ValueError, match="expected \\(steps, num_envs, 2\\)"):
+        _pitch.vector_loop_seconds(path, np.zeros((3, 4)), mode="continuous")
+    with pytest.raises(ValueError, match="expected \\(steps, num_envs\\)"):
+        _pitch.vector_loop_seconds(path, np.zeros((3, 4, 2), dtype=np.int64))

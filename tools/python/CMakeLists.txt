@@ -27,7 +27,8 @@ pybind11_add_module(pitch_python MODULE NO_EXTRAS
   keepaway_env.cpp
   runs.cpp
   tools_api.cpp
-  bench_loop.cpp)
+  bench_loop.cpp
+  vector_loop.cpp)
 set_target_properties(pitch_python PROPERTIES
   OUTPUT_NAME _pitch
   LIBRARY_OUTPUT_DIRECTORY ${CMAKE_CURRENT_BINARY_DIR}/pitch

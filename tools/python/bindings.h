@@ -18,6 +18,8 @@ void bind_parallel_env(pybind11::module_& m);
 void bind_keepaway_env(pybind11::module_& m);
 /// cpp_loop_seconds, the benchmark's C++ reference loop (bench_loop.cpp).
 void bind_bench_loop(pybind11::module_& m);
+/// vector_loop_seconds, VectorEnv's C++ half stepped from C++ (vector_loop.cpp).
+void bind_vector_loop(pybind11::module_& m);
 /// simulate, sweep and report (tools_api.cpp).
 void bind_tools(pybind11::module_& m);
 /// environment_table, experiment_kinds and world_kind (env_table_api.cpp).

@@ -15,4 +15,5 @@ PYBIND11_MODULE(_pitch, m) {
   pitch::python::bind_runs(m);
   pitch::python::bind_tools(m);
   pitch::python::bind_bench_loop(m);
+  pitch::python::bind_vector_loop(m);
 }

@@ -2,25 +2,55 @@
 #include "tools/python/thread_pool.h"
 
 #include <algorithm>
+#include <chrono>
 #include <stdexcept>
 #include <string>
 #include <system_error>
 
 namespace pitch::python {
+namespace {
+
+/// One poll's pause: tells the core this is a spin-wait (x86's PAUSE), so the waiting thread
+/// neither floods the memory system nor slows its sibling.
+inline void cpu_relax() {
+#if defined(__x86_64__) || defined(__i386__)
+  __builtin_ia32_pause();
+#elif defined(__aarch64__)
+  asm volatile("yield");
+#else
+  std::atomic_signal_fence(std::memory_order_seq_cst);
+#endif
+}
+
+/// Polls in `micros` microseconds: the fastest of a few timed runs of 1000 pauses (a run the
+/// scheduler interrupted would count too few).
+int calibrated_polls(int micros) {
+  constexpr int kPolls = 1000;
+  double fastest = 1e9;  // microseconds per kPolls
+  for (int run = 0; run < 5; ++run) {
+    const auto start = std::chrono::steady_clock::now();
+    for (int i = 0; i < kPolls; ++i) cpu_relax();
+    fastest = std::min(
+        fastest, std::chrono::duration<double, std::micro>(std::chrono::steady_clock::now() - start)
+                     .count());
+  }
+  return static_cast<int>(std::clamp(micros * kPolls / std::max(fastest, 1e-3), 1.0, 1e7));
+}
+
+}  // namespace
 
 ThreadPool::ThreadPool(int threads) {
   if (threads < 1) throw std::invalid_argument("num_threads must be at least 1");
   shares_ = std::vector<Share>(static_cast<std::size_t>(threads));
+  if (threads > 1) spin_ = calibrated_polls(kSpinMicros);
   try {
     for (int i = 1; i < threads; ++i) workers_.emplace_back([this, i] { work(i); });
   } catch (const std::system_error& e) {
     // Thread creation refused (an address-space or process limit): stop and join the workers
     // already started, then report it, instead of terminating or waiting forever.
-    {
-      std::lock_guard<std::mutex> lock(mutex_);
-      stop_ = true;
-    }
-    start_.notify_all();
+    stop_ = true;
+    generation_.fetch_add(1, std::memory_order_release);
+    generation_.notify_all();
     for (auto& t : workers_) t.join();
     throw std::runtime_error("num_threads=" + std::to_string(threads) + ": cannot start thread " +
                              std::to_string(workers_.size() + 1) + " (" + e.what() + ")");
@@ -28,12 +58,31 @@ ThreadPool::ThreadPool(int threads) {
 }
 
 ThreadPool::~ThreadPool() {
-  {
-    std::lock_guard<std::mutex> lock(mutex_);
-    stop_ = true;
-  }
-  start_.notify_all();
+  stop_ = true;
+  generation_.fetch_add(1, std::memory_order_release);
+  generation_.notify_all();
   for (auto& t : workers_) t.join();
+}
+
+template <typename T>
+T ThreadPool::await_change(const std::atomic<T>& value, T old, Backoff& backoff) const {
+  constexpr int kMaxShift = 5;    // poll at least 1/32 of the time
+  constexpr int kProbeEvery = 8;  // waits
+  const int polls = ++backoff.waits % kProbeEvery == 0 ? spin_ : spin_ >> backoff.shift;
+  for (int i = 0; i < polls; ++i) {
+    const T now = value.load(std::memory_order_acquire);
+    if (now != old) {
+      backoff.shift = 0;
+      return now;
+    }
+    cpu_relax();
+  }
+  backoff.shift = std::min(backoff.shift + 1, kMaxShift);
+  for (;;) {
+    value.wait(old, std::memory_order_acquire);
+    const T now = value.load(std::memory_order_acquire);
+    if (now != old) return now;
+  }
 }
 
 void ThreadPool::blocks(int self, const std::function<void(int, int)>& fn) {
@@ -49,27 +98,20 @@ void ThreadPool::blocks(int self, const std::function<void(int, int)>& fn) {
 }
 
 void ThreadPool::work(int self) {
-  std::uint64_t seen = 0;
+  std::uint32_t seen = 0;
+  Backoff backoff;
   for (;;) {
-    const std::function<void(int, int)>* fn = nullptr;
-    {
-      std::unique_lock<std::mutex> lock(mutex_);
-      start_.wait(lock, [&] { return stop_ || generation_ != seen; });
-      if (stop_) return;
-      seen = generation_;
-      fn = fn_;
-    }
-    std::exception_ptr error;
+    // The bump's release makes fn_, block_, the shares and stop_ written before it visible.
+    seen = await_change(generation_, seen, backoff);
+    if (stop_) return;
     try {
-      blocks(self, *fn);
+      blocks(self, *fn_);
     } catch (...) {
-      error = std::current_exception();
+      std::lock_guard<std::mutex> lock(error_mutex_);
+      if (!error_) error_ = std::current_exception();
     }
-    {
-      std::lock_guard<std::mutex> lock(mutex_);
-      if (error && !error_) error_ = error;
-      if (--pending_ == 0) done_.notify_one();
-    }
+    // Release: this thread's writes (its environments, their outputs) reach the caller.
+    if (pending_.fetch_sub(1, std::memory_order_acq_rel) == 1) pending_.notify_one();
   }
 }
 
@@ -78,32 +120,29 @@ void ThreadPool::run(int n, const std::function<void(int, int)>& fn) {
     if (n > 0) fn(0, n);
     return;
   }
-  {
-    std::lock_guard<std::mutex> lock(mutex_);
-    fn_ = &fn;
-    // About 8 blocks per thread: small enough to even out, large enough that the counters are
-    // touched rarely.
-    const int threads = this->threads();
-    block_ = std::max(1, n / (8 * threads));
-    for (int t = 0; t < threads; ++t) {
-      Share& share = shares_[static_cast<std::size_t>(t)];
-      share.next.store(static_cast<int>(static_cast<std::int64_t>(n) * t / threads),
-                       std::memory_order_relaxed);
-      share.end = static_cast<int>(static_cast<std::int64_t>(n) * (t + 1) / threads);
-    }
-    pending_ = static_cast<int>(workers_.size());
-    error_ = nullptr;
-    ++generation_;
+  fn_ = &fn;
+  // About 16 blocks per thread (2 environments of 64 on 2 threads): the last block a thread
+  // takes is what the other may wait for at the end, and the counters are still touched rarely.
+  const int threads = this->threads();
+  block_ = std::max(1, n / (16 * threads));
+  for (int t = 0; t < threads; ++t) {
+    Share& share = shares_[static_cast<std::size_t>(t)];
+    share.next.store(static_cast<int>(static_cast<std::int64_t>(n) * t / threads),
+                     std::memory_order_relaxed);
+    share.end = static_cast<int>(static_cast<std::int64_t>(n) * (t + 1) / threads);
   }
-  start_.notify_all();
+  error_ = nullptr;
+  pending_.store(static_cast<int>(workers_.size()), std::memory_order_relaxed);
+  generation_.fetch_add(1, std::memory_order_release);
+  generation_.notify_all();
   std::exception_ptr error;
   try {
     blocks(0, fn);
   } catch (...) {
     error = std::current_exception();
   }
-  std::unique_lock<std::mutex> lock(mutex_);
-  done_.wait(lock, [&] { return pending_ == 0; });
+  for (int left = pending_.load(std::memory_order_acquire); left != 0;)
+    left = await_change(pending_, left, caller_);
   if (!error) error = error_;
   if (error) std::rethrow_exception(error);
 }

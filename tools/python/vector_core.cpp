@@ -17,7 +17,7 @@ int checked_envs(int num_envs) {
 
 VectorCore::VectorCore(const worlds::World& world, int num_envs, int num_threads,
                        std::uint64_t seed, const EnvOptions& options)
-    : autoreset_(static_cast<std::size_t>(checked_envs(num_envs)), 0), pool_(num_threads) {
+    : slots_(static_cast<std::size_t>(checked_envs(num_envs))), pool_(num_threads) {
   envs_.reserve(static_cast<std::size_t>(num_envs));
   for (int i = 0; i < num_envs; ++i)
     envs_.emplace_back(world, seed + static_cast<std::uint64_t>(i), options);
@@ -42,7 +42,7 @@ void VectorCore::reset(std::optional<std::uint64_t> seed, const BatchOut& out) {
       std::optional<std::uint64_t> s;
       if (seed) s = *seed + static_cast<std::uint64_t>(i);
       write_obs(i, envs_[static_cast<std::size_t>(i)].reset(s), out);
-      autoreset_[static_cast<std::size_t>(i)] = 0;
+      slots_[static_cast<std::size_t>(i)].autoreset = false;
     }
   });
   started_ = true;
@@ -54,7 +54,7 @@ void VectorCore::step(const std::int64_t* actions, const double* wheels, const B
   const bool discrete = envs_.front().mode() == Mode::kDiscrete;
   const auto num_actions = static_cast<std::int64_t>(envs_.front().num_actions());
   for (int i = 0; i < num_envs(); ++i) {
-    if (autoreset_[static_cast<std::size_t>(i)]) continue;  // ignored: the env resets
+    if (slots_[static_cast<std::size_t>(i)].autoreset) continue;  // ignored: the env resets
     const auto u = static_cast<std::size_t>(i);
     if (discrete ? (actions[i] < 0 || actions[i] >= num_actions)
                  : !(std::abs(wheels[2 * u]) <= 1.0 && std::abs(wheels[2 * u + 1]) <= 1.0))
@@ -69,24 +69,30 @@ void VectorCore::step(const std::int64_t* actions, const double* wheels, const B
     for (int i = begin; i < end; ++i) {
       const auto u = static_cast<std::size_t>(i);
       EnvCore& env = envs_[u];
-      if (autoreset_[u]) {
+      Slot& slot = slots_[u];
+      if (slot.autoreset) {
         write_obs(i, env.reset(std::nullopt), out);
-        out.reward[i] = 0.0;
-        out.terminated[i] = out.truncated[i] = out.success[i] = false;
-        autoreset_[u] = 0;
+        slot = Slot{};
         continue;
       }
       const StepResult r = env.mode() == Mode::kDiscrete
                                ? env.step(actions[i])
                                : env.step_wheels(wheels[2 * u], wheels[2 * u + 1]);
       write_obs(i, r.obs, out);
-      out.reward[i] = r.reward;
-      out.terminated[i] = r.terminated;
-      out.truncated[i] = r.truncated;
-      out.success[i] = r.success;
-      autoreset_[u] = (r.terminated || r.truncated) ? 1 : 0;
+      slot.reward = r.reward;
+      slot.terminated = r.terminated;
+      slot.truncated = r.truncated;
+      slot.success = r.success;
+      slot.autoreset = r.terminated || r.truncated;
     }
   });
+  for (int i = 0; i < num_envs(); ++i) {
+    const Slot& slot = slots_[static_cast<std::size_t>(i)];
+    out.reward[i] = slot.reward;
+    out.terminated[i] = slot.terminated;
+    out.truncated[i] = slot.truncated;
+    out.success[i] = slot.success;
+  }
 }
 
 }  // namespace pitch::python

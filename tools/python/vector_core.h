@@ -56,8 +56,22 @@ class VectorCore {
   /// Environment i's observation after a reset or step that gave state index `state`.
   void write_obs(int i, std::uint32_t state, const BatchOut& out) const;
 
+  /// Environment i's step outputs besides the observation, and whether its next step resets
+  /// it: 16 bytes, four environments to a cache line. Written straight into the batch arrays (a
+  /// bool per environment: 64 environments' flags on one line) every step of every environment
+  /// would take that line from the other core, which steps their neighbours at the same time;
+  /// here only environments in adjacent blocks of different threads share a line. The caller
+  /// copies them into the arrays after the threads are done.
+  struct Slot {
+    double reward = 0.0;
+    bool terminated = false;
+    bool truncated = false;
+    bool success = false;
+    bool autoreset = false;
+  };
+
   std::vector<EnvCore> envs_;
-  std::vector<char> autoreset_;
+  std::vector<Slot> slots_;
   ThreadPool pool_;
   bool started_ = false;
 };
