@@ -89,10 +89,16 @@ void ThreadPool::blocks(int self, const std::function<void(int, int)>& fn) {
   const int threads = static_cast<int>(shares_.size());
   for (int k = 0; k < threads; ++k) {
     Share& share = shares_[static_cast<std::size_t>((self + k) % threads)];
-    for (;;) {
-      const int begin = share.next.fetch_add(block_, std::memory_order_relaxed);
+    for (int begin = share.next.load(std::memory_order_relaxed);;) {
       if (begin >= share.end) break;
-      fn(begin, std::min(share.end, begin + block_));
+      // Guided: a block is at most block_ and at most 1/(2 threads) of what is left of the
+      // share, so the last blocks are single indices and the other thread waits at the end for
+      // at most one of them.
+      const int size = std::clamp((share.end - begin) / (2 * threads), 1, block_);
+      if (!share.next.compare_exchange_weak(begin, begin + size, std::memory_order_relaxed))
+        continue;  // begin now holds the share's next index
+      fn(begin, begin + size);
+      begin = share.next.load(std::memory_order_relaxed);
     }
   }
 }
@@ -121,10 +127,11 @@ void ThreadPool::run(int n, const std::function<void(int, int)>& fn) {
     return;
   }
   fn_ = &fn;
-  // About 16 blocks per thread (2 environments of 64 on 2 threads): the last block a thread
-  // takes is what the other may wait for at the end, and the counters are still touched rarely.
+  // Blocks of at most about n / (8 threads) (4 environments of 64 on 2 threads), shrinking
+  // towards a share's end (blocks()): the counters are touched rarely, and the last blocks,
+  // which the other thread may wait for, are short.
   const int threads = this->threads();
-  block_ = std::max(1, n / (16 * threads));
+  block_ = std::max(1, n / (8 * threads));
   for (int t = 0; t < threads; ++t) {
     Share& share = shares_[static_cast<std::size_t>(t)];
     share.next.store(static_cast<int>(static_cast<std::int64_t>(n) * t / threads),
