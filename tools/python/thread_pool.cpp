@@ -66,8 +66,8 @@ ThreadPool::~ThreadPool() {
 
 template <typename T>
 T ThreadPool::await_change(const std::atomic<T>& value, T old, Backoff& backoff) const {
-  constexpr int kMaxShift = 5;    // poll at least 1/32 of the time
-  constexpr int kProbeEvery = 8;  // waits
+  constexpr int kMaxShift = 5;     // poll at least 1/32 of the time
+  constexpr int kProbeEvery = 32;  // waits
   const int polls = ++backoff.waits % kProbeEvery == 0 ? spin_ : spin_ >> backoff.shift;
   for (int i = 0; i < polls; ++i) {
     const T now = value.load(std::memory_order_acquire);

@@ -19,7 +19,7 @@
 // and futex waits, 10% of the process's samples) and 20-30 us of wall time per call, and a late
 // worker left its share to the caller, which stepped those environments on the wrong core.
 // Polling adapts: a wait that polling did not end halves the next wait's polling (down to
-// 1/32), one that it ended restores it, and every 8th wait polls the whole time; so a caller
+// 1/32), one that it ended restores it, and every 32nd wait polls the whole time; so a caller
 // that comes back late (a long policy update between steps) or a loaded machine (where the
 // thread waited for is not running, and polling would take the core it needs) costs little more
 // than the sleep alone.
