@@ -37,6 +37,12 @@ int calibrated_polls(int micros) {
   return static_cast<int>(std::clamp(micros * kPolls / std::max(fastest, 1e-3), 1.0, 1e7));
 }
 
+/// A share's range [begin, end) as one word.
+std::uint64_t pack(int begin, int end) {
+  return static_cast<std::uint64_t>(static_cast<std::uint32_t>(begin)) << 32 |
+         static_cast<std::uint32_t>(end);
+}
+
 }  // namespace
 
 ThreadPool::ThreadPool(int threads) {
@@ -85,21 +91,29 @@ T ThreadPool::await_change(const std::atomic<T>& value, T old, Backoff& backoff)
   }
 }
 
+bool ThreadPool::take(Share& share, bool back, int& begin, int& end) const {
+  const int threads = static_cast<int>(shares_.size());
+  std::uint64_t range = share.range.load(std::memory_order_relaxed);
+  for (;;) {
+    const auto first = static_cast<int>(range >> 32);
+    const auto last = static_cast<int>(range & 0xffffffffU);
+    if (first >= last) return false;
+    // Guided: a block is at most block_ and at most 1/(2 threads) of what is left of the
+    // share, so the last blocks are single indices and the other thread waits at the end for
+    // at most one of them.
+    const int size = std::clamp((last - first) / (2 * threads), 1, block_);
+    begin = back ? last - size : first;
+    end = begin + size;
+    const std::uint64_t rest = back ? pack(first, begin) : pack(end, last);
+    if (share.range.compare_exchange_weak(range, rest, std::memory_order_relaxed)) return true;
+  }
+}
+
 void ThreadPool::blocks(int self, const std::function<void(int, int)>& fn) {
   const int threads = static_cast<int>(shares_.size());
   for (int k = 0; k < threads; ++k) {
     Share& share = shares_[static_cast<std::size_t>((self + k) % threads)];
-    for (int begin = share.next.load(std::memory_order_relaxed);;) {
-      if (begin >= share.end) break;
-      // Guided: a block is at most block_ and at most 1/(2 threads) of what is left of the
-      // share, so the last blocks are single indices and the other thread waits at the end for
-      // at most one of them.
-      const int size = std::clamp((share.end - begin) / (2 * threads), 1, block_);
-      if (!share.next.compare_exchange_weak(begin, begin + size, std::memory_order_relaxed))
-        continue;  // begin now holds the share's next index
-      fn(begin, begin + size);
-      begin = share.next.load(std::memory_order_relaxed);
-    }
+    for (int begin = 0, end = 0; take(share, k != 0, begin, end);) fn(begin, end);
   }
 }
 
@@ -132,12 +146,11 @@ void ThreadPool::run(int n, const std::function<void(int, int)>& fn) {
   // which the other thread may wait for, are short.
   const int threads = this->threads();
   block_ = std::max(1, n / (8 * threads));
-  for (int t = 0; t < threads; ++t) {
-    Share& share = shares_[static_cast<std::size_t>(t)];
-    share.next.store(static_cast<int>(static_cast<std::int64_t>(n) * t / threads),
-                     std::memory_order_relaxed);
-    share.end = static_cast<int>(static_cast<std::int64_t>(n) * (t + 1) / threads);
-  }
+  for (int t = 0; t < threads; ++t)
+    shares_[static_cast<std::size_t>(t)].range.store(
+        pack(static_cast<int>(static_cast<std::int64_t>(n) * t / threads),
+             static_cast<int>(static_cast<std::int64_t>(n) * (t + 1) / threads)),
+        std::memory_order_relaxed);
   error_ = nullptr;
   pending_.store(static_cast<int>(workers_.size()), std::memory_order_relaxed);
   generation_.fetch_add(1, std::memory_order_release);

@@ -1,13 +1,16 @@
 // pitch Python module, a fixed thread pool for VectorEnv: run(n, fn) calls fn(begin, end) on
 // contiguous blocks of [0, n) on T threads at once (the calling thread is one of them) and
 // returns when all are done. Thread t owns the t-th of T equal shares of [0, n) and takes blocks
-// from its own share first, so from call to call the same thread steps the same environments
-// and finds their state in its core's cache (an environment that moved between cores cost
-// about 0.5 us more per step: a fifth of a continuous-mode decision); a thread whose share is
-// done takes the remaining blocks of the others' shares, so one thread's slow environments (an
-// episode's reset, a long macro-action) do not leave the other idle. Each index is in exactly
-// one block, so the results do not depend on which thread ran it. Workers persist between
-// calls.
+// from the front of its own share first, so from call to call the same thread steps the same
+// environments and finds their state in its core's cache (an environment that moved between
+// cores cost about 0.5 us more per step: a fifth of a continuous-mode decision); a thread whose
+// share is done takes blocks from the back of the others' shares, so one thread's slow
+// environments (an episode's reset, a long macro-action) do not leave the other idle, and the
+// environments it takes over are the same few from call to call (64 continuous envs on 2
+// threads: 2.3% of environment steps changed thread, against 8.5% when the other share's next
+// block was taken). Blocks shrink towards a share's end (guided), so the last thread waits
+// for at most one environment's step. Each index is in exactly one block, so the results do
+// not depend on which thread ran it. Workers persist between calls.
 //
 // Hand-over without the kernel where it can: a call publishes its work by bumping an atomic
 // generation and the caller waits for an atomic count of unfinished workers. A waiting thread
@@ -53,15 +56,21 @@ class ThreadPool {
   void run(int n, const std::function<void(int, int)>& fn);
 
  private:
-  /// One thread's share of [0, n): the next index no thread has taken yet, and its end.
+  /// One thread's share of [0, n): the indices no thread has taken yet, [begin, end), packed
+  /// as begin << 32 | end. The owner takes blocks from the front, another thread from the back:
+  /// the environments a faster thread takes over are then the same ones from call to call (the
+  /// share's last), and stay in that thread's cache, instead of whichever the owner was about
+  /// to step.
   struct alignas(64) Share {
-    std::atomic<int> next{0};
-    int end = 0;
+    std::atomic<std::uint64_t> range{0};
   };
 
   void work(int self);
   /// Thread `self`'s part of the call: its own share's blocks, then the others'.
   void blocks(int self, const std::function<void(int, int)>& fn);
+  /// Takes a block of `share` (from the back if `back`) into [begin, end); false if none is
+  /// left.
+  bool take(Share& share, bool back, int& begin, int& end) const;
   /// One waiting site's polling budget (above).
   struct Backoff {
     int shift = 0;  ///< polls spin_ >> shift times
