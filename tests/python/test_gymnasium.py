@@ -248,3 +248,48 @@ def test_keepaway_through_gymnasiums_wrappers_and_sync_vector_env():
     for _ in range(20):
         obs, _, _, _, _ = venv.step(venv.action_space.sample())
         assert obs in venv.observation_space
+
+
+@pytest.mark.parametrize("env_id", IDS)
+def test_first_hour_on_every_id(env_id):
+    """A user's first hour on every id, no workaround and no warning: make, the wrappers a
+    learner puts on (TimeLimit, RecordEpisodeStatistics, FlattenObservation, for Box
+    observations NormalizeObservation, for Box actions RescaleAction), random steps through
+    them; make_vec with the id's own vector entry point and with "sync", each under
+    Gymnasium's vector RecordEpisodeStatistics, until an episode's statistics come back."""
+    env = RecordEpisodeStatistics(TimeLimit(gym.make(env_id), max_episode_steps=4))
+    env = FlattenObservation(env)
+    if isinstance(env.observation_space, gym.spaces.Box):
+        env = NormalizeObservation(env)
+    if isinstance(env.action_space, gym.spaces.Box):
+        low = np.full(env.action_space.shape, -1, np.float32)
+        env = RescaleAction(env, min_action=low, max_action=-low)
+    env.action_space.seed(0)
+    obs, _ = env.reset(seed=0)
+    assert obs.shape == env.observation_space.shape and np.all(np.isfinite(obs))
+    episodes = 0
+    for _ in range(12):
+        obs, _, term, trunc, info = env.step(env.action_space.sample())
+        if term or trunc:
+            assert info["episode"]["l"] <= 4
+            episodes += 1
+            env.reset()
+    assert episodes >= 3
+    for mode in (None, "sync"):
+        venv = gym.wrappers.vector.RecordEpisodeStatistics(
+            gym.make_vec(env_id, num_envs=2) if mode is None else
+            gym.make_vec(env_id, num_envs=2, vectorization_mode="sync",
+                         wrappers=[lambda e: TimeLimit(e, max_episode_steps=4)]))
+        venv.action_space.seed(1)
+        venv.reset(seed=1)
+        if mode is None:  # episodes are longer than a test: the batch's shapes and bounds
+            obs, reward, term, trunc, _ = venv.step(venv.action_space.sample())
+            assert venv.observation_space.contains(obs) and reward.shape == term.shape == (2,)
+            venv.close()
+            continue
+        seen = False
+        for _ in range(12):
+            _, _, _, _, info = venv.step(venv.action_space.sample())
+            seen = seen or "episode" in info
+        assert seen, f"{env_id}: no episode statistics from make_vec({mode!r})"
+        venv.close()
