@@ -48,7 +48,11 @@ std::uint64_t pack(int begin, int end) {
 ThreadPool::ThreadPool(int threads) {
   if (threads < 1) throw std::invalid_argument("num_threads must be at least 1");
   shares_ = std::vector<Share>(static_cast<std::size_t>(threads));
-  if (threads > 1) spin_ = calibrated_polls(kSpinMicros);
+  // More threads than the machine runs at once: a waiting thread's polling would take the core
+  // of a thread it waits for, so it sleeps at once, as a condition variable's would.
+  const unsigned cores = std::thread::hardware_concurrency();
+  if (threads > 1 && (cores == 0 || static_cast<unsigned>(threads) <= cores))
+    spin_ = calibrated_polls(kSpinMicros);
   try {
     for (int i = 1; i < threads; ++i) workers_.emplace_back([this, i] { work(i); });
   } catch (const std::system_error& e) {

@@ -25,7 +25,8 @@
 // 1/32), one that it ended restores it, and every 32nd wait polls the whole time; so a caller
 // that comes back late (a long policy update between steps) or a loaded machine (where the
 // thread waited for is not running, and polling would take the core it needs) costs little more
-// than the sleep alone.
+// than the sleep alone. A pool of more threads than the machine has hardware threads does not
+// poll.
 #pragma once
 
 #include <atomic>
