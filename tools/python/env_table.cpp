@@ -18,6 +18,18 @@ namespace {
 
 using worlds::ExperimentKind;
 
+/// What one experiment kind offers Python. A null maker means the kind has no such
+/// environment; `elsewhere` then completes the error message (which Python entry point the kind
+/// has, or why it has none).
+struct EnvironmentEntry {
+  ExperimentKind kind;
+  SingleAgentEnv (*single)(const worlds::World&) = nullptr;
+  MultiAgentEnv (*multi)(const worlds::World&) = nullptr;
+  std::unique_ptr<agents::KeepawayEnv> (*keepaway)(const worlds::World&) = nullptr;
+  const char* python = "";     ///< the Python entry points of the kind ("" for none)
+  const char* elsewhere = "";  ///< e.g. "has several agents: use pitch.parallel_env"
+};
+
 SingleAgentEnv gridworld_env(const worlds::World& w) {
   auto env = std::make_unique<learning::Gridworld>(w.gridworld);
   const learning::Gridworld* g = env.get();
@@ -91,35 +103,40 @@ constexpr bool in_kind_order() {
 }
 static_assert(in_kind_order(), "entries in the order of worlds::ExperimentKind");
 
+/// The entry of `world`'s kind.
+const EnvironmentEntry& entry_of(const worlds::World& world) {
+  return kTable.at(static_cast<std::size_t>(world.kind));
+}
+
 [[noreturn]] void refuse(const worlds::World& world) {
   throw runs::InputError(world.path + ": experiment.kind: " + worlds::kind_name(world.kind) + " " +
-                         environment_entry(world.kind).elsewhere);
+                         entry_of(world).elsewhere);
 }
 
 }  // namespace
 
-std::span<const EnvironmentEntry> environment_table() {
-  return kTable;
-}
-
-const EnvironmentEntry& environment_entry(worlds::ExperimentKind kind) {
-  return kTable.at(static_cast<std::size_t>(kind));
+std::vector<EnvironmentSummary> environment_table() {
+  std::vector<EnvironmentSummary> rows;
+  for (const EnvironmentEntry& e : kTable)
+    rows.push_back({worlds::kind_name(e.kind), e.single != nullptr, e.multi != nullptr,
+                    e.keepaway != nullptr, e.python, e.elsewhere});
+  return rows;
 }
 
 SingleAgentEnv make_single_agent_env(const worlds::World& world) {
-  const auto make = environment_entry(world.kind).single;
+  const auto make = entry_of(world).single;
   if (!make) refuse(world);
   return make(world);
 }
 
 MultiAgentEnv make_multi_agent_env(const worlds::World& world) {
-  const auto make = environment_entry(world.kind).multi;
+  const auto make = entry_of(world).multi;
   if (!make) refuse(world);
   return make(world);
 }
 
 std::unique_ptr<agents::KeepawayEnv> make_keepaway_env(const worlds::World& world) {
-  const auto make = environment_entry(world.kind).keepaway;
+  const auto make = entry_of(world).keepaway;
   if (!make) refuse(world);
   return make(world);
 }

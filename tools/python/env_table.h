@@ -2,14 +2,14 @@
 // Python module makes of its worlds -- the single-agent one (pitch.make, pitch.Env,
 // pitch.VectorEnv), team play's multi-agent one (pitch.parallel_env, pitch.TeamEnv), keepaway's
 // (pitch.KeepawayEnv and its parallel env) -- each with how it is drawn, or why the kind has none.
-// One entry per kind, in the order of worlds::ExperimentKind; env_table.cpp is the only file of
-// tools/python that names an experiment kind.
+// One entry per kind, in the order of the kinds; env_table.cpp holds the table and is the only file
+// of tools/python that names an experiment kind.
 #pragma once
 
 #include <cstdint>
 #include <functional>
 #include <memory>
-#include <span>
+#include <string>
 #include <vector>
 
 #include "agents/keepaway.h"
@@ -37,22 +37,19 @@ struct MultiAgentEnv {
   std::function<render::Scene()> scene;
 };
 
-/// What one experiment kind offers Python. A null maker means the kind has no such
-/// environment; `elsewhere` then completes the error message (which Python entry point the kind
-/// has, or why it has none).
-struct EnvironmentEntry {
-  worlds::ExperimentKind kind;
-  SingleAgentEnv (*single)(const worlds::World&) = nullptr;
-  MultiAgentEnv (*multi)(const worlds::World&) = nullptr;
-  std::unique_ptr<agents::KeepawayEnv> (*keepaway)(const worlds::World&) = nullptr;
-  const char* python = "";     ///< the Python entry points of the kind ("" for none)
-  const char* elsewhere = "";  ///< e.g. "has several agents: use pitch.parallel_env"
+/// What one experiment kind offers Python, as `_pitch.environment_table()` lists it: whether it
+/// has each environment and, when it has none, where its error message sends the user.
+struct EnvironmentSummary {
+  std::string kind;  ///< experiment.kind (worlds::kind_name)
+  bool single_agent = false;
+  bool multi_agent = false;
+  bool keepaway = false;
+  std::string python;     ///< the Python entry points of the kind ("" for none)
+  std::string elsewhere;  ///< e.g. "has several agents: use pitch.parallel_env"
 };
 
-/// Every kind's entry, in the order of worlds::ExperimentKind.
-std::span<const EnvironmentEntry> environment_table();
-/// The entry of `kind`.
-const EnvironmentEntry& environment_entry(worlds::ExperimentKind kind);
+/// Every kind's entry, in the order of the kinds (runs::experiment_kinds()).
+std::vector<EnvironmentSummary> environment_table();
 
 /// The single-agent environment of `world`; runs::InputError naming the world file and
 /// experiment.kind for a kind without one.

@@ -21,12 +21,12 @@ void bind_environment_table(py::module_& m) {
       "environment_table",
       [] {
         py::list rows;
-        for (const EnvironmentEntry& e : environment_table()) {
+        for (const EnvironmentSummary& e : environment_table()) {
           py::dict row;
-          row["kind"] = worlds::kind_name(e.kind);
-          row["single_agent"] = e.single != nullptr;
-          row["multi_agent"] = e.multi != nullptr;
-          row["keepaway"] = e.keepaway != nullptr;
+          row["kind"] = e.kind;
+          row["single_agent"] = e.single_agent;
+          row["multi_agent"] = e.multi_agent;
+          row["keepaway"] = e.keepaway;
           row["python"] = e.python;
           row["elsewhere"] = e.elsewhere;
           rows.append(row);
