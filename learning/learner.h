@@ -1,6 +1,6 @@
 // pitch::learning learners: one actor's update rule over its own table, chosen once when the
 // actor is made (AI-Toolbox's shape: the learner holds the table and hyperparameters; its update
-// is one call). Step sizes come from the AlphaSchedule, per episode or per visit (1/n).
+// is one call). Step sizes come from the Schedule, per episode or per visit (1/n).
 #pragma once
 
 #include <cstdint>
@@ -29,7 +29,7 @@ struct Transition {
 
 /// The hyperparameters a learner reads (owned by the trainer's config).
 struct LearnerParams {
-  const AlphaSchedule* alpha = nullptr;
+  const Schedule* alpha = nullptr;
   double gamma = 1.0;
   double beta = 1.0;
 };

@@ -10,30 +10,41 @@ namespace pitch::learning {
 
 namespace {
 
-double decay_value(double start, double floor, std::uint64_t episodes, Decay decay,
+double decay_value(double start, double end, std::uint64_t episodes, ScheduleDecay decay,
                    std::uint64_t episode) {
-  if (episode >= episodes) return floor;
+  if (episode >= episodes) return end;
   const double t = static_cast<double>(episode) / static_cast<double>(episodes);
-  if (decay == Decay::Linear) return start + (floor - start) * t;
-  return start * std::pow(floor / start, t);
+  if (decay == ScheduleDecay::Linear) return start + (end - start) * t;
+  return start * std::pow(end / start, t);
 }
 
-void check_decay(std::string_view what, double start, double floor, std::uint64_t episodes,
-                 Decay decay) {
-  if (floor > start)
-    throw std::invalid_argument(std::string(what) + "_min must not exceed " + std::string(what) +
-                                "0 (got " + format_value(floor) + " > " + format_value(start) +
-                                ")");
-  if (episodes == 0)
-    throw std::invalid_argument(std::string(what) + " decay episodes must be positive (got 0)");
-  if (decay == Decay::Exponential && !(floor > 0.0))
-    throw std::invalid_argument(std::string(what) + "_min must be > 0 for exponential decay (got " +
-                                format_value(floor) + ")");
+/// The setting's name in messages ("alpha", "epsilon").
+std::string name_of(ScheduleOf of) {
+  return of == ScheduleOf::Alpha ? "alpha" : "epsilon";
 }
 
-std::string describe_decay(double start, double floor, std::uint64_t episodes, Decay decay) {
-  return format_value(start) + "->" + format_value(floor) + " " + std::string(to_string(decay)) +
-         " over " + std::to_string(episodes) + " episodes";
+/// A start or end value of `of` in its range: alpha (0, 1], epsilon [0, 1].
+void check_value(ScheduleOf of, const std::string& name, double value) {
+  if (of == ScheduleOf::Alpha)
+    check_alpha(name, value);
+  else
+    check_range(name, value, 0.0, 1.0);
+}
+
+void check_decay(const std::string& what, double start, double end, std::uint64_t episodes,
+                 ScheduleDecay decay) {
+  if (!decays(decay))
+    throw std::invalid_argument(what + " decay must be '" +
+                                std::string(to_string(ScheduleDecay::Linear)) + "' or '" +
+                                std::string(to_string(ScheduleDecay::Exponential)) + "' (got '" +
+                                std::string(to_string(decay)) + "')");
+  if (end > start)
+    throw std::invalid_argument(what + "_min must not exceed " + what + "0 (got " +
+                                format_value(end) + " > " + format_value(start) + ")");
+  if (episodes == 0) throw std::invalid_argument(what + " decay episodes must be positive (got 0)");
+  if (decay == ScheduleDecay::Exponential && !(end > 0.0))
+    throw std::invalid_argument(what + "_min must be > 0 for exponential decay (got " +
+                                format_value(end) + ")");
 }
 
 }  // namespace
@@ -60,107 +71,70 @@ std::string_view to_string(ScheduleDecay decay) {
   return name_in(alpha_decay_names(), decay);
 }
 
-std::optional<Decay> decay_shape(ScheduleDecay decay) {
-  if (decay == ScheduleDecay::Linear) return Decay::Linear;
-  if (decay == ScheduleDecay::Exponential) return Decay::Exponential;
-  return std::nullopt;
+Schedule Schedule::alpha(double value) {
+  check_alpha("alpha", value);
+  return {ScheduleDecay::Constant, value, value, 0};
 }
 
-std::string_view to_string(Decay decay) {
-  return to_string(decay == Decay::Linear ? ScheduleDecay::Linear : ScheduleDecay::Exponential);
+Schedule Schedule::epsilon(double value) {
+  check_range("epsilon", value, 0.0, 1.0);
+  return {ScheduleDecay::Constant, value, value, 0};
 }
 
-Decay decay_from_string(std::string_view name) {
-  if (const auto d = value_in(alpha_decay_names(), name))
-    if (const auto shape = decay_shape(*d)) return *shape;
-  throw std::invalid_argument("decay must be '" + std::string(to_string(Decay::Linear)) + "' or '" +
-                              std::string(to_string(Decay::Exponential)) + "' (got '" +
-                              std::string(name) + "')");
+Schedule Schedule::decaying(ScheduleOf of, double start, double end, std::uint64_t episodes,
+                            ScheduleDecay decay) {
+  const std::string name = name_of(of);
+  check_value(of, name + "0", start);
+  check_value(of, name + "_min", end);
+  check_decay(name, start, end, episodes, decay);
+  return {decay, start, end, episodes};
 }
 
-EpsilonSchedule EpsilonSchedule::constant(double epsilon) {
-  check_range("epsilon", epsilon, 0.0, 1.0);
-  EpsilonSchedule s;
-  s.start_ = s.floor_ = epsilon;
-  return s;
+Schedule Schedule::visit_count(double floor) {
+  check_range("alpha_min", floor, 0.0, 1.0);
+  return {ScheduleDecay::Visits, 1.0, floor, 0};
 }
 
-EpsilonSchedule EpsilonSchedule::decaying(double eps0, double eps_min, std::uint64_t episodes,
-                                          Decay decay) {
-  check_range("epsilon0", eps0, 0.0, 1.0);
-  check_range("epsilon_min", eps_min, 0.0, 1.0);
-  check_decay("epsilon", eps0, eps_min, episodes, decay);
-  EpsilonSchedule s;
-  s.kind_ = Kind::Decaying;
-  s.start_ = eps0;
-  s.floor_ = eps_min;
-  s.episodes_ = episodes;
-  s.decay_ = decay;
-  return s;
-}
-
-double EpsilonSchedule::at(std::uint64_t episode) const {
-  if (kind_ == Kind::Constant) return start_;
-  return std::clamp(decay_value(start_, floor_, episodes_, decay_, episode), floor_, start_);
-}
-
-std::string EpsilonSchedule::describe() const {
-  if (kind_ == Kind::Constant) return format_value(start_);
-  return describe_decay(start_, floor_, episodes_, decay_);
-}
-
-AlphaSchedule AlphaSchedule::constant(double alpha) {
-  check_alpha("alpha", alpha);
-  AlphaSchedule s;
-  s.start_ = s.floor_ = alpha;
-  return s;
-}
-
-AlphaSchedule AlphaSchedule::visit_count(double alpha_min) {
-  check_range("alpha_min", alpha_min, 0.0, 1.0);
-  AlphaSchedule s;
-  s.kind_ = Kind::VisitCount;
-  s.start_ = 1.0;
-  s.floor_ = alpha_min;
-  return s;
-}
-
-AlphaSchedule AlphaSchedule::decaying(double alpha0, double alpha_min, std::uint64_t episodes,
-                                      Decay decay) {
-  check_alpha("alpha0", alpha0);
-  check_alpha("alpha_min", alpha_min);
-  check_decay("alpha", alpha0, alpha_min, episodes, decay);
-  AlphaSchedule s;
-  s.kind_ = Kind::Decaying;
-  s.start_ = alpha0;
-  s.floor_ = alpha_min;
-  s.episodes_ = episodes;
-  s.decay_ = decay;
-  return s;
-}
-
-double AlphaSchedule::at(std::uint64_t episode, std::uint64_t visits) const {
-  switch (kind_) {
-    case Kind::Constant:
-      return start_;
-    case Kind::VisitCount:
-      return std::max(1.0 / static_cast<double>(std::max<std::uint64_t>(visits, 1)), floor_);
-    case Kind::Decaying:
-      return std::clamp(decay_value(start_, floor_, episodes_, decay_, episode), floor_, start_);
+Schedule Schedule::checked(ScheduleOf of, const Schedule& def) {
+  switch (def.decay) {
+    case ScheduleDecay::Constant:
+      return of == ScheduleOf::Alpha ? alpha(def.start) : epsilon(def.start);
+    case ScheduleDecay::Visits:
+      if (of != ScheduleOf::Alpha)
+        throw std::invalid_argument("epsilon decay must not be 'visits' (1/n is alpha's)");
+      return visit_count(def.end);
+    case ScheduleDecay::Linear:
+    case ScheduleDecay::Exponential:
+      break;
   }
-  return start_;
+  return decaying(of, def.start, def.end, def.episodes, def.decay);
 }
 
-std::string AlphaSchedule::describe() const {
-  switch (kind_) {
-    case Kind::Constant:
-      return format_value(start_);
-    case Kind::VisitCount:
-      return floor_ > 0.0 ? "1/n (min " + format_value(floor_) + ")" : std::string("1/n");
-    case Kind::Decaying:
-      return describe_decay(start_, floor_, episodes_, decay_);
+double Schedule::at(std::uint64_t episode, std::uint64_t visits) const {
+  switch (decay) {
+    case ScheduleDecay::Constant:
+      return start;
+    case ScheduleDecay::Visits:
+      return std::max(1.0 / static_cast<double>(std::max<std::uint64_t>(visits, 1)), end);
+    case ScheduleDecay::Linear:
+    case ScheduleDecay::Exponential:
+      break;
   }
-  return {};
+  return std::clamp(decay_value(start, end, episodes, decay, episode), end, start);
+}
+
+std::string Schedule::describe() const {
+  switch (decay) {
+    case ScheduleDecay::Constant:
+      return format_value(start);
+    case ScheduleDecay::Visits:
+      return end > 0.0 ? "1/n (min " + format_value(end) + ")" : std::string("1/n");
+    case ScheduleDecay::Linear:
+    case ScheduleDecay::Exponential:
+      break;
+  }
+  return format_value(start) + "->" + format_value(end) + " " + std::string(to_string(decay)) +
+         " over " + std::to_string(episodes) + " episodes";
 }
 
 }  // namespace pitch::learning

@@ -1,9 +1,9 @@
-// pitch::learning: exploration (epsilon) and step-size (alpha) schedules, pure functions of the
-// episode index (and, for 1/n, the visit count), so a trainer's position is just its episode.
+// pitch::learning: the one schedule type of the exploration rate (epsilon) and the step size
+// (alpha), a pure function of the episode index (and, for 1/n, the visit count), so a trainer's
+// position is just its episode; the ranges and rules of alpha.
 #pragma once
 
 #include <cstdint>
-#include <optional>
 #include <span>
 #include <string>
 #include <string_view>
@@ -13,11 +13,9 @@
 
 namespace pitch::learning {
 
-/// How a decaying schedule goes from its start value to its floor.
-enum class Decay { Linear, Exponential };
-
-/// How a schedule setting changes over training, as a world file's `decay` names it: held
-/// constant, decaying linearly or exponentially, or (alpha only) 1/n by visit count.
+/// How a schedule changes over training, as a world file's `decay` names it: held constant,
+/// decaying linearly or exponentially from `start` to `end` over `episodes`, or (alpha only) 1/n
+/// by visit count with `end` as its floor.
 enum class ScheduleDecay { Constant, Linear, Exponential, Visits };
 
 /// The one spelling of every schedule decay; the first three are those of epsilon.
@@ -38,91 +36,50 @@ constexpr std::span<const Named<ScheduleDecay>> epsilon_decay_names() {
 
 /// "constant", "linear", "exponential", "visits".
 std::string_view to_string(ScheduleDecay decay);
-/// The Decay of a linear or exponential schedule decay; nullopt for constant and visits.
-std::optional<Decay> decay_shape(ScheduleDecay decay);
+/// Whether `decay` goes from start to end over episodes (linear, exponential).
+constexpr bool decays(ScheduleDecay decay) {
+  return decay == ScheduleDecay::Linear || decay == ScheduleDecay::Exponential;
+}
 
-/// "linear" / "exponential" (the names of kScheduleDecayNames).
-std::string_view to_string(Decay decay);
-/// Parses "linear" / "exponential"; throws std::invalid_argument naming the accepted values.
-Decay decay_from_string(std::string_view name);
+/// Which hyperparameter a schedule drives: the step size alpha, in (0, 1] (and the only one that
+/// may be 1/n by visits), or the exploration rate epsilon, in [0, 1].
+enum class ScheduleOf { Alpha, Epsilon };
 
-/// Epsilon per episode: constant, or "hybrid greedy" decay from eps0 to eps_min over N episodes.
-class EpsilonSchedule {
- public:
-  friend bool operator==(const EpsilonSchedule&, const EpsilonSchedule&) = default;
-  /// Kind of schedule.
-  enum class Kind { Constant, Decaying };
+/// A hyperparameter over training, alpha or epsilon: as a world file writes it (`learning.alpha`,
+/// `learning.epsilon`: a number, `visits`, or {start, end, decay, episodes}; the loader fills it)
+/// and as a trainer reads it (`at`, a pure function of the episode index and, for 1/n, the visit
+/// count, so a trainer's position is just its episode). The makers validate and normalise it.
+struct Schedule {
+  ScheduleDecay decay = ScheduleDecay::Constant;
+  double start = 0.1;          ///< the value in episode 0 (the value when constant; 1 for visits)
+  double end = 0.1;            ///< the value from episode `episodes` on (visits: the floor of 1/n)
+  std::uint64_t episodes = 1;  ///< episodes over which the value goes from start to end
+  friend bool operator==(const Schedule&, const Schedule&) = default;
 
-  /// Constant epsilon in [0, 1].
-  static EpsilonSchedule constant(double epsilon);
-  /// eps0 at episode 0 down to eps_min at episode `episodes` and after (linear, or exponential
-  /// eps0 * (eps_min/eps0)^(k/N), which needs eps_min > 0); 0 <= eps_min <= eps0 <= 1, episodes >
-  /// 0.
-  static EpsilonSchedule decaying(double eps0, double eps_min, std::uint64_t episodes, Decay decay);
+  /// A constant alpha in (0, 1].
+  static Schedule alpha(double value);
+  /// A constant epsilon in [0, 1].
+  static Schedule epsilon(double value);
+  /// `start` at episode 0 down to `end` at episode `episodes` and after, linearly or
+  /// exponentially (start * (end/start)^(k/N), which needs end > 0); alpha 0 < end <= start <= 1,
+  /// epsilon 0 <= end <= start <= 1, episodes > 0.
+  static Schedule decaying(ScheduleOf of, double start, double end, std::uint64_t episodes,
+                           ScheduleDecay decay);
+  /// Alpha = max(1/n, floor) with n the visit count of the updated entry (n >= 1); floor in
+  /// [0, 1].
+  static Schedule visit_count(double floor = 0.0);
+  /// `def` (as the loader filled it) as a schedule of `of`, made by the maker of its decay:
+  /// std::invalid_argument naming the setting ("alpha_min must ...") when it is not one.
+  static Schedule checked(ScheduleOf of, const Schedule& def);
 
-  /// Epsilon for 0-based episode `episode`.
-  double at(std::uint64_t episode) const;
-  /// Kind of schedule.
-  Kind kind() const { return kind_; }
-  /// Start value.
-  double start() const { return start_; }
-  /// Floor value (== start() when constant).
-  double floor() const { return floor_; }
-  /// Episodes over which it decays (0 when constant).
-  std::uint64_t episodes() const { return episodes_; }
-  /// Decay shape (Linear when constant).
-  Decay decay() const { return decay_; }
-  /// A one-line description, e.g. "0.1" or "0.5->0.01 exponential over 1000 episodes".
-  std::string describe() const;
-
- private:
-  EpsilonSchedule() = default;
-  Kind kind_ = Kind::Constant;
-  double start_ = 0.1, floor_ = 0.1;
-  std::uint64_t episodes_ = 0;
-  Decay decay_ = Decay::Linear;
-};
-
-/// Alpha per update: constant, 1/n(s,a) by visit count, or decaying per episode.
-class AlphaSchedule {
- public:
-  friend bool operator==(const AlphaSchedule&, const AlphaSchedule&) = default;
-  /// Kind of schedule.
-  enum class Kind { Constant, VisitCount, Decaying };
-
-  /// Constant alpha in (0, 1].
-  static AlphaSchedule constant(double alpha);
-  /// alpha = max(1/n, alpha_min) with n the visit count of the updated entry (n >= 1);
-  /// alpha_min in [0, 1].
-  static AlphaSchedule visit_count(double alpha_min = 0.0);
-  /// alpha0 at episode 0 down to alpha_min at episode `episodes` (linear or exponential);
-  /// 0 < alpha_min <= alpha0 <= 1, episodes > 0.
-  static AlphaSchedule decaying(double alpha0, double alpha_min, std::uint64_t episodes,
-                                Decay decay);
-
-  /// Alpha at `episode` for an entry now visited `visits` times (visits counts this update).
+  /// The value at `episode` for an entry now visited `visits` times (visits counts this update;
+  /// only 1/n reads it).
   double at(std::uint64_t episode, std::uint64_t visits = 1) const;
   /// Whether at() depends on visit counts (the trainer then keeps counts).
-  bool needs_visits() const { return kind_ == Kind::VisitCount; }
-  /// Kind of schedule.
-  Kind kind() const { return kind_; }
-  /// Start value (1 for VisitCount).
-  double start() const { return start_; }
-  /// Floor value.
-  double floor() const { return floor_; }
-  /// Episodes over which it decays (0 unless Decaying).
-  std::uint64_t episodes() const { return episodes_; }
-  /// Decay shape.
-  Decay decay() const { return decay_; }
-  /// A one-line description.
+  bool needs_visits() const { return decay == ScheduleDecay::Visits; }
+  /// A one-line description, e.g. "0.5", "1/n (min 0.125)" or "0.5->0.25 exponential over 1000
+  /// episodes" (values as learning::format_value writes them).
   std::string describe() const;
-
- private:
-  AlphaSchedule() = default;
-  Kind kind_ = Kind::Constant;
-  double start_ = 0.5, floor_ = 0.5;
-  std::uint64_t episodes_ = 0;
-  Decay decay_ = Decay::Linear;
 };
 
 /// Throws std::invalid_argument("<name> must be in <range> (got <value>)") unless lo <= v <= hi

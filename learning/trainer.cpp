@@ -32,9 +32,9 @@ void validate(const LearnerConfig& config) {
 TableInfo make_table_info(const LearnerConfig& config, std::uint64_t world_hash) {
   TableInfo info;
   info.algorithm = config.algo;
-  info.alpha = config.alpha.start();
+  info.alpha = config.alpha.start;
   info.gamma = config.gamma;
-  info.epsilon = config.epsilon.start();
+  info.epsilon = config.epsilon.start;
   info.beta = config.beta;
   info.world_hash = world_hash;
   return info;

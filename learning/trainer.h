@@ -10,7 +10,7 @@
 // derive_seed(seed, kEnvironmentStream). Team 0's actors use config.algo, team 1's
 // config.opponent_algo (default: algo).
 //
-// Behaviour policy: every actor acts epsilon-greedily (EpsilonSchedule per episode) on its own Q
+// Behaviour policy: every actor acts epsilon-greedily (Schedule per episode) on its own Q
 // table. TD(0) learns V of that behaviour policy: it keeps a Q table learned alongside by plain
 // SARSA (same alpha, gamma) to act on. OptimizedSarsa applies every transition of an actor to its
 // own table as plain SARSA and to the tables of the other actors of its team with step
@@ -69,9 +69,9 @@ struct LearnerConfig {
   Algorithm algo = LearnerDefaults::kAlgo;
   /// Team 1's algorithm in a multi-agent environment (unset: algo).
   std::optional<Algorithm> opponent_algo;
-  AlphaSchedule alpha = AlphaSchedule::constant(LearnerDefaults::kAlpha);
+  Schedule alpha = Schedule::alpha(LearnerDefaults::kAlpha);
   double gamma = LearnerDefaults::kGamma;  ///< in [0, 1]
-  EpsilonSchedule epsilon = EpsilonSchedule::constant(LearnerDefaults::kEpsilon);
+  Schedule epsilon = Schedule::epsilon(LearnerDefaults::kEpsilon);
   int entities = LearnerDefaults::kEntities;  ///< K, OptimizedSarsa only; >= 1
   double beta = LearnerDefaults::kBeta;       ///< sharing weight, >= 0
   double lambda = LearnerDefaults::kLambda;   ///< trace decay of sarsa-lambda, in [0, 1]

@@ -7,7 +7,7 @@ namespace pitch::worlds {
 namespace {
 
 /// A number, or {start, end, decay, episodes}; `alpha` also takes `visits` (1/n) as decay.
-void read_schedule(MapReader& parent, std::string_view key, ScheduleDef& def, Range range,
+void read_schedule(MapReader& parent, std::string_view key, learning::Schedule& def, Range range,
                    bool allow_visits) {
   using learning::ScheduleDecay;
   const Value* v = parent.raw(key);
@@ -28,8 +28,9 @@ void read_schedule(MapReader& parent, std::string_view key, ScheduleDef& def, Ra
   const bool visits = def.decay == ScheduleDecay::Visits;
   def.start = s.number("start", visits ? 1.0 : def.start, range);
   def.end = s.number("end", visits ? 0.0 : def.start, kUnit);
-  def.episodes = s.integer("episodes", def.episodes, 1, 1'000'000'000);
-  if (learning::decay_shape(def.decay) && def.end > def.start)
+  def.episodes = static_cast<std::uint64_t>(
+      s.integer("episodes", static_cast<std::int64_t>(def.episodes), 1, 1'000'000'000));
+  if (learning::decays(def.decay) && def.end > def.start)
     throw ConfigError(s.mark_of("end"), s.path_of("end"), "a decay must not grow: end > start");
   if (def.decay == ScheduleDecay::Exponential && def.end <= 0.0)
     throw ConfigError(s.mark_of("end"), s.path_of("end"), "an exponential decay needs end > 0");

@@ -19,22 +19,17 @@
 
 namespace pitch::worlds {
 
-/// A hyperparameter that may change over training: a number, or a decay from start to end.
-struct ScheduleDef {
-  learning::ScheduleDecay decay = learning::ScheduleDecay::Constant;  ///< visits: alpha only (1/n)
-  double start = 0.1;         ///< the value in episode 0 (the value when constant)
-  double end = 0.1;           ///< the value after `episodes` episodes (visits: the floor)
-  std::int64_t episodes = 1;  ///< episodes over which the value goes from start to end
-};
-
 /// The `learning` section: which learner and its hyperparameters. The defaults are
 /// learning::LearnerDefaults (the same as learning::LearnerConfig's).
 struct LearningDef {
   using Defaults = learning::LearnerDefaults;
   learning::Algorithm algo = Defaults::kAlgo;
-  ScheduleDef alpha{learning::ScheduleDecay::Constant, Defaults::kAlpha, Defaults::kAlpha, 1};
+  /// A number, `visits` (1/n) or a decay, as read; to_learner_config checks it.
+  learning::Schedule alpha{learning::ScheduleDecay::Constant, Defaults::kAlpha, Defaults::kAlpha,
+                           1};
   double gamma = Defaults::kGamma;  ///< discount in [0, 1]
-  ScheduleDef epsilon{learning::ScheduleDecay::Constant, Defaults::kEpsilon, Defaults::kEpsilon, 1};
+  learning::Schedule epsilon{learning::ScheduleDecay::Constant, Defaults::kEpsilon,
+                             Defaults::kEpsilon, 1};
   std::int64_t entities =
       Defaults::kEntities;            ///< optimized-sarsa learners in a single-agent world
   double beta = Defaults::kBeta;      ///< weight of shared experience

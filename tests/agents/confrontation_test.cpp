@@ -24,9 +24,9 @@ std::unique_ptr<learning::Trainer> team_trainer(const ConfrontationDef& def, std
                                                 bool share, double epsilon = 0.1) {
   learning::LearnerConfig c;
   c.algo = share ? learning::Algorithm::OptimizedSarsa : learning::Algorithm::Sarsa;
-  c.alpha = learning::AlphaSchedule::constant(0.2);
+  c.alpha = learning::Schedule::alpha(0.2);
   c.gamma = 0.95;
-  c.epsilon = learning::EpsilonSchedule::constant(epsilon);
+  c.epsilon = learning::Schedule::epsilon(epsilon);
   const sim::WorldDef w = team_world();
   return std::make_unique<learning::Trainer>(c, learning::MultiAgentFactory([w, def] {
                                                return std::make_unique<ConfrontationEnv>(w, def);

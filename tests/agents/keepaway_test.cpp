@@ -275,8 +275,8 @@ TEST(KeepawayStudy, PerKeeperLearnersEndWithDistinctWeights) {
     d.per_keeper = per_keeper;
     learning::LearnerConfig c;
     c.algo = learning::Algorithm::SarsaLambda;
-    c.alpha = learning::AlphaSchedule::constant(0.125);
-    c.epsilon = learning::EpsilonSchedule::constant(0.01);
+    c.alpha = learning::Schedule::alpha(0.125);
+    c.epsilon = learning::Schedule::epsilon(0.01);
     c.initial_q = 0.0f;
     c.lambda = 0.0;
     const sim::WorldDef w = world(d);

@@ -186,9 +186,9 @@ TEST(ShootTraining, GreedyShooterBeatsRandomOnFixedPlacements) {
   const ShootDef def;
   learning::LearnerConfig c;
   c.algo = learning::Algorithm::Sarsa;
-  c.alpha = learning::AlphaSchedule::constant(0.2);
+  c.alpha = learning::Schedule::alpha(0.2);
   c.gamma = 0.95;
-  c.epsilon = learning::EpsilonSchedule::constant(0.2);
+  c.epsilon = learning::Schedule::epsilon(0.2);
   learning::Trainer t(
       c, [&] { return std::make_unique<ShootEnv>(w, def, 0); }, 11);
   t.train(250);

@@ -33,9 +33,10 @@ sim::WorldDef dribbler_world() {
 std::unique_ptr<learning::Trainer> trainer(const ConfrontationDef& def, std::uint64_t seed) {
   learning::LearnerConfig c;
   c.algo = learning::Algorithm::Sarsa;
-  c.alpha = learning::AlphaSchedule::constant(0.2);
+  c.alpha = learning::Schedule::alpha(0.2);
   c.gamma = 0.95;
-  c.epsilon = learning::EpsilonSchedule::decaying(0.2, 0.05, 300, learning::Decay::Linear);
+  c.epsilon = learning::Schedule::decaying(learning::ScheduleOf::Epsilon, 0.2, 0.05, 300,
+                                           learning::ScheduleDecay::Linear);
   const sim::WorldDef w = dribbler_world();
   return std::make_unique<learning::Trainer>(c, learning::MultiAgentFactory([w, def] {
                                                return std::make_unique<ConfrontationEnv>(w, def);

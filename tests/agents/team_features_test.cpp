@@ -119,10 +119,10 @@ std::unique_ptr<learning::Trainer> linear_trainer(const ConfrontationDef& def, b
                                                   std::uint64_t seed) {
   learning::LearnerConfig c;
   c.algo = learning::Algorithm::SarsaLambda;
-  c.alpha = learning::AlphaSchedule::constant(0.1);
+  c.alpha = learning::Schedule::alpha(0.1);
   c.gamma = 0.95;
   c.lambda = 0.5;
-  c.epsilon = learning::EpsilonSchedule::constant(0.2);
+  c.epsilon = learning::Schedule::epsilon(0.2);
   const sim::WorldDef w = dribbler_world();
   return std::make_unique<learning::Trainer>(
       c,
@@ -166,10 +166,11 @@ TEST(TeamFeatures, AShortLinearTrainingBeatsTheRandomTeam) {
   d.rewards.possession = 0.3;
   learning::LearnerConfig c;
   c.algo = learning::Algorithm::SarsaLambda;
-  c.alpha = learning::AlphaSchedule::constant(0.2);
+  c.alpha = learning::Schedule::alpha(0.2);
   c.gamma = 0.95;
   c.lambda = 0.7;
-  c.epsilon = learning::EpsilonSchedule::decaying(0.2, 0.05, 120, learning::Decay::Linear);
+  c.epsilon = learning::Schedule::decaying(learning::ScheduleOf::Epsilon, 0.2, 0.05, 120,
+                                           learning::ScheduleDecay::Linear);
   const sim::WorldDef w = dribbler_world();
   learning::Trainer t(
       c, learning::MultiAgentFactory([w, d] { return std::make_unique<ConfrontationEnv>(w, d); }),

@@ -333,10 +333,10 @@ class GridFeatures : public FeatureEnvironment {
 LearnerConfig linear_config(double lambda) {
   LearnerConfig c;
   c.algo = Algorithm::SarsaLambda;
-  c.alpha = AlphaSchedule::constant(0.5);
+  c.alpha = Schedule::alpha(0.5);
   c.gamma = 1.0;
   c.lambda = lambda;
-  c.epsilon = EpsilonSchedule::constant(0.1);
+  c.epsilon = Schedule::epsilon(0.1);
   return c;
 }
 

@@ -10,12 +10,12 @@
 namespace pitch::learning {
 namespace {
 
-LearnerConfig book(Algorithm algo, AlphaSchedule alpha = AlphaSchedule::constant(0.5)) {
+LearnerConfig book(Algorithm algo, Schedule alpha = Schedule::alpha(0.5)) {
   LearnerConfig c;
   c.algo = algo;
   c.alpha = alpha;
   c.gamma = 1.0;
-  c.epsilon = EpsilonSchedule::constant(0.1);
+  c.epsilon = Schedule::epsilon(0.1);
   return c;
 }
 
@@ -56,7 +56,8 @@ TEST(WindyGridworld, EpisodesWithinTheFirst8000StepsLieInTheBookBand) {
 // linearly from 0.5 to 0.05 over 1000 episodes (epsilon stays 0.1): then all 200 seeds give 15.
 TEST(WindyGridworld, GreedyPathAfterLongTrainingIsThe15StepOptimum) {
   for (std::uint64_t seed = 1; seed <= 5; ++seed) {
-    Trainer t(book(Algorithm::Sarsa, AlphaSchedule::decaying(0.5, 0.05, 1000, Decay::Linear)),
+    Trainer t(book(Algorithm::Sarsa,
+                   Schedule::decaying(ScheduleOf::Alpha, 0.5, 0.05, 1000, ScheduleDecay::Linear)),
               world(windy_gridworld_spec()), seed);
     t.train(1500);
     Gridworld g(windy_gridworld_spec());
@@ -103,7 +104,8 @@ TEST(CliffWalking, SarsaEarnsMoreOnlineThanQLearning) {
 // seeds SARSA's is the safe top path (17 steps) for 198 seeds and 15 / 19 steps for one each,
 // never beside the cliff; Q-learning's is the 13-step edge path for all 200.
 TEST(CliffWalking, SarsaTakesTheSafePathAndQLearningTheEdge) {
-  const AlphaSchedule alpha = AlphaSchedule::decaying(0.5, 0.05, 500, Decay::Linear);
+  const Schedule alpha =
+      Schedule::decaying(ScheduleOf::Alpha, 0.5, 0.05, 500, ScheduleDecay::Linear);
   for (std::uint64_t seed = 1; seed <= 5; ++seed) {
     for (Algorithm algo : {Algorithm::Sarsa, Algorithm::QLearning}) {
       Trainer t(book(algo, alpha), world(cliff_walking_spec()), seed);

@@ -20,9 +20,9 @@ EnvironmentFactory windy() {
 LearnerConfig book_config(Algorithm algo) {
   LearnerConfig c;
   c.algo = algo;
-  c.alpha = AlphaSchedule::constant(0.5);
+  c.alpha = Schedule::alpha(0.5);
   c.gamma = 1.0;
-  c.epsilon = EpsilonSchedule::constant(0.1);
+  c.epsilon = Schedule::epsilon(0.1);
   return c;
 }
 
@@ -68,7 +68,7 @@ TEST(Trainer, SameSeedRepeatsAndDifferentSeedsDiffer) {
 
 TEST(Trainer, RecordsEpisodeStepsReturnSuccessEpsilonAndEnvMetrics) {
   LearnerConfig c = book_config(Algorithm::Sarsa);
-  c.epsilon = EpsilonSchedule::decaying(0.5, 0.1, 4, Decay::Linear);
+  c.epsilon = Schedule::decaying(ScheduleOf::Epsilon, 0.5, 0.1, 4, ScheduleDecay::Linear);
   Trainer t(
       c, [] { return std::make_unique<Gridworld>(cliff_walking_spec()); }, 3);
   const auto records = run(t, 6);
@@ -153,9 +153,9 @@ TEST(Trainer, OptimizedSarsaSharingOnTheChainByHand) {
   c.algo = Algorithm::OptimizedSarsa;
   c.entities = 2;
   c.beta = 0.5;
-  c.alpha = AlphaSchedule::constant(0.5);
+  c.alpha = Schedule::alpha(0.5);
   c.gamma = 1.0;
-  c.epsilon = EpsilonSchedule::constant(0.0);
+  c.epsilon = Schedule::epsilon(0.0);
   Trainer t(
       c, [] { return std::make_unique<testing::TwoStateChain>(1); }, 1);
   t.run_episode();
@@ -175,9 +175,9 @@ TEST(Trainer, OptimizedSarsaWithBetaOneSharesOneTable) {
   c.algo = Algorithm::OptimizedSarsa;
   c.entities = 2;
   c.beta = 1.0;
-  c.alpha = AlphaSchedule::constant(0.5);
+  c.alpha = Schedule::alpha(0.5);
   c.gamma = 1.0;
-  c.epsilon = EpsilonSchedule::constant(0.0);
+  c.epsilon = Schedule::epsilon(0.0);
   Trainer t(
       c, [] { return std::make_unique<testing::TwoStateChain>(1); }, 1);
   EXPECT_EQ(t.num_entities(), 2);
@@ -188,7 +188,7 @@ TEST(Trainer, OptimizedSarsaWithBetaOneSharesOneTable) {
   EXPECT_NEAR(dense(t, 0)(0, 0), 0.75, 1e-6);
   EXPECT_NEAR(dense(t, 0)(1, 0), 1.5, 1e-6);
   // Under 1/n the shared counts count both actors' updates: 1/1 then 1/2.
-  c.alpha = AlphaSchedule::visit_count(0.0);
+  c.alpha = Schedule::visit_count(0.0);
   Trainer n(
       c, [] { return std::make_unique<testing::TwoStateChain>(1); }, 1);
   n.run_episode();
@@ -217,7 +217,7 @@ TEST(Trainer, GroupMeansAverageTheEntities) {
 
 TEST(Trainer, RestoredStateContinuesIdentically) {
   LearnerConfig c = book_config(Algorithm::OptimizedSarsa);
-  c.epsilon = EpsilonSchedule::decaying(0.3, 0.05, 40, Decay::Exponential);
+  c.epsilon = Schedule::decaying(ScheduleOf::Epsilon, 0.3, 0.05, 40, ScheduleDecay::Exponential);
   Trainer a(c, windy(), 21);
   run(a, 15);
   const TrainerState saved = a.state();
@@ -240,9 +240,9 @@ TEST(Trainer, RestoredStateContinuesIdentically) {
 TEST(Trainer, Td0LearnsTheValueOfTheBehaviourPolicy) {
   LearnerConfig c;
   c.algo = Algorithm::Td0;
-  c.alpha = AlphaSchedule::constant(0.5);
+  c.alpha = Schedule::alpha(0.5);
   c.gamma = 0.9;
-  c.epsilon = EpsilonSchedule::constant(1.0);  // uniform random behaviour
+  c.epsilon = Schedule::epsilon(1.0);  // uniform random behaviour
   Trainer t(
       c, [] { return std::make_unique<testing::TwoStateChain>(1); }, 1);
   ASSERT_TRUE(t.has_v());
@@ -254,7 +254,7 @@ TEST(Trainer, Td0LearnsTheValueOfTheBehaviourPolicy) {
   EXPECT_NEAR(t.v(0)(1), 2.0, 1e-5);
   EXPECT_NEAR(t.v(0)(0), 1.0 + 0.9 * 2.0, 1e-5);
   // Two actions, uniform behaviour: rewards average 1.5 and 2.5, so V1 -> 2.5, V0 -> 1.5 + 0.9*2.5.
-  c.alpha = AlphaSchedule::visit_count();  // 1/n averages exactly
+  c.alpha = Schedule::visit_count();  // 1/n averages exactly
   Trainer u(
       c, [] { return std::make_unique<testing::TwoStateChain>(2); }, 1);
   u.train(20000);
@@ -267,9 +267,9 @@ TEST(Trainer, Td0LearnsTheValueOfTheBehaviourPolicy) {
 
 TEST(Trainer, SarsaAndQLearningOnTheChainByHand) {
   LearnerConfig c;
-  c.alpha = AlphaSchedule::constant(0.5);
+  c.alpha = Schedule::alpha(0.5);
   c.gamma = 1.0;
-  c.epsilon = EpsilonSchedule::constant(0.0);
+  c.epsilon = Schedule::epsilon(0.0);
   for (Algorithm algo : {Algorithm::Sarsa, Algorithm::QLearning}) {
     c.algo = algo;
     Trainer t(

@@ -19,10 +19,10 @@ namespace {
 LearnerConfig config(Algorithm algo, double lambda, double alpha = 0.5) {
   LearnerConfig c;
   c.algo = algo;
-  c.alpha = AlphaSchedule::constant(alpha);
+  c.alpha = Schedule::alpha(alpha);
   c.gamma = 1.0;
   c.lambda = lambda;
-  c.epsilon = EpsilonSchedule::constant(0.1);
+  c.epsilon = Schedule::epsilon(0.1);
   return c;
 }
 
@@ -147,7 +147,7 @@ TEST(UnitTiles, TheMemoryLimitCountsWeightsTracesAndTheFloatTable) {
   c.max_table_bytes = 280 * 20 - 1;
   EXPECT_THROW(Trainer(c, windy(), 1), TableTooLarge);
   LearnerConfig visits = config(Algorithm::SarsaLambda, 0.5);
-  visits.alpha = AlphaSchedule::visit_count();
+  visits.alpha = Schedule::visit_count();
   EXPECT_THROW(Trainer(visits, windy(), 1), std::invalid_argument);
 }
 

@@ -69,7 +69,7 @@ TEST(OptimizedSarsaLearner, SharesWithPeersWithWeightBeta) {
   peer_a(1, 0) = 4.0f;  // each peer bootstraps on its own values
   peer_b(0, 1) = 1.0f;
   VisitCounts none, none_a, none_b;
-  const AlphaSchedule alpha = AlphaSchedule::constant(0.1);
+  const Schedule alpha = Schedule::alpha(0.1);
   auto learner = make_learner<QTable>(Algorithm::OptimizedSarsa, {&alpha, 0.5, 0.5}, own, none,
                                       {{&peer_a, &none_a}, {&peer_b, &none_b}}, nullptr, nullptr);
   // own: delta = 1 + 0.5*2 - 0 = 2, Q = 0.1*2 = 0.2 (plain SARSA, alpha 0.1)
@@ -89,7 +89,7 @@ TEST(OptimizedSarsaLearner, SharesWithPeersWithWeightBeta) {
 TEST(OptimizedSarsaLearner, BetaZeroLeavesPeersAlone) {
   QTable own(2, 2), peer(2, 2);
   VisitCounts none, none_peer;
-  const AlphaSchedule alpha = AlphaSchedule::constant(0.5);
+  const Schedule alpha = Schedule::alpha(0.5);
   auto learner = make_learner<QTable>(Algorithm::OptimizedSarsa, {&alpha, 1.0, 0.0}, own, none,
                                       {{&peer, &none_peer}}, nullptr, nullptr);
   learner->update({0, 0, 5.0, 1, 0, false}, 0);
@@ -104,7 +104,7 @@ TEST(OptimizedSarsaLearner, APeerStepsWithItsOwnVisitCount) {
   QTable own(2, 2), peer(2, 2);
   VisitCounts own_visits(4, false, 1 << 20), peer_visits(4, false, 1 << 20);
   for (int i = 0; i < 3; ++i) peer_visits.increment(0);
-  const AlphaSchedule alpha = AlphaSchedule::visit_count(0.0);
+  const Schedule alpha = Schedule::visit_count(0.0);
   auto learner = make_learner<QTable>(Algorithm::OptimizedSarsa, {&alpha, 1.0, 0.5}, own,
                                       own_visits, {{&peer, &peer_visits}}, nullptr, nullptr);
   learner->update({0, 0, 8.0, 1, 0, true}, 0);

@@ -63,30 +63,28 @@ TEST(TypedLearning, EveryTableSpellingLoadsAsItsEnum) {
 }
 
 TEST(TypedLearning, EveryScheduleDecayLoadsAsItsEnum) {
-  using K = learning::AlphaSchedule::Kind;
   const World constant = load("learning: {alpha: 0.3, epsilon: 0.2}\n");
   EXPECT_EQ(constant.learning.alpha.decay, ScheduleDecay::Constant);
   EXPECT_EQ(constant.learning.epsilon.decay, ScheduleDecay::Constant);
-  EXPECT_EQ(to_learner_config(constant.learning).alpha.kind(), K::Constant);
+  EXPECT_EQ(to_learner_config(constant.learning).alpha.decay, ScheduleDecay::Constant);
 
   const World visits = load("learning: {alpha: visits}\n");
   EXPECT_EQ(visits.learning.alpha.decay, ScheduleDecay::Visits);
-  EXPECT_EQ(to_learner_config(visits.learning).alpha.kind(), K::VisitCount);
+  EXPECT_EQ(to_learner_config(visits.learning).alpha.decay, ScheduleDecay::Visits);
   EXPECT_EQ(load("learning: {alpha: {decay: visits, end: 0.01}}\n").learning.alpha.decay,
             ScheduleDecay::Visits);
 
-  const std::pair<const char*, learning::Decay> shapes[] = {
-      {"linear", learning::Decay::Linear}, {"exponential", learning::Decay::Exponential}};
+  const std::pair<const char*, ScheduleDecay> shapes[] = {
+      {"linear", ScheduleDecay::Linear}, {"exponential", ScheduleDecay::Exponential}};
   for (const auto& [name, shape] : shapes) {
     const World w = load(std::string("learning:\n  alpha: {decay: ") + name +
                          ", start: 0.5, end: 0.1, episodes: 10}\n  epsilon: {decay: " + name +
                          ", start: 0.5, end: 0.05, episodes: 20}\n");
-    EXPECT_EQ(learning::decay_shape(w.learning.alpha.decay), shape) << name;
-    EXPECT_EQ(learning::decay_shape(w.learning.epsilon.decay), shape) << name;
+    EXPECT_EQ(w.learning.alpha.decay, shape) << name;
+    EXPECT_EQ(w.learning.epsilon.decay, shape) << name;
     const learning::LearnerConfig c = to_learner_config(w.learning);
-    EXPECT_EQ(c.alpha.kind(), K::Decaying) << name;
-    EXPECT_EQ(c.alpha.decay(), shape) << name;
-    EXPECT_EQ(c.epsilon.decay(), shape) << name;
+    EXPECT_EQ(c.alpha, w.learning.alpha) << name;  // a valid decay is kept as read
+    EXPECT_EQ(c.epsilon, w.learning.epsilon) << name;
     EXPECT_EQ(learning::to_string(shape), name);
   }
   // A decay map without `decay` decays exponentially.

@@ -30,9 +30,9 @@ void BM_ConfrontationDecision2v2(benchmark::State& state) {
   def.opponent_learns = true;
   pitch::learning::LearnerConfig config;
   config.algo = pitch::learning::Algorithm::OptimizedSarsa;
-  config.alpha = pitch::learning::AlphaSchedule::constant(0.2);
+  config.alpha = pitch::learning::Schedule::alpha(0.2);
   config.gamma = 0.95;
-  config.epsilon = pitch::learning::EpsilonSchedule::constant(0.1);
+  config.epsilon = pitch::learning::Schedule::epsilon(0.1);
   if (linear) {
     config.algo = pitch::learning::Algorithm::SarsaLambda;
     config.opponent_algo = pitch::learning::Algorithm::SarsaLambda;

@@ -186,8 +186,8 @@ BENCHMARK(BM_TableLoad)->Unit(benchmark::kMillisecond);
 void BM_TrainerWindyGridworld(benchmark::State& state) {
   LearnerConfig c;
   c.gamma = 1.0;  // the book's undiscounted windy gridworld (LearnerConfig's default is 0.99)
-  c.alpha = AlphaSchedule::constant(0.5);
-  c.epsilon = EpsilonSchedule::constant(0.1);
+  c.alpha = Schedule::alpha(0.5);
+  c.epsilon = Schedule::epsilon(0.1);
   Trainer t(
       c, [] { return std::make_unique<Gridworld>(windy_gridworld_spec()); }, 1);
   t.train(200);  // past the long first episodes
