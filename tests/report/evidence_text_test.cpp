@@ -10,8 +10,8 @@
 namespace pitch::report {
 namespace {
 
-FactorComparison paired(double p, double holm, double seeds_needed, double alpha = 0.05) {
-  FactorComparison c;
+stats::FactorComparison paired(double p, double holm, double seeds_needed, double alpha = 0.05) {
+  stats::FactorComparison c;
   c.paired = true;
   c.pairs = 10;
   c.n_a = c.n_b = 10;
@@ -57,7 +57,7 @@ TEST(EvidenceText, EnoughSeedsByTheMeanButNotByTheRankTest) {
 }
 
 TEST(EvidenceText, ARankOnlyComparisonHasNoPowerFigures) {
-  FactorComparison c = paired(0.2, 0.6, 31);
+  stats::FactorComparison c = paired(0.2, 0.6, 31);
   c.rank_only = true;  // a failure or a censored run: no means
   EXPECT_EQ(power_note(c, false), "");
 }

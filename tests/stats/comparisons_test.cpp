@@ -10,7 +10,7 @@
 #include <cmath>
 #include <limits>
 
-namespace pitch::report {
+namespace pitch::stats {
 namespace {
 
 TEST(Comparisons, OnlyConfigurationsThatDifferInOneFactor) {
@@ -141,9 +141,9 @@ TEST(WilcoxonSignedRank, AgainstEnumerationWithTiesAndZeros) {
 }
 
 }  // namespace
-}  // namespace pitch::report
+}  // namespace pitch::stats
 
-namespace pitch::report {
+namespace pitch::stats {
 namespace {
 
 constexpr double kInf = std::numeric_limits<double>::infinity();
@@ -238,9 +238,9 @@ TEST(Comparisons, PowerIsAtTheAlphaHolmApplies) {
 }
 
 }  // namespace
-}  // namespace pitch::report
+}  // namespace pitch::stats
 
-namespace pitch::report {
+namespace pitch::stats {
 namespace {
 
 // Gehan's test with every censored time at one horizon beyond every event is the Mann-Whitney
@@ -264,4 +264,4 @@ TEST(Survival, GehanAtACommonHorizonIsTheTiedRankTest) {
 }
 
 }  // namespace
-}  // namespace pitch::report
+}  // namespace pitch::stats

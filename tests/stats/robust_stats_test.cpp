@@ -11,7 +11,7 @@
 #include "tools/stats/stats.h"
 #include "tools/stats/survival.h"
 
-namespace pitch::report {
+namespace pitch::stats {
 namespace {
 
 double mean_of(std::span<const double> x) {
@@ -266,4 +266,4 @@ TEST(KaplanMeier, CensoredRunsAreNotAveragedIn) {
 }
 
 }  // namespace
-}  // namespace pitch::report
+}  // namespace pitch::stats

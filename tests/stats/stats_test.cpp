@@ -6,7 +6,7 @@
 
 #include "tools/stats/stats.h"
 
-namespace pitch::report {
+namespace pitch::stats {
 namespace {
 
 // Wikipedia, "Welch's t-test", example 1 (unequal variances, n = 15 each):
@@ -78,4 +78,4 @@ TEST(Stats, CohensD) {
 }
 
 }  // namespace
-}  // namespace pitch::report
+}  // namespace pitch::stats

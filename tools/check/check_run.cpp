@@ -32,11 +32,11 @@
 namespace pitch::check {
 
 using report::GridPaths;
-using report::Interval;  // pitch::stats keeps the namespace pitch::report this round
-using report::mean;
-using report::mean_ci;
 using report::report_kind;
 using report::write_replay;
+using stats::Interval;
+using stats::mean;
+using stats::mean_ci;
 namespace {
 
 namespace fs = std::filesystem;
@@ -455,7 +455,7 @@ class CheckRunner {
                      std::to_string(runs_.size()) + " seeds measured";
       return;
     }
-    const Interval ci = mean_ci(xs, e.level);
+    const stats::Interval ci = mean_ci(xs, e.level);
     const double end = e.across == AcrossSeeds::kIntervalLow ? ci.lo : ci.hi;
     out.passed = compare(end, e.comparison, e.bound);
     out.measured = format_double(end) + " (mean " + format_double(mean(xs)) + ", interval [" +

@@ -62,12 +62,12 @@ inline void report_pipeline(const std::filesystem::path& dir, const BaseRun& run
             if (!std::isnan(x)) values.push_back(x);
             (void)pitch::report::converged(*r);
           }
-          (void)pitch::report::mean_ci(values);
+          (void)pitch::stats::mean_ci(values);
           per_config.push_back(std::move(values));
         }
         for (std::size_t i = 1; i < per_config.size(); ++i) {
-          (void)pitch::report::welch_t_test(per_config[i - 1], per_config[i]);
-          (void)pitch::report::mann_whitney_u(per_config[i - 1], per_config[i]);
+          (void)pitch::stats::welch_t_test(per_config[i - 1], per_config[i]);
+          (void)pitch::stats::mann_whitney_u(per_config[i - 1], per_config[i]);
         }
       }
       for (const auto& curve : e.curves)

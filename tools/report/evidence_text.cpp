@@ -36,7 +36,7 @@ std::string p_relation(double p) {
   return v.rfind("<", 0) == 0 ? v : "= " + v;
 }
 
-std::string power_note(const FactorComparison& c, bool censored) {
+std::string power_note(const stats::FactorComparison& c, bool censored) {
   // Power figures are about means: a rank-only comparison (failures, censored runs) has none.
   if (censored || c.rank_only) return "";
   std::string t;

@@ -24,6 +24,6 @@ std::string p_relation(double p);
 /// need or, when the seeds already suffice, whether the test alone found it (the correction
 /// over all of the report's comparisons withheld it) or did not. Empty for a censored figure
 /// (its placeholders would distort means).
-std::string power_note(const FactorComparison& c, bool censored);
+std::string power_note(const stats::FactorComparison& c, bool censored);
 
 }  // namespace pitch::report

@@ -173,19 +173,19 @@ std::string figure_title(const Figure& f) {
   return s + (f.lower_is_better ? " (lower is better)" : " (higher is better)");
 }
 
-std::string ci_text(const report::Interval& ci) {
+std::string ci_text(const stats::Interval& ci) {
   return "[" + num(ci.lo) + ", " + num(ci.hi) + "]";
 }
 
-std::string ci_text(const report::Interval& ci, const Figure& f) {
+std::string ci_text(const stats::Interval& ci, const Figure& f) {
   return "[" + shown(ci.lo, f) + ", " + shown(ci.hi, f) + "]";
 }
 
 /// The report's bootstrap: percentile intervals, 2,000 resamples, a fixed seed (the same
 /// inputs give the same report).
 constexpr int kResamples = 2000;
-report::BootstrapOptions bootstrap_options() {
-  report::BootstrapOptions o;
+stats::BootstrapOptions bootstrap_options() {
+  stats::BootstrapOptions o;
   o.resamples = kResamples;
   o.seed = 20261215;
   return o;
@@ -197,13 +197,13 @@ std::string summary_cell(const ReportConfig& c, const Figure& f, nlohmann::json&
   const auto v = values_of(c, f);
   if (f.censored) {
     // Each run watched up to its own budget on the figure's axis (runs::FigureReading).
-    std::vector<report::TimeToEvent> data;
+    std::vector<stats::TimeToEvent> data;
     for (const ReportRun* r : c.runs) {
       const runs::FigureReading x = reading_of(*r, f);
       if (x.measured()) data.push_back({x.value, true});
       if (x.state == runs::ValueState::kCensored) data.push_back({x.horizon, false});
     }
-    const report::KaplanMeier km = report::kaplan_meier(data);
+    const stats::KaplanMeier km = stats::kaplan_meier(data);
     out = {{"converged", km.events},        {"n", km.n},
            {"km_median", km.median},        {"km_ci_low", km.median_ci.lo},
            {"km_ci_high", km.median_ci.hi}, {"values", v}};
@@ -212,9 +212,9 @@ std::string summary_cell(const ReportConfig& c, const Figure& f, nlohmann::json&
   }
   std::size_t failed = 0;
   for (double x : v) failed += std::isinf(x);
-  const auto stat = failed > 0 ? +[](std::span<const double> x) { return report::median(x); }
-                               : +[](std::span<const double> x) { return report::iqm(x); };
-  report::Estimate e = report::bootstrap(v, stat, bootstrap_options());
+  const auto stat = failed > 0 ? +[](std::span<const double> x) { return stats::median(x); }
+                               : +[](std::span<const double> x) { return stats::iqm(x); };
+  stats::Estimate e = stats::bootstrap(v, stat, bootstrap_options());
   // A percentile between two failures (inf - inf) is a failure too.
   const double worst = f.lower_is_better ? std::numeric_limits<double>::infinity()
                                          : -std::numeric_limits<double>::infinity();
@@ -226,12 +226,12 @@ std::string summary_cell(const ReportConfig& c, const Figure& f, nlohmann::json&
     if (std::isfinite(x)) reached_values.push_back(x);
   const double nan = std::numeric_limits<double>::quiet_NaN();
   out = {{"iqm", failed > 0 ? nan : e.value},
-         {"median", report::median(v)},
+         {"median", stats::median(v)},
          {"ci_low", e.ci.lo},
          {"ci_high", e.ci.hi},
          {"summary", failed > 0 ? "median" : "iqm"},
-         {"mean", failed > 0 ? nan : report::mean(v)},
-         {"sd", failed > 0 ? nan : report::sd(v)},
+         {"mean", failed > 0 ? nan : stats::mean(v)},
+         {"sd", failed > 0 ? nan : stats::sd(v)},
          {"values", reached_values},
          {"failed", failed},
          {"reached", v.size() - failed},
@@ -260,7 +260,7 @@ std::string fixed_text(const std::map<std::string, std::string>& fixed) {
 /// The comparisons of one experiment on one figure.
 struct FigureComparisons {
   const Figure* figure = nullptr;
-  std::vector<report::FactorComparison> list;
+  std::vector<stats::FactorComparison> list;
 };
 
 /// True when the configuration's runs learn with TD(0).
@@ -280,14 +280,14 @@ std::vector<FigureComparisons> comparisons_of(const ReportExperiment& e) {
   return out;
 }
 
-std::string strength_of(const report::FactorComparison& c) {
-  return report::evidence_word(report::recommend(c));
+std::string strength_of(const stats::FactorComparison& c) {
+  return stats::evidence_word(stats::recommend(c));
 }
 
 /// One sentence on one comparison of a goal's figure.
 /// `in_family` false: an exploratory comparison (no question asks it), in no Holm family:
 /// its p is uncorrected and it claims no evidence.
-std::string comparison_sentence(const Figure& f, const report::FactorComparison& c,
+std::string comparison_sentence(const Figure& f, const stats::FactorComparison& c,
                                 nlohmann::json& out, bool in_family) {
   const double nan = std::numeric_limits<double>::quiet_NaN();
   const std::string strength = in_family ? strength_of(c) : "exploratory";
@@ -408,11 +408,11 @@ void profiles_section(Doc& doc, render::Renderer& renderer, const ReportExperime
     for (const auto& c : e.configs) {
       const std::vector<double> xs = profile_sample(c, *f);
       if (xs.empty()) continue;
-      report::BootstrapOptions o;
+      stats::BootstrapOptions o;
       o.resamples = kResamples;
       o.seed = 0x9F0F11E;
-      const report::ProfileEstimate p =
-          report::performance_profile_ci(xs, tau, f->lower_is_better, o);
+      const stats::ProfileEstimate p =
+          stats::performance_profile_ci(xs, tau, f->lower_is_better, o);
       shares += (shares.empty() ? "" : "; ") + c.label + " " + num(p.share[0]) + " " +
                 ci_text({p.lower[0], p.upper[0]});
       pj[f->name][c.label] = {
@@ -443,9 +443,8 @@ std::string unit_of(const std::string& name) {
 }
 
 /// A comparison's row of a comparison table; `holm` is its Holm p text.
-std::vector<std::string> comparison_row(const std::string& figure,
-                                        const report::FactorComparison& c, const std::string& holm,
-                                        const std::string& mdd) {
+std::vector<std::string> comparison_row(const std::string& figure, const stats::FactorComparison& c,
+                                        const std::string& holm, const std::string& mdd) {
   return {figure,
           c.factor,
           c.level_a + " vs " + c.level_b,
@@ -576,7 +575,7 @@ void comparisons_section(Doc& doc, const ReportExperiment& e,
   doc.heading(3, "Comparisons, one factor at a time");
   std::vector<std::vector<std::string>> asked;
   for (std::size_t qi = 0; qi < answers.size(); ++qi)
-    for (const report::FactorComparison& c : answers[qi].comparisons) {
+    for (const stats::FactorComparison& c : answers[qi].comparisons) {
       const bool tested = !c.constant && !c.no_events;
       asked.push_back(comparison_row(
           "Q" + std::to_string(qi + 1) + " " + answers[qi].question.figure, c,
@@ -594,7 +593,7 @@ void comparisons_section(Doc& doc, const ReportExperiment& e,
   std::vector<std::vector<std::string>> exploratory;
   nlohmann::json pairs = nlohmann::json::array();
   for (const FigureComparisons& fc : comparisons)
-    for (const report::FactorComparison& c : fc.list) {
+    for (const stats::FactorComparison& c : fc.list) {
       exploratory.push_back(comparison_row(fc.figure->name, c, "exploratory",
                                            c.rank_only ? std::string("--") : num(c.mdd)));
       nlohmann::json j;
@@ -691,7 +690,7 @@ void recommendation_section(Doc& doc, const ReportExperiment& e,
           {{"goal", goal_text(a.question)}, {"figure", a.question.figure}, {"comparisons", 0}});
       continue;
     }
-    for (const report::FactorComparison& c : a.comparisons) {
+    for (const stats::FactorComparison& c : a.comparisons) {
       nlohmann::json j;
       rec.push_back(head + ", " + comparison_sentence(*a.figure, c, j, true));
       j["goal"] = goal_text(a.question);

@@ -16,8 +16,8 @@ namespace {
 namespace fs = std::filesystem;
 
 /// The report's bootstrap for comparisons: percentile intervals, 2,000 resamples, a fixed seed.
-BootstrapOptions comparison_bootstrap() {
-  BootstrapOptions o;
+stats::BootstrapOptions comparison_bootstrap() {
+  stats::BootstrapOptions o;
   o.resamples = 2000;
   o.seed = 20261215;
   return o;
@@ -61,27 +61,27 @@ std::string held_text(const std::map<std::string, std::string>& fixed) {
 }
 
 /// One comparison's clause of a question's sentence.
-std::string clause(const ReportExperiment& e, const QuestionAnswer& a, const FactorComparison& c,
-                   const Recommendation& r) {
+std::string clause(const ReportExperiment& e, const QuestionAnswer& a,
+                   const stats::FactorComparison& c, const stats::Recommendation& r) {
   const std::string family =
       a.family_size > 1
           ? ", Holm p " + p_relation(r.p_holm) + " in a family of " + std::to_string(a.family_size)
           : ", p " + p_relation(r.p_holm);
   switch (r.verdict) {
-    case Verdict::kNoEvents:
+    case stats::Verdict::kNoEvents:
       return "cannot decide: no run of either got there within the common horizon of " +
              num(c.horizon);
-    case Verdict::kEqual:
+    case stats::Verdict::kEqual:
       return "equal in every run (" + num(c.constant_value) + ")";
-    case Verdict::kTooFewSeeds:
+    case stats::Verdict::kTooFewSeeds:
       return "cannot decide at " + std::to_string(r.seeds) +
              " seeds: a comparison needs 3 seeds a side";
-    case Verdict::kUse:
+    case stats::Verdict::kUse:
       return "use **" + r.better + "** over " + r.worse + ": " + r.strength +
              " evidence (P(better) = " + num(r.p_better.value) + " [" + num(r.p_better.ci.lo) +
              ", " + num(r.p_better.ci.hi) + "], " + std::to_string(r.seeds) + " seeds" + family +
              ")";
-    case Verdict::kCannotDecide:
+    case stats::Verdict::kCannotDecide:
       break;
   }
   std::string t = "cannot decide at " + std::to_string(r.seeds) + " seeds (P(" + r.better +
@@ -178,11 +178,11 @@ std::string goal_text(const Question& q) {
   return (q.lower_is_better ? "lowest " : "highest ") + name;
 }
 
-std::vector<FactorComparison> figure_comparisons(const ReportExperiment& e, const Figure& f,
-                                                 bool lower_is_better) {
-  std::vector<ConfigSample> samples;
+std::vector<stats::FactorComparison> figure_comparisons(const ReportExperiment& e, const Figure& f,
+                                                        bool lower_is_better) {
+  std::vector<stats::ConfigSample> samples;
   for (const ReportConfig& c : e.configs) {
-    ConfigSample sample{c.label, c.values, {}, {}, {}};
+    stats::ConfigSample sample{c.label, c.values, {}, {}, {}};
     for (const ReportRun* r : c.runs) {
       const runs::FigureReading reading = reading_of(*r, f);
       const double x = runs::ranked_value(reading, lower_is_better);
@@ -196,17 +196,18 @@ std::vector<FactorComparison> figure_comparisons(const ReportExperiment& e, cons
   }
   // A censored figure is compared by rank only: the placeholders of runs that never got there
   // make per-seed differences meaningless.
-  std::vector<FactorComparison> list =
+  std::vector<stats::FactorComparison> list =
       compare_by_factor(samples, lower_is_better, comparison_bootstrap(), !f.censored);
   // TD(0) learns state values (prediction) and acts by the SARSA table it learns alongside: it
   // is no control method to recommend, so it is never compared with one.
   std::map<std::string, bool> td0;
   for (const ReportConfig& c : e.configs) td0[c.label] = is_td0(c);
-  std::erase_if(list, [&](const FactorComparison& c) { return td0[c.label_a] != td0[c.label_b]; });
+  std::erase_if(list,
+                [&](const stats::FactorComparison& c) { return td0[c.label_a] != td0[c.label_b]; });
   return list;
 }
 
-bool asks(const Question& q, const FactorComparison& c) {
+bool asks(const Question& q, const stats::FactorComparison& c) {
   if (c.factor != q.factor) return false;
   if (!q.against.empty() && c.level_a != q.against && c.level_b != q.against) return false;
   for (const auto& [k, v] : q.at) {
@@ -225,16 +226,17 @@ std::vector<QuestionAnswer> answer_questions(const ReportExperiment& e,
     for (const Figure& f : e.figures)
       if (f.name == q.figure) a.figure = &f;
     if (a.figure) {
-      for (FactorComparison& c : figure_comparisons(e, *a.figure, q.lower_is_better))
+      for (stats::FactorComparison& c : figure_comparisons(e, *a.figure, q.lower_is_better))
         if (asks(q, c)) a.comparisons.push_back(std::move(c));
       // The question's family: its comparisons that test something.
-      std::vector<FactorComparison*> family;
-      for (FactorComparison& c : a.comparisons)
+      std::vector<stats::FactorComparison*> family;
+      for (stats::FactorComparison& c : a.comparisons)
         if (!c.constant && !c.no_events) family.push_back(&c);
       holm_family(family);
       a.family_size = family.size();
       a.alpha = family.empty() ? 0.05 : 0.05 / static_cast<double>(family.size());
-      for (const FactorComparison& c : a.comparisons) a.recommendations.push_back(recommend(c));
+      for (const stats::FactorComparison& c : a.comparisons)
+        a.recommendations.push_back(recommend(c));
     }
     out.push_back(std::move(a));
   }
@@ -273,7 +275,7 @@ std::string question_sentence(const ReportExperiment& e, const QuestionAnswer& a
   if (a.comparisons.empty())
     return t + "no two configurations differ in " + q.factor + " alone: nothing to compare.";
   for (std::size_t i = 0; i < a.comparisons.size(); ++i) {
-    const FactorComparison& c = a.comparisons[i];
+    const stats::FactorComparison& c = a.comparisons[i];
     if (i) t += "; ";
     if (a.comparisons.size() > 1)
       t += (c.fixed.empty() ? c.level_a + " vs " + c.level_b : "at " + held_text(c.fixed)) +
@@ -291,8 +293,8 @@ nlohmann::json question_answer_json(const ReportExperiment& e, const QuestionAns
   const Question& q = a.question;
   nlohmann::json comparisons = nlohmann::json::array();
   for (std::size_t i = 0; i < a.comparisons.size(); ++i) {
-    const FactorComparison& c = a.comparisons[i];
-    const Recommendation& r = a.recommendations[i];
+    const stats::FactorComparison& c = a.comparisons[i];
+    const stats::Recommendation& r = a.recommendations[i];
     comparisons.push_back({{"a", c.label_a},
                            {"b", c.label_b},
                            {"fixed", c.fixed},

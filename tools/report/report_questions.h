@@ -49,16 +49,16 @@ std::string goal_text(const Question& q);
 
 /// Every single-factor comparison of `e` on figure `f`, `lower_is_better` orienting it (TD(0)
 /// never compared with a control method). Not in any family: p_holm is p_value.
-std::vector<FactorComparison> figure_comparisons(const ReportExperiment& e, const Figure& f,
-                                                 bool lower_is_better);
+std::vector<stats::FactorComparison> figure_comparisons(const ReportExperiment& e, const Figure& f,
+                                                        bool lower_is_better);
 
 /// One question answered: its comparisons (the factor's levels, the others held equal), Holm
 /// within them alone, their recommendations.
 struct QuestionAnswer {
   Question question;
   const Figure* figure = nullptr;  ///< null: the runs do not have the figure
-  std::vector<FactorComparison> comparisons;
-  std::vector<Recommendation> recommendations;  ///< one per comparison
+  std::vector<stats::FactorComparison> comparisons;
+  std::vector<stats::Recommendation> recommendations;  ///< one per comparison
   std::size_t family_size = 0;  ///< the comparisons tested (not constant, not without events)
   double alpha = 0.05;          ///< the level Holm applies first: 0.05 / family size
 };
@@ -68,7 +68,7 @@ std::vector<QuestionAnswer> answer_questions(const ReportExperiment& e,
                                              const std::vector<Question>& questions);
 
 /// True when comparison `c` (of any figure of `e`) is one question `q` asks.
-bool asks(const Question& q, const FactorComparison& c);
+bool asks(const Question& q, const stats::FactorComparison& c);
 
 /// Mean environment steps per episode of each configuration (label, steps), for those whose
 /// runs count them.

@@ -8,7 +8,7 @@
 
 #include "learning/rng.h"
 
-namespace pitch::report {
+namespace pitch::stats {
 namespace {
 
 constexpr double kNaN = std::numeric_limits<double>::quiet_NaN();
@@ -182,4 +182,4 @@ ProfileEstimate performance_profile_ci(std::span<const double> x,
   return out;
 }
 
-}  // namespace pitch::report
+}  // namespace pitch::stats

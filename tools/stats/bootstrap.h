@@ -1,4 +1,4 @@
-// pitch::report bootstrap: seeded, stratified bootstrap confidence intervals (percentile and
+// pitch::stats bootstrap: seeded, stratified bootstrap confidence intervals (percentile and
 // BCa) and the probability of improvement P(X > Y), after "Deep RL at the Edge of the
 // Statistical Precipice" (Agarwal et al., NeurIPS 2021) and its rliable library.
 //
@@ -15,7 +15,7 @@
 
 #include "tools/stats/stats.h"
 
-namespace pitch::report {
+namespace pitch::stats {
 
 /// How the replicates become an interval.
 enum class BootstrapMethod {
@@ -72,7 +72,7 @@ Estimate probability_of_improvement_ci(std::span<const double> x, std::span<cons
                                        bool lower_is_better = false,
                                        const BootstrapOptions& options = {});
 
-/// A performance profile (report::performance_profile) with a pointwise bootstrap band: every
+/// A performance profile (stats::performance_profile) with a pointwise bootstrap band: every
 /// threshold's share and interval come from the same replicates (one seed), so the band is that
 /// of one resampled profile, and it stays in [0, 1].
 struct ProfileEstimate {
@@ -87,4 +87,4 @@ ProfileEstimate performance_profile_ci(std::span<const double> x,
 /// statistics (Hyndman-Fan type 7, numpy's default); NaN when empty.
 double quantile_sorted(std::span<const double> sorted, double q);
 
-}  // namespace pitch::report
+}  // namespace pitch::stats

@@ -9,7 +9,7 @@
 #include "tools/stats/stats.h"
 #include "tools/stats/survival.h"
 
-namespace pitch::report {
+namespace pitch::stats {
 namespace {
 
 bool all_equal(const std::vector<double>& a, const std::vector<double>& b) {
@@ -198,4 +198,4 @@ void holm_family(std::vector<FactorComparison*>& family, double alpha) {
   }
 }
 
-}  // namespace pitch::report
+}  // namespace pitch::stats

@@ -1,4 +1,4 @@
-// pitch::report comparisons: which configurations a report may compare, and how.
+// pitch::stats comparisons: which configurations a report may compare, and how.
 //
 // A decision factor (algorithm, grid, beta, ...) is judged only between configurations that
 // differ in that factor alone, inside one problem (one experiment kind): "optimized-sarsa on
@@ -23,7 +23,7 @@
 
 #include "tools/stats/bootstrap.h"
 
-namespace pitch::report {
+namespace pitch::stats {
 
 /// One configuration's values of one figure (one per run).
 struct ConfigSample {
@@ -102,4 +102,4 @@ void holm_family(std::vector<FactorComparison*>& family, double alpha = 0.05);
 /// for a rank-only comparison.
 void set_power(FactorComparison& c, double alpha);
 
-}  // namespace pitch::report
+}  // namespace pitch::stats

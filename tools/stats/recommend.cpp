@@ -3,7 +3,7 @@
 #include <algorithm>
 #include <cmath>
 
-namespace pitch::report {
+namespace pitch::stats {
 
 Recommendation recommend(const FactorComparison& c) {
   Recommendation r;
@@ -50,4 +50,4 @@ std::string evidence_word(const Recommendation& r) {
   return "none";
 }
 
-}  // namespace pitch::report
+}  // namespace pitch::stats

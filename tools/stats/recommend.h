@@ -1,4 +1,4 @@
-// pitch::report recommend: the decision one comparison supports, as a typed result (which
+// pitch::stats recommend: the decision one comparison supports, as a typed result (which
 // level to use and how sure, or why it cannot be decided), apart from the words a document
 // puts around it.
 #pragma once
@@ -8,7 +8,7 @@
 
 #include "tools/stats/comparisons.h"
 
-namespace pitch::report {
+namespace pitch::stats {
 
 /// What a comparison lets a reader do.
 enum class Verdict {
@@ -42,4 +42,4 @@ Recommendation recommend(const FactorComparison& c);
 /// "strong", "moderate", "none", "equal", "too few seeds" or "none (no run got there)".
 std::string evidence_word(const Recommendation& r);
 
-}  // namespace pitch::report
+}  // namespace pitch::stats

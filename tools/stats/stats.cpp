@@ -8,7 +8,7 @@
 #include <boost/math/distributions/normal.hpp>
 #include <boost/math/distributions/students_t.hpp>
 
-namespace pitch::report {
+namespace pitch::stats {
 namespace {
 
 constexpr double kNaN = std::numeric_limits<double>::quiet_NaN();
@@ -254,4 +254,4 @@ const char* effect_size_word(double d) {
   return "large";
 }
 
-}  // namespace pitch::report
+}  // namespace pitch::stats

@@ -1,4 +1,4 @@
-// pitch::report statistics: summaries over seeds and two-sample tests for the decision report.
+// pitch::stats statistics: summaries over seeds and two-sample tests for the decision report.
 // Distributions and quantiles come from Boost.Math (students_t, normal); nothing hand-rolled.
 #pragma once
 
@@ -6,7 +6,7 @@
 #include <span>
 #include <vector>
 
-namespace pitch::report {
+namespace pitch::stats {
 
 /// A closed interval, e.g. a 95% confidence interval.
 struct Interval {
@@ -95,4 +95,4 @@ std::vector<double> performance_profile(std::span<const double> x,
 /// A word for the size of an effect |d| after Cohen: negligible, small, medium, large.
 const char* effect_size_word(double d);
 
-}  // namespace pitch::report
+}  // namespace pitch::stats

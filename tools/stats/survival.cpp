@@ -6,7 +6,7 @@
 
 #include <boost/math/distributions/normal.hpp>
 
-namespace pitch::report {
+namespace pitch::stats {
 namespace {
 
 constexpr double kInf = std::numeric_limits<double>::infinity();
@@ -101,4 +101,4 @@ SurvivalTest gehan_test(std::span<const TimeToEvent> a, std::span<const TimeToEv
   return out;
 }
 
-}  // namespace pitch::report
+}  // namespace pitch::stats

@@ -1,4 +1,4 @@
-// pitch::report survival: the Kaplan-Meier estimate for "time to" figures with runs that never
+// pitch::stats survival: the Kaplan-Meier estimate for "time to" figures with runs that never
 // get there (censored), so a run that never converged is neither dropped nor averaged in as
 // episodes + 1. Conventions follow R's survival::survfit (conf.type = "log", Greenwood variance).
 #pragma once
@@ -8,7 +8,7 @@
 
 #include "tools/stats/stats.h"
 
-namespace pitch::report {
+namespace pitch::stats {
 
 /// One observation: the time (e.g. converged_episode) or, when !event, the time it was last
 /// seen without the event (censored: the run ended first).
@@ -61,4 +61,4 @@ struct SurvivalTest {
 /// correction) with the censored runs tied last.
 SurvivalTest gehan_test(std::span<const TimeToEvent> a, std::span<const TimeToEvent> b);
 
-}  // namespace pitch::report
+}  // namespace pitch::stats
