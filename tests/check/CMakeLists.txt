@@ -1,6 +1,6 @@
-# `pitch check` and `pitch diff` (docs/checks.md).
+# `pitch check` through the binary: bad input is exit 2 (docs/checks.md).
 add_executable(check_cli_test check_cli_test.cpp ${CMAKE_SOURCE_DIR}/tests/cli/cli_runner.cpp)
-target_link_libraries(check_cli_test PRIVATE GTest::gtest_main nlohmann_json::nlohmann_json)
+target_link_libraries(check_cli_test PRIVATE GTest::gtest_main)
 target_include_directories(check_cli_test PRIVATE ${CMAKE_SOURCE_DIR})
 target_compile_definitions(check_cli_test PRIVATE PITCH_BINARY="$<TARGET_FILE:pitch>")
 add_dependencies(check_cli_test pitch)
@@ -13,7 +13,10 @@ target_include_directories(check_ci_test PRIVATE ${CMAKE_SOURCE_DIR})
 target_compile_definitions(check_ci_test PRIVATE PITCH_BINARY="$<TARGET_FILE:pitch>")
 add_dependencies(check_ci_test pitch)
 gtest_discover_tests(check_ci_test PROPERTIES TIMEOUT 300)
-# Golden files and path comparison in-process (first divergence, edit and Frechet distances).
-add_executable(pitch_check_tests path_compare_test.cpp kind_tables_test.cpp)
+# In process: golden files and path comparison (first divergence, edit and Frechet distances),
+# the kind tables, and `pitch check` / `pitch diff` through check::run_checks and diff_runs.
+add_executable(pitch_check_tests path_compare_test.cpp kind_tables_test.cpp
+  check_goldens_test.cpp)
 target_link_libraries(pitch_check_tests PRIVATE pitch::check GTest::gtest_main)
-gtest_discover_tests(pitch_check_tests PROPERTIES TIMEOUT 120)
+target_include_directories(pitch_check_tests PRIVATE ${CMAKE_SOURCE_DIR})
+gtest_discover_tests(pitch_check_tests PROPERTIES TIMEOUT 300)

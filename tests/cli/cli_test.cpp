@@ -1,5 +1,6 @@
 // The pitch command line as a user meets it: good runs, bad input (one line, exit code 2,
-// nothing already written lost), determinism of the files it writes.
+// nothing already written lost). The determinism of the files a training writes is tested in
+// process (tests/runs/train_determinism_test.cpp).
 #include <gtest/gtest.h>
 
 #include <fstream>
@@ -13,7 +14,6 @@ namespace {
 
 const std::string kSource = PITCH_SOURCE_DIR;
 const std::string kWindy = kSource + "/worlds/gridworld/windy.yaml";
-const std::string kCliff = kSource + "/worlds/gridworld/cliff.yaml";
 const std::string kField = kSource + "/worlds/msrs_field.yaml";
 
 int lines(const std::string& s) {
@@ -118,24 +118,6 @@ TEST(Cli, TrainWritesTheRunDirectory) {
   EXPECT_NE(again.out.find("seed       3"), std::string::npos) << again.out;
 }
 
-TEST(Cli, TrainIsDeterministicPerSeed) {
-  TempDir dir("cli_det");
-  auto train = [&](const std::string& name, int seed, const std::string& algo) {
-    const auto run = dir.path() / name;
-    const CommandResult r =
-        run_pitch("train " + kCliff + " --episodes 60 --algo " + algo + " --quiet --seed " +
-                  std::to_string(seed) + " --out " + run.string());
-    EXPECT_EQ(r.exit_code, 0) << r.err;
-    return slurp(run / "metrics.csv") + slurp(run / "q.qtable");
-  };
-  for (const char* algo : {"sarsa", "q-learning", "optimized-sarsa", "td0"}) {
-    SCOPED_TRACE(algo);
-    const std::string a = train(std::string(algo) + "a", 11, algo);
-    EXPECT_EQ(a, train(std::string(algo) + "b", 11, algo));
-    EXPECT_NE(a, train(std::string(algo) + "c", 12, algo));
-  }
-}
-
 TEST(Cli, SimulatePrintsTheFinalHashLast) {
   TempDir dir("cli_sim");
   auto simulate = [&](const std::string& name, int seed, const std::string& drive) {
@@ -201,26 +183,6 @@ namespace pitch::testing {
 namespace {
 
 const std::string kBallFinding402 = std::string(PITCH_SOURCE_DIR) + "/worlds/ball_finding_402.yaml";
-
-TEST(CliBallFinding, TrainIsByteIdenticalPerSeedAndDiffersAcrossSeeds) {
-  TempDir dir("cli_bf_det");
-  auto train = [&](const std::string& name, int seed) {
-    const auto run = dir.path() / name;
-    const CommandResult r =
-        run_pitch("train " + kBallFinding402 + " --episodes 12 --quiet --seed " +
-                  std::to_string(seed) + " --out " + run.string());
-    EXPECT_EQ(r.exit_code, 0) << r.err;
-    return slurp(run / "metrics.csv");
-  };
-  const std::string a = train("a", 4);
-  ASSERT_FALSE(a.empty());
-  EXPECT_EQ(
-      a.substr(0, a.find('\n')),
-      "episode,steps,return,success,epsilon,env_steps,optimal_steps,physics_steps,physics_time,"
-      "epoch_success_share,ball_area_changes,faults,greedy_steps");
-  EXPECT_EQ(a, train("b", 4));
-  EXPECT_NE(a, train("c", 5));
-}
 
 TEST(CliBallFinding, TrainRenderEvalEndToEnd) {
   TempDir dir("cli_bf_e2e");
