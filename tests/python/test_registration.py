@@ -85,4 +85,4 @@ def test_only_the_table_names_an_experiment_kind(source_dir):
     sources = glob.glob(os.path.join(source_dir, "tools", "python", "*.[ch]*"))
     naming = sorted(os.path.basename(f) for f in sources
                     if "ExperimentKind" in open(f, encoding="utf-8").read())
-    assert naming == ["env_table.cpp", "env_table.h"]
+    assert naming == ["env_table.cpp"]  # its header offers the makers without naming a kind
