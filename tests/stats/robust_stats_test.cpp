@@ -1,4 +1,4 @@
-// Bootstrap, Kaplan-Meier and the family/power helpers of pitch::report against values
+// Bootstrap, Kaplan-Meier and the family/power helpers of pitch::stats against values
 // computed independently: by hand, from R's published survfit output, or by exact enumeration
 // of the bootstrap distribution in plain Python (the script is quoted where its numbers are used).
 #include <cmath>

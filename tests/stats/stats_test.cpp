@@ -1,4 +1,5 @@
-// The report's statistics against a published Welch example and hand-computed values.
+// pitch::stats (the report's statistics) against a published Welch example and hand-computed
+// values.
 #include <gtest/gtest.h>
 
 #include <cmath>
