@@ -1,4 +1,4 @@
-// Bootstrap, Kaplan-Meier and the family/power helpers of pitch::report against values
+// Bootstrap, Kaplan-Meier and the family/power helpers of pitch::stats against values
 // computed independently: by hand, from R's published survfit output, or by exact enumeration
 // of the bootstrap distribution in plain Python (the script is quoted where its numbers are used).
 #include <cmath>
@@ -11,7 +11,7 @@
 #include "tools/stats/stats.h"
 #include "tools/stats/survival.h"
 
-namespace pitch::report {
+namespace pitch::stats {
 namespace {
 
 double mean_of(std::span<const double> x) {
@@ -266,4 +266,4 @@ TEST(KaplanMeier, CensoredRunsAreNotAveragedIn) {
 }
 
 }  // namespace
-}  // namespace pitch::report
+}  // namespace pitch::stats

@@ -1,4 +1,5 @@
-// The report's statistics against a published Welch example and hand-computed values.
+// pitch::stats (the report's statistics) against a published Welch example and hand-computed
+// values.
 #include <gtest/gtest.h>
 
 #include <cmath>
@@ -6,7 +7,7 @@
 
 #include "tools/stats/stats.h"
 
-namespace pitch::report {
+namespace pitch::stats {
 namespace {
 
 // Wikipedia, "Welch's t-test", example 1 (unequal variances, n = 15 each):
@@ -78,4 +79,4 @@ TEST(Stats, CohensD) {
 }
 
 }  // namespace
-}  // namespace pitch::report
+}  // namespace pitch::stats
