@@ -5,8 +5,11 @@
 #include <gtest/gtest.h>
 #include <unistd.h>
 
+#include <algorithm>
 #include <csignal>
+#include <cstdio>
 #include <fstream>
+#include <map>
 #include <sstream>
 
 #include "learning/table_file.h"
@@ -234,6 +237,134 @@ TEST(TeamPlay, SameSeedRepeatsDifferentSeedsDiffer) {
   const std::string c = team_table({"seed=6"}, "seed6");
   EXPECT_EQ(a, b);
   EXPECT_NE(a, c);
+}
+
+/// The shipped linear team play (worlds/confrontation_2v2.yaml: linear SARSA(0.7) over the team
+/// features, one learner per team unless per-robot), shortened.
+worlds::World linear_team(std::vector<std::string> extra) {
+  std::vector<std::string> o = {"training.episodes=6", "experiment.eval_episodes=2",
+                                "learning.epsilon.episodes=6"};
+  o.insert(o.end(), extra.begin(), extra.end());
+  return worlds::load_world(kWorlds + "confrontation_2v2.yaml", o);
+}
+
+/// The roles of the files of `dir`'s checkpoint.json.
+std::vector<std::string> checkpoint_roles(const fs::path& dir) {
+  std::vector<std::string> roles;
+  const nlohmann::json manifest = nlohmann::json::parse(slurp(dir / "checkpoint.json"));
+  for (const auto& f : manifest.at("files")) roles.push_back(f.at("role").get<std::string>());
+  std::sort(roles.begin(), roles.end());
+  return roles;
+}
+
+TEST(LinearTeamPlay, StopRequestCheckpointsTheWeightsAndResumeIsByteIdentical) {
+  // Linear team runs used to refuse --resume (their checkpoint held no weights). Shared (one
+  // learner per team: w0) and per-robot (one per home robot: w0, w1), stopped after episode 1,
+  // 3 and 5 (a curve point falls at every episode here, so the restored curve is tested too).
+  for (const std::string learners : {"shared", "per-robot"}) {
+    const std::vector<std::string> set = {"experiment.learners=" + learners};
+    TrainJob plain;
+    plain.out = fresh("linear_team_whole_" + learners);
+    train_world(linear_team(set), plain);
+    const std::vector<std::string> weights =
+        learners == "shared"
+            ? std::vector<std::string>{"weights_robot0.lweights"}
+            : std::vector<std::string>{"weights_robot0.lweights", "weights_robot1.lweights"};
+    for (const auto& w : weights) EXPECT_TRUE(fs::exists(plain.out / w)) << learners << " " << w;
+    for (const int stop_at : {1, 3, 5}) {
+      const std::string tag = learners + "_" + std::to_string(stop_at);
+      TrainJob stopped;
+      stopped.out = fresh("linear_team_stopped_" + tag);
+      stopped.checkpoint_every = 0;  // only the stop request writes one
+      int episodes_seen = 0;
+      stopped.stop = [&] { return ++episodes_seen == stop_at ? SIGINT : 0; };
+      EXPECT_THROW(train_world(linear_team(set), stopped), Interrupted) << tag;
+      ASSERT_TRUE(fs::exists(stopped.out / "checkpoint.json")) << tag;
+      const std::vector<std::string> roles = checkpoint_roles(stopped.out);
+      EXPECT_EQ(std::count(roles.begin(), roles.end(), "w0"), 1) << tag;
+      EXPECT_EQ(std::count(roles.begin(), roles.end(), "w1"), learners == "shared" ? 0 : 1) << tag;
+      TrainJob resume;
+      resume.out = stopped.out;
+      resume.resume = true;
+      train_world(worlds::load_world((stopped.out / "config.yaml").string(), {}), resume);
+      EXPECT_EQ(files_of(plain.out), files_of(stopped.out)) << tag;
+      EXPECT_EQ(stable_summary(plain.out), stable_summary(stopped.out)) << tag;
+    }
+  }
+}
+
+TEST(LinearTeamPlay, PeriodicCheckpointsResumeAfterARestartToTheSameFiles) {
+  // Two resumes in a row (stopped at 2, resumed and stopped again at 4, resumed to the end),
+  // with periodic checkpoints between: the files of the uninterrupted run.
+  TrainJob plain;
+  plain.out = fresh("linear_team_periodic_whole");
+  train_world(linear_team({}), plain);
+  TrainJob job;
+  job.out = fresh("linear_team_periodic");
+  job.checkpoint_every = 1;
+  int seen = 0;
+  job.stop = [&] { return ++seen == 2 ? SIGTERM : 0; };
+  EXPECT_THROW(train_world(linear_team({}), job), Interrupted);
+  TrainJob again;
+  again.out = job.out;
+  again.resume = true;
+  seen = 0;
+  again.stop = [&] { return ++seen == 2 ? SIGINT : 0; };
+  const auto config = [&] { return worlds::load_world((job.out / "config.yaml").string(), {}); };
+  EXPECT_THROW(train_world(config(), again), Interrupted);
+  again.stop = {};
+  train_world(config(), again);
+  EXPECT_EQ(files_of(plain.out), files_of(job.out));
+  EXPECT_EQ(stable_summary(plain.out), stable_summary(job.out));
+}
+
+TEST(LinearTeamPlay, ACheckpointWithoutItsTeamWeightsIsRefused) {
+  TrainJob job;
+  job.out = fresh("linear_team_no_weights");
+  job.checkpoint_every = 0;
+  job.stop = [] { return SIGINT; };
+  EXPECT_THROW(train_world(linear_team({"experiment.learners=per-robot"}), job), Interrupted);
+  // Forge a checkpoint that names only the first learner's weights: the run has two.
+  nlohmann::json m = nlohmann::json::parse(slurp(job.out / "checkpoint.json"));
+  nlohmann::json kept = nlohmann::json::array();
+  for (const auto& f : m.at("files"))
+    if (f.at("role") != "w1") kept.push_back(f);
+  m["files"] = kept;
+  m.erase("checksum");
+  const std::string text = m.dump();
+  m["checksum"] = [&] {
+    std::uint64_t h = 0xcbf29ce484222325ULL;
+    for (unsigned char c : text) h = (h ^ c) * 0x100000001b3ULL;
+    char buf[17];
+    std::snprintf(buf, sizeof buf, "%016llx", static_cast<unsigned long long>(h));
+    return std::string(buf);
+  }();
+  std::ofstream(job.out / "checkpoint.json") << m.dump(2);
+  TrainJob resume;
+  resume.out = job.out;
+  resume.resume = true;
+  try {
+    train_world(worlds::load_world((job.out / "config.yaml").string(), {}), resume);
+    FAIL() << "a checkpoint without w1 was resumed";
+  } catch (const InputError& e) {
+    EXPECT_NE(std::string(e.what()).find("weights of 1 linear team learners, the run has 2"),
+              std::string::npos)
+        << e.what();
+  }
+  EXPECT_FALSE(fs::exists(job.out / "summary.json"));
+}
+
+TEST(LinearTeamPlay, SameSeedSameBytesDifferentSeedsDiffer) {
+  std::vector<std::map<std::string, std::string>> runs;
+  for (const std::string seed : {"5", "5", "6"}) {
+    TrainJob job;
+    job.out = fresh("linear_team_seed_" + std::to_string(runs.size()));
+    train_world(linear_team({"seed=" + seed}), job);
+    runs.push_back(files_of(job.out));
+  }
+  EXPECT_EQ(runs[0], runs[1]);
+  EXPECT_NE(runs[0].at("metrics.csv"), runs[2].at("metrics.csv"));
+  EXPECT_NE(runs[0].at("weights_robot0.lweights"), runs[2].at("weights_robot0.lweights"));
 }
 
 /// The message of the ConfigError that loading `world` with `overrides` throws ("" if none).

@@ -81,9 +81,9 @@ std::uint64_t parse_hex64(const nlohmann::json& v, const fs::path& path, const s
   return *x;
 }
 
-/// "q3" -> 3 for roles q<i> / v<i>; -1 otherwise.
+/// "q3" -> 3 for roles q<i> / v<i> / w<i> (linear team learner i's weights); -1 otherwise.
 int role_entity(const std::string& role) {
-  if (role.size() < 2 || (role[0] != 'q' && role[0] != 'v')) return -1;
+  if (role.size() < 2 || (role[0] != 'q' && role[0] != 'v' && role[0] != 'w')) return -1;
   int i = -1;
   const auto [ptr, ec] = std::from_chars(role.data() + 1, role.data() + role.size(), i);
   if (ec != std::errc() || ptr != role.data() + role.size() || i < 0) return -1;
@@ -241,6 +241,15 @@ void write_checkpoint(const fs::path& dir, learning::Trainer& trainer,
       written.pop_back();
       record(w, "weights");
     }
+    // Every linear team learner's weights (one per team when shared; its actors' traces are 0
+    // at an episode boundary).
+    for (int i = 0; i < trainer.num_team_learners(); ++i) {
+      const std::string w = prefix + ".w" + std::to_string(i) + ".lweights";
+      written.push_back(w);
+      learning::save_weights(dir / w, trainer.team_learner(i), meta.world_hash);
+      written.pop_back();
+      record(w, "w" + std::to_string(i));
+    }
     std::string visits(kVisitsMagic, sizeof kVisitsMagic);
     put<std::uint32_t>(visits, kVisitsVersion);
     put<std::uint32_t>(visits, static_cast<std::uint32_t>(trainer.num_tables()));
@@ -377,7 +386,7 @@ void check_checkpoint_files(const fs::path& dir, const nlohmann::json& m, const 
     if (role != "visits" && role != "metrics" && role != "weights" &&
         (role_entity(role) < 0 || role_entity(role) >= static_cast<int>(kMaxEntities)))
       bad(path, at + "/role",
-          "'" + role + "' is not visits, metrics, weights, q<i> or v<i> (i < 4096)");
+          "'" + role + "' is not visits, metrics, weights, q<i>, v<i> or w<i> (i < 4096)");
     if (!names.insert(name).second || !roles.insert(role).second)
       bad(path, at, "repeats a file name or role");
     std::error_code ec;
@@ -394,10 +403,11 @@ void check_checkpoint_files(const fs::path& dir, const nlohmann::json& m, const 
   }
   for (const char* role : {"visits", "metrics"})
     if (!roles.count(role)) bad(path, "/files", std::string("no file of role ") + role);
-  // A tabular run's first table, or a linear run's weights (checked against the run by
-  // restore_checkpoint).
-  if (!roles.count("q0") && !roles.count("weights"))
-    bad(path, "/files", "no file of role q0 (a table) or weights (a linear learner)");
+  // A tabular run's first table, a linear run's weights or a linear team run's first learner's
+  // (checked against the run by restore_checkpoint).
+  if (!roles.count("q0") && !roles.count("weights") && !roles.count("w0"))
+    bad(path, "/files",
+        "no file of role q0 (a table), weights (a linear learner) or w0 (a linear team learner)");
 }
 
 }  // namespace
@@ -420,6 +430,7 @@ void restore_checkpoint(const fs::path& dir, const Checkpoint& checkpoint,
                      " random streams, the run has " + std::to_string(trainer.num_streams()));
   std::string visits_name;
   bool has_weights = false;
+  int team_weights = 0;
   for (const auto& f : checkpoint.manifest.at("files")) {
     const std::string role = f.at("role").get<std::string>();
     const fs::path path = dir / f.at("name").get<std::string>();
@@ -435,6 +446,21 @@ void restore_checkpoint(const fs::path& dir, const Checkpoint& checkpoint,
         throw InputError(e.what());
       }
       has_weights = true;
+      continue;
+    }
+    if (role[0] == 'w') {
+      const int i = role_entity(role);  // checked by read_checkpoint
+      if (i >= trainer.num_team_learners())
+        throw InputError((dir / kCheckpointFile).string() + ": /files: role " + role +
+                         " names no linear team learner of the run (it has " +
+                         std::to_string(trainer.num_team_learners()) + ")");
+      try {
+        if (learning::load_weights(path, trainer.team_learner(i)) != checkpoint.meta.world_hash)
+          throw InputError(path.string() + ": weights of another world (world hash differs)");
+      } catch (const learning::TableFileError& e) {
+        throw InputError(e.what());
+      }
+      ++team_weights;
       continue;
     }
     if (role.size() < 2 || (role[0] != 'q' && role[0] != 'v') || role == "visits") continue;
@@ -458,6 +484,10 @@ void restore_checkpoint(const fs::path& dir, const Checkpoint& checkpoint,
   if (trainer.linear() && !has_weights)
     throw InputError((dir / kCheckpointFile).string() +
                      ": /files: no weights, the run learns a linear learner");
+  if (team_weights != trainer.num_team_learners())
+    throw InputError((dir / kCheckpointFile).string() + ": /files: weights of " +
+                     std::to_string(team_weights) + " linear team learners, the run has " +
+                     std::to_string(trainer.num_team_learners()));
   // Each decision of any entity updates a table entry at most once per entity.
   const std::uint64_t max_total = 2 * checkpoint.trainer.total_steps + 16;
   const std::string in = slurp(visits_name);

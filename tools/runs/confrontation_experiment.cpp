@@ -136,20 +136,14 @@ class ConfrontationExperiment : public Experiment {
     }
   }
 
-  nlohmann::json save_state(learning::Trainer& trainer) const override {
+  nlohmann::json save_state(learning::Trainer&) const override {
+    // The learners' tables or weights are the checkpoint's own files (q<i> / w<i>).
     nlohmann::json curve = nlohmann::json::array();
     for (const CurvePoint& p : curve_) curve.push_back(to_json(p));
-    nlohmann::json out = {{"physics_steps", physics_steps_}, {"curve", curve}};
-    if (trainer.team_linear()) out["linear_team"] = true;
-    return out;
+    return {{"physics_steps", physics_steps_}, {"curve", curve}};
   }
 
   void restore_state(const nlohmann::json& state) override {
-    // The checkpoint files hold tables or one linear learner's weights, not a team's.
-    if (state.is_object() && state.contains("linear_team"))
-      throw InputError(
-          "/experiment/linear_team: team play with sarsa-lambda cannot resume (its checkpoint "
-          "has no weights); train again");
     try {
       physics_steps_ = state_count(state, "physics_steps");
       const nlohmann::json& curve = state.at("curve");
