@@ -31,9 +31,11 @@ experiment:
     # keeper: {speed: 0.4, reaction_delay: 0.3, line_offset: 0.05, gain: 8.0}   # the default
     # (the scripted-opponent keys are refused with kind: learning, so the defaults stay unset)
   actions: {approach_speed: 0.8, shot_speed: 1.2, dribble_speed: 0.35, dribble_distance: 0.25, timeout: 3.0}
-  # As the 2v2 world (issue 24): holding the ball pays 0.3 per epoch, a steal nothing extra.
+  # As the 2v2 world (issue 24), a steal pays nothing extra, but holding the ball pays 0.4 per
+  # epoch (0.3 in 2v2; in 3v3, 0.3 left 9.5% of decisions with the ball and 0.6 taught the team
+  # to hold the ball instead of scoring: docs/confrontation.md, fourth session).
   rewards: {goal: 10.0, conceded: -10.0, steal: 0.0, lost: 0.0, attacker_progress: 1.0,
-            defender_goal_side: 0.05, step: -0.01, possession: 0.3}
+            defender_goal_side: 0.05, step: -0.01, possession: 0.4}
   # learners: shared                # sarsa-lambda: one learner per team (the default), or per-robot
   # tiles: {tilings: 8, distance: 0.4, angle_deg: 30, table_size: 131072}   # the default
   eval_episodes: 10
@@ -43,6 +45,6 @@ learning:
   alpha: 0.2                        # shared among the 20 x 8 active tiles
   gamma: 0.95
   lambda: 0.7
-  epsilon: {start: 0.2, end: 0.05, decay: linear, episodes: 800}
+  epsilon: {start: 0.2, end: 0.05, decay: linear, episodes: 1200}
   initial_q: 0.0
-training: {episodes: 800}
+training: {episodes: 1200}          # 800 in 2v2; 3v3 needs 1200 (45 s of CPU)
