@@ -8,8 +8,12 @@
 # The study's setting: identical keepers and takers (one speed cap), one learner per keeper,
 # its LinearSarsaAgent (alpha 0.125 shared among the active tiles, lambda 0 with the traces of
 # actions not chosen cleared, epsilon 0.01, weights from 0), random start placement, and
-# actuator and kick noise drawn from a seeded stream per episode. The earlier setting (fast
-# keepers, one shared learner, lambda 0.9) is keepaway_3v2_fast.yaml.
+# actuator and kick noise drawn from a seeded stream per episode. The pass is the dribbler pass
+# (the study's keepers kick at once): the keeper traps the ball on its dribbler, turns with it
+# to face the teammate and kicks it to arrive at pass_arrival_speed (its default, 0.35 m/s;
+# agents/with_ball.h). The walk-round pass (walk round the ball, strike it: 1.8-2.3 s a pass) is
+# keepaway_3v2_walkround.yaml; the earlier setting (fast keepers, one shared learner, lambda 0.9)
+# is keepaway_3v2_fast.yaml.
 name: keepaway_3v2
 seed: 1
 physics: {dt: 0.0166667, velocity_iterations: 8, position_iterations: 3}
@@ -51,7 +55,8 @@ experiment:
   kind: keepaway
   region: 1.6                 # side of the square, m
   centre: [0.0, 0.0]
-  pass_speed: 1.2             # ball speed a pass's kick gives, m/s
+  pass: dribbler              # trap, turn with the ball, kick (walk-round: keepaway_3v2_walkround)
+  pass_speed: 1.2             # ball speed a pass's kick gives (the dribbler pass: at most), m/s
   strike_speed: 0.3           # robot speed while striking the pass, m/s
   hold_time: 0.1              # one HoldBall, s
   keeper_speed: 0.6           # keepers' speed cap, m/s (the study's players are identical)
@@ -76,4 +81,4 @@ learning:                     # the study's LinearSarsaAgent
   lambda: 0.0
   epsilon: 0.01
   initial_q: 0.0              # weights start at 0
-training: {episodes: 24000}  # 24 simulated hours: the curve is flat from about 18 (30 s of CPU)
+training: {episodes: 48000}  # about 90 simulated hours: the study trains tens of hours (docs/keepaway.md)

@@ -1,9 +1,12 @@
 // The report's learning-curve numbers (tools/report/report_images.h curve_bands) on hand-made
 // runs: each run's trailing moving average over its kind's window (keepaway: 300 episodes), a
-// "no measurement" value never averaged in, and episodes as they are for window 1.
+// "no measurement" value never averaged in, and episodes as they are for window 1; keepaway's
+// curve per seed with its IQM band and each configuration's own benchmark lines (seed_curves).
 #include <gtest/gtest.h>
 
 #include <vector>
+
+#include "tools/stats/stats.h"
 
 #include "tools/report/report_images.h"
 #include "tools/runs/kinds.h"
@@ -70,6 +73,72 @@ TEST(CurveBands, WindowOneIsEveryEpisodeAndMissingValuesAreLeftOut) {
   ASSERT_EQ(bands.size(), 1u);
   EXPECT_EQ(bands[0].episode, (std::vector<double>{2, 3, 5}));
   EXPECT_EQ(bands[0].mean, (std::vector<double>{30, 20, 17}));
+}
+
+// Keepaway's curve: one line per seed against its own simulated hours, the IQM over seeds at
+// each point, and the benchmark lines of each configuration's runs, not the experiment's mean
+// (the pass changes the benchmarks).
+TEST(CurveBands, KeepawaySeedCurvesHaveAnIqmBandAndBenchmarksPerConfiguration) {
+  const auto kind = worlds::ExperimentKind::kKeepaway;
+  std::vector<ReportRun> runs;
+  for (int k = 0; k < 8; ++k) {
+    std::vector<double> d(400), h(400);
+    double hours = 0;
+    for (std::size_t i = 0; i < d.size(); ++i) {
+      d[i] = 2.0 + k + (i % 3);  // seed k: k + 2 .. k + 4
+      hours += d[i] / 3600;
+      h[i] = hours;
+    }
+    ReportRun r = run_of(kind, "episode_duration", d);
+    r.metrics.names.push_back("simulated_hours");
+    r.metrics.columns["simulated_hours"] = h;
+    const bool dribbler = k >= 4;
+    r.files.summary["episode_duration_hand_coded"] = dribbler ? 6.5 + k : 2.0 + k;
+    r.files.summary["episode_duration_random"] = dribbler ? 4.0 : 3.0;
+    runs.push_back(std::move(r));
+  }
+  ReportExperiment e;
+  e.kind = "keepaway";
+  for (int c = 0; c < 2; ++c) {
+    ReportConfig config;
+    config.label = c == 0 ? "walk-round" : "dribbler";
+    for (int k = 4 * c; k < 4 * c + 4; ++k)
+      config.runs.push_back(&runs[static_cast<std::size_t>(k)]);
+    e.configs.push_back(config);
+  }
+  const std::vector<SeedCurves> curves =
+      seed_curves(e, "episode_duration", CurveAxis::kSimulatedHours);
+  ASSERT_EQ(curves.size(), 2u);
+  for (std::size_t c = 0; c < 2; ++c) {
+    SCOPED_TRACE(c);
+    const SeedCurves& sc = curves[c];
+    ASSERT_EQ(sc.run_x.size(), 4u);
+    ASSERT_EQ(sc.iqm.size(), 400u);  // 400 episodes: no thinning
+    // The last point: each seed's trailing 300-episode mean, against its own hours.
+    std::vector<double> at_end;
+    for (std::size_t k = 0; k < 4; ++k) {
+      const ReportRun& r = *e.configs[c].runs[k];
+      EXPECT_EQ(sc.run_x[k].back(), r.metrics.columns.at("simulated_hours").back());
+      double sum = 0;
+      for (std::size_t i = 100; i < 400; ++i) sum += r.metrics.columns.at("episode_duration")[i];
+      EXPECT_NEAR(sc.run_y[k].back(), sum / 300, 1e-9);
+      at_end.push_back(sum / 300);
+    }
+    EXPECT_NEAR(sc.iqm.back(), report::iqm(at_end), 1e-9);
+    EXPECT_LE(sc.lower.back(), sc.iqm.back());
+    EXPECT_GE(sc.upper.back(), sc.iqm.back());
+    // Benchmarks: this configuration's mean, in the kind's order (hand-coded, random, hold).
+    ASSERT_EQ(sc.references.size(), 2u);  // no run has episode_duration_hold
+    const double hand = c == 0 ? (2 + 3 + 4 + 5) / 4.0 : (10.5 + 11.5 + 12.5 + 13.5) / 4.0;
+    EXPECT_DOUBLE_EQ(sc.references[0].second, hand);
+    EXPECT_DOUBLE_EQ(sc.references[1].second, c == 0 ? 3.0 : 4.0);
+  }
+  // Against episodes every seed shares the x axis.
+  const std::vector<SeedCurves> per_episode =
+      seed_curves(e, "episode_duration", CurveAxis::kEpisodes);
+  EXPECT_EQ(per_episode[0].x.back(), 400.0);
+  // No run has env_steps: no line against them.
+  EXPECT_TRUE(seed_curves(e, "episode_duration", CurveAxis::kEnvironmentSteps)[0].iqm.empty());
 }
 
 }  // namespace

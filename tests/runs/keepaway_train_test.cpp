@@ -104,11 +104,14 @@ TEST(KeepawayTraining, TheWeightsLoaderChecksTheWorldTheWeightsWereLearnedIn) {
   EXPECT_THROW((void)load_keepaway_weights(files), InputError);
 }
 
-TEST(KeepawayTraining, TheDribblerPassTrainsEndToEnd) {
+TEST(KeepawayTraining, TheShippedWorldsDribblerPassTrainsEndToEnd) {
   TrainJob job;
   job.out = fresh("keepaway/dribbler");
-  const worlds::World w = keepaway(20, {}, "keepaway_3v2_dribbler.yaml");
+  const worlds::World w = keepaway(20);
   ASSERT_EQ(w.keepaway.pass, agents::KeepawayPassStyle::kDribbler);
+  // The walk-round pass is the named variant.
+  EXPECT_EQ(keepaway(1, {}, "keepaway_3v2_walkround.yaml").keepaway.pass,
+            agents::KeepawayPassStyle::kWalkRound);
   const RunResult r = train_world(w, job);
   const auto& k = std::get<KeepawayResult>(r.kind);
   double passes = 0;

@@ -86,7 +86,7 @@ TEST(HostileInput, DribblerKeysOutsideTeamPlayAreRefusedAtTheKey) {
   // Keepaway's dribbler pass holds the ball with robot.dribbler's limits; its walk-round pass
   // spins no dribbler.
   TempDir dir("keepaway_dribbler");
-  const std::string base = "extends: " + kSource + "/worlds/keepaway_3v2.yaml\n";
+  const std::string base = "extends: " + kSource + "/worlds/keepaway_3v2_walkround.yaml\n";
   const std::string walk = dir.write("walk.yaml", base + "robot: {dribbler: {hold_force: 0.2}}\n");
   EXPECT_EQ(error_of([&] { load_world(walk); }),
             walk +

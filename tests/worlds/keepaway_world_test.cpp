@@ -47,6 +47,16 @@ TEST(KeepawayWorld, LoadsTheStudysTask) {
   EXPECT_EQ(w.keepaway.start, agents::KeepawayStart::kRandom);
   EXPECT_GT(w.keepaway.actuator_noise, 0.0);
   EXPECT_GT(w.keepaway.kick_noise, 0.0);
+  // The study's keepers kick at once: the shipped pass is the dribbler pass; the walk-round pass
+  // is the named variant, otherwise the same world.
+  EXPECT_EQ(w.keepaway.pass, agents::KeepawayPassStyle::kDribbler);
+  EXPECT_EQ(w.keepaway.hand_hold_distance, w.keepaway.region / 2);
+  const World walk =
+      load_world(std::string(PITCH_SOURCE_DIR) + "/worlds/keepaway_3v2_walkround.yaml");
+  EXPECT_EQ(walk.keepaway.pass, agents::KeepawayPassStyle::kWalkRound);
+  EXPECT_EQ(walk.keepaway.per_keeper, w.keepaway.per_keeper);
+  EXPECT_EQ(walk.keepaway.keeper_speed, w.keepaway.keeper_speed);
+  EXPECT_EQ(walk.learning.alpha.start, w.learning.alpha.start);
   // The earlier setting, kept as a variant.
   const World fast = load_world(std::string(PITCH_SOURCE_DIR) + "/worlds/keepaway_3v2_fast.yaml");
   EXPECT_EQ(fast.learning.lambda, 0.9);
@@ -60,7 +70,8 @@ TEST(KeepawayWorld, LoadsTheStudysTask) {
 // scaled worlds are 4 v 3 and 5 v 4 on 1.25 and 1.5 times the region.
 TEST(KeepawayWorld, ShippedKickOffsAreTheLayoutAndTheScaledWorldsGrow) {
   const std::string dir = std::string(PITCH_SOURCE_DIR) + "/worlds/";
-  for (const char* name : {"keepaway_3v2", "keepaway_3v2_fast", "keepaway_4v3", "keepaway_5v4"}) {
+  for (const char* name : {"keepaway_3v2", "keepaway_3v2_walkround", "keepaway_3v2_fast",
+                           "keepaway_4v3", "keepaway_5v4"}) {
     const World w = load_world(dir + name + ".yaml");
     sim::WorldDef layout = w.sim;
     agents::keepaway_kickoff(layout, w.keepaway);
@@ -118,7 +129,7 @@ TEST(KeepawayWorld, RefusesWhatDoesNotFitWithItsLocation) {
   EXPECT_NE(error_of({"experiment.tiles.tilings=0"}).find("experiment.tiles.tilings: must be in"),
             std::string::npos);
   EXPECT_EQ(error_of({"experiment.centre=[1.5, 0.0]"}),
-            "keepaway_3v2.yaml:38:9: teams.home.robots.0.start: keepaway robots start inside the "
+            "keepaway_3v2.yaml:42:9: teams.home.robots.0.start: keepaway robots start inside the "
             "region (centre [1.500000, 0.000000], side 1.600000 m)");
   EXPECT_NE(error_of({"experiment.pass_spead=1"}).find("unknown key"), std::string::npos);
   EXPECT_NE(error_of({"ball.position=[0.1, 0.1]"}).find("front of keeper 0"), std::string::npos);

@@ -308,7 +308,9 @@ const std::vector<Base>& bases() {
       {"confrontation+learning",
        "worlds/confrontation_2v2_tabular.yaml",
        {"experiment.opponent.kind=learning", "experiment.opponent.algo=optimized-sarsa"}},
-      {"keepaway", "worlds/keepaway_3v2.yaml", {}},
+      // The walk-round variant: the shipped world's dribbler pass accepts dribbler.enabled
+      // without effect (the pass sets the keepers' dribblers), a gap not refused yet.
+      {"keepaway", "worlds/keepaway_3v2_walkround.yaml", {}},
   };
   return b;
 }

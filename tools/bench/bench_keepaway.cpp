@@ -70,8 +70,9 @@ void BM_KeepawayDecision3v2(benchmark::State& state) {
 }
 BENCHMARK(BM_KeepawayDecision3v2)->MinTime(2.0);
 
-// The study's setting (worlds/keepaway_3v2.yaml): equal speeds, random placement, actuator
-// and kick noise, one learner per keeper, lambda 0 with the study's trace rule, weights from 0.
+// The study's setting with the walk-round pass (worlds/keepaway_3v2_walkround.yaml): equal
+// speeds, random placement, actuator and kick noise, one learner per keeper, lambda 0 with the
+// study's trace rule, weights from 0.
 void BM_KeepawayDecision3v2Study(benchmark::State& state) {
   KeepawayDef def;
   def.keeper_speed = def.taker_speed = 0.6;
@@ -84,7 +85,7 @@ void BM_KeepawayDecision3v2Study(benchmark::State& state) {
 }
 BENCHMARK(BM_KeepawayDecision3v2Study)->MinTime(2.0);
 
-// The study's setting with the dribbler pass (worlds/keepaway_3v2_dribbler.yaml).
+// The study's setting with the dribbler pass: the shipped worlds/keepaway_3v2.yaml.
 void BM_KeepawayDecision3v2StudyDribbler(benchmark::State& state) {
   KeepawayDef def;
   def.keeper_speed = def.taker_speed = 0.6;

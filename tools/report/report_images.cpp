@@ -8,6 +8,7 @@
 #include "agents/area_grid.h"
 #include "learning/rng.h"
 #include "learning/table_file.h"
+#include "render/palette.h"
 #include "render/render.h"
 #include "tools/report/png_file.h"
 #include "tools/report/report_kinds.h"
@@ -176,6 +177,161 @@ std::vector<CurveBand> curve_bands(const ReportExperiment& e, const std::string&
   return out;
 }
 
+namespace {
+
+/// One run's trailing moving average of `col` over `window` episodes (a "missing" value never
+/// averaged in; NaN while the window holds no measured value).
+std::vector<double> trailing_average(const std::vector<double>& col, std::size_t window,
+                                     double missing) {
+  std::vector<double> out(col.size(), std::numeric_limits<double>::quiet_NaN());
+  double sum = 0.0;
+  std::size_t count = 0;
+  for (std::size_t i = 0; i < col.size(); ++i) {
+    if (!(col[i] == missing)) sum += col[i], ++count;
+    if (i >= window && !(col[i - window] == missing)) sum -= col[i - window], --count;
+    if (count > 0) out[i] = sum / static_cast<double>(count);
+  }
+  return out;
+}
+
+/// One run's position on the axis after each episode; empty when the run has no such column.
+std::vector<double> axis_of(const ReportRun& run, CurveAxis axis, std::size_t n) {
+  std::vector<double> x;
+  if (axis == CurveAxis::kEpisodes) {
+    for (std::size_t i = 0; i < n; ++i) x.push_back(static_cast<double>(i + 1));
+    return x;
+  }
+  const char* name = axis == CurveAxis::kSimulatedHours ? "simulated_hours" : "env_steps";
+  const auto it = run.metrics.columns.find(name);
+  if (it == run.metrics.columns.end() || it->second.size() < n) return x;
+  double spent = 0.0;
+  for (std::size_t i = 0; i < n; ++i)
+    x.push_back(axis == CurveAxis::kSimulatedHours ? it->second[i] : (spent += it->second[i]));
+  return x;
+}
+
+}  // namespace
+
+std::vector<SeedCurves> seed_curves(const ReportExperiment& e, const std::string& column,
+                                    CurveAxis axis) {
+  std::vector<SeedCurves> out;
+  for (const ReportConfig& c : e.configs) {
+    SeedCurves sc;
+    sc.config = c.label;
+    if (c.runs.empty()) {
+      out.push_back(std::move(sc));
+      continue;
+    }
+    const runs::KindSpec& kind = runs::kind_spec(c.runs.front()->files.world.kind);
+    const auto window = static_cast<std::size_t>(std::max(1, kind.curve_window));
+    const double missing = runs::missing_value(kind.kind, column);
+    std::size_t n = std::numeric_limits<std::size_t>::max();
+    for (const ReportRun* r : c.runs) n = std::min(n, r->metrics.at(column).size());
+    std::vector<std::vector<double>> ys, xs;
+    for (const ReportRun* r : c.runs) {
+      std::vector<double> x = axis_of(*r, axis, n);
+      if (x.size() != n) continue;  // no such axis in this run
+      xs.push_back(std::move(x));
+      ys.push_back(trailing_average(r->metrics.at(column), window, missing));
+    }
+    const std::size_t stride = std::max<std::size_t>(1, n / 1500);
+    sc.run_x.resize(xs.size());
+    sc.run_y.resize(xs.size());
+    std::vector<std::size_t> points;
+    for (std::size_t i = 0; i < n && !xs.empty(); i += stride) points.push_back(i);
+    if (!points.empty() && points.back() + 1 != n) points.push_back(n - 1);
+    for (const std::size_t i : points) {
+      std::vector<double> v, at;
+      for (std::size_t k = 0; k < xs.size(); ++k) {
+        if (std::isnan(ys[k][i])) continue;
+        sc.run_x[k].push_back(xs[k][i]);
+        sc.run_y[k].push_back(ys[k][i]);
+        v.push_back(ys[k][i]);
+        at.push_back(xs[k][i]);
+      }
+      if (!v.empty()) {
+        report::BootstrapOptions o;
+        o.resamples = 200;
+        o.seed = learning::derive_seed(0x1C0, i);
+        const report::Estimate m = report::bootstrap(
+            v, +[](std::span<const double> s) { return report::iqm(s); }, o);
+        sc.x.push_back(report::mean(at));
+        sc.iqm.push_back(m.value);
+        sc.lower.push_back(std::isfinite(m.ci.lo) ? m.ci.lo : m.value);
+        sc.upper.push_back(std::isfinite(m.ci.hi) ? m.ci.hi : m.value);
+      }
+    }
+    // The benchmarks of this configuration's runs (their kick-offs and pass), not the
+    // experiment's.
+    for (const runs::CurveReference& ref : kind.curve_references) {
+      if (ref.column != column) continue;
+      std::vector<double> v;
+      for (const ReportRun* run : c.runs) {
+        const auto it = run->files.summary.find(ref.figure);
+        if (it != run->files.summary.end() && it->is_number()) v.push_back(it->get<double>());
+      }
+      if (!v.empty()) sc.references.emplace_back(ref.label, report::mean(v));
+    }
+    out.push_back(std::move(sc));
+  }
+  return out;
+}
+
+namespace {
+
+/// Keepaway's curve (seed_curves) into `plot`: per configuration its seeds as thin lines, its
+/// IQM band and its benchmark lines in shades of its colour.
+void add_seed_curves(render::LinePlot& plot, const ReportExperiment& e, const std::string& column,
+                     CurveAxis axis) {
+  const std::vector<SeedCurves> curves = seed_curves(e, column, axis);
+  double x0 = std::numeric_limits<double>::infinity(), x1 = -x0;
+  for (const SeedCurves& sc : curves)
+    for (const auto& xs : sc.run_x)
+      for (double x : xs) x0 = std::min(x0, x), x1 = std::max(x1, x);
+  const bool named = curves.size() > 1;
+  for (std::size_t ci = 0; ci < curves.size(); ++ci) {
+    const SeedCurves& sc = curves[ci];
+    const render::Color colour = render::palette(static_cast<int>(ci));
+    for (std::size_t k = 0; k < sc.run_x.size(); ++k) {
+      render::Series s;
+      s.x = sc.run_x[k];
+      s.y = sc.run_y[k];
+      s.color = render::mix(colour, render::rgb(0xffffff), 0.55);
+      s.width_px = 0.8;
+      plot.series.push_back(std::move(s));
+    }
+    render::Series band;
+    const bool bare = e.factors.size() == 1 && e.configs[ci].values.count(e.factors.front()) &&
+                      e.configs[ci].values.at(e.factors.front()) == sc.config;
+    band.label = (bare ? e.factors.front() + " = " : std::string()) + sc.config +
+                 ": IQM (n=" + std::to_string(sc.run_x.size()) + ")";
+    band.x = sc.x;
+    band.y = sc.iqm;
+    band.lower = sc.lower;
+    band.upper = sc.upper;
+    band.color = colour;
+    plot.series.push_back(std::move(band));
+    if (!(x0 < x1)) continue;
+    for (std::size_t k = 0; k < sc.references.size(); ++k) {
+      const auto& [label, y] = sc.references[k];
+      render::Series line;
+      line.label = label + (named ? " [" + sc.config + "]" : std::string()) + " " +
+                   runs::format_double(std::round(y * 100) / 100);
+      line.x = {x0, x1};
+      line.y = {y, y};
+      // One configuration: the benchmarks in greys; several: in shades of each one's colour.
+      const std::uint32_t greys[] = {0x333333, 0x777777, 0xAAAAAA};
+      line.color =
+          named ? render::mix(colour, render::rgb(0x000000), 0.15 + 0.25 * static_cast<double>(k))
+                : render::rgb(greys[std::min(k, std::size(greys) - 1)]);
+      line.width_px = 1.5;
+      plot.series.push_back(std::move(line));
+    }
+  }
+}
+
+}  // namespace
+
 void draw_curve(render::Renderer& r, const ReportExperiment& e, const std::string& column,
                 const fs::path& path, CurveAxis axis) {
   render::LinePlot plot;
@@ -191,8 +347,11 @@ void draw_curve(render::Renderer& r, const ReportExperiment& e, const std::strin
                                                                    : ", per environment step spent";
   plot.title = e.id() + ": " + axis_title(column) + against;
   // How the curve is made goes under the x axis, where there is room for it.
+  const bool keepaway = kind && kind->kind == worlds::ExperimentKind::kKeepaway;
   const std::string how =
-      failures     ? "median and 95% CI over seeds, a failed path ranked worst"
+      keepaway ? std::to_string(window) +
+                     "-episode moving average: each seed (thin), IQM and 95% CI over seeds"
+      : failures   ? "median and 95% CI over seeds, a failed path ranked worst"
       : window > 1 ? std::to_string(window) + "-episode moving average, mean and 95% CI over seeds"
                    : "mean and 95% bootstrap CI over seeds";
   plot.x.title =
@@ -207,6 +366,11 @@ void draw_curve(render::Renderer& r, const ReportExperiment& e, const std::strin
   // in the top right, a falling one in the bottom right.
   if (kind && !runs::lower_is_better(kind->kind, column).value_or(true))
     plot.legend = render::Corner::kBottomRight;
+  if (keepaway) {
+    add_seed_curves(plot, e, column, axis);
+    render_png(r, render::plot_scene(plot, 900, 540), path);
+    return;
+  }
   double lo = std::numeric_limits<double>::infinity(), hi = 0.0;
   for (const CurveBand& b : curve_bands(e, column)) {
     render::Series s;

@@ -39,8 +39,27 @@ std::vector<CurveBand> curve_bands(const ReportExperiment& e, const std::string&
 /// The budget axis a curve is drawn against.
 enum class CurveAxis { kEpisodes, kEnvironmentSteps, kSimulatedHours };
 
+/// Keepaway's curve of one configuration as the study draws it: each seed's trailing moving
+/// average (the kind's window) against the axis, the interquartile mean over seeds with its 95%
+/// bootstrap band (200 seeded resamples per point), and the benchmark lines of this
+/// configuration's own runs (each CurveReference figure's mean over them: a configuration that
+/// changes the benchmark, such as the pass, gets its own lines). Points are thinned to at most
+/// about 1500 per line (every k-th episode, the last one kept).
+struct SeedCurves {
+  std::string config;
+  std::vector<std::vector<double>> run_x, run_y;           ///< one line per run
+  std::vector<double> x, iqm, lower, upper;                ///< x: the mean over runs at each point
+  std::vector<std::pair<std::string, double>> references;  ///< label, value
+};
+
+/// The SeedCurves of every configuration of `e` for `column` against `axis` (a run without the
+/// axis's column, or an axis no run has, gives no line).
+std::vector<SeedCurves> seed_curves(const ReportExperiment& e, const std::string& column,
+                                    CurveAxis axis);
+
 /// Draws the learning curve of `column` (one colour per configuration, log y for step counts
-/// spanning over a decade) against `axis` to `path`.
+/// spanning over a decade) against `axis` to `path`. Keepaway's is seed_curves': the seeds as
+/// thin lines, the IQM band, and each configuration's benchmark lines in its colour.
 void draw_curve(render::Renderer& r, const ReportExperiment& e, const std::string& column,
                 const std::filesystem::path& path, CurveAxis axis = CurveAxis::kEpisodes);
 

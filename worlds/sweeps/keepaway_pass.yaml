@@ -1,7 +1,8 @@
 # The pass hypothesis of keepaway 3 v 2 (issue 25): the study's setting
-# (worlds/keepaway_3v2.yaml) with its walk-round pass (the keeper walks round the ball and
-# strikes it, about 1.7 s) against the dribbler pass (trap, turn with the ball, kick: the
-# receive-turn-pass cycle of docs/confrontation.md), the same learner, benchmarks and kick-offs,
+# (worlds/keepaway_3v2.yaml) with the walk-round pass (the keeper walks round the ball and
+# strikes it, about 1.7 s; worlds/keepaway_3v2_walkround.yaml) against its dribbler pass (trap,
+# turn with the ball, kick: the receive-turn-pass cycle of docs/confrontation.md), the same
+# learner, benchmarks and kick-offs,
 # 10 seeds of 6000 episodes each. Every run evaluates the random, always-hold and hand-coded
 # keepers with its own pass (summary.json's ratio_learned_<benchmark>).
 name: keepaway_pass

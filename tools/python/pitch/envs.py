@@ -52,7 +52,7 @@ PARALLEL_WORLDS = {
 KEEPAWAY_WORLDS = {
     "Keepaway3v2": "worlds/keepaway_3v2.yaml",
     "Keepaway3v2Fast": "worlds/keepaway_3v2_fast.yaml",
-    "Keepaway3v2Dribbler": "worlds/keepaway_3v2_dribbler.yaml",
+    "Keepaway3v2Walkround": "worlds/keepaway_3v2_walkround.yaml",
     "Keepaway4v3": "worlds/keepaway_4v3.yaml",
     "Keepaway5v4": "worlds/keepaway_5v4.yaml",
 }
