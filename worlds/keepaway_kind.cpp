@@ -101,6 +101,9 @@ std::string keepaway_unused_key(const World& w, std::string_view path) {
   if (path == "robot.dribbler" && w.keepaway.pass != agents::KeepawayPassStyle::kDribbler)
     return "not used by experiment.pass 'walk-round' (only the dribbler pass spins the keepers' "
            "dribblers)";
+  if (path == "robot.dribbler.enabled" && w.keepaway.pass == agents::KeepawayPassStyle::kDribbler)
+    return "not used by experiment.pass 'dribbler' (it turns the keepers' dribblers on and the "
+           "takers' off)";
   if (path == "ball.position")
     return not_used_by_kind(w, "every episode puts the ball at the front of keeper 0");
   if (path == "referee.reset_on_goal")

@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <functional>
 #include <string>
+#include <utility>
 #include <vector>
 
 #include "worlds/config_error.h"
@@ -118,29 +119,37 @@ const Value* find_path(const Value& root, const std::string& path, Mark& key_mar
 constexpr const char* kPhysicsSections[] = {"physics", "field",   "ball", "robot",
                                             "teams",   "referee", "noise"};
 
-/// Issue 24: only team play and keepaway's dribbler pass spin a dribbler; where the kind says
-/// it would do nothing (KindEntry::unused_key of "robot.dribbler"), a robot's `dribbler`
-/// (robot.dribbler, teams.<team>.robots.<i>.dribbler) is refused at its place.
-void refuse_unused_dribbler(const Value& tree, const World& world) {
-  const KindEntry& kind = kind_entry(world);
-  // The kind's objection (a gridworld refuses the whole robot section as it is).
-  const std::string why = kind.unused_key ? kind.unused_key(world, "robot.dribbler") : "";
-  if (why.empty()) return;
+/// Where a robot's dribbler (robot.dribbler, teams.<team>.robots.<i>.dribbler), or the
+/// `suffix` key inside it (".enabled"), is written in `tree`: its mark and key path, the shared
+/// robot section first. Nothing found: an empty path.
+std::pair<Mark, std::string> find_dribbler_key(const Value& tree, const std::string& suffix) {
   Mark mark;
-  if (find_path(tree, "robot.dribbler", mark)) throw ConfigError(mark, "robot.dribbler", why);
+  if (find_path(tree, "robot.dribbler" + suffix, mark)) return {mark, "robot.dribbler" + suffix};
   for (const char* team : {"home", "away"}) {
     const std::string robots = std::string("teams.") + team + ".robots";
     const Value* list = find_path(tree, robots, mark);
     if (!list || list->kind != Value::Kind::kSeq) continue;
-    for (std::size_t i = 0; i < list->seq.size(); ++i) {
-      const Value& robot = list->seq[i];
-      const int k = robot.kind == Value::Kind::kMap ? robot.index_of("dribbler") : -1;
-      if (k < 0) continue;
-      const Mark at = robot.key_marks.size() > static_cast<std::size_t>(k)
-                          ? robot.key_marks[static_cast<std::size_t>(k)]
-                          : robot.mark;
-      throw ConfigError(at, robots + "." + std::to_string(i) + ".dribbler", why);
-    }
+    for (std::size_t i = 0; i < list->seq.size(); ++i)
+      if (find_path(list->seq[i], "dribbler" + suffix, mark))
+        return {mark, robots + "." + std::to_string(i) + ".dribbler" + suffix};
+  }
+  return {Mark{}, ""};
+}
+
+/// Issue 24: only team play and keepaway's dribbler pass spin a dribbler; where the kind says
+/// it would do nothing (KindEntry::unused_key of "robot.dribbler"), a robot's `dribbler`
+/// (robot.dribbler, teams.<team>.robots.<i>.dribbler) is refused at its place; where the kind
+/// sets the dribblers on and off itself (its unused_key of "robot.dribbler.enabled": keepaway's
+/// dribbler pass), a written `enabled` is refused the same way.
+void refuse_unused_dribbler(const Value& tree, const World& world) {
+  const KindEntry& kind = kind_entry(world);
+  if (!kind.unused_key) return;
+  for (const char* suffix : {"", ".enabled"}) {
+    // The kind's objection (a gridworld refuses the whole robot section as it is).
+    const std::string why = kind.unused_key(world, std::string("robot.dribbler") + suffix);
+    if (why.empty()) continue;
+    const auto [mark, path] = find_dribbler_key(tree, suffix);
+    if (!path.empty()) throw ConfigError(mark, path, why);
   }
 }
 

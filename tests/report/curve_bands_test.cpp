@@ -124,7 +124,7 @@ TEST(CurveBands, KeepawaySeedCurvesHaveAnIqmBandAndBenchmarksPerConfiguration) {
       EXPECT_NEAR(sc.run_y[k].back(), sum / 300, 1e-9);
       at_end.push_back(sum / 300);
     }
-    EXPECT_NEAR(sc.iqm.back(), report::iqm(at_end), 1e-9);
+    EXPECT_NEAR(sc.iqm.back(), stats::iqm(at_end), 1e-9);
     EXPECT_LE(sc.lower.back(), sc.iqm.back());
     EXPECT_GE(sc.upper.back(), sc.iqm.back());
     // Benchmarks: this configuration's mean, in the kind's order (hand-coded, random, hold).

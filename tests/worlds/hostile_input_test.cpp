@@ -95,6 +95,22 @@ TEST(HostileInput, DribblerKeysOutsideTeamPlayAreRefusedAtTheKey) {
   const std::string pass = dir.write(
       "pass.yaml", base + "experiment: {pass: dribbler}\nrobot: {dribbler: {hold_force: 0.2}}\n");
   EXPECT_NO_THROW(load_world(pass));
+  // The dribbler pass turns the keepers' dribblers on and the takers' off itself: a written
+  // `enabled` would do nothing, so it is refused, in the robot section and per robot.
+  const std::string on = dir.write(
+      "on.yaml", base + "experiment: {pass: dribbler}\nrobot: {dribbler: {enabled: false}}\n");
+  EXPECT_EQ(error_of([&] { load_world(on); }),
+            on + ":3:20: robot.dribbler.enabled: not used by experiment.pass 'dribbler' (it turns "
+                 "the keepers' dribblers on and the takers' off)");
+  const std::string shipped = "extends: " + kSource + "/worlds/keepaway_3v2.yaml\n";
+  const std::string each =
+      dir.write("each.yaml", shipped +
+                                 "teams: {away: {robots: [{start: [-0.6, 0.6], dribbler: {enabled: "
+                                 "true}}, {start: [-0.5, 0.5]}]}}\n");
+  EXPECT_EQ(error_of([&] { load_world(each); }),
+            each +
+                ":2:57: teams.away.robots.0.dribbler.enabled: not used by experiment.pass "
+                "'dribbler' (it turns the keepers' dribblers on and the takers' off)");
 }
 
 /// Runs `f` and returns how long it took, in seconds.

@@ -308,8 +308,8 @@ const std::vector<Base>& bases() {
       {"confrontation+learning",
        "worlds/confrontation_2v2_tabular.yaml",
        {"experiment.opponent.kind=learning", "experiment.opponent.algo=optimized-sarsa"}},
-      // The walk-round variant: the shipped world's dribbler pass accepts dribbler.enabled
-      // without effect (the pass sets the keepers' dribblers), a gap not refused yet.
+      // The walk-round variant: the shipped world's dribbler pass refuses dribbler.enabled (the
+      // pass sets the keepers' dribblers), so the walk covers the robot keys there.
       {"keepaway", "worlds/keepaway_3v2_walkround.yaml", {}},
   };
   return b;

@@ -101,14 +101,14 @@ struct RunCurveReader {
 /// Phase: the point and band of one episode over seeds (mean, or the median when failures
 /// are ranked), 200 seeded resamples; a band end among the failures is drawn at the episode's
 /// worst (or best) measured value. Not finite when half the runs or more failed.
-report::Estimate episode_point(const std::vector<double>& xs, std::size_t i, bool median) {
-  report::BootstrapOptions o;
+stats::Estimate episode_point(const std::vector<double>& xs, std::size_t i, bool median) {
+  stats::BootstrapOptions o;
   o.resamples = 200;
   o.seed = learning::derive_seed(0x5EED, i);
-  report::Estimate m = report::bootstrap(
+  stats::Estimate m = stats::bootstrap(
       xs,
-      median ? +[](std::span<const double> v) { return report::median(v); }
-             : +[](std::span<const double> v) { return report::mean(v); },
+      median ? +[](std::span<const double> v) { return stats::median(v); }
+             : +[](std::span<const double> v) { return stats::mean(v); },
       o);
   if (!std::isfinite(m.value)) return m;
   double worst = m.value, best = m.value;
@@ -153,17 +153,17 @@ CurveBand config_band(const ReportConfig& c, const std::string& column) {
       for (std::size_t k = 0; k < c.runs.size(); ++k)
         spent[k] += c.runs[k]->metrics.at("env_steps")[i];
     if (xs.empty()) continue;
-    const report::Estimate m = episode_point(xs, i, b.failures_ranked);
+    const stats::Estimate m = episode_point(xs, i, b.failures_ranked);
     if (!std::isfinite(m.value)) continue;  // half or more failed: no point
     b.episode.push_back(static_cast<double>(i + 1));
     b.mean.push_back(m.value);
     b.lower.push_back(m.ci.lo);
     b.upper.push_back(m.ci.hi);
-    if (budget) b.env_steps.push_back(report::mean(spent));
+    if (budget) b.env_steps.push_back(stats::mean(spent));
     if (hours) {
       std::vector<double> h;
       for (const ReportRun* r : c.runs) h.push_back(r->metrics.at("simulated_hours")[i]);
-      b.simulated_hours.push_back(report::mean(h));
+      b.simulated_hours.push_back(stats::mean(h));
     }
   }
   return b;
@@ -250,12 +250,12 @@ std::vector<SeedCurves> seed_curves(const ReportExperiment& e, const std::string
         at.push_back(xs[k][i]);
       }
       if (!v.empty()) {
-        report::BootstrapOptions o;
+        stats::BootstrapOptions o;
         o.resamples = 200;
         o.seed = learning::derive_seed(0x1C0, i);
-        const report::Estimate m = report::bootstrap(
-            v, +[](std::span<const double> s) { return report::iqm(s); }, o);
-        sc.x.push_back(report::mean(at));
+        const stats::Estimate m = stats::bootstrap(
+            v, +[](std::span<const double> s) { return stats::iqm(s); }, o);
+        sc.x.push_back(stats::mean(at));
         sc.iqm.push_back(m.value);
         sc.lower.push_back(std::isfinite(m.ci.lo) ? m.ci.lo : m.value);
         sc.upper.push_back(std::isfinite(m.ci.hi) ? m.ci.hi : m.value);
@@ -270,7 +270,7 @@ std::vector<SeedCurves> seed_curves(const ReportExperiment& e, const std::string
         const auto it = run->files.summary.find(ref.figure);
         if (it != run->files.summary.end() && it->is_number()) v.push_back(it->get<double>());
       }
-      if (!v.empty()) sc.references.emplace_back(ref.label, report::mean(v));
+      if (!v.empty()) sc.references.emplace_back(ref.label, stats::mean(v));
     }
     out.push_back(std::move(sc));
   }
@@ -420,7 +420,7 @@ void draw_curve(render::Renderer& r, const ReportExperiment& e, const std::strin
         }
       if (v.empty()) continue;
       render::Series line;
-      const double y = report::mean(v);
+      const double y = stats::mean(v);
       line.label = c.label + " " + runs::format_double(std::round(y * 100) / 100);
       line.x = {x0, x1};
       line.y = {y, y};
@@ -501,11 +501,10 @@ bool draw_performance_profile(render::Renderer& r, const ReportExperiment& e, co
   for (const ReportConfig& c : e.configs) {
     const std::vector<double> xs = profile_sample(c, f);
     if (xs.empty()) continue;
-    report::BootstrapOptions o;
+    stats::BootstrapOptions o;
     o.resamples = 500;
     o.seed = 0x9F0F11E;
-    const report::ProfileEstimate p =
-        report::performance_profile_ci(xs, taus, f.lower_is_better, o);
+    const stats::ProfileEstimate p = stats::performance_profile_ci(xs, taus, f.lower_is_better, o);
     render::Series s;
     s.label = c.label + " (n=" + std::to_string(xs.size()) + ")";
     std::vector<double> unused;

@@ -14,17 +14,6 @@
 
 namespace pitch::report {
 
-// The statistics report_images.cpp draws its bands with, by the names it spelt before
-// tools/stats became pitch::stats (report::mean, ...). To go when that file spells them stats::
-// (it is another branch's file this round).
-using stats::bootstrap;
-using stats::BootstrapOptions;
-using stats::Estimate;
-using stats::mean;
-using stats::median;
-using stats::performance_profile_ci;
-using stats::ProfileEstimate;
-
 /// Fewer runs than this in a configuration: its performance profile has no bootstrap band (it
 /// would cover most of [0, 1]); the steps are drawn with a dot at each instead.
 inline constexpr std::size_t kMinProfileBandRuns = 5;
