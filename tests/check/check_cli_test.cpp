@@ -5,6 +5,7 @@
 
 #include <fstream>
 
+#include "tests/check/check_test_files.h"
 #include "tests/cli/cli_runner.h"
 
 namespace pitch::testing {
@@ -12,31 +13,7 @@ namespace {
 
 namespace fs = std::filesystem;
 
-const std::string kWorld = std::string(PITCH_SOURCE_DIR) + "/worlds/ball_finding_402.yaml";
-
-/// A check file of one check on the 402-area world, 12 episodes, seeds 1 and 2.
-std::string check_file(const std::string& name, const std::string& world, const std::string& set) {
-  return "checks:\n"
-         "  - name: " +
-         name +
-         "\n"
-         "    world: " +
-         world +
-         "\n"
-         "    set: {training.episodes: 12" +
-         set +
-         "}\n"
-         "    seeds: [1, 2]\n"
-         "    expect:\n"
-         "      - {figure: successes, at_least: 1}\n"
-         "      - {golden_path: \"golden/bf_s{seed}.path\"}\n"
-         "      - {golden_trajectory: golden/bf_s1.trajectory, within: 0.01}\n"
-         "      - {golden_table: golden/bf_s1.table}\n";
-}
-
-void write(const fs::path& file, const std::string& text) {
-  std::ofstream(file) << text;
-}
+const std::string& kWorld = kCheckWorld;
 
 class CheckCli : public ::testing::Test {
  protected:

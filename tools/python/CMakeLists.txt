@@ -28,6 +28,7 @@ pybind11_add_module(pitch_python MODULE NO_EXTRAS
   runs.cpp
   tools_api.cpp
   bench_loop.cpp
+  loop_input.cpp
   vector_loop.cpp)
 set_target_properties(pitch_python PROPERTIES
   OUTPUT_NAME _pitch

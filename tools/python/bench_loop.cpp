@@ -15,7 +15,7 @@
 
 #include "tools/python/bindings.h"
 #include "tools/python/env_core.h"
-#include "tools/python/world_args.h"
+#include "tools/python/loop_input.h"
 
 namespace py = pybind11;
 
@@ -28,28 +28,21 @@ void bind_bench_loop(py::module_& m) {
          const py::object& overrides, const std::string& mode,
          const std::optional<std::string>& observation, std::optional<int> steps_per_action,
          const py::kwargs& kwargs) {
-        const EnvOptions options = env_options(mode, observation, steps_per_action);
-        const bool continuous = options.mode == Mode::kContinuous;
-        const auto index =
-            py::array_t<std::int64_t, py::array::c_style | py::array::forcecast>::ensure(actions);
-        const auto wheels =
-            py::array_t<double, py::array::c_style | py::array::forcecast>::ensure(actions);
-        if (continuous ? (wheels.ndim() != 3 || wheels.shape(2) != 2) : index.ndim() != 2)
-          throw py::value_error(continuous ? "actions: expected (steps, num_envs, 2)"
-                                           : "actions: expected (steps, num_envs)");
-        const worlds::World world = load_world_args(path, override_assignments(overrides, kwargs));
-        const auto steps = actions.shape(0), n = actions.shape(1);
+        const LoopInput in =
+            loop_input(path, actions, overrides, mode, observation, steps_per_action, kwargs);
+        const bool continuous = in.continuous;
+        const auto steps = in.steps, n = in.n;
         std::vector<EnvCore> envs;
         for (py::ssize_t i = 0; i < n; ++i)
-          envs.emplace_back(world, seed + static_cast<std::uint64_t>(i), options);
+          envs.emplace_back(in.world, seed + static_cast<std::uint64_t>(i), in.options);
         std::vector<char> done(static_cast<std::size_t>(n), 0);
         std::vector<float> obs(continuous ? static_cast<std::size_t>(envs[0].observation_size())
                                           : 0);
         const auto observe = [&](const EnvCore& e) {
           if (continuous) e.observe(obs.data());
         };
-        const std::int64_t* a = continuous ? nullptr : index.data();
-        const double* w = continuous ? wheels.data() : nullptr;
+        const std::int64_t* a = in.actions();
+        const double* w = in.wheel_speeds();
         py::gil_scoped_release release;
         const auto start = std::chrono::steady_clock::now();
         for (auto& e : envs) {

@@ -16,8 +16,8 @@
 #include <pybind11/stl.h>
 
 #include "tools/python/bindings.h"
+#include "tools/python/loop_input.h"
 #include "tools/python/vector_core.h"
-#include "tools/python/world_args.h"
 
 namespace py = pybind11;
 
@@ -40,18 +40,11 @@ void bind_vector_loop(py::module_& m) {
          const py::object& overrides, const std::string& mode,
          const std::optional<std::string>& observation, std::optional<int> steps_per_action,
          const py::kwargs& kwargs) {
-        const EnvOptions options = env_options(mode, observation, steps_per_action);
-        const bool continuous = options.mode == Mode::kContinuous;
-        const auto index =
-            py::array_t<std::int64_t, py::array::c_style | py::array::forcecast>::ensure(actions);
-        const auto wheels =
-            py::array_t<double, py::array::c_style | py::array::forcecast>::ensure(actions);
-        if (continuous ? (wheels.ndim() != 3 || wheels.shape(2) != 2) : index.ndim() != 2)
-          throw py::value_error(continuous ? "actions: expected (steps, num_envs, 2)"
-                                           : "actions: expected (steps, num_envs)");
-        const worlds::World world = load_world_args(path, override_assignments(overrides, kwargs));
-        const auto steps = actions.shape(0), n = actions.shape(1);
-        VectorCore core(world, static_cast<int>(n), num_threads, seed, options);
+        const LoopInput in =
+            loop_input(path, actions, overrides, mode, observation, steps_per_action, kwargs);
+        const bool continuous = in.continuous;
+        const auto steps = in.steps, n = in.n;
+        VectorCore core(in.world, static_cast<int>(n), num_threads, seed, in.options);
         const EnvCore& first = core.env(0);
         const auto u = static_cast<std::size_t>(n);
         std::vector<std::uint32_t> obs(u);
@@ -69,8 +62,8 @@ void bind_vector_loop(py::module_& m) {
         out.terminated = flags.get();
         out.truncated = flags.get() + u;
         out.success = flags.get() + 2 * u;
-        const std::int64_t* a = continuous ? nullptr : index.data();
-        const double* w = continuous ? wheels.data() : nullptr;
+        const std::int64_t* a = in.actions();
+        const double* w = in.wheel_speeds();
         double wall = 0.0, cpu = 0.0;
         {
           py::gil_scoped_release release;
