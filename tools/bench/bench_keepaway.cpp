@@ -70,32 +70,29 @@ void BM_KeepawayDecision3v2(benchmark::State& state) {
 }
 BENCHMARK(BM_KeepawayDecision3v2)->MinTime(2.0);
 
-// The study's setting with the walk-round pass (worlds/keepaway_3v2_walkround.yaml): equal
-// speeds, random placement, actuator and kick noise, one learner per keeper, lambda 0 with the
-// study's trace rule, weights from 0.
-void BM_KeepawayDecision3v2Study(benchmark::State& state) {
+// The study's setting: equal speeds, random placement, actuator and kick noise, one learner per
+// keeper, lambda 0 with the study's trace rule, weights from 0; with the given pass.
+void run_study(benchmark::State& state, pitch::agents::KeepawayPassStyle pass) {
   KeepawayDef def;
   def.keeper_speed = def.taker_speed = 0.6;
   def.start = pitch::agents::KeepawayStart::kRandom;
   def.actuator_noise = 0.1;
   def.kick_noise = 0.05;
   def.per_keeper = true;
+  def.pass = pass;
   run_decisions(state, def,
                 {.alpha = 0.125, .gamma = 1.0, .lambda = 0.0, .clear_unchosen_traces = true});
+}
+
+// The study's setting with the walk-round pass (worlds/keepaway_3v2_walkround.yaml).
+void BM_KeepawayDecision3v2Study(benchmark::State& state) {
+  run_study(state, pitch::agents::KeepawayPassStyle::kWalkRound);
 }
 BENCHMARK(BM_KeepawayDecision3v2Study)->MinTime(2.0);
 
 // The study's setting with the dribbler pass: the shipped worlds/keepaway_3v2.yaml.
 void BM_KeepawayDecision3v2StudyDribbler(benchmark::State& state) {
-  KeepawayDef def;
-  def.keeper_speed = def.taker_speed = 0.6;
-  def.start = pitch::agents::KeepawayStart::kRandom;
-  def.actuator_noise = 0.1;
-  def.kick_noise = 0.05;
-  def.per_keeper = true;
-  def.pass = pitch::agents::KeepawayPassStyle::kDribbler;
-  run_decisions(state, def,
-                {.alpha = 0.125, .gamma = 1.0, .lambda = 0.0, .clear_unchosen_traces = true});
+  run_study(state, pitch::agents::KeepawayPassStyle::kDribbler);
 }
 BENCHMARK(BM_KeepawayDecision3v2StudyDribbler)->MinTime(2.0);
 

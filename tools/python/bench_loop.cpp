@@ -30,7 +30,7 @@ void bind_bench_loop(py::module_& m) {
          const py::kwargs& kwargs) {
         const LoopInput in =
             loop_input(path, actions, overrides, mode, observation, steps_per_action, kwargs);
-        const bool continuous = in.continuous;
+        const bool continuous = in.continuous();
         const auto steps = in.steps, n = in.n;
         std::vector<EnvCore> envs;
         for (py::ssize_t i = 0; i < n; ++i)

@@ -19,16 +19,17 @@ namespace pitch::python {
 /// speeds (steps, num_envs, 2) in the continuous one.
 struct LoopInput {
   EnvOptions options;
-  bool continuous = false;
   worlds::World world;
   pybind11::array_t<std::int64_t, pybind11::array::c_style | pybind11::array::forcecast> index;
   pybind11::array_t<double, pybind11::array::c_style | pybind11::array::forcecast> wheels;
   pybind11::ssize_t steps = 0, n = 0;  ///< batch steps, environments
 
+  /// The continuous mode (wheel speeds), from the options.
+  bool continuous() const { return options.mode == Mode::kContinuous; }
   /// Discrete mode: the actions, row after row (nullptr in the continuous mode).
-  const std::int64_t* actions() const { return continuous ? nullptr : index.data(); }
+  const std::int64_t* actions() const { return continuous() ? nullptr : index.data(); }
   /// Continuous mode: the wheel speeds, (left, right) per action (nullptr in the discrete one).
-  const double* wheel_speeds() const { return continuous ? wheels.data() : nullptr; }
+  const double* wheel_speeds() const { return continuous() ? wheels.data() : nullptr; }
 };
 
 /// The loop input of the Python arguments (as pitch.make's: mode, observation,

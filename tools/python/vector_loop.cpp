@@ -42,7 +42,7 @@ void bind_vector_loop(py::module_& m) {
          const py::kwargs& kwargs) {
         const LoopInput in =
             loop_input(path, actions, overrides, mode, observation, steps_per_action, kwargs);
-        const bool continuous = in.continuous;
+        const bool continuous = in.continuous();
         const auto steps = in.steps, n = in.n;
         VectorCore core(in.world, static_cast<int>(n), num_threads, seed, in.options);
         const EnvCore& first = core.env(0);
